@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.22)
+project(facet VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FACET_BUILD_TESTS "Build the tests (needs GoogleTest and Mesa's EGL/GL)" ON)
+option(FACET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(FACET_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
+    "The TrueType font for labels (Debian: fonts-dejavu-core)")
+
+if(FACET_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(assimp REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+
+add_library(facet
+  src/geometry/bounds.cpp
+  src/geometry/normals.cpp
+  src/geometry/sphere.cpp
+  src/geometry/weld.cpp
+  src/io/atomic_file.cpp
+  src/io/import_assimp.cpp
+  src/io/png_writer.cpp
+  src/overlay/text.cpp
+  src/raster/clip.cpp
+  src/raster/renderer.cpp
+  src/raster/setup.cpp
+  src/raster/tile_raster.cpp
+  src/raster/vertex_stage.cpp
+  src/scene/camera.cpp
+  src/scene/material_library.cpp
+  src/scene/materials_chart.cpp
+  src/scene/scene.cpp
+  src/shade/lighting.cpp
+)
+target_include_directories(facet PUBLIC include PRIVATE src)
+target_compile_options(facet PRIVATE -Wall -Wextra)
+target_compile_definitions(facet PRIVATE FACET_FONT_PATH="${FACET_FONT_PATH}")
+target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb PkgConfig::SPNG Freetype::Freetype)
+
+add_executable(facet_cli
+  apps/facet/main.cpp
+  apps/facet/command_info.cpp
+  apps/facet/command_materials.cpp
+  apps/facet/command_render.cpp
+  apps/facet/scene_flags.cpp
+)
+set_target_properties(facet_cli PROPERTIES OUTPUT_NAME facet RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_compile_options(facet_cli PRIVATE -Wall -Wextra)
+target_compile_definitions(facet_cli PRIVATE FACET_VERSION="${PROJECT_VERSION}")
+target_link_libraries(facet_cli PRIVATE facet CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+if(FACET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

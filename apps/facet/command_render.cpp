@@ -1,0 +1,124 @@
+// facet render MODEL -o OUT.png: load, prepare, render (N times with --repeat), write.
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "scene_flags.hpp"
+
+namespace facet::cli {
+namespace {
+
+struct RenderFlags {
+    std::string model, output;
+    ImageFlags image;
+    LightingFlags lighting;
+    MaterialFlags material;
+    CameraFlags camera;
+    std::optional<float> smoothAngle;
+    int repeat = 1;
+    bool stats = false;
+    bool quiet = false;
+};
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string lowercaseExtension(const std::string& path) {
+    std::string e = std::filesystem::path(path).extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), ::tolower);
+    return e;
+}
+
+int runRender(const CLI::App& command, RenderFlags& f) {
+    using Clock = std::chrono::steady_clock;
+    if (f.output != "-" && lowercaseExtension(f.output) != ".png")
+        throw UsageError("-o", "'" + f.output + "': facet writes PNG (.png, or - for standard output)");
+    RenderOptions options = makeRenderOptions(f.image);  // refuses absurd sizes before any work
+    const float aspect = float(options.width) / float(options.height);
+
+    auto start = Clock::now();
+    LoadReport report;
+    Mesh mesh = loadMesh(f.model, &report);
+    const double loadMs = millisecondsSince(start);
+    if (!f.quiet)
+        for (const std::string& w : report.warnings) std::cerr << "facet: warning: " << f.model << ": " << w << "\n";
+
+    start = Clock::now();
+    NormalOptions normalOptions;
+    if (f.smoothAngle) normalOptions = {true, *f.smoothAngle};
+    prepareNormals(mesh, normalOptions);
+    Scene scene;
+    Instance instance;
+    instance.material = makeMaterial(f.material, mesh.materials);
+    scene.lights = makeLights(command, f.lighting);
+    scene.lightModel = makeLightModel(f.lighting);
+    scene.camera = makeCamera(f.camera, computeBounds(mesh), aspect);
+    instance.mesh = std::make_shared<const Mesh>(std::move(mesh));
+    scene.instances.push_back(instance);
+    const double prepareMs = millisecondsSince(start);
+
+    Renderer renderer;
+    std::vector<double> renderMs;
+    const Frame* frame = nullptr;
+    for (int i = 0; i < f.repeat; ++i) {
+        start = Clock::now();
+        frame = &renderer.render(scene, options);
+        renderMs.push_back(millisecondsSince(start));
+    }
+
+    start = Clock::now();
+    writeFileAtomically(f.output, encodePng(*frame, options.background.a < 1.0f));
+    const double writeMs = millisecondsSince(start);
+
+    if (f.stats) {
+        std::vector<double> sorted = renderMs;
+        std::sort(sorted.begin(), sorted.end());
+        const std::size_t n = sorted.size();
+        const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+        double mean = 0;
+        for (double ms : renderMs) mean += ms / double(n);
+        nlohmann::json stats = {{"load_ms", loadMs},
+                                {"prepare_ms", prepareMs},
+                                {"render_ms_median", median},
+                                {"render_ms_mean", mean},
+                                {"write_ms", writeMs},
+                                {"triangles", instance.mesh->triangleCount()},
+                                {"threads", options.threads > 0 ? options.threads
+                                                                : int(std::max(1u, std::thread::hardware_concurrency()))},
+                                {"frames", n},
+                                {"width", options.width},
+                                {"height", options.height}};
+        std::cerr << stats.dump() << "\n";
+    }
+    return 0;
+}
+
+}  // namespace
+
+Run addRenderCommand(CLI::App& app) {
+    auto flags = std::make_shared<RenderFlags>();
+    CLI::App* command = app.add_subcommand("render", "Render a mesh file to a PNG image");
+    command->add_option("model", flags->model, "The mesh file (OBJ, PLY, STL, OFF, glTF/GLB, 3DS, … anything Assimp reads)")
+        ->required();
+    command->add_option("-o,--output", flags->output, "The PNG to write, or - for standard output")->required();
+    addImageFlags(*command, flags->image, "800x600");
+    addCameraFlags(*command, flags->camera);
+    addLightingFlags(*command, flags->lighting);
+    addMaterialFlags(*command, flags->material);
+    command->add_option("--smooth-angle", flags->smoothAngle,
+                        "Recompute normals, averaging only across edges flatter than DEG degrees")
+        ->check(CLI::Range(0.0f, 180.0f));
+    command->add_option("--repeat", flags->repeat, "Render N frames (for timing)")->check(CLI::Range(1, 100000));
+    command->add_flag("--stats", flags->stats, "Print timings as one JSON line on standard error");
+    command->add_flag("-q,--quiet", flags->quiet, "Say nothing but errors");
+    return [command, flags] { return runRender(*command, *flags); };
+}
+
+}  // namespace facet::cli

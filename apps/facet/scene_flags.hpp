@@ -1,0 +1,71 @@
+// The flags every drawing subcommand shares (camera, lights, materials, image), each a field of
+// a library struct once parsed: the CLI holds no rendering logic of its own.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include <facet/facet.hpp>
+
+namespace facet::cli {
+
+// A mistake in how facet was called (exit code 2), as opposed to bad input (exit code 1).
+struct UsageError : Error {
+    using Error::Error;
+};
+
+struct ImageFlags {
+    std::string size;
+    std::string mode = "gouraud";
+    std::string flatAt = "vertex";
+    bool cull = false;
+    std::string background = "0,0,0,1";
+    int threads = 0;
+};
+
+struct LightingFlags {
+    std::vector<std::string> light, lightAmbient, lightDiffuse, lightSpecular, attenuation, spot;
+    std::string ambient;
+    std::string specular = "blinn";
+    bool localViewer = false;
+    bool twoSided = false;
+};
+
+struct MaterialFlags {
+    std::string name;
+    std::string ka, kd, ks, ke;
+    std::optional<float> shininess;
+};
+
+struct CameraFlags {
+    std::string eye, target, up = "0,1,0";
+    float fov = 30.0f;
+    std::optional<float> near, far;
+    bool ortho = false;
+    float azimuth = 0.0f, elevation = 0.0f;
+};
+
+void addImageFlags(CLI::App& app, ImageFlags& flags, const std::string& defaultSize);
+void addLightingFlags(CLI::App& app, LightingFlags& flags);
+void addMaterialFlags(CLI::App& app, MaterialFlags& flags);
+void addCameraFlags(CLI::App& app, CameraFlags& flags);
+
+RenderOptions makeRenderOptions(const ImageFlags& flags);
+// The lights in the order given, each --light-* flag applied to the --light before it. Needs the
+// parsed app for that order.
+std::vector<Light> makeLights(const CLI::App& app, const LightingFlags& flags);
+LightModel makeLightModel(const LightingFlags& flags);
+// The material every instance gets, if the flags ask for one: --material, then the overrides.
+// With overrides but no --material, `fileMaterials` are overridden in place instead.
+std::optional<Material> makeMaterial(const MaterialFlags& flags, std::vector<Material>& fileMaterials);
+Camera makeCamera(const CameraFlags& flags, const Bounds& bounds, float aspect);
+
+// "X,Y,Z" and the like: between minCount and maxCount finite numbers, or a UsageError naming
+// the flag.
+std::vector<float> parseNumbers(const std::string& text, std::size_t minCount, std::size_t maxCount,
+                                const std::string& flag);
+
+}  // namespace facet::cli

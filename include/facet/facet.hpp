@@ -1,0 +1,15 @@
+// facet: a fast CPU renderer for triangle meshes. Include this for all of the public API.
+#pragma once
+
+#include <facet/camera.hpp>
+#include <facet/error.hpp>
+#include <facet/io.hpp>
+#include <facet/light.hpp>
+#include <facet/material.hpp>
+#include <facet/mesh.hpp>
+#include <facet/render.hpp>
+#include <facet/scene.hpp>
+
+namespace facet {
+inline constexpr const char* kVersion = "0.1.0";
+}

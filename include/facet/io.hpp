@@ -1,0 +1,31 @@
+// Files in and out: mesh import (through Assimp) and PNG export.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <facet/mesh.hpp>
+#include <facet/render.hpp>
+
+namespace facet {
+
+struct LoadReport {
+    std::string format;                 // the importer's file extension, e.g. "ply"
+    std::size_t skippedTriangles = 0;   // dropped for non-finite coordinates
+    std::vector<std::string> warnings;  // said once each, for the user
+};
+
+// Reads a mesh, with every node transform of the file applied, its primitives triangulated and
+// points and lines dropped. Throws facet::Error (naming the file) for a missing, unreadable,
+// malformed, truncated or unsupported file, or one with no triangles.
+Mesh loadMesh(const std::string& path, LoadReport* report = nullptr);
+
+// Encodes a frame as PNG: RGB when the background is opaque, RGBA otherwise.
+std::vector<std::uint8_t> encodePng(const Frame& frame, bool withAlpha);
+
+// Writes bytes whole or not at all: to a temporary file beside `path`, then renamed. "-" is
+// standard output.
+void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes);
+
+}  // namespace facet

@@ -1,0 +1,35 @@
+// An OpenGL 1.x material (glMaterialfv): RGBA ambient, diffuse, specular and emission, and the
+// shininess exponent on GL's 0–128 scale. The defaults are GL's.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+namespace facet {
+
+struct Material {
+    std::string name = "default";
+    glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};
+    glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};
+    glm::vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};
+    glm::vec4 emission{0.0f, 0.0f, 0.0f, 1.0f};
+    float shininess = 0.0f;  // GL_SHININESS, in [0, 128]
+};
+
+// One row of the classic material library (McReynolds & Blythe, Hill, lightlab.c's slate).
+struct LibraryMaterial {
+    Material material;
+    int demoNumber = 0;  // 1–10 in the lecture's materials demo, 0 when not in it
+};
+
+// The named library, in the order of data/materials.csv.
+const std::vector<LibraryMaterial>& materialLibrary();
+
+// Looks a material up by name; "black plastic", "black-plastic" and "Black_Plastic" all match.
+std::optional<Material> findMaterial(std::string_view name);
+
+}  // namespace facet

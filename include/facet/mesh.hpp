@@ -1,0 +1,55 @@
+// A triangle mesh as facet renders it: shared vertices (position, normal), indexed triangles,
+// and a material per triangle.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include <facet/material.hpp>
+
+namespace facet {
+
+struct Bounds {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+    glm::vec3 center() const { return 0.5f * (min + max); }
+    float radius() const;  // half the diagonal: the radius of a sphere holding the box
+};
+
+struct Mesh {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;          // one per position, or empty until computed
+    std::vector<glm::uvec3> triangles;       // counter-clockwise seen from the front
+    std::vector<std::uint32_t> triangleMaterials;  // index into materials, one per triangle
+    std::vector<Material> materials;         // at least one once loaded
+    bool materialsFromFile = false;          // false when the file named no material
+
+    std::size_t triangleCount() const { return triangles.size(); }
+};
+
+Bounds computeBounds(const Mesh& mesh);
+
+// Normals the way a renderer of record does them. When the mesh has no normals (or
+// `smoothAngleDeg` is given), positions that repeat are welded first, then each vertex gets the
+// normalized sum of the area-weighted normals of the faces around it — but only across edges
+// whose dihedral angle is at most `smoothAngleDeg`: vertices on sharper edges are split so that
+// each side keeps its own normal. 180 smooths everything.
+struct NormalOptions {
+    bool recompute = false;       // ignore normals from the file
+    float smoothAngleDeg = 180.0f;
+};
+void prepareNormals(Mesh& mesh, const NormalOptions& options);
+
+// Merges vertices at exactly the same position (STL repeats every corner) and drops normals.
+void weldPositions(Mesh& mesh);
+
+// Unit normal of a triangle, counter-clockwise front; zero for a degenerate one.
+glm::vec3 faceNormal(const Mesh& mesh, std::size_t triangle);
+
+// A unit sphere (radius 1, center 0) as a subdivided icosahedron with exact normals.
+Mesh makeSphere(int subdivisions);
+
+}  // namespace facet

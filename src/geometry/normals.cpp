@@ -1,0 +1,123 @@
+// Vertex normals: the normalized sum of area-weighted face normals (the cross product of two
+// edges is twice the area times the unit normal, so summing raw cross products weights by area).
+// With a smoothing angle, the faces around a vertex are grouped into fans joined across edges no
+// sharper than the angle; each fan gets its own copy of the vertex and its own normal.
+#include <facet/mesh.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+namespace facet {
+namespace {
+
+glm::vec3 areaWeightedNormal(const Mesh& mesh, const glm::uvec3& t) {
+    const glm::vec3& a = mesh.positions[t.x];
+    const glm::vec3& b = mesh.positions[t.y];
+    const glm::vec3& c = mesh.positions[t.z];
+    return glm::cross(b - a, c - a);
+}
+
+glm::vec3 normalizedOrZero(glm::vec3 v) {
+    float len = glm::length(v);
+    return len > 0.0f && std::isfinite(len) ? v / len : glm::vec3(0.0f);
+}
+
+void smoothEverywhere(Mesh& mesh) {
+    mesh.normals.assign(mesh.positions.size(), glm::vec3(0.0f));
+    for (const glm::uvec3& t : mesh.triangles) {
+        glm::vec3 n = areaWeightedNormal(mesh, t);
+        for (int k = 0; k < 3; ++k) mesh.normals[t[k]] += n;
+    }
+    for (glm::vec3& n : mesh.normals) n = normalizedOrZero(n);
+}
+
+// Union-find over the corners of the faces around one vertex.
+struct Fans {
+    std::vector<std::uint32_t> parent;
+    std::uint32_t find(std::uint32_t i) {
+        while (parent[i] != i) i = parent[i] = parent[parent[i]];
+        return i;
+    }
+    void join(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
+};
+
+void smoothWithinAngle(Mesh& mesh, float smoothAngleDeg) {
+    const std::size_t vertexCount = mesh.positions.size();
+    const std::size_t triangleCount = mesh.triangles.size();
+    std::vector<glm::vec3> faceWeighted(triangleCount), faceUnit(triangleCount);
+    for (std::size_t f = 0; f < triangleCount; ++f) {
+        faceWeighted[f] = areaWeightedNormal(mesh, mesh.triangles[f]);
+        faceUnit[f] = normalizedOrZero(faceWeighted[f]);
+    }
+    // Corners grouped by vertex (CSR layout): corner c = 3 * face + k.
+    std::vector<std::uint32_t> start(vertexCount + 1, 0);
+    for (const glm::uvec3& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) ++start[t[k] + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    std::vector<std::uint32_t> corners(triangleCount * 3), fill(start.begin(), start.end() - 1);
+    for (std::size_t f = 0; f < triangleCount; ++f)
+        for (int k = 0; k < 3; ++k) corners[fill[mesh.triangles[f][k]]++] = std::uint32_t(3 * f + k);
+
+    const float cosLimit = std::cos(glm::radians(smoothAngleDeg));
+    std::vector<glm::vec3> positions, normals;
+    std::vector<glm::uvec3> triangles = mesh.triangles;
+    Fans fans;
+    for (std::size_t v = 0; v < vertexCount; ++v) {
+        const std::uint32_t first = start[v], count = start[v + 1] - start[v];
+        fans.parent.resize(count);
+        std::iota(fans.parent.begin(), fans.parent.end(), 0u);
+        // Two faces around v share an edge when they share a second vertex besides v.
+        for (std::uint32_t i = 0; i < count; ++i) {
+            const std::uint32_t fi = corners[first + i] / 3;
+            for (std::uint32_t j = i + 1; j < count; ++j) {
+                const std::uint32_t fj = corners[first + j] / 3;
+                bool sharesEdge = false;
+                for (int a = 0; a < 3; ++a)
+                    for (int b = 0; b < 3; ++b)
+                        sharesEdge |= mesh.triangles[fi][a] != v &&
+                                      mesh.triangles[fi][a] == mesh.triangles[fj][b];
+                if (sharesEdge && glm::dot(faceUnit[fi], faceUnit[fj]) >= cosLimit)
+                    fans.join(i, j);
+            }
+        }
+        // One new vertex per fan, its normal the area-weighted sum over the fan.
+        std::vector<std::int64_t> fanVertex(count, -1);
+        for (std::uint32_t i = 0; i < count; ++i) {
+            const std::uint32_t root = fans.find(i);
+            if (fanVertex[root] < 0) {
+                fanVertex[root] = std::int64_t(positions.size());
+                positions.push_back(mesh.positions[v]);
+                normals.emplace_back(0.0f);
+            }
+            const std::uint32_t corner = corners[first + i];
+            normals[fanVertex[root]] += faceWeighted[corner / 3];
+            triangles[corner / 3][corner % 3] = std::uint32_t(fanVertex[root]);
+        }
+    }
+    for (glm::vec3& n : normals) n = normalizedOrZero(n);
+    mesh.positions = std::move(positions);
+    mesh.normals = std::move(normals);
+    mesh.triangles = std::move(triangles);
+}
+
+}  // namespace
+
+glm::vec3 faceNormal(const Mesh& mesh, std::size_t triangle) {
+    return normalizedOrZero(areaWeightedNormal(mesh, mesh.triangles[triangle]));
+}
+
+void prepareNormals(Mesh& mesh, const NormalOptions& options) {
+    const bool haveNormals = mesh.normals.size() == mesh.positions.size() && !mesh.normals.empty();
+    if (haveNormals && !options.recompute) return;
+    weldPositions(mesh);
+    if (options.smoothAngleDeg >= 180.0f)
+        smoothEverywhere(mesh);
+    else
+        smoothWithinAngle(mesh, std::max(options.smoothAngleDeg, 0.0f));
+}
+
+}  // namespace facet

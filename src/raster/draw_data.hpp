@@ -1,0 +1,37 @@
+// What the stages of one frame hand each other: the transformed vertices of every instance, the
+// triangles to assemble, and the materials they use. Built by the vertex stage, read by setup and
+// by the tile rasterizer.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <facet/render.hpp>
+
+#include "shade/lighting.hpp"
+
+namespace facet::raster {
+
+struct DrawData {
+    // One entry per vertex of every instance, instances one after another.
+    std::vector<glm::vec4> clip;         // clip-space position
+    std::vector<glm::vec3> eyePosition;  // eye-space position
+    std::vector<glm::vec3> eyeNormal;    // unit eye-space normal
+    std::vector<glm::vec4> frontColor;   // gouraud: lit color
+    std::vector<glm::vec4> backColor;    // gouraud with two-sided lighting: lit with −normal
+
+    // One entry per triangle of every instance, in submission order.
+    std::vector<glm::uvec3> triangles;       // indices into the vertex arrays above
+    std::vector<std::uint32_t> materialOf;   // index into materials
+    std::vector<std::uint8_t> mirrored;      // 1 where the instance's transform flips orientation
+
+    std::vector<shade::SurfaceMaterial> materials;
+    shade::Lighting lighting;
+    RenderOptions options;
+    bool twoSided = false;
+};
+
+}  // namespace facet::raster

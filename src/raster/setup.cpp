@@ -1,0 +1,160 @@
+#include "raster/setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "raster/clip.hpp"
+#include "raster/fixed_point.hpp"
+
+namespace facet::raster {
+namespace {
+
+struct WindowVertex {
+    std::int64_t x, y;  // fixed point, y down (row 0 at the top)
+    float z;            // window depth in [0, 1]
+    float invW;
+};
+
+bool toWindow(const glm::vec4& clip, const TileGrid& grid, WindowVertex& out) {
+    const float invW = 1.0f / clip.w;
+    const glm::vec3 ndc = glm::vec3(clip) * invW;
+    if (!std::isfinite(ndc.x) || !std::isfinite(ndc.y) || !std::isfinite(ndc.z)) return false;
+    // The viewport transform; GL's window y points up, the frame's rows go down.
+    const float x = (ndc.x + 1.0f) * 0.5f * float(grid.width);
+    const float y = (1.0f - ndc.y) * 0.5f * float(grid.height);
+    out.x = std::llrint(x * float(kSubpixelOne));
+    out.y = std::llrint(y * float(kSubpixelOne));
+    out.z = std::clamp((ndc.z + 1.0f) * 0.5f, 0.0f, 1.0f);
+    out.invW = invW;
+    return true;
+}
+
+// Lighting for flat shading, once per triangle (and once more for its back, if two-sided).
+glm::vec4 flatColor(const DrawData& draw, std::uint32_t t, bool backFacing) {
+    const glm::uvec3 tri = draw.triangles[t];
+    const glm::vec3& p0 = draw.eyePosition[tri.x];
+    const glm::vec3& p1 = draw.eyePosition[tri.y];
+    const glm::vec3& p2 = draw.eyePosition[tri.z];
+    glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
+    const float len = glm::length(n);
+    n = len > 0.0f ? n / len : glm::vec3(0.0f);
+    // A mirroring transform turns the eye-space winding around; the object's normal does not.
+    if (draw.mirrored[t]) n = -n;
+    if (backFacing && draw.twoSided) n = -n;
+    // GL_FLAT takes the color of the last vertex (the provoking one).
+    const glm::vec3 at = draw.options.flatLighting == FlatLighting::centroid
+                             ? (p0 + p1 + p2) / 3.0f
+                             : p2;
+    return shade::evaluateLighting(draw.lighting, draw.materials[draw.materialOf[t]], at, n);
+}
+
+void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
+              const WindowVertex (&v)[3], const std::array<glm::vec3, 3>* bary,
+              glm::vec4 (&flatCache)[2], bool (&flatDone)[2], SetupChunk& chunk) {
+    // Twice the signed area in fixed point, y down: negative means counter-clockwise in GL's
+    // y-up window, which is GL's front face.
+    const std::int64_t area = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+    if (area == 0) return;
+    const bool backFacing = area > 0;
+    if (backFacing && draw.options.cullBackFaces) return;
+
+    SetupTriangle t;
+    const std::int64_t sign = area > 0 ? 1 : -1;  // make every edge ≥ 0 inside
+    std::int64_t minFx = v[0].x, maxFx = v[0].x, minFy = v[0].y, maxFy = v[0].y;
+    for (int k = 0; k < 3; ++k) {
+        const WindowVertex& from = v[(k + 1) % 3];
+        const WindowVertex& to = v[(k + 2) % 3];
+        // E(p) = (to − from) × (p − from) = a·px + b·py + c
+        t.a[k] = -sign * (to.y - from.y);
+        t.b[k] = sign * (to.x - from.x);
+        t.c[k] = -(t.a[k] * from.x + t.b[k] * from.y);
+        // Top-left rule: a center on a left edge (inside lies toward +x) or a top edge
+        // (horizontal, inside toward +y, which is down) belongs to the triangle.
+        const bool topLeft = t.a[k] > 0 || (t.a[k] == 0 && t.b[k] > 0);
+        t.bias[k] = topLeft ? 0 : 1;
+        t.c[k] -= t.bias[k];
+        minFx = std::min(minFx, v[k].x), maxFx = std::max(maxFx, v[k].x);
+        minFy = std::min(minFy, v[k].y), maxFy = std::max(maxFy, v[k].y);
+    }
+    // Pixels whose centers (i + ½) lie in the fixed-point bounding box, clamped to the viewport.
+    t.minX = std::int32_t(std::max<std::int64_t>(0, floorDiv(minFx - kHalfPixel + kSubpixelOne - 1, kSubpixelOne)));
+    t.minY = std::int32_t(std::max<std::int64_t>(0, floorDiv(minFy - kHalfPixel + kSubpixelOne - 1, kSubpixelOne)));
+    t.maxX = std::int32_t(std::min<std::int64_t>(grid.width - 1, floorDiv(maxFx - kHalfPixel, kSubpixelOne)));
+    t.maxY = std::int32_t(std::min<std::int64_t>(grid.height - 1, floorDiv(maxFy - kHalfPixel, kSubpixelOne)));
+    if (t.minX > t.maxX || t.minY > t.maxY) return;
+
+    t.invDoubleArea = 1.0f / float(sign * area);
+    t.z0 = v[0].z;
+    t.dz1 = v[1].z - v[0].z;
+    t.dz2 = v[2].z - v[0].z;
+    for (int k = 0; k < 3; ++k) t.invW[k] = v[k].invW;
+    t.source = source;
+    t.backFacing = backFacing;
+    t.baryIndex = -1;
+    if (bary) {
+        t.baryIndex = std::int32_t(chunk.barycentrics.size());
+        chunk.barycentrics.push_back(*bary);
+    }
+    if (draw.options.mode == ShadeMode::flat) {
+        const int side = backFacing ? 1 : 0;
+        if (!flatDone[side]) flatCache[side] = flatColor(draw, source, backFacing), flatDone[side] = true;
+        t.flatColor = flatCache[side];
+    } else {
+        t.flatColor = glm::vec4(0.0f);
+    }
+
+    const std::uint32_t index = std::uint32_t(chunk.triangles.size());
+    chunk.triangles.push_back(t);
+    const int tx0 = t.minX / TileGrid::kTileSize, tx1 = t.maxX / TileGrid::kTileSize;
+    const int ty0 = t.minY / TileGrid::kTileSize, ty1 = t.maxY / TileGrid::kTileSize;
+    for (int ty = ty0; ty <= ty1; ++ty)
+        for (int tx = tx0; tx <= tx1; ++tx) chunk.bins[ty * grid.columns + tx].push_back(index);
+}
+
+}  // namespace
+
+void SetupChunk::reset(std::size_t tileCount) {
+    triangles.clear();
+    barycentrics.clear();
+    bins.resize(tileCount);
+    for (auto& bin : bins) bin.clear();
+}
+
+void setupTriangles(const DrawData& draw, const TileGrid& grid, std::size_t begin, std::size_t end,
+                    SetupChunk& chunk) {
+    // The guard band in NDC units: window x within [−kGuardBand, width + kGuardBand].
+    const float guardX = 1.0f + 2.0f * kGuardBand / float(grid.width);
+    const float guardY = 1.0f + 2.0f * kGuardBand / float(grid.height);
+    ClipPolygon polygon;
+    for (std::size_t t = begin; t < end; ++t) {
+        const glm::uvec3 tri = draw.triangles[t];
+        const glm::vec4 &a = draw.clip[tri.x], &b = draw.clip[tri.y], &c = draw.clip[tri.z];
+        glm::vec4 flatCache[2];
+        bool flatDone[2] = {false, false};
+        const ClipResult result = clipTriangle(a, b, c, guardX, guardY, polygon);
+        if (result == ClipResult::outside) continue;
+        if (result == ClipResult::inside) {
+            WindowVertex v[3];
+            if (!toWindow(a, grid, v[0]) || !toWindow(b, grid, v[1]) || !toWindow(c, grid, v[2]))
+                continue;
+            setupOne(draw, grid, std::uint32_t(t), v, nullptr, flatCache, flatDone, chunk);
+            continue;
+        }
+        // A fan over the clipped polygon; each piece carries its corners' barycentrics in the
+        // original triangle, so attributes still come from the original vertices.
+        WindowVertex window[9];
+        bool ok = true;
+        for (int i = 0; i < polygon.count; ++i) ok &= toWindow(polygon.vertices[i].clip, grid, window[i]);
+        if (!ok) continue;
+        for (int i = 1; i + 1 < polygon.count; ++i) {
+            const WindowVertex v[3] = {window[0], window[i], window[i + 1]};
+            const std::array<glm::vec3, 3> bary = {polygon.vertices[0].bary, polygon.vertices[i].bary,
+                                                   polygon.vertices[i + 1].bary};
+            setupOne(draw, grid, std::uint32_t(t), v, &bary, flatCache, flatDone, chunk);
+        }
+    }
+}
+
+}  // namespace facet::raster

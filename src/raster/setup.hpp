@@ -1,0 +1,55 @@
+// Triangle setup: clip, project to the window, snap to fixed point, decide facing and culling,
+// and turn each triangle into three integer edge functions with the top-left fill rule built in.
+// The output is what the tile rasterizer needs and nothing more.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "raster/draw_data.hpp"
+
+namespace facet::raster {
+
+// Edge k runs between vertices k+1 and k+2 (mod 3) and is ≥ 0 inside; its value at a pixel,
+// divided by twice the area, is the barycentric weight of vertex k there.
+struct SetupTriangle {
+    std::int64_t c[3];   // edge value at the fixed-point origin, minus 1 where the edge is not
+                         // top or left (so pixel centers exactly on it fall outside)
+    std::int64_t a[3];   // change per fixed-point unit in x
+    std::int64_t b[3];   // change per fixed-point unit in y
+    std::int8_t bias[3]; // the 1 taken off c, to add back for barycentrics
+    std::int32_t minX, minY, maxX, maxY;  // covered pixels lie in here (inclusive, in viewport)
+    float invDoubleArea;
+    float z0, dz1, dz2;  // window z at vertex 0, and its differences to vertices 1 and 2
+    float invW[3];
+    std::uint32_t source;     // the triangle in DrawData
+    std::int32_t baryIndex;   // −1, or where the clipped corners' barycentrics are
+    bool backFacing;
+    glm::vec4 flatColor;
+};
+
+// The setup output of one run of consecutive triangles, binned by screen tile.
+struct SetupChunk {
+    std::vector<SetupTriangle> triangles;
+    std::vector<std::array<glm::vec3, 3>> barycentrics;  // for triangles cut by clipping
+    std::vector<std::vector<std::uint32_t>> bins;        // per tile: indices into triangles
+
+    void reset(std::size_t tileCount);
+};
+
+struct TileGrid {
+    static constexpr int kTileSize = 64;
+    int width = 0, height = 0;  // in pixels
+    int columns = 0, rows = 0;
+    int count() const { return columns * rows; }
+};
+
+// Sets up triangles [begin, end) of `draw` into `chunk`, in order.
+void setupTriangles(const DrawData& draw, const TileGrid& grid, std::size_t begin, std::size_t end,
+                    SetupChunk& chunk);
+
+}  // namespace facet::raster

@@ -1,0 +1,103 @@
+#include "raster/tile_raster.hpp"
+
+#include <algorithm>
+
+#include "raster/fixed_point.hpp"
+#include "shade/fragment.hpp"
+
+namespace facet::raster {
+namespace {
+
+std::uint8_t toUnorm8(float c) { return std::uint8_t(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f); }
+
+// The first k ≥ 0 at which e + k·step ≥ 0, for step > 0.
+std::int64_t firstInside(std::int64_t e, std::int64_t step) {
+    return e >= 0 ? 0 : floorDiv(-e + step - 1, step);
+}
+
+// Every row of the triangle inside [x0, x1] × [y0, y1]: the span of covered pixels is solved
+// exactly from the three integer edge functions, so there is no per-pixel coverage test, and
+// each covered pixel is depth-tested and shaded.
+template <class Shader>
+void rasterTriangle(const SetupTriangle& t, const Shader& shader, int x0, int y0, int x1, int y1,
+                    Frame& frame) {
+    const int minX = std::max(t.minX, x0), maxX = std::min(t.maxX, x1);
+    const int minY = std::max(t.minY, y0), maxY = std::min(t.maxY, y1);
+    const std::int64_t sampleX = std::int64_t(minX) * kSubpixelOne + kHalfPixel;
+    for (int y = minY; y <= maxY; ++y) {
+        const std::int64_t sampleY = std::int64_t(y) * kSubpixelOne + kHalfPixel;
+        std::int64_t e[3], step[3];
+        std::int64_t first = 0, last = maxX - minX;
+        for (int k = 0; k < 3; ++k) {
+            e[k] = t.c[k] + t.a[k] * sampleX + t.b[k] * sampleY;
+            step[k] = t.a[k] * kSubpixelOne;
+            if (step[k] > 0) {
+                first = std::max(first, firstInside(e[k], step[k]));
+            } else if (step[k] < 0) {
+                // e + k·step ≥ 0 ⇔ k ≤ e / −step
+                last = e[k] < 0 ? -1 : std::min(last, e[k] / -step[k]);
+            } else if (e[k] < 0) {
+                last = -1;
+            }
+        }
+        if (first > last) continue;
+        std::uint8_t* rgba = &frame.rgba[(std::size_t(y) * frame.width + minX) * 4];
+        float* depth = &frame.depth[std::size_t(y) * frame.width + minX];
+        for (std::int64_t i = first; i <= last; ++i) {
+            // Barycentric weights from the exact edge values (the fill-rule bias added back).
+            const float l1 = float(e[1] + step[1] * i + t.bias[1]) * t.invDoubleArea;
+            const float l2 = float(e[2] + step[2] * i + t.bias[2]) * t.invDoubleArea;
+            const float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;  // window z is linear on screen
+            if (!(z < depth[i])) continue;                   // GL_LESS
+            depth[i] = z;
+            const glm::vec4 color = shader.shade(t, 1.0f - l1 - l2, l1, l2);
+            std::uint8_t* out = rgba + i * 4;
+            out[0] = toUnorm8(color.r);
+            out[1] = toUnorm8(color.g);
+            out[2] = toUnorm8(color.b);
+            out[3] = 255;  // surfaces are opaque until blending is asked for
+        }
+    }
+}
+
+template <class Shader>
+void rasterBins(const DrawData& draw, const std::vector<SetupChunk>& chunks, int tile, int x0,
+                int y0, int x1, int y1, Frame& frame) {
+    for (const SetupChunk& chunk : chunks) {
+        const Shader shader{draw, chunk};
+        for (std::uint32_t index : chunk.bins[tile])
+            rasterTriangle(chunk.triangles[index], shader, x0, y0, x1, y1, frame);
+    }
+}
+
+}  // namespace
+
+void rasterTile(const DrawData& draw, const std::vector<SetupChunk>& chunks, const TileGrid& grid,
+                int tile, Frame& frame) {
+    const int x0 = (tile % grid.columns) * TileGrid::kTileSize;
+    const int y0 = (tile / grid.columns) * TileGrid::kTileSize;
+    const int x1 = std::min(x0 + TileGrid::kTileSize, grid.width) - 1;
+    const int y1 = std::min(y0 + TileGrid::kTileSize, grid.height) - 1;
+
+    const glm::vec4& bg = draw.options.background;
+    const std::uint8_t clear[4] = {toUnorm8(bg.r), toUnorm8(bg.g), toUnorm8(bg.b), toUnorm8(bg.a)};
+    for (int y = y0; y <= y1; ++y) {
+        std::uint8_t* row = &frame.rgba[(std::size_t(y) * frame.width + x0) * 4];
+        for (int x = 0; x <= x1 - x0; ++x) std::copy(clear, clear + 4, row + 4 * x);
+        std::fill_n(&frame.depth[std::size_t(y) * frame.width + x0], x1 - x0 + 1, 1.0f);
+    }
+
+    switch (draw.options.mode) {
+        case ShadeMode::flat:
+            rasterBins<shade::FlatShader>(draw, chunks, tile, x0, y0, x1, y1, frame);
+            break;
+        case ShadeMode::gouraud:
+            rasterBins<shade::GouraudShader>(draw, chunks, tile, x0, y0, x1, y1, frame);
+            break;
+        case ShadeMode::phong:
+            rasterBins<shade::PhongShader>(draw, chunks, tile, x0, y0, x1, y1, frame);
+            break;
+    }
+}
+
+}  // namespace facet::raster

@@ -1,0 +1,98 @@
+// The OpenGL 1.x lighting equation (GL 2.1 spec §2.14.1), in one place. Evaluated per vertex for
+// flat and gouraud, per pixel for phong; everything here is in eye space.
+//
+//   c = e_cm + a_cm·a_cs
+//     + Σ_i att_i · spot_i · [ a_cm·a_cli + (n⊙L_i)·d_cm·d_cli + f_i·(n⊙H_i)^s·s_cm·s_cli ]
+//
+// with ⊙ the dot product clamped at 0, L_i the unit vector to light i, f_i = 1 when n·L_i > 0,
+// H_i = normalize(L_i + V), V = (0,0,1) for the infinite viewer or the unit vector to the eye for
+// the local one, and the result clamped to [0,1]. With SpecularModel::phong the highlight is the
+// lecture's (V⊙R)^s with R = 2(n·L)n − L instead.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <facet/light.hpp>
+#include <facet/material.hpp>
+
+namespace facet::shade {
+
+struct EyeLight {
+    glm::vec3 position;       // eye space; for a directional light, the unit vector toward it
+    bool positional = false;  // GL_POSITION's w ≠ 0
+    glm::vec3 ambient, diffuse, specular;
+    glm::vec3 spotDirection;  // unit, eye space
+    bool spot = false;        // cutoff ≠ 180 (positional lights only, as in Mesa)
+    float spotCosCutoff = -1.0f;
+    float spotExponent = 0.0f;
+    float k0 = 1.0f, k1 = 0.0f, k2 = 0.0f;  // constant, linear, quadratic attenuation
+};
+
+// A material with the products of the equation that do not depend on the light precomputed.
+struct SurfaceMaterial {
+    glm::vec3 emissionAndAmbient;  // e_cm + a_cm·a_cs
+    glm::vec3 ambient, diffuse, specular;
+    float shininess = 0.0f;
+    float alpha = 1.0f;  // the diffuse alpha, as GL takes it
+};
+
+struct Lighting {
+    std::vector<EyeLight> lights;
+    glm::vec3 sceneAmbient{0.2f};
+    bool localViewer = false;
+    SpecularModel specularModel = SpecularModel::blinn;
+};
+
+// Lights moved into eye space by the view matrix, as glLightfv does with the modelview current
+// at the call. No lights means GL's default LIGHT0: white, directional, from the viewer.
+Lighting makeLighting(const std::vector<Light>& lights, const LightModel& model,
+                      const glm::mat4& view);
+
+SurfaceMaterial makeSurfaceMaterial(const Material& material, const Lighting& lighting);
+
+// The lit color of a point at `p` with unit normal `n`, both in eye space.
+inline glm::vec4 evaluateLighting(const Lighting& lighting, const SurfaceMaterial& m, glm::vec3 p,
+                                  glm::vec3 n) {
+    glm::vec3 c = m.emissionAndAmbient;
+    const glm::vec3 toEye = lighting.localViewer ? glm::normalize(-p) : glm::vec3(0, 0, 1);
+    for (const EyeLight& light : lighting.lights) {
+        glm::vec3 toLight = light.position;
+        float attenuation = 1.0f;
+        if (light.positional) {
+            toLight = light.position - p;
+            const float d = glm::length(toLight);
+            toLight /= d;
+            // att = 1 / (k0 + k1·d + k2·d²)
+            attenuation = 1.0f / (light.k0 + d * (light.k1 + d * light.k2));
+            if (light.spot) {
+                // spot = (−L⊙s)^exponent inside the cone, 0 outside
+                const float cosAngle = glm::dot(-toLight, light.spotDirection);
+                if (cosAngle < light.spotCosCutoff) continue;
+                attenuation *= std::pow(std::max(cosAngle, 0.0f), light.spotExponent);
+            }
+        }
+        glm::vec3 term = m.ambient * light.ambient;  // a_cm·a_cli, not limited by n·L
+        const float nDotL = glm::dot(n, toLight);
+        if (nDotL > 0.0f) {
+            term += nDotL * m.diffuse * light.diffuse;  // Lambert: (n⊙L)·d_cm·d_cli
+            float highlight;
+            if (lighting.specularModel == SpecularModel::blinn) {
+                highlight = glm::dot(n, glm::normalize(toLight + toEye));  // n·H
+            } else {
+                highlight = glm::dot(toEye, 2.0f * nDotL * n - toLight);  // V·R
+            }
+            if (highlight > 0.0f)
+                term += std::pow(highlight, m.shininess) * m.specular * light.specular;
+        }
+        c += attenuation * term;
+    }
+    return {glm::clamp(c, 0.0f, 1.0f), glm::clamp(m.alpha, 0.0f, 1.0f)};
+}
+
+}  // namespace facet::shade
