@@ -33,6 +33,7 @@ add_library(facet
   src/geometry/sphere.cpp
   src/geometry/weld.cpp
   src/io/atomic_file.cpp
+  src/io/declared_sizes.cpp
   src/io/import_assimp.cpp
   src/io/png_writer.cpp
   src/overlay/text.cpp

@@ -1,1 +1,37 @@
+find_package(GTest REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
+include(GoogleTest)
 
+# Where the tests find the project's data and the Debian test models.
+set(FACET_TEST_DEFINITIONS
+  FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FACET_CLI="$<TARGET_FILE:facet_cli>"
+  ASSIMP_MODELS="/usr/share/assimp/models")
+
+add_library(gl_reference STATIC gl_reference/gl_reference.cpp)
+target_include_directories(gl_reference PUBLIC gl_reference)
+target_link_libraries(gl_reference PUBLIC facet PRIVATE OpenGL::EGL OpenGL::GL PkgConfig::GLU)
+
+function(facet_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(${name} PRIVATE ${FACET_TEST_DEFINITIONS})
+  target_link_libraries(${name} PRIVATE facet gl_reference GTest::gtest GTest::gtest_main TBB::tbb)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${FACET_TEST_PROPERTIES})
+endfunction()
+
+facet_test(lighting_test lighting_test.cpp)
+facet_test(raster_test raster_test.cpp)
+facet_test(geometry_test geometry_test.cpp)
+facet_test(scene_test scene_test.cpp)
+# Mesa's driver is unloaded at exit with a few allocations of its own still live, which
+# LeakSanitizer reports without a stack; leaks in facet are caught by every other test binary.
+if(FACET_SANITIZE)
+  set(FACET_TEST_PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
+facet_test(parity_test parity_test.cpp)
+set(FACET_TEST_PROPERTIES)
+facet_test(determinism_test determinism_test.cpp)
+facet_test(bad_input_test bad_input_test.cpp)
+add_dependencies(bad_input_test facet_cli)

@@ -16,26 +16,30 @@ std::ostream& operator<<(std::ostream& out, const glm::vec4& c) {
 int runInfo(const std::string& path) {
     LoadReport report;
     Mesh mesh = loadMesh(path, &report);
-    for (const std::string& w : report.warnings) std::cerr << "facet: warning: " << path << ": " << w << "\n";
+    for (const std::string& w : report.warnings)
+        std::cerr << "facet: warning: " << path << ": " << w << "\n";
     const bool fileNormals = !mesh.normals.empty();
     const Bounds b = computeBounds(mesh);
     std::cout << "file:       " << path << "\n"
               << "format:     " << report.format << "\n"
               << "vertices:   " << mesh.positions.size() << "\n"
               << "triangles:  " << mesh.triangleCount() << "\n"
-              << "normals:    " << (fileNormals ? "from the file" : "none (computed when rendered)") << "\n"
-              << "bounds:     min " << b.min.x << "," << b.min.y << "," << b.min.z << "  max " << b.max.x
-              << "," << b.max.y << "," << b.max.z << "\n"
-              << "materials:  " << (mesh.materialsFromFile ? std::to_string(mesh.materials.size()) : "none (GL's default)")
+              << "normals:    " << (fileNormals ? "from the file" : "none (computed when rendered)")
+              << "\n"
+              << "bounds:     min " << b.min.x << "," << b.min.y << "," << b.min.z << "  max "
+              << b.max.x << "," << b.max.y << "," << b.max.z << "\n"
+              << "materials:  "
+              << (mesh.materialsFromFile ? std::to_string(mesh.materials.size())
+                                         : "none (GL's default)")
               << "\n";
     if (mesh.materialsFromFile) {
         std::vector<std::size_t> uses(mesh.materials.size(), 0);
         for (std::uint32_t m : mesh.triangleMaterials) ++uses[m];
         for (std::size_t i = 0; i < mesh.materials.size(); ++i) {
             const Material& m = mesh.materials[i];
-            std::cout << "  " << m.name << ": " << uses[i] << " triangles; ambient " << m.ambient << " diffuse "
-                      << m.diffuse << " specular " << m.specular << " emission " << m.emission << " shininess "
-                      << m.shininess << "\n";
+            std::cout << "  " << m.name << ": " << uses[i] << " triangles; ambient " << m.ambient
+                      << " diffuse " << m.diffuse << " specular " << m.specular << " emission "
+                      << m.emission << " shininess " << m.shininess << "\n";
         }
     }
     return 0;

@@ -31,8 +31,8 @@ void printLibrary() {
     };
     for (const LibraryMaterial& m : materialLibrary()) {
         std::cout << std::left << std::setw(17) << m.material.name << std::setw(6)
-                  << (m.demoNumber ? std::to_string(m.demoNumber) : "-") << rgba(m.material.ambient) << " | "
-                  << rgba(m.material.diffuse) << " | " << rgba(m.material.specular) << ", "
+                  << (m.demoNumber ? std::to_string(m.demoNumber) : "-") << rgba(m.material.ambient)
+                  << " | " << rgba(m.material.diffuse) << " | " << rgba(m.material.specular) << ", "
                   << m.material.shininess << "\n";
     }
 }
@@ -46,7 +46,8 @@ int runMaterials(const CLI::App& command, MaterialsFlags& f) {
     std::string extension = std::filesystem::path(f.output).extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
     if (f.output != "-" && extension != ".png")
-        throw UsageError("-o", "'" + f.output + "': facet writes PNG (.png, or - for standard output)");
+        throw UsageError("-o",
+                         "'" + f.output + "': facet writes PNG (.png, or - for standard output)");
     ChartOptions options;
     options.render = makeRenderOptions(f.image);
     options.labels = !f.quiz;
@@ -70,11 +71,16 @@ int runMaterials(const CLI::App& command, MaterialsFlags& f) {
 Run addMaterialsCommand(CLI::App& app) {
     auto flags = std::make_shared<MaterialsFlags>();
     CLI::App* command = app.add_subcommand(
-        "materials", "List the material library, or draw the lecture's chart of its ten classic materials");
-    command->add_option("-o,--output", flags->output, "The chart PNG to write, or - for standard output");
-    command->add_flag("--list", flags->list, "Print the library: name, demo number, colors, shininess");
-    command->add_flag("--quiz", flags->quiz, "Leave the names off the chart; print the answer key (N name a line)");
-    addImageFlags(*command, flags->image, "1250x540");
+        "materials",
+        "List the material library, or draw the lecture's chart of its ten classic materials");
+    command->add_option("-o,--output", flags->output,
+                        "The chart PNG to write, or - for standard output");
+    command->add_flag("--list", flags->list,
+                      "Print the library: name, demo number, colors, shininess");
+    command->add_flag("--quiz", flags->quiz,
+                      "Leave the names off the chart; print the answer key (N name a line)");
+    // A mid-dark gray, so that black plastic still shows against it.
+    addImageFlags(*command, flags->image, "1250x540", "0.3,0.3,0.3,1");
     addLightingFlags(*command, flags->lighting);
     return [command, flags] { return runMaterials(*command, *flags); };
 }

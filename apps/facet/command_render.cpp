@@ -27,7 +27,8 @@ struct RenderFlags {
 };
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
 }
 
 std::string lowercaseExtension(const std::string& path) {
@@ -39,7 +40,8 @@ std::string lowercaseExtension(const std::string& path) {
 int runRender(const CLI::App& command, RenderFlags& f) {
     using Clock = std::chrono::steady_clock;
     if (f.output != "-" && lowercaseExtension(f.output) != ".png")
-        throw UsageError("-o", "'" + f.output + "': facet writes PNG (.png, or - for standard output)");
+        throw UsageError("-o",
+                         "'" + f.output + "': facet writes PNG (.png, or - for standard output)");
     RenderOptions options = makeRenderOptions(f.image);  // refuses absurd sizes before any work
     const float aspect = float(options.width) / float(options.height);
 
@@ -48,7 +50,8 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     Mesh mesh = loadMesh(f.model, &report);
     const double loadMs = millisecondsSince(start);
     if (!f.quiet)
-        for (const std::string& w : report.warnings) std::cerr << "facet: warning: " << f.model << ": " << w << "\n";
+        for (const std::string& w : report.warnings)
+            std::cerr << "facet: warning: " << f.model << ": " << w << "\n";
 
     start = Clock::now();
     NormalOptions normalOptions;
@@ -84,17 +87,19 @@ int runRender(const CLI::App& command, RenderFlags& f) {
         const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
         double mean = 0;
         for (double ms : renderMs) mean += ms / double(n);
-        nlohmann::json stats = {{"load_ms", loadMs},
-                                {"prepare_ms", prepareMs},
-                                {"render_ms_median", median},
-                                {"render_ms_mean", mean},
-                                {"write_ms", writeMs},
-                                {"triangles", instance.mesh->triangleCount()},
-                                {"threads", options.threads > 0 ? options.threads
-                                                                : int(std::max(1u, std::thread::hardware_concurrency()))},
-                                {"frames", n},
-                                {"width", options.width},
-                                {"height", options.height}};
+        nlohmann::json stats = {
+            {"load_ms", loadMs},
+            {"prepare_ms", prepareMs},
+            {"render_ms_median", median},
+            {"render_ms_mean", mean},
+            {"write_ms", writeMs},
+            {"triangles", instance.mesh->triangleCount()},
+            {"threads", options.threads > 0
+                            ? options.threads
+                            : int(std::max(1u, std::thread::hardware_concurrency()))},
+            {"frames", n},
+            {"width", options.width},
+            {"height", options.height}};
         std::cerr << stats.dump() << "\n";
     }
     return 0;
@@ -105,17 +110,22 @@ int runRender(const CLI::App& command, RenderFlags& f) {
 Run addRenderCommand(CLI::App& app) {
     auto flags = std::make_shared<RenderFlags>();
     CLI::App* command = app.add_subcommand("render", "Render a mesh file to a PNG image");
-    command->add_option("model", flags->model, "The mesh file (OBJ, PLY, STL, OFF, glTF/GLB, 3DS, … anything Assimp reads)")
+    command
+        ->add_option("model", flags->model,
+                     "The mesh file (OBJ, PLY, STL, OFF, glTF/GLB, 3DS, … anything Assimp reads)")
         ->required();
-    command->add_option("-o,--output", flags->output, "The PNG to write, or - for standard output")->required();
-    addImageFlags(*command, flags->image, "800x600");
+    command->add_option("-o,--output", flags->output, "The PNG to write, or - for standard output")
+        ->required();
+    addImageFlags(*command, flags->image, "800x600", "0,0,0,1");
     addCameraFlags(*command, flags->camera);
     addLightingFlags(*command, flags->lighting);
     addMaterialFlags(*command, flags->material);
-    command->add_option("--smooth-angle", flags->smoothAngle,
-                        "Recompute normals, averaging only across edges flatter than DEG degrees")
+    command
+        ->add_option("--smooth-angle", flags->smoothAngle,
+                     "Recompute normals, averaging only across edges flatter than DEG degrees")
         ->check(CLI::Range(0.0f, 180.0f));
-    command->add_option("--repeat", flags->repeat, "Render N frames (for timing)")->check(CLI::Range(1, 100000));
+    command->add_option("--repeat", flags->repeat, "Render N frames (for timing)")
+        ->check(CLI::Range(1, 100000));
     command->add_flag("--stats", flags->stats, "Print timings as one JSON line on standard error");
     command->add_flag("-q,--quiet", flags->quiet, "Say nothing but errors");
     return [command, flags] { return runRender(*command, *flags); };

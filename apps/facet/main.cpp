@@ -18,9 +18,15 @@ int main(int argc, char** argv) {
     const facet::cli::Run materials = facet::cli::addMaterialsCommand(app);
     try {
         app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);
-        return code == 0 ? 0 : 2;
+        std::cerr << "facet: error: " << e.what() << " (see facet --help)\n";
+        return 2;
     }
     try {
         if (app.got_subcommand("render")) return render();

@@ -12,8 +12,12 @@
 namespace facet::cli {
 namespace {
 
-glm::vec3 vec3Of(const std::vector<float>& v) { return {v[0], v[1], v[2]}; }
-glm::vec4 colorOf(const std::vector<float>& v) { return {v[0], v[1], v[2], v.size() > 3 ? v[3] : 1.0f}; }
+glm::vec3 vec3Of(const std::vector<float>& v) {
+    return {v[0], v[1], v[2]};
+}
+glm::vec4 colorOf(const std::vector<float>& v) {
+    return {v[0], v[1], v[2], v.size() > 3 ? v[3] : 1.0f};
+}
 
 void checkUnit(const glm::vec4& c, const std::string& flag) {
     for (int k = 0; k < 4; ++k)
@@ -41,17 +45,21 @@ std::vector<float> parseNumbers(const std::string& text, std::size_t minCount, s
             throw UsageError(flag, "'" + text + "' is not a list of numbers");
         values.push_back(v);
     }
-    if (!text.empty() && text.back() == ',') throw UsageError(flag, "'" + text + "' ends with a comma");
+    if (!text.empty() && text.back() == ',')
+        throw UsageError(flag, "'" + text + "' ends with a comma");
     if (values.size() < minCount || values.size() > maxCount) {
-        const std::string want = minCount == maxCount ? std::to_string(minCount)
-                                                      : std::to_string(minCount) + " or " + std::to_string(maxCount);
+        const std::string want = minCount == maxCount
+                                     ? std::to_string(minCount)
+                                     : std::to_string(minCount) + " or " + std::to_string(maxCount);
         throw UsageError(flag, "expects " + want + " comma-separated numbers, got '" + text + "'");
     }
     return values;
 }
 
-void addImageFlags(CLI::App& app, ImageFlags& f, const std::string& defaultSize) {
+void addImageFlags(CLI::App& app, ImageFlags& f, const std::string& defaultSize,
+                   const std::string& defaultBackground) {
     f.size = defaultSize;
+    f.background = defaultBackground;
     app.add_option("--size", f.size, "Image size WxH")->default_val(defaultSize);
     app.add_option("--mode", f.mode, "Shading: flat, gouraud (GL_SMOOTH) or phong (per pixel)")
         ->check(CLI::IsMember({"flat", "gouraud", "phong"}))
@@ -61,52 +69,70 @@ void addImageFlags(CLI::App& app, ImageFlags& f, const std::string& defaultSize)
         ->check(CLI::IsMember({"vertex", "centroid"}))
         ->default_val("vertex");
     app.add_flag("--cull", f.cull, "Cull back faces (counter-clockwise is front, as in GL)");
-    app.add_option("--background", f.background, "Background R,G,B[,A] in [0,1]; A = 0 gives a transparent PNG")
-        ->default_val("0,0,0,1");
+    app.add_option("--background", f.background,
+                   "Background R,G,B[,A] in [0,1]; A = 0 gives a transparent PNG")
+        ->default_val(defaultBackground);
     app.add_option("--threads", f.threads, "Render threads (default: every core)")
         ->check(CLI::Range(1, 1024));
 }
 
 void addLightingFlags(CLI::App& app, LightingFlags& f) {
-    app.add_option("--light", f.light,
-                   "Add a light at X,Y,Z,W in world space (W = 1 point, W = 0 directional); repeatable")
-        ->expected(1)->type_name("X,Y,Z,W");
-    app.add_option("--light-ambient", f.lightAmbient, "Ambient R,G,B of the --light before it")->expected(1);
-    app.add_option("--light-diffuse", f.lightDiffuse, "Diffuse R,G,B of the --light before it")->expected(1);
-    app.add_option("--light-specular", f.lightSpecular, "Specular R,G,B of the --light before it")->expected(1);
+    app.add_option(
+           "--light", f.light,
+           "Add a light at X,Y,Z,W in world space (W = 1 point, W = 0 directional); repeatable")
+        ->allow_extra_args(false)
+        ->type_name("X,Y,Z,W");
+    app.add_option("--light-ambient", f.lightAmbient, "Ambient R,G,B of the --light before it")
+        ->allow_extra_args(false);
+    app.add_option("--light-diffuse", f.lightDiffuse, "Diffuse R,G,B of the --light before it")
+        ->allow_extra_args(false);
+    app.add_option("--light-specular", f.lightSpecular, "Specular R,G,B of the --light before it")
+        ->allow_extra_args(false);
     app.add_option("--attenuation", f.attenuation,
-                   "Constant, linear, quadratic attenuation C,L,Q of the --light before it")->expected(1);
+                   "Constant, linear, quadratic attenuation C,L,Q of the --light before it")
+        ->allow_extra_args(false);
     app.add_option("--spot", f.spot,
-                   "Spot cone DX,DY,DZ,CUTOFF[,EXPONENT] of the --light before it (point lights)")->expected(1);
-    app.add_option("--ambient", f.ambient, "The scene's ambient light R,G,B (GL default 0.2,0.2,0.2)");
+                   "Spot cone DX,DY,DZ,CUTOFF[,EXPONENT] of the --light before it (point lights)")
+        ->allow_extra_args(false);
+    app.add_option("--ambient", f.ambient,
+                   "The scene's ambient light R,G,B (GL default 0.2,0.2,0.2)");
     app.add_option("--specular", f.specular,
                    "Highlight model: blinn (OpenGL's N·H, default) or phong (the lecture's V·R)")
         ->check(CLI::IsMember({"blinn", "phong"}))
         ->default_val("blinn");
-    app.add_flag("--local-viewer", f.localViewer, "Local viewer (GL_LIGHT_MODEL_LOCAL_VIEWER) instead of V = (0,0,1)");
-    app.add_flag("--two-sided", f.twoSided, "Two-sided lighting: back faces lit with reversed normals");
+    app.add_flag("--local-viewer", f.localViewer,
+                 "Local viewer (GL_LIGHT_MODEL_LOCAL_VIEWER) instead of V = (0,0,1)");
+    app.add_flag("--two-sided", f.twoSided,
+                 "Two-sided lighting: back faces lit with reversed normals");
 }
 
 void addMaterialFlags(CLI::App& app, MaterialFlags& f) {
-    app.add_option("--material", f.name, "A material of the library (see 'facet materials --list')");
+    app.add_option("--material", f.name,
+                   "A material of the library (see 'facet materials --list')");
     app.add_option("--ka", f.ka, "Ambient R,G,B[,A] (overrides the material's)");
     app.add_option("--kd", f.kd, "Diffuse R,G,B[,A]");
     app.add_option("--ks", f.ks, "Specular R,G,B[,A]");
     app.add_option("--ke", f.ke, "Emission R,G,B[,A]");
-    app.add_option("--shininess", f.shininess, "Shininess exponent in [0, 128]")->check(CLI::Range(0.0f, 128.0f));
+    app.add_option("--shininess", f.shininess, "Shininess exponent in [0, 128]")
+        ->check(CLI::Range(0.0f, 128.0f));
 }
 
 void addCameraFlags(CLI::App& app, CameraFlags& f) {
     app.add_option("--eye", f.eye, "Eye position X,Y,Z (default: framed automatically)");
-    app.add_option("--target", f.target, "Point looked at X,Y,Z (default: the center of the bounds)");
+    app.add_option("--target", f.target,
+                   "Point looked at X,Y,Z (default: the center of the bounds)");
     app.add_option("--up", f.up, "Up vector X,Y,Z")->default_val("0,1,0");
-    app.add_option("--fov", f.fov, "Vertical field of view in degrees")->check(CLI::Range(0.1f, 179.0f))->default_val(30);
+    app.add_option("--fov", f.fov, "Vertical field of view in degrees")
+        ->check(CLI::Range(0.1f, 179.0f))
+        ->default_val(30);
     app.add_option("--near", f.near, "Near plane distance")->check(CLI::PositiveNumber);
     app.add_option("--far", f.far, "Far plane distance")->check(CLI::PositiveNumber);
     app.add_flag("--ortho", f.ortho, "Orthographic projection (glOrtho) instead of perspective");
-    app.add_option("--azimuth", f.azimuth, "Orbit the eye about the up axis by DEG (0 = from +Z)")->default_val(0);
+    app.add_option("--azimuth", f.azimuth, "Orbit the eye about the up axis by DEG (0 = from +Z)")
+        ->default_val(0);
     app.add_option("--elevation", f.elevation, "Raise the eye above the horizon by DEG")
-        ->check(CLI::Range(-89.9f, 89.9f))->default_val(0);
+        ->check(CLI::Range(-89.9f, 89.9f))
+        ->default_val(0);
 }
 
 RenderOptions makeRenderOptions(const ImageFlags& f) {
@@ -116,11 +142,18 @@ RenderOptions makeRenderOptions(const ImageFlags& f) {
     std::stringstream in(f.size);
     if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra))
         throw UsageError("--size", "expects WxH, e.g. 800x600, got '" + f.size + "'");
-    validateImageSize(w, h, "--size");
+    try {
+        validateImageSize(w, h, "--size");
+    } catch (const Error& e) {
+        throw UsageError("", e.what());
+    }
     o.width = w;
     o.height = h;
-    o.mode = f.mode == "flat" ? ShadeMode::flat : f.mode == "phong" ? ShadeMode::phong : ShadeMode::gouraud;
-    o.flatLighting = f.flatAt == "centroid" ? FlatLighting::centroid : FlatLighting::provokingVertex;
+    o.mode = f.mode == "flat"    ? ShadeMode::flat
+             : f.mode == "phong" ? ShadeMode::phong
+                                 : ShadeMode::gouraud;
+    o.flatLighting =
+        f.flatAt == "centroid" ? FlatLighting::centroid : FlatLighting::provokingVertex;
     o.cullBackFaces = f.cull;
     o.background = colorOf(parseNumbers(f.background, 3, 4, "--background"));
     checkUnit(o.background, "--background");
@@ -133,43 +166,54 @@ std::vector<Light> makeLights(const CLI::App& app, const LightingFlags& f) {
     std::map<std::string, std::size_t> used;  // how many values of each flag are consumed
     for (const CLI::Option* option : app.parse_order()) {
         const std::string name = option->get_name();
-        const std::vector<std::string>* values =
-            name == "--light" ? &f.light : name == "--light-ambient" ? &f.lightAmbient
-            : name == "--light-diffuse" ? &f.lightDiffuse : name == "--light-specular" ? &f.lightSpecular
-            : name == "--attenuation" ? &f.attenuation : name == "--spot" ? &f.spot : nullptr;
+        const std::vector<std::string>* values = name == "--light"            ? &f.light
+                                                 : name == "--light-ambient"  ? &f.lightAmbient
+                                                 : name == "--light-diffuse"  ? &f.lightDiffuse
+                                                 : name == "--light-specular" ? &f.lightSpecular
+                                                 : name == "--attenuation"    ? &f.attenuation
+                                                 : name == "--spot"           ? &f.spot
+                                                                              : nullptr;
         if (!values) continue;
         const std::string& text = (*values)[used[name]++];
         if (name == "--light") {
             const std::vector<float> p = parseNumbers(text, 4, 4, name);
-            if (p[3] != 0.0f && p[3] != 1.0f) throw UsageError(name, "W must be 1 (point) or 0 (directional)");
+            if (p[3] != 0.0f && p[3] != 1.0f)
+                throw UsageError(name, "W must be 1 (point) or 0 (directional)");
             if (p[3] == 0.0f && p[0] == 0.0f && p[1] == 0.0f && p[2] == 0.0f)
                 throw UsageError(name, "a directional light needs a nonzero direction");
             Light light;
             light.position = {p[0], p[1], p[2], p[3]};
-            if (!lights.empty()) light.diffuse = light.specular = {0, 0, 0, 1};  // GL: only LIGHT0 is white
+            if (!lights.empty())
+                light.diffuse = light.specular = {0, 0, 0, 1};  // GL: only LIGHT0 is white
             lights.push_back(light);
             continue;
         }
-        if (lights.empty()) throw UsageError(name, "applies to the --light before it; give --light first");
+        if (lights.empty())
+            throw UsageError(name, "applies to the --light before it; give --light first");
         Light& light = lights.back();
         if (name == "--attenuation") {
             const std::vector<float> k = parseNumbers(text, 3, 3, name);
             if (k[0] < 0 || k[1] < 0 || k[2] < 0 || k[0] + k[1] + k[2] <= 0)
                 throw UsageError(name, "needs non-negative factors, not all zero");
-            light.constantAttenuation = k[0], light.linearAttenuation = k[1], light.quadraticAttenuation = k[2];
+            light.constantAttenuation = k[0], light.linearAttenuation = k[1],
+            light.quadraticAttenuation = k[2];
         } else if (name == "--spot") {
             const std::vector<float> s = parseNumbers(text, 4, 5, name);
             if (!((s[3] >= 0 && s[3] <= 90) || s[3] == 180))
                 throw UsageError(name, "the cutoff must lie in [0, 90] degrees, or be 180");
-            if (s.size() > 4 && (s[4] < 0 || s[4] > 128)) throw UsageError(name, "the exponent must lie in [0, 128]");
-            if (s[0] == 0 && s[1] == 0 && s[2] == 0) throw UsageError(name, "needs a nonzero direction");
+            if (s.size() > 4 && (s[4] < 0 || s[4] > 128))
+                throw UsageError(name, "the exponent must lie in [0, 128]");
+            if (s[0] == 0 && s[1] == 0 && s[2] == 0)
+                throw UsageError(name, "needs a nonzero direction");
             light.spotDirection = {s[0], s[1], s[2]};
             light.spotCutoff = s[3];
             light.spotExponent = s.size() > 4 ? s[4] : 0.0f;
         } else {
             const glm::vec4 c = colorOf(parseNumbers(text, 3, 4, name));
             checkUnit(c, name);
-            (name == "--light-ambient" ? light.ambient : name == "--light-diffuse" ? light.diffuse : light.specular) = c;
+            (name == "--light-ambient"   ? light.ambient
+             : name == "--light-diffuse" ? light.diffuse
+                                         : light.specular) = c;
         }
     }
     for (std::size_t i = 1; i < lights.size(); ++i) {
@@ -198,7 +242,9 @@ std::optional<Material> makeMaterial(const MaterialFlags& f, std::vector<Materia
     std::optional<Material> chosen;
     if (!f.name.empty()) {
         chosen = findMaterial(f.name);
-        if (!chosen) throw UsageError("--material", "unknown material '" + f.name + "' (see 'facet materials --list')");
+        if (!chosen)
+            throw UsageError("--material",
+                             "unknown material '" + f.name + "' (see 'facet materials --list')");
     }
     auto apply = [&](Material& m) {
         const std::pair<const std::string*, glm::vec4*> colors[] = {
@@ -228,9 +274,11 @@ Camera makeCamera(const CameraFlags& f, const Bounds& bounds, float aspect) {
     camera.up = glm::normalize(camera.up);
     // The direction from the target to the eye: given, or the front (+Z) turned about the up axis.
     glm::vec3 front = glm::vec3(0, 0, 1) - camera.up * glm::dot(glm::vec3(0, 0, 1), camera.up);
-    if (glm::length(front) < 1e-3f) front = glm::vec3(0, -1, 0) - camera.up * glm::dot(glm::vec3(0, -1, 0), camera.up);
+    if (glm::length(front) < 1e-3f)
+        front = glm::vec3(0, -1, 0) - camera.up * glm::dot(glm::vec3(0, -1, 0), camera.up);
     front = glm::normalize(front);
-    glm::vec3 target = f.target.empty() ? bounds.center() : vec3Of(parseNumbers(f.target, 3, 3, "--target"));
+    glm::vec3 target =
+        f.target.empty() ? bounds.center() : vec3Of(parseNumbers(f.target, 3, 3, "--target"));
     glm::vec3 offset = front;
     float distance = 0.0f;
     if (!f.eye.empty()) {
@@ -240,19 +288,23 @@ Camera makeCamera(const CameraFlags& f, const Bounds& bounds, float aspect) {
         offset /= distance;
     }
     // Orbit: azimuth about up, then elevation toward up.
-    offset = glm::vec3(glm::rotate(glm::mat4(1.0f), glm::radians(f.azimuth), camera.up) * glm::vec4(offset, 0));
+    offset = glm::vec3(glm::rotate(glm::mat4(1.0f), glm::radians(f.azimuth), camera.up) *
+                       glm::vec4(offset, 0));
     const glm::vec3 side = glm::cross(camera.up, offset);
     if (f.elevation != 0.0f) {
-        if (glm::length(side) < 1e-6f) throw UsageError("--elevation", "the view already looks along the up axis");
-        offset = glm::vec3(glm::rotate(glm::mat4(1.0f), glm::radians(-f.elevation), glm::normalize(side)) *
-                           glm::vec4(offset, 0));
+        if (glm::length(side) < 1e-6f)
+            throw UsageError("--elevation", "the view already looks along the up axis");
+        offset = glm::vec3(
+            glm::rotate(glm::mat4(1.0f), glm::radians(-f.elevation), glm::normalize(side)) *
+            glm::vec4(offset, 0));
     }
     if (glm::length(glm::cross(camera.up, offset)) < 1e-6f)
         throw UsageError("--up", "is parallel to the direction of view");
     if (f.eye.empty()) {
         Bounds framed = bounds;
         if (!f.target.empty()) {  // keep the given target at the center of the frame
-            const glm::vec3 reach = glm::max(glm::abs(bounds.max - target), glm::abs(bounds.min - target));
+            const glm::vec3 reach =
+                glm::max(glm::abs(bounds.max - target), glm::abs(bounds.min - target));
             framed.min = target - reach;
             framed.max = target + reach;
         }

@@ -22,7 +22,7 @@ struct ImageFlags {
     std::string mode = "gouraud";
     std::string flatAt = "vertex";
     bool cull = false;
-    std::string background = "0,0,0,1";
+    std::string background;
     int threads = 0;
 };
 
@@ -48,7 +48,8 @@ struct CameraFlags {
     float azimuth = 0.0f, elevation = 0.0f;
 };
 
-void addImageFlags(CLI::App& app, ImageFlags& flags, const std::string& defaultSize);
+void addImageFlags(CLI::App& app, ImageFlags& flags, const std::string& defaultSize,
+                   const std::string& defaultBackground);
 void addLightingFlags(CLI::App& app, LightingFlags& flags);
 void addMaterialFlags(CLI::App& app, MaterialFlags& flags);
 void addCameraFlags(CLI::App& app, CameraFlags& flags);
@@ -60,7 +61,8 @@ std::vector<Light> makeLights(const CLI::App& app, const LightingFlags& flags);
 LightModel makeLightModel(const LightingFlags& flags);
 // The material every instance gets, if the flags ask for one: --material, then the overrides.
 // With overrides but no --material, `fileMaterials` are overridden in place instead.
-std::optional<Material> makeMaterial(const MaterialFlags& flags, std::vector<Material>& fileMaterials);
+std::optional<Material> makeMaterial(const MaterialFlags& flags,
+                                     std::vector<Material>& fileMaterials);
 Camera makeCamera(const CameraFlags& flags, const Bounds& bounds, float aspect);
 
 // "X,Y,Z" and the like: between minCount and maxCount finite numbers, or a UsageError naming

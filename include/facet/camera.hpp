@@ -20,7 +20,7 @@ struct Camera {
     float near = 0.1f;
     float far = 100.0f;
 
-    glm::mat4 viewMatrix() const;                     // gluLookAt(eye, target, up)
+    glm::mat4 viewMatrix() const;                    // gluLookAt(eye, target, up)
     glm::mat4 projectionMatrix(float aspect) const;  // gluPerspective or glOrtho
 };
 

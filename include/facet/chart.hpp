@@ -12,8 +12,8 @@
 namespace facet {
 
 struct ChartOptions {
-    RenderOptions render;     // size, mode, threads; width and height are the whole chart's
-    bool labels = true;       // false for the quiz: numbers only
+    RenderOptions render;  // size, mode, threads; width and height are the whole chart's
+    bool labels = true;    // false for the quiz: numbers only
     // The lighting; unset, the tables' own: one white directional light from the upper front
     // (teapots.c's (0,3,3,0)), scene ambient 0.2, infinite viewer, Blinn specular.
     std::optional<std::vector<Light>> lights;

@@ -8,7 +8,7 @@
 namespace facet {
 
 class Error : public std::runtime_error {
-public:
+  public:
     Error(std::string subject, const std::string& problem)
         : std::runtime_error(subject.empty() ? problem : subject + ": " + problem),
           subject_(std::move(subject)) {}
@@ -16,7 +16,7 @@ public:
     // The file or flag the problem is about; empty when there is none.
     const std::string& subject() const { return subject_; }
 
-private:
+  private:
     std::string subject_;
 };
 

@@ -10,7 +10,7 @@ namespace facet {
 struct Light {
     glm::vec4 position{0.0f, 0.0f, 1.0f, 0.0f};  // GL_POSITION, world space
     glm::vec4 ambient{0.0f, 0.0f, 0.0f, 1.0f};
-    glm::vec4 diffuse{1.0f, 1.0f, 1.0f, 1.0f};   // GL's LIGHT0 default; other GL lights have 0
+    glm::vec4 diffuse{1.0f, 1.0f, 1.0f, 1.0f};  // GL's LIGHT0 default; other GL lights have 0
     glm::vec4 specular{1.0f, 1.0f, 1.0f, 1.0f};
     glm::vec3 spotDirection{0.0f, 0.0f, -1.0f};  // world space
     float spotExponent = 0.0f;                   // [0, 128]
@@ -30,8 +30,8 @@ enum class SpecularModel {
 
 struct LightModel {
     glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};  // GL_LIGHT_MODEL_AMBIENT
-    bool localViewer = false;                    // GL_LIGHT_MODEL_LOCAL_VIEWER; off: V = (0,0,1)
-    bool twoSided = false;                       // GL_LIGHT_MODEL_TWO_SIDE
+    bool localViewer = false;                   // GL_LIGHT_MODEL_LOCAL_VIEWER; off: V = (0,0,1)
+    bool twoSided = false;                      // GL_LIGHT_MODEL_TWO_SIDE
     SpecularModel specular = SpecularModel::blinn;
 };
 

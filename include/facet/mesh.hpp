@@ -21,11 +21,11 @@ struct Bounds {
 
 struct Mesh {
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;          // one per position, or empty until computed
-    std::vector<glm::uvec3> triangles;       // counter-clockwise seen from the front
+    std::vector<glm::vec3> normals;                // one per position, or empty until computed
+    std::vector<glm::uvec3> triangles;             // counter-clockwise seen from the front
     std::vector<std::uint32_t> triangleMaterials;  // index into materials, one per triangle
-    std::vector<Material> materials;         // at least one once loaded
-    bool materialsFromFile = false;          // false when the file named no material
+    std::vector<Material> materials;               // at least one once loaded
+    bool materialsFromFile = false;                // false when the file named no material
 
     std::size_t triangleCount() const { return triangles.size(); }
 };
@@ -36,9 +36,10 @@ Bounds computeBounds(const Mesh& mesh);
 // `smoothAngleDeg` is given), positions that repeat are welded first, then each vertex gets the
 // normalized sum of the area-weighted normals of the faces around it — but only across edges
 // whose dihedral angle is at most `smoothAngleDeg`: vertices on sharper edges are split so that
-// each side keeps its own normal. 180 smooths everything.
+// each side keeps its own normal. 180 smooths everything. Last, a vertex shared by triangles of
+// different materials is copied, so that every vertex has one material to be lit with.
 struct NormalOptions {
-    bool recompute = false;       // ignore normals from the file
+    bool recompute = false;  // ignore normals from the file
     float smoothAngleDeg = 180.0f;
 };
 void prepareNormals(Mesh& mesh, const NormalOptions& options);

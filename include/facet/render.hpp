@@ -42,7 +42,9 @@ struct Frame {
     std::vector<std::uint8_t> rgba;  // width * height * 4
     std::vector<float> depth;        // width * height, 1 where nothing was drawn
 
-    const std::uint8_t* pixel(int x, int y) const { return &rgba[(std::size_t(y) * width + x) * 4]; }
+    const std::uint8_t* pixel(int x, int y) const {
+        return &rgba[(std::size_t(y) * width + x) * 4];
+    }
 };
 
 // Checks a requested size and throws facet::Error naming `flag` when it is absurd.
@@ -51,7 +53,7 @@ void validateImageSize(int width, int height, const char* flag);
 // Keeps the buffers and per-frame work areas between frames, so rendering N frames of a scene
 // allocates once.
 class Renderer {
-public:
+  public:
     Renderer();
     ~Renderer();
     Renderer(const Renderer&) = delete;
@@ -59,7 +61,7 @@ public:
 
     const Frame& render(const Scene& scene, const RenderOptions& options);
 
-private:
+  private:
     struct State;
     std::unique_ptr<State> state_;
 };

@@ -4,7 +4,9 @@
 
 namespace facet {
 
-float Bounds::radius() const { return 0.5f * glm::length(max - min); }
+float Bounds::radius() const {
+    return 0.5f * glm::length(max - min);
+}
 
 Bounds computeBounds(const Mesh& mesh) {
     Bounds b;

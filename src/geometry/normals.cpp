@@ -60,7 +60,8 @@ void smoothWithinAngle(Mesh& mesh, float smoothAngleDeg) {
     std::partial_sum(start.begin(), start.end(), start.begin());
     std::vector<std::uint32_t> corners(triangleCount * 3), fill(start.begin(), start.end() - 1);
     for (std::size_t f = 0; f < triangleCount; ++f)
-        for (int k = 0; k < 3; ++k) corners[fill[mesh.triangles[f][k]]++] = std::uint32_t(3 * f + k);
+        for (int k = 0; k < 3; ++k)
+            corners[fill[mesh.triangles[f][k]]++] = std::uint32_t(3 * f + k);
 
     const float cosLimit = std::cos(glm::radians(smoothAngleDeg));
     std::vector<glm::vec3> positions, normals;
@@ -80,8 +81,7 @@ void smoothWithinAngle(Mesh& mesh, float smoothAngleDeg) {
                     for (int b = 0; b < 3; ++b)
                         sharesEdge |= mesh.triangles[fi][a] != v &&
                                       mesh.triangles[fi][a] == mesh.triangles[fj][b];
-                if (sharesEdge && glm::dot(faceUnit[fi], faceUnit[fj]) >= cosLimit)
-                    fans.join(i, j);
+                if (sharesEdge && glm::dot(faceUnit[fi], faceUnit[fj]) >= cosLimit) fans.join(i, j);
             }
         }
         // One new vertex per fan, its normal the area-weighted sum over the fan.
@@ -104,6 +104,33 @@ void smoothWithinAngle(Mesh& mesh, float smoothAngleDeg) {
     mesh.triangles = std::move(triangles);
 }
 
+// Gives every vertex a single material: a vertex shared by triangles of different materials is
+// copied, so lighting at the vertex (gouraud) knows which material to use.
+void splitVerticesByMaterial(Mesh& mesh) {
+    if (mesh.materials.size() < 2) return;
+    constexpr std::uint32_t kUnused = UINT32_MAX;
+    std::vector<std::uint32_t> materialOf(mesh.positions.size(), kUnused);
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> copies(mesh.positions.size());
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+        const std::uint32_t material = mesh.triangleMaterials[f];
+        for (int k = 0; k < 3; ++k) {
+            std::uint32_t& v = mesh.triangles[f][k];
+            if (materialOf[v] == kUnused) materialOf[v] = material;
+            if (materialOf[v] == material) continue;
+            auto& list = copies[v];
+            auto it = std::find_if(list.begin(), list.end(),
+                                   [&](auto& c) { return c.first == material; });
+            if (it == list.end()) {
+                list.emplace_back(material, std::uint32_t(mesh.positions.size()));
+                mesh.positions.push_back(mesh.positions[v]);
+                if (!mesh.normals.empty()) mesh.normals.push_back(mesh.normals[v]);
+                it = list.end() - 1;
+            }
+            v = it->second;
+        }
+    }
+}
+
 }  // namespace
 
 glm::vec3 faceNormal(const Mesh& mesh, std::size_t triangle) {
@@ -112,12 +139,14 @@ glm::vec3 faceNormal(const Mesh& mesh, std::size_t triangle) {
 
 void prepareNormals(Mesh& mesh, const NormalOptions& options) {
     const bool haveNormals = mesh.normals.size() == mesh.positions.size() && !mesh.normals.empty();
-    if (haveNormals && !options.recompute) return;
-    weldPositions(mesh);
-    if (options.smoothAngleDeg >= 180.0f)
-        smoothEverywhere(mesh);
-    else
-        smoothWithinAngle(mesh, std::max(options.smoothAngleDeg, 0.0f));
+    if (!haveNormals || options.recompute) {
+        weldPositions(mesh);
+        if (options.smoothAngleDeg >= 180.0f)
+            smoothEverywhere(mesh);
+        else
+            smoothWithinAngle(mesh, std::max(options.smoothAngleDeg, 0.0f));
+    }
+    splitVerticesByMaterial(mesh);
 }
 
 }  // namespace facet

@@ -43,7 +43,8 @@ void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t
     if (fd < 0) throw Error(path, std::string("cannot be created: ") + std::strerror(errno));
     try {
         writeAll(fd, bytes, path);
-        if (::fsync(fd) != 0) throw Error(path, std::string("cannot be written: ") + std::strerror(errno));
+        if (::fsync(fd) != 0)
+            throw Error(path, std::string("cannot be written: ") + std::strerror(errno));
         ::fchmod(fd, 0644);
     } catch (...) {
         ::close(fd);

@@ -9,15 +9,21 @@
 #include <filesystem>
 #include <fstream>
 
-#include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+
+#include "io/declared_sizes.hpp"
 
 namespace facet {
 namespace {
 
-glm::vec4 toVec4(const aiColor4D& c) { return {c.r, c.g, c.b, c.a}; }
+constexpr const char* kNoTriangles = "has no triangles (only points, lines or nothing)";
+
+glm::vec4 toVec4(const aiColor4D& c) {
+    return {c.r, c.g, c.b, c.a};
+}
 
 // An OBJ/MTL, glTF or 3DS material as a GL one: Ka, Kd, Ks, Ke, Ns (clamped to GL's 0–128),
 // and d (opacity) as the diffuse alpha, which is the alpha GL lighting produces.
@@ -55,29 +61,34 @@ Mesh loadMesh(const std::string& path, LoadReport* report) {
     if (!fs::exists(path, ec)) throw Error(path, "no such file");
     if (fs::is_directory(path, ec)) throw Error(path, "is a directory, not a mesh file");
     if (!std::ifstream(path, std::ios::binary)) throw Error(path, "cannot be opened for reading");
-    if (fs::file_size(path, ec) == 0) throw Error(path, "is empty");
+    const std::uintmax_t fileSize = fs::file_size(path, ec);
+    if (fileSize == 0) throw Error(path, "is empty");
+    std::string extension = fs::path(path).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+    if (!extension.empty()) extension.erase(0, 1);
+    io::checkDeclaredSizes(path, extension, fileSize);
 
     Assimp::Importer importer;
-    // Points and lines are no triangles: drop them rather than draw them as degenerate faces.
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    // Mixed meshes are split by primitive type; the point and line parts are skipped below.
     const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                            aiProcess_SortByPType | aiProcess_PreTransformVertices |
                            aiProcess_ValidateDataStructure;
     const aiScene* scene = importer.ReadFile(path, flags);
     if (!scene) {
         std::string why = importer.GetErrorString();
+        // Assimp's validation refuses a mesh of bare vertices; to the user that is a file with
+        // no triangles.
+        if (why.find("contains no faces") != std::string::npos) throw Error(path, kNoTriangles);
         if (why.empty()) why = "not a mesh file Assimp can read";
         throw Error(path, "cannot be read: " + why);
     }
     if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
         throw Error(path, "is incomplete (Assimp could not read all of it)");
 
-    const std::string extension = fs::path(path).extension().string();
     LoadReport local;
     LoadReport& out = report ? *report : local;
     out = LoadReport{};
-    out.format = extension.empty() ? "" : extension.substr(1);
-    std::transform(out.format.begin(), out.format.end(), out.format.begin(), ::tolower);
+    out.format = extension;
 
     Mesh mesh;
     // Assimp names the material it invents for formats without any (PLY, STL, OFF) this way.
@@ -112,24 +123,25 @@ Mesh loadMesh(const std::string& path, LoadReport* report) {
             bool usable = true;
             for (int k = 0; k < 3; ++k) {
                 if (face.mIndices[k] >= am.mNumVertices)
-                    throw Error(path, "a face refers to vertex " + std::to_string(face.mIndices[k]) +
-                                          " of a mesh with " + std::to_string(am.mNumVertices) +
-                                          " vertices");
+                    throw Error(path, "a face refers to vertex " +
+                                          std::to_string(face.mIndices[k]) + " of a mesh with " +
+                                          std::to_string(am.mNumVertices) + " vertices");
                 usable &= finite(am.mVertices[face.mIndices[k]]);
             }
             if (!usable) {
                 ++skipped;
                 continue;
             }
-            mesh.triangles.push_back({first + face.mIndices[0], first + face.mIndices[1],
-                                      first + face.mIndices[2]});
+            mesh.triangles.push_back(
+                {first + face.mIndices[0], first + face.mIndices[1], first + face.mIndices[2]});
             mesh.triangleMaterials.push_back(material);
         }
     }
     if (!allHaveNormals) mesh.normals.clear();
     for (const glm::vec3& n : mesh.normals)
         if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) {
-            out.warnings.push_back("the file's normals are not all finite; computing normals instead");
+            out.warnings.push_back(
+                "the file's normals are not all finite; computing normals instead");
             mesh.normals.clear();
             break;
         }
@@ -142,8 +154,7 @@ Mesh loadMesh(const std::string& path, LoadReport* report) {
         out.warnings.push_back("skipped " + std::to_string(skipped) +
                                " triangles with NaN or infinite coordinates");
     if (mesh.triangles.empty())
-        throw Error(path, skipped > 0 ? "has no triangle with finite coordinates"
-                                      : "has no triangles (only points, lines or nothing)");
+        throw Error(path, skipped > 0 ? "has no triangle with finite coordinates" : kNoTriangles);
     // Drop positions no triangle uses (they would only widen the bounds).
     std::vector<std::uint32_t> remap(mesh.positions.size(), UINT32_MAX);
     std::vector<glm::vec3> positions, normals;

@@ -25,7 +25,8 @@ struct Font {
     Font() {
         if (FT_Init_FreeType(&library)) throw Error("FreeType", "cannot be initialised");
         if (FT_New_Face(library, FACET_FONT_PATH, 0, &face))
-            throw Error(FACET_FONT_PATH, "cannot be loaded as a font (is fonts-dejavu-core installed?)");
+            throw Error(FACET_FONT_PATH,
+                        "cannot be loaded as a font (is fonts-dejavu-core installed?)");
     }
     ~Font() {
         FT_Done_Face(face);
@@ -73,7 +74,8 @@ void drawText(Frame& frame, const std::string& text, int x, int baseline, int pi
                 const float coverage = bitmap.buffer[row * bitmap.pitch + col] / 255.0f * color.a;
                 std::uint8_t* d = &frame.rgba[(std::size_t(py) * frame.width + px) * 4];
                 for (int k = 0; k < 3; ++k)
-                    d[k] = std::uint8_t(std::lround(color[k] * 255.0f * coverage + d[k] * (1.0f - coverage)));
+                    d[k] = std::uint8_t(
+                        std::lround(color[k] * 255.0f * coverage + d[k] * (1.0f - coverage)));
                 d[3] = std::uint8_t(std::lround(255.0f * coverage + d[3] * (1.0f - coverage)));
             }
         }

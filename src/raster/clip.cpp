@@ -20,7 +20,8 @@ int clipAgainst(const glm::vec4& plane, const ClipVertex* in, int count, ClipVer
             const ClipVertex& to = fromP ? q : p;
             const float df = fromP ? dp : dq, dt = fromP ? dq : dp;
             const float t = df / (df - dt);
-            out[n++] = {from.clip + t * (to.clip - from.clip), from.bary + t * (to.bary - from.bary)};
+            out[n++] = {from.clip + t * (to.clip - from.clip),
+                        from.bary + t * (to.bary - from.bary)};
         }
     }
     return n;

@@ -24,9 +24,9 @@ struct DrawData {
     std::vector<glm::vec4> backColor;    // gouraud with two-sided lighting: lit with −normal
 
     // One entry per triangle of every instance, in submission order.
-    std::vector<glm::uvec3> triangles;       // indices into the vertex arrays above
-    std::vector<std::uint32_t> materialOf;   // index into materials
-    std::vector<std::uint8_t> mirrored;      // 1 where the instance's transform flips orientation
+    std::vector<glm::uvec3> triangles;      // indices into the vertex arrays above
+    std::vector<std::uint32_t> materialOf;  // index into materials
+    std::vector<std::uint8_t> mirrored;     // 1 where the instance's transform flips orientation
 
     std::vector<shade::SurfaceMaterial> materials;
     shade::Lighting lighting;

@@ -10,9 +10,9 @@
 namespace facet::raster {
 
 inline constexpr int kSubpixelBits = 8;
-inline constexpr std::int64_t kSubpixelOne = 1 << kSubpixelBits;   // 256
-inline constexpr std::int64_t kHalfPixel = kSubpixelOne / 2;        // pixel centers at +0.5
-inline constexpr float kGuardBand = 8192.0f;                        // pixels beyond each side
+inline constexpr std::int64_t kSubpixelOne = 1 << kSubpixelBits;  // 256
+inline constexpr std::int64_t kHalfPixel = kSubpixelOne / 2;      // pixel centers at +0.5
+inline constexpr float kGuardBand = 8192.0f;                      // pixels beyond each side
 
 inline std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
     std::int64_t q = a / b;

@@ -77,11 +77,12 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
         tbb::parallel_for(std::size_t(0), chunkCount, [&](std::size_t c) {
             s.chunks[c].reset(grid.count());
             const std::size_t begin = c * kTrianglesPerChunk;
-            raster::setupTriangles(s.draw, grid, begin, std::min(triangles, begin + kTrianglesPerChunk),
-                                   s.chunks[c]);
+            raster::setupTriangles(s.draw, grid, begin,
+                                   std::min(triangles, begin + kTrianglesPerChunk), s.chunks[c]);
         });
-        tbb::parallel_for(0, grid.count(),
-                          [&](int tile) { raster::rasterTile(s.draw, s.chunks, grid, tile, frame); });
+        tbb::parallel_for(0, grid.count(), [&](int tile) {
+            raster::rasterTile(s.draw, s.chunks, grid, tile, frame);
+        });
     });
     return frame;
 }

@@ -44,9 +44,8 @@ glm::vec4 flatColor(const DrawData& draw, std::uint32_t t, bool backFacing) {
     if (draw.mirrored[t]) n = -n;
     if (backFacing && draw.twoSided) n = -n;
     // GL_FLAT takes the color of the last vertex (the provoking one).
-    const glm::vec3 at = draw.options.flatLighting == FlatLighting::centroid
-                             ? (p0 + p1 + p2) / 3.0f
-                             : p2;
+    const glm::vec3 at =
+        draw.options.flatLighting == FlatLighting::centroid ? (p0 + p1 + p2) / 3.0f : p2;
     return shade::evaluateLighting(draw.lighting, draw.materials[draw.materialOf[t]], at, n);
 }
 
@@ -55,7 +54,8 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
               glm::vec4 (&flatCache)[2], bool (&flatDone)[2], SetupChunk& chunk) {
     // Twice the signed area in fixed point, y down: negative means counter-clockwise in GL's
     // y-up window, which is GL's front face.
-    const std::int64_t area = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+    const std::int64_t area =
+        (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
     if (area == 0) return;
     const bool backFacing = area > 0;
     if (backFacing && draw.options.cullBackFaces) return;
@@ -79,10 +79,14 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
         minFy = std::min(minFy, v[k].y), maxFy = std::max(maxFy, v[k].y);
     }
     // Pixels whose centers (i + ½) lie in the fixed-point bounding box, clamped to the viewport.
-    t.minX = std::int32_t(std::max<std::int64_t>(0, floorDiv(minFx - kHalfPixel + kSubpixelOne - 1, kSubpixelOne)));
-    t.minY = std::int32_t(std::max<std::int64_t>(0, floorDiv(minFy - kHalfPixel + kSubpixelOne - 1, kSubpixelOne)));
-    t.maxX = std::int32_t(std::min<std::int64_t>(grid.width - 1, floorDiv(maxFx - kHalfPixel, kSubpixelOne)));
-    t.maxY = std::int32_t(std::min<std::int64_t>(grid.height - 1, floorDiv(maxFy - kHalfPixel, kSubpixelOne)));
+    t.minX = std::int32_t(
+        std::max<std::int64_t>(0, floorDiv(minFx - kHalfPixel + kSubpixelOne - 1, kSubpixelOne)));
+    t.minY = std::int32_t(
+        std::max<std::int64_t>(0, floorDiv(minFy - kHalfPixel + kSubpixelOne - 1, kSubpixelOne)));
+    t.maxX = std::int32_t(
+        std::min<std::int64_t>(grid.width - 1, floorDiv(maxFx - kHalfPixel, kSubpixelOne)));
+    t.maxY = std::int32_t(
+        std::min<std::int64_t>(grid.height - 1, floorDiv(maxFy - kHalfPixel, kSubpixelOne)));
     if (t.minX > t.maxX || t.minY > t.maxY) return;
 
     t.invDoubleArea = 1.0f / float(sign * area);
@@ -99,7 +103,8 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
     }
     if (draw.options.mode == ShadeMode::flat) {
         const int side = backFacing ? 1 : 0;
-        if (!flatDone[side]) flatCache[side] = flatColor(draw, source, backFacing), flatDone[side] = true;
+        if (!flatDone[side])
+            flatCache[side] = flatColor(draw, source, backFacing), flatDone[side] = true;
         t.flatColor = flatCache[side];
     } else {
         t.flatColor = glm::vec4(0.0f);
@@ -146,12 +151,13 @@ void setupTriangles(const DrawData& draw, const TileGrid& grid, std::size_t begi
         // original triangle, so attributes still come from the original vertices.
         WindowVertex window[9];
         bool ok = true;
-        for (int i = 0; i < polygon.count; ++i) ok &= toWindow(polygon.vertices[i].clip, grid, window[i]);
+        for (int i = 0; i < polygon.count; ++i)
+            ok &= toWindow(polygon.vertices[i].clip, grid, window[i]);
         if (!ok) continue;
         for (int i = 1; i + 1 < polygon.count; ++i) {
             const WindowVertex v[3] = {window[0], window[i], window[i + 1]};
-            const std::array<glm::vec3, 3> bary = {polygon.vertices[0].bary, polygon.vertices[i].bary,
-                                                   polygon.vertices[i + 1].bary};
+            const std::array<glm::vec3, 3> bary = {
+                polygon.vertices[0].bary, polygon.vertices[i].bary, polygon.vertices[i + 1].bary};
             setupOne(draw, grid, std::uint32_t(t), v, &bary, flatCache, flatDone, chunk);
         }
     }

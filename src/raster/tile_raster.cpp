@@ -1,52 +1,31 @@
 #include "raster/tile_raster.hpp"
 
 #include <algorithm>
+#include <cmath>
 
-#include "raster/fixed_point.hpp"
+#include "raster/coverage.hpp"
 #include "shade/fragment.hpp"
 
 namespace facet::raster {
 namespace {
 
-std::uint8_t toUnorm8(float c) { return std::uint8_t(std::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f); }
-
-// The first k ≥ 0 at which e + k·step ≥ 0, for step > 0.
-std::int64_t firstInside(std::int64_t e, std::int64_t step) {
-    return e >= 0 ? 0 : floorDiv(-e + step - 1, step);
+// Float to 8-bit unorm as llvmpipe converts it: scale by 255, round half to even.
+std::uint8_t toUnorm8(float c) {
+    return std::uint8_t(std::lrint(std::clamp(c, 0.0f, 1.0f) * 255.0f));
 }
 
-// Every row of the triangle inside [x0, x1] × [y0, y1]: the span of covered pixels is solved
-// exactly from the three integer edge functions, so there is no per-pixel coverage test, and
-// each covered pixel is depth-tested and shaded.
+// Every covered pixel of the triangle inside [x0, x1] × [y0, y1] is depth-tested and shaded.
 template <class Shader>
 void rasterTriangle(const SetupTriangle& t, const Shader& shader, int x0, int y0, int x1, int y1,
                     Frame& frame) {
-    const int minX = std::max(t.minX, x0), maxX = std::min(t.maxX, x1);
-    const int minY = std::max(t.minY, y0), maxY = std::min(t.maxY, y1);
-    const std::int64_t sampleX = std::int64_t(minX) * kSubpixelOne + kHalfPixel;
-    for (int y = minY; y <= maxY; ++y) {
-        const std::int64_t sampleY = std::int64_t(y) * kSubpixelOne + kHalfPixel;
-        std::int64_t e[3], step[3];
-        std::int64_t first = 0, last = maxX - minX;
-        for (int k = 0; k < 3; ++k) {
-            e[k] = t.c[k] + t.a[k] * sampleX + t.b[k] * sampleY;
-            step[k] = t.a[k] * kSubpixelOne;
-            if (step[k] > 0) {
-                first = std::max(first, firstInside(e[k], step[k]));
-            } else if (step[k] < 0) {
-                // e + k·step ≥ 0 ⇔ k ≤ e / −step
-                last = e[k] < 0 ? -1 : std::min(last, e[k] / -step[k]);
-            } else if (e[k] < 0) {
-                last = -1;
-            }
-        }
-        if (first > last) continue;
-        std::uint8_t* rgba = &frame.rgba[(std::size_t(y) * frame.width + minX) * 4];
-        float* depth = &frame.depth[std::size_t(y) * frame.width + minX];
-        for (std::int64_t i = first; i <= last; ++i) {
+    forEachSpan(t, x0, y0, x1, y1, [&](const Span& s) {
+        const std::size_t row = std::size_t(s.y) * frame.width + s.x;
+        std::uint8_t* rgba = &frame.rgba[row * 4];
+        float* depth = &frame.depth[row];
+        for (std::int64_t i = s.first; i <= s.last; ++i) {
             // Barycentric weights from the exact edge values (the fill-rule bias added back).
-            const float l1 = float(e[1] + step[1] * i + t.bias[1]) * t.invDoubleArea;
-            const float l2 = float(e[2] + step[2] * i + t.bias[2]) * t.invDoubleArea;
+            const float l1 = float(s.e[1] + s.step[1] * i + t.bias[1]) * t.invDoubleArea;
+            const float l2 = float(s.e[2] + s.step[2] * i + t.bias[2]) * t.invDoubleArea;
             const float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;  // window z is linear on screen
             if (!(z < depth[i])) continue;                   // GL_LESS
             depth[i] = z;
@@ -57,7 +36,7 @@ void rasterTriangle(const SetupTriangle& t, const Shader& shader, int x0, int y0
             out[2] = toUnorm8(color.b);
             out[3] = 255;  // surfaces are opaque until blending is asked for
         }
-    }
+    });
 }
 
 template <class Shader>

@@ -71,7 +71,8 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
         if (gouraud) {
             vertexMaterial.assign(mesh.positions.size(), firstMaterial);
             for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-                for (int k = 0; k < 3; ++k) vertexMaterial[mesh.triangles[t][k]] = materialOfTriangle(t);
+                for (int k = 0; k < 3; ++k)
+                    vertexMaterial[mesh.triangles[t][k]] = materialOfTriangle(t);
         }
 
         const bool haveNormals = mesh.normals.size() == mesh.positions.size();
@@ -84,8 +85,9 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
                     draw.clip[out] = mvp * p;
                     const glm::vec4 eye = modelView * p;
                     draw.eyePosition[out] = glm::vec3(eye) / eye.w;
-                    draw.eyeNormal[out] =
-                        haveNormals ? normalizedOrZero(normalMatrix * mesh.normals[i]) : glm::vec3(0);
+                    draw.eyeNormal[out] = haveNormals
+                                              ? normalizedOrZero(normalMatrix * mesh.normals[i])
+                                              : glm::vec3(0);
                     if (!gouraud) continue;
                     const shade::SurfaceMaterial& m = draw.materials[vertexMaterial[i]];
                     draw.frontColor[out] = shade::evaluateLighting(

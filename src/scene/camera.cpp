@@ -12,7 +12,9 @@
 
 namespace facet {
 
-glm::mat4 Camera::viewMatrix() const { return glm::lookAtRH(eye, target, up); }
+glm::mat4 Camera::viewMatrix() const {
+    return glm::lookAtRH(eye, target, up);
+}
 
 glm::mat4 Camera::projectionMatrix(float aspect) const {
     if (projection == Projection::orthographic) {

@@ -14,7 +14,7 @@ namespace {
 
 constexpr int kColumns = 5, kRows = 2;
 constexpr float kCellWidth = 3.0f, kCellHeight = 3.2f;  // world units; the sphere's radius is 1
-constexpr float kSphereAboveCellBottom = 2.05f;           // leaves the cell's foot for the label
+constexpr float kSphereAboveCellBottom = 2.05f;         // leaves the cell's foot for the label
 constexpr float kLabelAboveCellBottom = 0.4f;
 
 std::string displayName(std::string name) {
@@ -28,8 +28,9 @@ std::vector<LibraryMaterial> demoMaterials() {
     std::vector<LibraryMaterial> demo;
     for (const LibraryMaterial& m : materialLibrary())
         if (m.demoNumber > 0) demo.push_back(m);
-    std::sort(demo.begin(), demo.end(),
-              [](const LibraryMaterial& a, const LibraryMaterial& b) { return a.demoNumber < b.demoNumber; });
+    std::sort(demo.begin(), demo.end(), [](const LibraryMaterial& a, const LibraryMaterial& b) {
+        return a.demoNumber < b.demoNumber;
+    });
     return demo;
 }
 
@@ -70,8 +71,8 @@ Frame renderMaterialsChart(const ChartOptions& options) {
         Instance instance;
         instance.mesh = sphere;
         instance.material = demo[i].material;
-        instance.model = glm::translate(glm::mat4(1.0f),
-                                        {cellLeft + 0.5f * kCellWidth, cellBottom + kSphereAboveCellBottom, 0});
+        instance.model = glm::translate(glm::mat4(1.0f), {cellLeft + 0.5f * kCellWidth,
+                                                          cellBottom + kSphereAboveCellBottom, 0});
         scene.instances.push_back(instance);
         std::string text = std::to_string(demo[i].demoNumber);
         if (options.labels) text += "  " + displayName(demo[i].material.name);
@@ -87,7 +88,8 @@ Frame renderMaterialsChart(const ChartOptions& options) {
     for (const Label& label : labels) {
         const int cx = int(std::lround(0.5f * ro.width + label.x * pixelsPerUnit));
         const int baseline = int(std::lround(0.5f * ro.height - label.y * pixelsPerUnit));
-        drawText(frame, label.text, cx - textWidth(label.text, textHeight) / 2, baseline, textHeight, ink);
+        drawText(frame, label.text, cx - textWidth(label.text, textHeight) / 2, baseline,
+                 textHeight, ink);
     }
     return frame;
 }

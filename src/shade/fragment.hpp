@@ -26,7 +26,9 @@ inline glm::vec3 perspectiveWeights(const raster::SetupTriangle& t, const raster
 struct FlatShader {
     const raster::DrawData& draw;
     const raster::SetupChunk& chunk;
-    glm::vec4 shade(const raster::SetupTriangle& t, float, float, float) const { return t.flatColor; }
+    glm::vec4 shade(const raster::SetupTriangle& t, float, float, float) const {
+        return t.flatColor;
+    }
 };
 
 struct GouraudShader {
@@ -46,9 +48,10 @@ struct PhongShader {
     glm::vec4 shade(const raster::SetupTriangle& t, float l0, float l1, float l2) const {
         const glm::vec3 w = perspectiveWeights(t, chunk, l0, l1, l2);
         const glm::uvec3 v = draw.triangles[t.source];
-        const glm::vec3 p = w.x * draw.eyePosition[v.x] + w.y * draw.eyePosition[v.y] +
-                            w.z * draw.eyePosition[v.z];
-        glm::vec3 n = w.x * draw.eyeNormal[v.x] + w.y * draw.eyeNormal[v.y] + w.z * draw.eyeNormal[v.z];
+        const glm::vec3 p =
+            w.x * draw.eyePosition[v.x] + w.y * draw.eyePosition[v.y] + w.z * draw.eyePosition[v.z];
+        glm::vec3 n =
+            w.x * draw.eyeNormal[v.x] + w.y * draw.eyeNormal[v.y] + w.z * draw.eyeNormal[v.z];
         const float len = glm::length(n);
         n = len > 0.0f ? n / len : n;
         if (t.backFacing && draw.twoSided) n = -n;

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs the Debian packages facet builds, runs and tests with (Debian 12 "bookworm").
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libglm-dev libassimp-dev libspng-dev libcli11-dev nlohmann-json3-dev libtbb-dev
+  libfreetype-dev fonts-dejavu-core
+  # tests: GoogleTest, Mesa's llvmpipe through EGL (the OpenGL reference), GLU, test models
+  libgtest-dev libegl-dev libgl-dev libglu1-mesa-dev libegl-mesa0 libgl1-mesa-dri assimp-testmodels
+)
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update
+$sudo apt-get install -y --no-install-recommends "${packages[@]}"

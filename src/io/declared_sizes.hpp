@@ -1,0 +1,16 @@
+// A look at the header of formats that announce their element counts (OFF, PLY) before Assimp
+// reads them: a file that claims more vertices or faces than its bytes can hold is truncated or
+// corrupt, and handing it on would make the importer reserve gigabytes first and fail later.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace facet::io {
+
+// Throws facet::Error naming `path` when its header's counts cannot fit in `fileSize` bytes.
+// Formats without such a header, and headers it does not understand, pass (Assimp judges them).
+void checkDeclaredSizes(const std::string& path, const std::string& extension,
+                        std::uintmax_t fileSize);
+
+}  // namespace facet::io

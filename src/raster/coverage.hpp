@@ -1,0 +1,58 @@
+// Coverage of a set-up triangle, row by row. The span of covered pixel centers on a row is
+// solved exactly from the three integer edge functions (no per-pixel test, no rounding), so it is
+// both the rasterizer's fast path and its definition.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+
+#include "raster/fixed_point.hpp"
+#include "raster/setup.hpp"
+
+namespace facet::raster {
+
+// One covered run of a row: pixels [x + first, x + last], with the edge values at pixel x.
+struct Span {
+    int y;
+    int x;  // the pixel the edge values below are taken at
+    std::int64_t first, last;
+    std::int64_t e[3];     // edge values at pixel x (fill-rule bias included)
+    std::int64_t step[3];  // their change from one pixel to the next
+};
+
+// Calls visit(span) for every row of `t` inside [x0, x1] × [y0, y1] with covered pixels.
+template <class Visit>
+void forEachSpan(const SetupTriangle& t, int x0, int y0, int x1, int y1, Visit&& visit) {
+    const int minX = std::max(t.minX, x0), maxX = std::min(t.maxX, x1);
+    const int minY = std::max(t.minY, y0), maxY = std::min(t.maxY, y1);
+    if (minX > maxX) return;
+    const std::int64_t sampleX = std::int64_t(minX) * kSubpixelOne + kHalfPixel;
+    Span span;
+    span.x = minX;
+    for (int k = 0; k < 3; ++k) span.step[k] = t.a[k] * kSubpixelOne;
+    for (int y = minY; y <= maxY; ++y) {
+        const std::int64_t sampleY = std::int64_t(y) * kSubpixelOne + kHalfPixel;
+        std::int64_t first = 0, last = maxX - minX;
+        for (int k = 0; k < 3; ++k) {
+            const std::int64_t e = t.c[k] + t.a[k] * sampleX + t.b[k] * sampleY;
+            const std::int64_t step = span.step[k];
+            span.e[k] = e;
+            if (step > 0) {
+                // the first i with e + i·step ≥ 0
+                if (e < 0) first = std::max(first, floorDiv(-e + step - 1, step));
+            } else if (step < 0) {
+                // e + i·step ≥ 0 ⇔ i ≤ e / −step
+                last = e < 0 ? -1 : std::min(last, e / -step);
+            } else if (e < 0) {
+                last = -1;
+            }
+        }
+        if (first > last) continue;
+        span.y = y;
+        span.first = first;
+        span.last = last;
+        visit(span);
+    }
+}
+
+}  // namespace facet::raster

@@ -1,0 +1,205 @@
+// Bad input through the CLI as a user meets it: one clear message on stderr that names the file
+// or flag, exit code 1 (2 for usage errors), no output file left behind, no crash, no hang.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+    int exitCode = -1;
+    std::string stderrText;
+};
+
+class BadInput : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("facet_bad_input_" + std::to_string(::getpid()));
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::string file(const std::string& name, const std::string& content) {
+        const fs::path p = dir_ / name;
+        std::ofstream(p, std::ios::binary) << content;
+        return p.string();
+    }
+    std::string output() const { return (dir_ / "out.png").string(); }
+
+    Outcome run(const std::string& arguments) {
+        const std::string errPath = (dir_ / "stderr.txt").string();
+        const std::string command = "timeout 60 " + std::string(FACET_CLI) + " " + arguments +
+                                    " 2>" + errPath + " >/dev/null";
+        const int status = std::system(command.c_str());
+        Outcome o;
+        o.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        std::ifstream err(errPath);
+        std::stringstream text;
+        text << err.rdbuf();
+        o.stderrText = text.str();
+        return o;
+    }
+
+    // Runs facet render on `model` and checks the failure is clean.
+    void expectRenderFails(const std::string& model, const std::string& mentions, int code = 1,
+                           const std::string& extra = "") {
+        const Outcome o = run("render '" + model + "' -o '" + output() + "' " + extra);
+        EXPECT_EQ(o.exitCode, code) << model << "\n" << o.stderrText;
+        EXPECT_NE(o.stderrText.find("facet: error: "), std::string::npos) << o.stderrText;
+        EXPECT_NE(o.stderrText.find(mentions), std::string::npos)
+            << "message should mention '" << mentions << "': " << o.stderrText;
+        // One message: a single error line.
+        std::size_t lines = 0;
+        for (char c : o.stderrText) lines += c == '\n';
+        EXPECT_EQ(lines, 1u) << o.stderrText;
+        EXPECT_FALSE(fs::exists(output())) << "an output file was left behind";
+        for (const auto& entry : fs::directory_iterator(dir_))
+            EXPECT_EQ(entry.path().filename().string().find(".out.png"), std::string::npos)
+                << "a temporary file was left behind";
+    }
+
+    fs::path dir_;
+};
+
+const std::string kModels = ASSIMP_MODELS;
+
+TEST_F(BadInput, MissingFile) {
+    expectRenderFails((dir_ / "nope.obj").string(), "nope.obj: no such file");
+}
+
+TEST_F(BadInput, Directory) {
+    expectRenderFails(dir_.string(), "is a directory");
+}
+
+TEST_F(BadInput, EmptyFile) {
+    expectRenderFails(file("empty.ply", ""), "empty.ply: is empty");
+}
+
+TEST_F(BadInput, UnreadableFile) {
+    if (::geteuid() == 0) GTEST_SKIP() << "root reads every file";
+    const std::string path = file("secret.obj", "v 0 0 0\n");
+    fs::permissions(path, fs::perms::none);
+    expectRenderFails(path, "secret.obj");
+}
+
+TEST_F(BadInput, AssimpInvalidModels) {
+    for (const char* name : {"empty.obj", "empty.off", "empty.ply", "empty.3ds", "empty.x",
+                             "malformed.obj", "OutOfMemory.off", "empty.ase", "empty.smd",
+                             "empty.lwo", "empty.md5mesh", "empty.raw", "emptyIrrMesh.xml"})
+        expectRenderFails(kModels + "/invalid/" + name, name);
+}
+
+TEST_F(BadInput, OutOfMemoryOffFailsAtOnce) {
+    // It declares 353,535,235,358 vertices in 309 bytes: refused from the header, not after
+    // Assimp has tried to reserve them.
+    expectRenderFails(kModels + "/invalid/OutOfMemory.off", "declares 353535235358 vertices");
+}
+
+TEST_F(BadInput, MissingMaterialStillRenders) {
+    // malformed2.obj names a material its MTL lacks: the geometry is fine, GL's default is used.
+    const Outcome o = run("render '" + kModels + "/invalid/malformed2.obj' -o '" + output() + "'");
+    EXPECT_EQ(o.exitCode, 0) << o.stderrText;
+    EXPECT_TRUE(fs::exists(output()));
+}
+
+TEST_F(BadInput, TruncatedBinaryStl) {
+    std::ifstream in(kModels + "/STL/Spider_binary.stl", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(bytes.size(), 1000u);
+    expectRenderFails(file("truncated.stl", bytes.substr(0, bytes.size() / 2)), "truncated.stl");
+}
+
+TEST_F(BadInput, TruncatedPly) {
+    std::ifstream in(kModels + "/PLY/cube_binary.ply", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    expectRenderFails(file("truncated.ply", bytes.substr(0, bytes.size() - 40)), "truncated.ply");
+}
+
+TEST_F(BadInput, UnsupportedFormat) {
+    expectRenderFails(file("notes.txt", "these are not the triangles you are looking for\n"),
+                      "notes.txt");
+    expectRenderFails(file("image.obj", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)),
+                      "image.obj");
+}
+
+TEST_F(BadInput, PointsAndLinesOnly) {
+    expectRenderFails(kModels + "/OBJ/testpoints.obj", "no triangles");
+    expectRenderFails(kModels + "/OBJ/testline.obj", "no triangles");
+    expectRenderFails(kModels + "/PLY/points.ply", "no triangles");
+}
+
+TEST_F(BadInput, IndexOutOfRange) {
+    expectRenderFails(file("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"), "range.obj");
+    expectRenderFails(
+        file(
+            "range.ply",
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+            "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"),
+        "range.ply");
+}
+
+TEST_F(BadInput, NonFiniteCoordinates) {
+    // Every triangle broken: an error. Some broken: they are skipped with a warning, and the
+    // image is written.
+    expectRenderFails(file("nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "nan.obj");
+    expectRenderFails(
+        file(
+            "inf.ply",
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+            "inf 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+        "inf.ply");
+    const std::string some =
+        file("some_nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
+    const Outcome o = run("render '" + some + "' -o '" + output() + "'");
+    EXPECT_EQ(o.exitCode, 0) << o.stderrText;
+    EXPECT_NE(o.stderrText.find("skipped 1 triangles"), std::string::npos) << o.stderrText;
+    EXPECT_TRUE(fs::exists(output()));
+}
+
+TEST_F(BadInput, AbsurdSizeFailsAtOnce) {
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    expectRenderFails(model, "--size", 2, "--size 100000x100000");
+    expectRenderFails(model, "--size", 2, "--size 0x10");
+    expectRenderFails(model, "--size", 2, "--size banana");
+}
+
+TEST_F(BadInput, UsageErrors) {
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    expectRenderFails(model, "--bogus", 2, "--bogus");
+    expectRenderFails(model, "--mode", 2, "--mode cartoon");
+    expectRenderFails(model, "unobtainium", 2, "--material unobtainium");
+    expectRenderFails(model, "--eye", 2, "--eye 1,2");
+    expectRenderFails(model, "--light-diffuse", 2, "--light-diffuse 1,0,0");
+    expectRenderFails(model, "--kd", 2, "--kd 2,0,0");
+    expectRenderFails(model, "--threads", 2, "--threads 0");
+    const Outcome o = run("render");
+    EXPECT_EQ(o.exitCode, 2);
+    EXPECT_FALSE(run("frobnicate").exitCode == 0);
+}
+
+TEST_F(BadInput, UnwritableOutputLeavesNothing) {
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    const Outcome o =
+        run("render '" + model + "' -o '" + (dir_ / "no/such/dir/out.png").string() + "'");
+    EXPECT_EQ(o.exitCode, 1);
+    EXPECT_NE(o.stderrText.find("out.png"), std::string::npos) << o.stderrText;
+}
+
+TEST_F(BadInput, GoodInputStillWorks) {
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    const Outcome o = run("render '" + model + "' -o '" + output() + "' --size 64x48");
+    EXPECT_EQ(o.exitCode, 0) << o.stderrText;
+    EXPECT_TRUE(fs::exists(output()));
+    EXPECT_TRUE(o.stderrText.empty()) << o.stderrText;
+}
+
+}  // namespace

@@ -1,0 +1,348 @@
+#include "gl_reference.hpp"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/glu.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <vector>
+
+namespace facet::testing {
+namespace {
+
+// The lighting equation of GL 2.1 §2.14.1 per fragment, read from GL's own built-in state.
+const char* kVertexShader = R"(#version 120
+varying vec3 eyePosition;
+varying vec3 eyeNormal;
+void main() {
+    vec4 p = gl_ModelViewMatrix * gl_Vertex;
+    eyePosition = p.xyz / p.w;
+    eyeNormal = normalize(gl_NormalMatrix * gl_Normal);
+    gl_Position = ftransform();
+}
+)";
+
+const char* kFragmentShader = R"(#version 120
+varying vec3 eyePosition;
+varying vec3 eyeNormal;
+uniform int lightCount;
+uniform bool localViewer;
+uniform bool twoSided;
+uniform bool phongSpecular;  // the lecture's (V.R)^s instead of Blinn's (N.H)^s
+void main() {
+    vec3 n = normalize(eyeNormal);
+    if (twoSided && !gl_FrontFacing) n = -n;
+    vec3 v = localViewer ? normalize(-eyePosition) : vec3(0.0, 0.0, 1.0);
+    vec3 c = gl_FrontMaterial.emission.rgb + gl_FrontMaterial.ambient.rgb * gl_LightModel.ambient.rgb;
+    for (int i = 0; i < 8; ++i) {
+        if (i >= lightCount) break;
+        vec3 l;
+        float att = 1.0;
+        if (gl_LightSource[i].position.w != 0.0) {
+            vec3 d = gl_LightSource[i].position.xyz / gl_LightSource[i].position.w - eyePosition;
+            float dist = length(d);
+            l = d / dist;
+            att = 1.0 / (gl_LightSource[i].constantAttenuation + gl_LightSource[i].linearAttenuation * dist +
+                         gl_LightSource[i].quadraticAttenuation * dist * dist);
+            if (gl_LightSource[i].spotCutoff != 180.0) {
+                float cosAngle = dot(-l, normalize(gl_LightSource[i].spotDirection));
+                if (cosAngle < gl_LightSource[i].spotCosCutoff) continue;
+                att *= pow(max(cosAngle, 0.0), gl_LightSource[i].spotExponent);
+            }
+        } else {
+            l = normalize(gl_LightSource[i].position.xyz);
+        }
+        vec3 term = gl_FrontMaterial.ambient.rgb * gl_LightSource[i].ambient.rgb;
+        float nl = dot(n, l);
+        if (nl > 0.0) {
+            term += nl * gl_FrontMaterial.diffuse.rgb * gl_LightSource[i].diffuse.rgb;
+            float s = phongSpecular ? dot(v, 2.0 * nl * n - l) : dot(n, normalize(l + v));
+            if (s > 0.0)
+                term += pow(s, gl_FrontMaterial.shininess) * gl_FrontMaterial.specular.rgb *
+                        gl_LightSource[i].specular.rgb;
+        }
+        c += att * term;
+    }
+    gl_FragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
+}
+)";
+
+void fail(const std::string& what) {
+    throw std::runtime_error("GL reference: " + what);
+}
+
+GLuint compile(GLenum type, const char* source) {
+    GLuint shader = glCreateShader(type);
+    glShaderSource(shader, 1, &source, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+        fail(std::string("shader does not compile: ") + log);
+    }
+    return shader;
+}
+
+// Unindexed triangles of one material, ready for glDrawArrays.
+struct Batch {
+    std::vector<float> positions, normals;
+    Material material;
+};
+
+}  // namespace
+
+struct GlReference::State {
+    EGLDisplay display = EGL_NO_DISPLAY;
+    EGLContext context = EGL_NO_CONTEXT;
+    GLuint framebuffer = 0, colorBuffer = 0, depthBuffer = 0;
+    int width = 0, height = 0;
+    GLuint program = 0;
+};
+
+GlReference::GlReference() : state_(std::make_unique<State>()) {
+    State& s = *state_;
+    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (!getPlatformDisplay) fail("no eglGetPlatformDisplayEXT");
+    s.display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (s.display == EGL_NO_DISPLAY || !eglInitialize(s.display, nullptr, nullptr))
+        fail("cannot open the surfaceless EGL display");
+    if (!eglBindAPI(EGL_OPENGL_API)) fail("no desktop OpenGL");
+    // A compatibility context: the fixed-function pipeline is the point.
+    s.context = eglCreateContext(s.display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, nullptr);
+    if (s.context == EGL_NO_CONTEXT) fail("cannot create a context");
+    if (!eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, s.context))
+        fail("cannot make current");
+    s.program = glCreateProgram();
+    glAttachShader(s.program, compile(GL_VERTEX_SHADER, kVertexShader));
+    glAttachShader(s.program, compile(GL_FRAGMENT_SHADER, kFragmentShader));
+    glLinkProgram(s.program);
+    GLint ok = 0;
+    glGetProgramiv(s.program, GL_LINK_STATUS, &ok);
+    if (!ok) fail("program does not link");
+}
+
+GlReference::~GlReference() {
+    State& s = *state_;
+    if (s.context != EGL_NO_CONTEXT) {
+        eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, s.context);
+        if (s.framebuffer) glDeleteFramebuffers(1, &s.framebuffer);
+        if (s.colorBuffer) glDeleteRenderbuffers(1, &s.colorBuffer);
+        if (s.depthBuffer) glDeleteRenderbuffers(1, &s.depthBuffer);
+        glDeleteProgram(s.program);
+        eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        eglDestroyContext(s.display, s.context);
+    }
+    if (s.display != EGL_NO_DISPLAY) eglTerminate(s.display);
+}
+
+std::string GlReference::renderer() const {
+    return reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+}
+
+Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
+    State& s = *state_;
+    eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, s.context);
+    if (s.width != options.width || s.height != options.height) {
+        if (!s.framebuffer) {
+            glGenFramebuffers(1, &s.framebuffer);
+            glGenRenderbuffers(1, &s.colorBuffer);
+            glGenRenderbuffers(1, &s.depthBuffer);
+        }
+        glBindRenderbuffer(GL_RENDERBUFFER, s.colorBuffer);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, options.width, options.height);
+        glBindRenderbuffer(GL_RENDERBUFFER, s.depthBuffer);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, options.width, options.height);
+        glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                  s.colorBuffer);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                  s.depthBuffer);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            fail("framebuffer incomplete");
+        s.width = options.width;
+        s.height = options.height;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
+    glViewport(0, 0, options.width, options.height);
+    const glm::vec4& bg = options.background;
+    glClearColor(bg.r, bg.g, bg.b, bg.a);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_DITHER);
+    if (options.cullBackFaces) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glFrontFace(GL_CCW);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+
+    const Camera& cam = scene.camera;
+    const double aspect = double(options.width) / double(options.height);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    if (cam.projection == Projection::perspective) {
+        gluPerspective(cam.fovY, aspect, cam.near, cam.far);
+    } else {
+        const double h = 0.5 * cam.orthoHeight, w = h * aspect;
+        glOrtho(-w, w, -h, h, cam.near, cam.far);
+    }
+
+    // Lights: GL_POSITION and GL_SPOT_DIRECTION go through the modelview current at the call,
+    // so world-space lights are given under the view matrix alone.
+    glMatrixMode(GL_MODELVIEW);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_NORMALIZE);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, &scene.lightModel.ambient.x);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, scene.lightModel.localViewer);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, scene.lightModel.twoSided);
+    for (int i = 0; i < 8; ++i) glDisable(GLenum(GL_LIGHT0 + i));
+    if (scene.lights.size() > 8) fail("more than 8 lights");
+    const int lightCount = scene.lights.empty() ? 1 : int(scene.lights.size());
+    if (scene.lights.empty()) {
+        // GL's default LIGHT0 as its reference page gives it (earlier scenes changed it): white,
+        // ambient 0, directional along +Z in eye space.
+        const GLfloat position[] = {0, 0, 1, 0}, white[] = {1, 1, 1, 1}, black[] = {0, 0, 0, 1},
+                      down[] = {0, 0, -1};
+        glLoadIdentity();
+        glEnable(GL_LIGHT0);
+        glLightfv(GL_LIGHT0, GL_POSITION, position);
+        glLightfv(GL_LIGHT0, GL_AMBIENT, black);
+        glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+        glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+        glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, down);
+        glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 0);
+        glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 180);
+        glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 1);
+        glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0);
+        glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0);
+    }
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& l = scene.lights[i];
+        const GLenum id = GLenum(GL_LIGHT0 + i);
+        glLoadIdentity();
+        if (!l.eyeSpace)
+            gluLookAt(cam.eye.x, cam.eye.y, cam.eye.z, cam.target.x, cam.target.y, cam.target.z,
+                      cam.up.x, cam.up.y, cam.up.z);
+        glEnable(id);
+        glLightfv(id, GL_POSITION, &l.position.x);
+        glLightfv(id, GL_AMBIENT, &l.ambient.x);
+        glLightfv(id, GL_DIFFUSE, &l.diffuse.x);
+        glLightfv(id, GL_SPECULAR, &l.specular.x);
+        glLightfv(id, GL_SPOT_DIRECTION, &l.spotDirection.x);
+        glLightf(id, GL_SPOT_EXPONENT, l.spotExponent);
+        glLightf(id, GL_SPOT_CUTOFF, l.spotCutoff);
+        glLightf(id, GL_CONSTANT_ATTENUATION, l.constantAttenuation);
+        glLightf(id, GL_LINEAR_ATTENUATION, l.linearAttenuation);
+        glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadraticAttenuation);
+    }
+
+    const bool phong = options.mode == ShadeMode::phong;
+    if (phong) {
+        glUseProgram(s.program);
+        glUniform1i(glGetUniformLocation(s.program, "lightCount"), lightCount);
+        glUniform1i(glGetUniformLocation(s.program, "localViewer"), scene.lightModel.localViewer);
+        glUniform1i(glGetUniformLocation(s.program, "twoSided"), scene.lightModel.twoSided);
+        glUniform1i(glGetUniformLocation(s.program, "phongSpecular"),
+                    scene.lightModel.specular == SpecularModel::phong);
+    } else {
+        if (scene.lightModel.specular != SpecularModel::blinn)
+            fail("fixed-function GL has only Blinn specular");
+        glUseProgram(0);
+        glShadeModel(options.mode == ShadeMode::flat ? GL_FLAT : GL_SMOOTH);
+    }
+
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    for (const Instance& instance : scene.instances) {
+        const Mesh& mesh = *instance.mesh;
+        glLoadIdentity();
+        gluLookAt(cam.eye.x, cam.eye.y, cam.eye.z, cam.target.x, cam.target.y, cam.target.z,
+                  cam.up.x, cam.up.y, cam.up.z);
+        glMultMatrixf(&instance.model[0][0]);
+        // One batch per material, triangles in their order; flat mode sends each face's own
+        // normal (computed here in double) at all three corners.
+        std::vector<Batch> batches(instance.material ? 1 : mesh.materials.size());
+        for (std::size_t b = 0; b < batches.size(); ++b)
+            batches[b].material = instance.material ? *instance.material : mesh.materials[b];
+        for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+            Batch& batch = batches[instance.material ? 0 : mesh.triangleMaterials[t]];
+            const glm::uvec3 tri = mesh.triangles[t];
+            glm::dvec3 faceNormal =
+                glm::cross(glm::dvec3(mesh.positions[tri.y]) - glm::dvec3(mesh.positions[tri.x]),
+                           glm::dvec3(mesh.positions[tri.z]) - glm::dvec3(mesh.positions[tri.x]));
+            const double length = glm::length(faceNormal);
+            if (length > 0) faceNormal /= length;
+            for (int k = 0; k < 3; ++k) {
+                const glm::vec3& p = mesh.positions[tri[k]];
+                const glm::vec3 n =
+                    options.mode == ShadeMode::flat ? glm::vec3(faceNormal) : mesh.normals[tri[k]];
+                batch.positions.insert(batch.positions.end(), {p.x, p.y, p.z});
+                batch.normals.insert(batch.normals.end(), {n.x, n.y, n.z});
+            }
+        }
+        for (const Batch& batch : batches) {
+            if (batch.positions.empty()) continue;
+            const Material& m = batch.material;
+            glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, &m.ambient.x);
+            glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &m.diffuse.x);
+            glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, &m.specular.x);
+            glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, &m.emission.x);
+            glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+            glVertexPointer(3, GL_FLOAT, 0, batch.positions.data());
+            glNormalPointer(GL_FLOAT, 0, batch.normals.data());
+            glDrawArrays(GL_TRIANGLES, 0, GLsizei(batch.positions.size() / 3));
+        }
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+
+    Frame frame;
+    frame.width = options.width;
+    frame.height = options.height;
+    frame.rgba.resize(std::size_t(options.width) * options.height * 4);
+    std::vector<std::uint8_t> bottomUp(frame.rgba.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, options.width, options.height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
+    if (glGetError() != GL_NO_ERROR) fail("GL reported an error");
+    const std::size_t row = std::size_t(options.width) * 4;
+    for (int y = 0; y < options.height; ++y)
+        std::copy_n(&bottomUp[std::size_t(options.height - 1 - y) * row], row,
+                    &frame.rgba[std::size_t(y) * row]);
+    return frame;
+}
+
+ImageDifference compareRgb(const Frame& a, const Frame& b, const std::vector<bool>* mask) {
+    ImageDifference d;
+    std::size_t pixels = 0;
+    double sum = 0;
+    std::size_t within = 0;
+    for (std::size_t i = 0, n = std::size_t(a.width) * a.height; i < n; ++i) {
+        if (mask && !(*mask)[i]) continue;
+        ++pixels;
+        int worst = 0;
+        for (int k = 0; k < 3; ++k) {
+            const int delta = std::abs(int(a.rgba[4 * i + k]) - int(b.rgba[4 * i + k]));
+            sum += delta;
+            worst = std::max(worst, delta);
+        }
+        within += worst <= 2;
+        d.maxAbs = std::max(d.maxAbs, worst);
+    }
+    d.meanAbs = pixels ? sum / double(pixels * 3) : 0.0;
+    d.fractionWithin2 = pixels ? double(within) / double(pixels) : 1.0;
+    return d;
+}
+
+}  // namespace facet::testing

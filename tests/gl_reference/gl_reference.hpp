@@ -1,0 +1,43 @@
+// The test suite's yardstick: the same scene drawn by real OpenGL (Mesa's llvmpipe through EGL
+// on the surfaceless platform, no display needed). Flat and gouraud use the fixed-function
+// pipeline itself (glLightfv, glMaterialfv, glShadeModel, gluPerspective, gluLookAt); phong uses
+// a GLSL fragment shader that evaluates the same equation from GL's own light and material state.
+// Nothing here calls facet's renderer; facet's types only describe the scene.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <facet/render.hpp>
+#include <facet/scene.hpp>
+
+namespace facet::testing {
+
+class GlReference {
+  public:
+    GlReference();
+    ~GlReference();
+    GlReference(const GlReference&) = delete;
+    GlReference& operator=(const GlReference&) = delete;
+
+    // The renderer string, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+    std::string renderer() const;
+
+    // RGBA8, rows top to bottom, like facet::Frame.
+    Frame render(const Scene& scene, const RenderOptions& options);
+
+  private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
+
+// Per-channel comparison of two frames' RGB, over every pixel or only where `mask` is set.
+struct ImageDifference {
+    double meanAbs = 0;          // mean |Δ| over every channel of every pixel, in 1/255 units
+    double fractionWithin2 = 0;  // pixels whose every channel differs by at most 2/255
+    int maxAbs = 0;
+};
+ImageDifference compareRgb(const Frame& a, const Frame& b, const std::vector<bool>* mask = nullptr);
+
+}  // namespace facet::testing

@@ -1,0 +1,240 @@
+// OpenGL parity: facet's images against Mesa's llvmpipe drawing the same scene — fixed-function
+// lighting for flat and gouraud, the equation in a GLSL fragment shader for phong. The bar:
+// per-channel mean |Δ| ≤ 0.5/255 and at least 99.5% of pixels within 2/255.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <memory>
+
+#include <glm/ext/matrix_transform.hpp>
+
+#include <facet/facet.hpp>
+
+#include "gl_reference.hpp"
+
+namespace facet {
+namespace {
+
+constexpr int kWidth = 640, kHeight = 480;
+
+std::shared_ptr<const Mesh> loadPrepared(const std::string& path, NormalOptions normals = {}) {
+    Mesh mesh = loadMesh(path);
+    prepareNormals(mesh, normals);
+    return std::make_shared<const Mesh>(std::move(mesh));
+}
+
+std::shared_ptr<const Mesh> sphere() {
+    static auto mesh = std::make_shared<const Mesh>(makeSphere(4));
+    return mesh;
+}
+
+Light directional(glm::vec3 toward, glm::vec3 diffuse = glm::vec3(1),
+                  glm::vec3 specular = glm::vec3(1)) {
+    Light l;
+    l.position = glm::vec4(toward, 0);
+    l.diffuse = glm::vec4(diffuse, 1);
+    l.specular = glm::vec4(specular, 1);
+    return l;
+}
+
+Light point(glm::vec3 at, glm::vec3 attenuation = {1, 0, 0}) {
+    Light l;
+    l.position = glm::vec4(at, 1);
+    l.constantAttenuation = attenuation.x;
+    l.linearAttenuation = attenuation.y;
+    l.quadraticAttenuation = attenuation.z;
+    return l;
+}
+
+Scene framedScene(std::shared_ptr<const Mesh> mesh, std::optional<Material> material, float azimuth,
+                  float elevation, Projection projection = Projection::perspective) {
+    Scene scene;
+    Instance instance;
+    instance.mesh = std::move(mesh);
+    instance.material = std::move(material);
+    scene.instances.push_back(instance);
+    scene.camera.projection = projection;
+    frameBounds(scene.camera, scene.bounds(), orbitDirection(azimuth, elevation),
+                float(kWidth) / kHeight);
+    return scene;
+}
+
+struct ParityCase {
+    const char* name;
+    std::function<Scene()> scene;
+    ShadeMode mode;
+    bool cull = false;
+};
+
+std::string models(const char* relative) {
+    return std::string(ASSIMP_MODELS) + "/" + relative;
+}
+
+Scene bunnyGold() {
+    Scene s =
+        framedScene(loadPrepared(FACET_SOURCE_DIR "/data/bunny.ply"), findMaterial("gold"), 30, 20);
+    s.lights = {directional({1, 1, 1})};
+    return s;
+}
+
+Scene wusonBrassLocal() {
+    // Wuson (OBJ with its own normals), a point light with attenuation, the local viewer.
+    Scene s = framedScene(loadPrepared(models("OBJ/WusonOBJ.obj")), findMaterial("brass"), -40, 10);
+    const glm::vec3 c = s.bounds().center();
+    s.lights = {point(c + glm::vec3(2, 2, 3), {0.6f, 0.1f, 0.02f})};
+    s.lightModel.localViewer = true;
+    return s;
+}
+
+Scene spiderFileMaterials() {
+    // The spider with the six materials of its MTL, two colored lights, scene ambient 0.3.
+    Scene s = framedScene(loadPrepared(models("OBJ/spider.obj")), std::nullopt, 20, 35);
+    s.lights = {directional({-1, 2, 1}, {0.9f, 0.8f, 0.7f}, {1, 1, 1}),
+                directional({1, 0.5f, -1}, {0.2f, 0.3f, 0.6f})};
+    s.lights[1].ambient = {0.1f, 0.1f, 0.1f, 1};
+    s.lightModel.ambient = {0.3f, 0.3f, 0.3f, 1};
+    return s;
+}
+
+Scene sphereChromeHeadlight() {
+    return framedScene(sphere(), findMaterial("chrome"), 0, 0);  // GL's default LIGHT0
+}
+
+Scene stlCopperOrtho() {
+    // Binary STL: corners welded, normals computed; orthographic camera.
+    Scene s = framedScene(loadPrepared(models("STL/Spider_binary.stl")), findMaterial("copper"), 60,
+                          25, Projection::orthographic);
+    s.lights = {directional({0.3f, 1, 0.6f})};
+    return s;
+}
+
+Scene felsTwoSided() {
+    // A 3DS terrain piece (an open surface), seen from both sides, with two-sided lighting.
+    Scene s = framedScene(loadPrepared(models("3DS/fels.3ds")), findMaterial("pewter"), 150, 30);
+    s.lights = {directional({0, 1, 1})};
+    s.lightModel.twoSided = true;
+    return s;
+}
+
+Scene planeThroughTheEye() {
+    // A floor 40 units long that passes under and behind the camera: the near plane cuts it.
+    // Lit by a spotlight (cutoff 25°, exponent 8) and a sphere standing on it.
+    auto floor = std::make_shared<Mesh>();
+    const int n = 40;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            floor->positions.push_back({-20.0f + i, 0, -20.0f + j});
+            floor->normals.push_back({0, 1, 0});
+        }
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+            floor->triangles.push_back({a, c, b});
+            floor->triangles.push_back({b, c, d});
+        }
+    floor->triangleMaterials.assign(floor->triangles.size(), 0);
+    floor->materials = {*findMaterial("jade")};
+    Scene s;
+    s.instances.push_back({floor, glm::mat4(1.0f), std::nullopt});
+    Instance ball;
+    ball.mesh = sphere();
+    ball.model = glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, -3));
+    ball.material = findMaterial("ruby");
+    s.instances.push_back(ball);
+    s.camera.eye = {0, 1.5f, 4};
+    s.camera.target = {0, 0.8f, -3};
+    s.camera.fovY = 60;
+    s.camera.near = 0.5f;
+    s.camera.far = 60;
+    Light spot = point({0, 5, 0});
+    spot.spotDirection = {0, -1, -0.4f};
+    spot.spotCutoff = 25;
+    spot.spotExponent = 8;
+    s.lights = {spot, directional({0, 1, 2}, {0.3f, 0.3f, 0.3f}, {0.5f, 0.5f, 0.5f})};
+    return s;
+}
+
+Scene bunnyLectureSpecular() {
+    Scene s = bunnyGold();
+    s.lightModel.specular = SpecularModel::phong;
+    return s;
+}
+
+void PrintTo(const ParityCase& c, std::ostream* out) {
+    *out << c.name;
+}
+
+class Parity : public ::testing::TestWithParam<ParityCase> {
+  protected:
+    static testing::GlReference& gl() {
+        static testing::GlReference reference;
+        return reference;
+    }
+};
+
+TEST_P(Parity, MatchesOpenGL) {
+    const ParityCase& c = GetParam();
+    const Scene scene = c.scene();
+    RenderOptions options;
+    options.width = kWidth;
+    options.height = kHeight;
+    options.mode = c.mode;
+    options.cullBackFaces = c.cull;
+    options.background = {0.1f, 0.2f, 0.3f, 1};
+    const Frame ours = render(scene, options);
+    const Frame theirs = gl().render(scene, options);
+    const testing::ImageDifference d = testing::compareRgb(ours, theirs);
+    // How much of the image is the scene (not background), so a blank pair cannot pass unseen.
+    std::vector<bool> surface(ours.depth.size());
+    std::size_t drawn = 0;
+    for (std::size_t i = 0; i < surface.size(); ++i) drawn += surface[i] = ours.depth[i] < 1.0f;
+    const testing::ImageDifference onSurface = testing::compareRgb(ours, theirs, &surface);
+    if (const char* dump = std::getenv("FACET_PARITY_DUMP")) {  // to look at a failure
+        writeFileAtomically(std::string(dump) + "/" + c.name + "_facet.png",
+                            encodePng(ours, false));
+        writeFileAtomically(std::string(dump) + "/" + c.name + "_gl.png", encodePng(theirs, false));
+    }
+    std::printf(
+        "parity %-28s image: mean |d| %.4f/255, within 2/255 %.3f%%, max %d | surface (%4.1f%% of "
+        "it): "
+        "mean %.4f, within 2 %.3f%% [%s]\n",
+        c.name, d.meanAbs, 100.0 * d.fractionWithin2, d.maxAbs, 100.0 * drawn / (kWidth * kHeight),
+        onSurface.meanAbs, 100.0 * onSurface.fractionWithin2, gl().renderer().c_str());
+    EXPECT_GT(drawn, std::size_t(kWidth * kHeight / 50));
+    EXPECT_LE(d.meanAbs, 0.5);
+    EXPECT_GE(d.fractionWithin2, 0.995);
+}
+
+const ParityCase kCases[] = {
+    {"bunny_gold_flat", bunnyGold, ShadeMode::flat},
+    {"bunny_gold_gouraud", bunnyGold, ShadeMode::gouraud},
+    {"bunny_gold_phong", bunnyGold, ShadeMode::phong},
+    {"bunny_lecture_specular_phong", bunnyLectureSpecular, ShadeMode::phong},
+    {"wuson_brass_local_flat", wusonBrassLocal, ShadeMode::flat},
+    {"wuson_brass_local_gouraud", wusonBrassLocal, ShadeMode::gouraud},
+    {"wuson_brass_local_phong", wusonBrassLocal, ShadeMode::phong},
+    {"spider_mtl_flat", spiderFileMaterials, ShadeMode::flat},
+    {"spider_mtl_gouraud", spiderFileMaterials, ShadeMode::gouraud},
+    {"spider_mtl_phong", spiderFileMaterials, ShadeMode::phong},
+    {"sphere_chrome_gouraud", sphereChromeHeadlight, ShadeMode::gouraud},
+    {"sphere_chrome_phong", sphereChromeHeadlight, ShadeMode::phong},
+    {"stl_copper_ortho_flat", stlCopperOrtho, ShadeMode::flat},
+    {"stl_copper_ortho_gouraud", stlCopperOrtho, ShadeMode::gouraud},
+    {"stl_copper_ortho_phong_cull", stlCopperOrtho, ShadeMode::phong, true},
+    {"fels_two_sided_gouraud", felsTwoSided, ShadeMode::gouraud},
+    {"fels_two_sided_phong", felsTwoSided, ShadeMode::phong},
+    {"fels_two_sided_flat", felsTwoSided, ShadeMode::flat},
+    {"plane_through_eye_gouraud", planeThroughTheEye, ShadeMode::gouraud},
+    {"plane_through_eye_phong", planeThroughTheEye, ShadeMode::phong},
+    {"plane_through_eye_flat_cull", planeThroughTheEye, ShadeMode::flat, true},
+};
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Parity, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<ParityCase>& info) {
+                             return info.param.name;
+                         });
+
+}  // namespace
+}  // namespace facet

@@ -1,0 +1,239 @@
+// The rasterizer's coverage: exact against a slow, obviously correct reference; watertight on
+// meshes; and clipping.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <glm/trigonometric.hpp>
+
+#include <facet/mesh.hpp>
+#include <facet/render.hpp>
+
+#include "raster/clip.hpp"
+#include "raster/coverage.hpp"
+#include "raster/setup.hpp"
+
+namespace facet {
+namespace {
+
+using raster::DrawData;
+using raster::SetupChunk;
+using raster::TileGrid;
+
+constexpr int kSize = 256;  // a power of two, so fixed-point coordinates survive the float trip
+
+TileGrid gridOf(int width, int height) {
+    TileGrid g;
+    g.width = width;
+    g.height = height;
+    g.columns = (width + TileGrid::kTileSize - 1) / TileGrid::kTileSize;
+    g.rows = (height + TileGrid::kTileSize - 1) / TileGrid::kTileSize;
+    return g;
+}
+
+// Clip coordinates (w = 1) of a window point given in 1/256 pixels, y down.
+glm::vec4 clipOfFixed(std::int64_t x, std::int64_t y, int width, int height) {
+    return {float(x) / 256.0f * 2.0f / float(width) - 1.0f,
+            1.0f - float(y) / 256.0f * 2.0f / float(height), 0.0f, 1.0f};
+}
+
+DrawData drawDataFor(const std::vector<glm::vec4>& clip, const std::vector<glm::uvec3>& triangles,
+                     bool cull, int width, int height) {
+    DrawData d;
+    d.clip = clip;
+    d.eyePosition.assign(clip.size(), glm::vec3(0));
+    d.eyeNormal.assign(clip.size(), glm::vec3(0, 0, 1));
+    d.triangles = triangles;
+    d.materialOf.assign(triangles.size(), 0);
+    d.mirrored.assign(triangles.size(), 0);
+    d.materials.resize(1);
+    d.options.width = width;
+    d.options.height = height;
+    d.options.cullBackFaces = cull;
+    d.options.mode = ShadeMode::gouraud;
+    return d;
+}
+
+// How many times facet's rasterizer covers each pixel.
+std::vector<int> coverageCounts(const DrawData& draw) {
+    const TileGrid grid = gridOf(draw.options.width, draw.options.height);
+    SetupChunk chunk;
+    chunk.reset(grid.count());
+    raster::setupTriangles(draw, grid, 0, draw.triangles.size(), chunk);
+    std::vector<int> counts(std::size_t(grid.width) * grid.height, 0);
+    for (const raster::SetupTriangle& t : chunk.triangles)
+        raster::forEachSpan(t, 0, 0, grid.width - 1, grid.height - 1, [&](const raster::Span& s) {
+            for (std::int64_t i = s.first; i <= s.last; ++i)
+                ++counts[std::size_t(s.y) * grid.width + s.x + i];
+        });
+    return counts;
+}
+
+// The reference: GL's point-sampling rule with the D3D10 top-left tie-break, written from the
+// definitions. A pixel center S is covered when, for every edge PQ, S lies strictly on the side of
+// the third vertex R, or exactly on PQ where PQ is a top edge (horizontal, R below it; y points
+// down) or a left edge (not horizontal, R to its right).
+struct Point {
+    std::int64_t x, y;
+};
+
+std::int64_t cross(Point p, Point q, Point s) {
+    return (q.x - p.x) * (s.y - p.y) - (q.y - p.y) * (s.x - p.x);
+}
+
+bool isTopOrLeft(Point p, Point q, Point r) {
+    if (p.y == q.y) return r.y > p.y;
+    // The edge's x at height r.y, compared with r.x, without dividing:
+    // x(r.y) = p.x + (r.y − p.y)(q.x − p.x)/(q.y − p.y) < r.x.
+    const std::int64_t dy = q.y - p.y;
+    const std::int64_t lhs = (p.x - r.x) * dy + (r.y - p.y) * (q.x - p.x);
+    return dy > 0 ? lhs < 0 : lhs > 0;
+}
+
+bool referenceCovers(const Point (&v)[3], Point s) {
+    for (int k = 0; k < 3; ++k) {
+        const Point p = v[k], q = v[(k + 1) % 3], r = v[(k + 2) % 3];
+        const std::int64_t side = cross(p, q, s), inside = cross(p, q, r);
+        if (inside == 0) return false;  // degenerate: covers nothing
+        if (side == 0) {
+            if (!isTopOrLeft(p, q, r)) return false;
+        } else if ((side > 0) != (inside > 0)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+TEST(Rasterizer, RandomTrianglesMatchTheReferenceExactly) {
+    std::mt19937 rng(20261212);
+    int compared = 0, coveredPixels = 0;
+    for (int trial = 0; trial < 1500; ++trial) {
+        // Mix of sizes: sub-pixel slivers to triangles larger than the viewport; a quarter of them
+        // snapped to whole or half pixels so that centers fall exactly on edges and vertices.
+        const int scale = std::vector<int>{2, 16, 128, 600}[trial % 4];
+        std::uniform_int_distribution<std::int64_t> center(-20 * 256, (kSize + 20) * 256);
+        std::uniform_int_distribution<std::int64_t> offset(-scale * 256, scale * 256);
+        const std::int64_t cx = center(rng), cy = center(rng);
+        Point v[3];
+        for (Point& p : v) {
+            p = {cx + offset(rng), cy + offset(rng)};
+            if (trial % 8 < 2) p = {p.x / 128 * 128, p.y / 128 * 128};
+        }
+        const std::vector<glm::vec4> clip = {clipOfFixed(v[0].x, v[0].y, kSize, kSize),
+                                             clipOfFixed(v[1].x, v[1].y, kSize, kSize),
+                                             clipOfFixed(v[2].x, v[2].y, kSize, kSize)};
+        const std::vector<int> counts =
+            coverageCounts(drawDataFor(clip, {{0, 1, 2}}, false, kSize, kSize));
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x) {
+                const bool expected = referenceCovers(v, {x * 256 + 128, y * 256 + 128});
+                const int got = counts[std::size_t(y) * kSize + x];
+                ASSERT_EQ(got, expected ? 1 : 0) << "trial " << trial << " pixel " << x << "," << y;
+                coveredPixels += expected;
+            }
+        ++compared;
+    }
+    EXPECT_GT(coveredPixels, 100000);  // the trials really drew something
+    std::printf("coverage: %d random triangles, %d covered pixels, all equal to the reference\n",
+                compared, coveredPixels);
+}
+
+TEST(Rasterizer, TessellatedSquareCoversEveryPixelOnce) {
+    // A jittered 23×17 grid over a square larger than the viewport, two triangles a cell with
+    // alternating diagonals: every pixel must be drawn exactly once, no holes, no double hits.
+    std::mt19937 rng(7);
+    const int nx = 23, ny = 17, width = 200, height = 150;
+    std::uniform_int_distribution<std::int64_t> jitter(-300, 300);
+    std::vector<glm::vec4> clip;
+    for (int j = 0; j <= ny; ++j)
+        for (int i = 0; i <= nx; ++i) {
+            std::int64_t x = (-10 + (width + 20) * i / nx) * 256,
+                         y = (-10 + (height + 20) * j / ny) * 256;
+            if (i > 0 && i < nx) x += jitter(rng);
+            if (j > 0 && j < ny) y += jitter(rng);
+            clip.push_back({float(x) / 256.0f * 2.0f / width - 1.0f,
+                            1.0f - float(y) / 256.0f * 2.0f / height, 0, 1});
+        }
+    std::vector<glm::uvec3> triangles;
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+            const std::uint32_t a = j * (nx + 1) + i, b = a + 1, c = a + nx + 1, d = c + 1;
+            if ((i + j) % 2) {
+                triangles.push_back({a, b, d});
+                triangles.push_back({a, d, c});
+            } else {
+                triangles.push_back({a, b, c});
+                triangles.push_back({b, d, c});
+            }
+        }
+    const std::vector<int> counts =
+        coverageCounts(drawDataFor(clip, triangles, false, width, height));
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            ASSERT_EQ(counts[std::size_t(y) * width + x], 1) << x << "," << y;
+}
+
+TEST(Rasterizer, ClosedMeshIsWatertight) {
+    // A sphere seen in perspective: every pixel ray enters and leaves a closed surface, so each
+    // pixel is covered by exactly two triangles or none; with back faces culled, by one or none.
+    const Mesh sphere = makeSphere(3);
+    const int width = 160, height = 120;
+    const glm::mat4 mvp = glm::mat4(1.0f);
+    std::vector<glm::vec4> clip;
+    for (const glm::vec3& p : sphere.positions) {
+        // A small perspective by hand: eye at z = 3 looking down −Z, 60° vertical field.
+        const glm::vec3 e = 0.8f * p - glm::vec3(0.1f, -0.05f, 3.0f);
+        const float f = 1.0f / std::tan(glm::radians(30.0f));
+        const float aspect = float(width) / height;
+        // gluPerspective with near 1, far 10: z_clip = −(11/9)·z_eye − 20/9.
+        clip.push_back(
+            mvp * glm::vec4(f / aspect * e.x, f * e.y, -11.0f / 9.0f * e.z - 20.0f / 9.0f, -e.z));
+    }
+    const std::vector<int> both =
+        coverageCounts(drawDataFor(clip, sphere.triangles, false, width, height));
+    const std::vector<int> front =
+        coverageCounts(drawDataFor(clip, sphere.triangles, true, width, height));
+    int inside = 0;
+    for (std::size_t i = 0; i < both.size(); ++i) {
+        ASSERT_TRUE(both[i] == 0 || both[i] == 2)
+            << "pixel " << i << " covered " << both[i] << " times";
+        ASSERT_EQ(front[i] * 2, both[i]) << "pixel " << i;
+        inside += front[i];
+    }
+    EXPECT_GT(inside, 2000);  // the disk of radius ≈ 0.27·120 px: ≈ 2600 pixels
+}
+
+TEST(Clipping, TriangleCrossingTheNearPlaneKeepsItsPartInFront) {
+    // One corner behind the eye (w < 0): the polygon left has 4 corners, all with z ≥ −w, and
+    // each corner's barycentrics rebuild its clip position from the original corners.
+    const glm::vec4 a(0, 0, 0.5f, 1), b(1, 0, 0.5f, 1), c(0, 1, -3.0f, -1.0f);
+    raster::ClipPolygon polygon;
+    ASSERT_EQ(raster::clipTriangle(a, b, c, 10, 10, polygon), raster::ClipResult::clipped);
+    EXPECT_EQ(polygon.count, 4);
+    for (int i = 0; i < polygon.count; ++i) {
+        const raster::ClipVertex& v = polygon.vertices[i];
+        EXPECT_GE(v.clip.z + v.clip.w, -1e-6f);
+        const glm::vec4 rebuilt = v.bary.x * a + v.bary.y * b + v.bary.z * c;
+        for (int k = 0; k < 4; ++k) EXPECT_NEAR(rebuilt[k], v.clip[k], 1e-5f);
+        EXPECT_NEAR(v.bary.x + v.bary.y + v.bary.z, 1.0f, 1e-6f);
+    }
+}
+
+TEST(Clipping, TrivialCases) {
+    raster::ClipPolygon polygon;
+    // Inside the frustum: untouched.
+    EXPECT_EQ(raster::clipTriangle({0, 0, 0, 1}, {0.5f, 0, 0, 1}, {0, 0.5f, 0, 1}, 3, 3, polygon),
+              raster::ClipResult::inside);
+    // Wholly behind the eye, or wholly left of the viewport: nothing.
+    EXPECT_EQ(raster::clipTriangle({0, 0, 2, -1}, {1, 0, 2, -1}, {0, 1, 2, -1}, 3, 3, polygon),
+              raster::ClipResult::outside);
+    EXPECT_EQ(raster::clipTriangle({-2, 0, 0, 1}, {-3, 0, 0, 1}, {-2, 1, 0, 1}, 3, 3, polygon),
+              raster::ClipResult::outside);
+    // Past the guard band on the right (x/w = 5 > 3) but partly in view: cut there.
+    ASSERT_EQ(raster::clipTriangle({0, 0, 0, 1}, {5, 0, 0, 1}, {0, 0.5f, 0, 1}, 3, 3, polygon),
+              raster::ClipResult::clipped);
+    for (int i = 0; i < polygon.count; ++i) EXPECT_LE(polygon.vertices[i].clip.x, 3.0f + 1e-6f);
+}
+
+}  // namespace
+}  // namespace facet
