@@ -38,7 +38,11 @@ void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t
     std::error_code ec;
     if (fs::is_directory(target, ec)) throw Error(path, "is a directory");
     const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    std::string pattern = (folder / ("." + target.filename().string() + ".XXXXXX")).string();
+    // A hidden name beside the target: ".NAME.XXXXXX".
+    std::string hidden = target.filename().string();
+    hidden.insert(hidden.begin(), '.');
+    hidden.append(".XXXXXX");
+    std::string pattern = (folder / hidden).string();
     const int fd = ::mkstemp(pattern.data());
     if (fd < 0) throw Error(path, std::string("cannot be created: ") + std::strerror(errno));
     try {
