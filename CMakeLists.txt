@@ -68,4 +68,5 @@ target_link_libraries(facet_cli PRIVATE facet CLI11::CLI11 nlohmann_json::nlohma
 if(FACET_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(bench)  # needs the tests' OpenGL reference
 endif()

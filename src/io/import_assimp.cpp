@@ -82,8 +82,11 @@ Mesh loadMesh(const std::string& path, LoadReport* report) {
         if (why.empty()) why = "not a mesh file Assimp can read";
         throw Error(path, "cannot be read: " + why);
     }
-    if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
+    if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) {
+        // Assimp marks files without any mesh (animations, skeletons, cameras) incomplete.
+        if (scene->mNumMeshes == 0) throw Error(path, kNoTriangles);
         throw Error(path, "is incomplete (Assimp could not read all of it)");
+    }
 
     LoadReport local;
     LoadReport& out = report ? *report : local;

@@ -91,11 +91,83 @@ GLuint compile(GLenum type, const char* source) {
     return shader;
 }
 
-// Unindexed triangles of one material, ready for glDrawArrays.
-struct Batch {
-    std::vector<float> positions, normals;
-    Material material;
+// A mesh in GL buffers, its triangles grouped by material: indexed for smooth shading; for flat,
+// unindexed with each face's own normal (computed here in double) at its three corners.
+struct Uploaded {
+    std::shared_ptr<const Mesh> mesh;  // held, so that its address is not reused while cached
+    bool flat = false;
+    GLuint positions = 0, normals = 0, indices = 0;
+    struct Range {
+        std::size_t first, count;
+        std::uint32_t material;
+    };
+    std::vector<Range> ranges;
 };
+
+Uploaded uploadMesh(const std::shared_ptr<const Mesh>& meshPointer, bool flat) {
+    const Mesh& mesh = *meshPointer;
+    Uploaded u;
+    u.mesh = meshPointer;
+    u.flat = flat;
+    // Triangles by material, in their order within each.
+    std::vector<std::vector<std::uint32_t>> byMaterial(
+        std::max<std::size_t>(1, mesh.materials.size()));
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+        byMaterial[mesh.triangleMaterials.empty() ? 0 : mesh.triangleMaterials[t]].push_back(
+            std::uint32_t(t));
+    std::vector<float> positions, normals;
+    std::vector<GLuint> indices;
+    for (std::uint32_t m = 0; m < byMaterial.size(); ++m) {
+        const std::size_t first = flat ? positions.size() / 3 : indices.size();
+        for (std::uint32_t t : byMaterial[m]) {
+            const glm::uvec3 tri = mesh.triangles[t];
+            if (!flat) {
+                indices.insert(indices.end(), {tri.x, tri.y, tri.z});
+                continue;
+            }
+            glm::dvec3 n =
+                glm::cross(glm::dvec3(mesh.positions[tri.y]) - glm::dvec3(mesh.positions[tri.x]),
+                           glm::dvec3(mesh.positions[tri.z]) - glm::dvec3(mesh.positions[tri.x]));
+            const double length = glm::length(n);
+            if (length > 0) n /= length;
+            for (int k = 0; k < 3; ++k) {
+                const glm::vec3& p = mesh.positions[tri[k]];
+                positions.insert(positions.end(), {p.x, p.y, p.z});
+                normals.insert(normals.end(), {float(n.x), float(n.y), float(n.z)});
+            }
+        }
+        const std::size_t end = flat ? positions.size() / 3 : indices.size();
+        if (end > first) u.ranges.push_back({first, end - first, m});
+    }
+    if (!flat) {
+        for (const glm::vec3& p : mesh.positions)
+            positions.insert(positions.end(), {p.x, p.y, p.z});
+        for (const glm::vec3& n : mesh.normals) normals.insert(normals.end(), {n.x, n.y, n.z});
+    }
+    glGenBuffers(1, &u.positions);
+    glBindBuffer(GL_ARRAY_BUFFER, u.positions);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(positions.size() * sizeof(float)), positions.data(),
+                 GL_STATIC_DRAW);
+    glGenBuffers(1, &u.normals);
+    glBindBuffer(GL_ARRAY_BUFFER, u.normals);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(normals.size() * sizeof(float)), normals.data(),
+                 GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    if (!flat) {
+        glGenBuffers(1, &u.indices);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, u.indices);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(GLuint)),
+                     indices.data(), GL_STATIC_DRAW);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    }
+    return u;
+}
+
+void release(Uploaded& u) {
+    glDeleteBuffers(1, &u.positions);
+    glDeleteBuffers(1, &u.normals);
+    if (u.indices) glDeleteBuffers(1, &u.indices);
+}
 
 }  // namespace
 
@@ -105,6 +177,18 @@ struct GlReference::State {
     GLuint framebuffer = 0, colorBuffer = 0, depthBuffer = 0;
     int width = 0, height = 0;
     GLuint program = 0;
+    std::vector<Uploaded> uploaded;  // meshes already in GL buffers
+
+    const Uploaded& upload(const std::shared_ptr<const Mesh>& mesh, bool flat) {
+        for (const Uploaded& u : uploaded)
+            if (u.mesh == mesh && u.flat == flat) return u;
+        if (uploaded.size() >= 8) {
+            for (Uploaded& u : uploaded) release(u);
+            uploaded.clear();
+        }
+        uploaded.push_back(uploadMesh(mesh, flat));
+        return uploaded.back();
+    }
 };
 
 GlReference::GlReference() : state_(std::make_unique<State>()) {
@@ -137,6 +221,7 @@ GlReference::~GlReference() {
         if (s.framebuffer) glDeleteFramebuffers(1, &s.framebuffer);
         if (s.colorBuffer) glDeleteRenderbuffers(1, &s.colorBuffer);
         if (s.depthBuffer) glDeleteRenderbuffers(1, &s.depthBuffer);
+        for (Uploaded& u : s.uploaded) release(u);
         glDeleteProgram(s.program);
         eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(s.display, s.context);
@@ -266,44 +351,32 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     for (const Instance& instance : scene.instances) {
-        const Mesh& mesh = *instance.mesh;
         glLoadIdentity();
         gluLookAt(cam.eye.x, cam.eye.y, cam.eye.z, cam.target.x, cam.target.y, cam.target.z,
                   cam.up.x, cam.up.y, cam.up.z);
         glMultMatrixf(&instance.model[0][0]);
-        // One batch per material, triangles in their order; flat mode sends each face's own
-        // normal (computed here in double) at all three corners.
-        std::vector<Batch> batches(instance.material ? 1 : mesh.materials.size());
-        for (std::size_t b = 0; b < batches.size(); ++b)
-            batches[b].material = instance.material ? *instance.material : mesh.materials[b];
-        for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-            Batch& batch = batches[instance.material ? 0 : mesh.triangleMaterials[t]];
-            const glm::uvec3 tri = mesh.triangles[t];
-            glm::dvec3 faceNormal =
-                glm::cross(glm::dvec3(mesh.positions[tri.y]) - glm::dvec3(mesh.positions[tri.x]),
-                           glm::dvec3(mesh.positions[tri.z]) - glm::dvec3(mesh.positions[tri.x]));
-            const double length = glm::length(faceNormal);
-            if (length > 0) faceNormal /= length;
-            for (int k = 0; k < 3; ++k) {
-                const glm::vec3& p = mesh.positions[tri[k]];
-                const glm::vec3 n =
-                    options.mode == ShadeMode::flat ? glm::vec3(faceNormal) : mesh.normals[tri[k]];
-                batch.positions.insert(batch.positions.end(), {p.x, p.y, p.z});
-                batch.normals.insert(batch.normals.end(), {n.x, n.y, n.z});
-            }
-        }
-        for (const Batch& batch : batches) {
-            if (batch.positions.empty()) continue;
-            const Material& m = batch.material;
+        const Uploaded& geometry = s.upload(instance.mesh, options.mode == ShadeMode::flat);
+        glBindBuffer(GL_ARRAY_BUFFER, geometry.positions);
+        glVertexPointer(3, GL_FLOAT, 0, nullptr);
+        glBindBuffer(GL_ARRAY_BUFFER, geometry.normals);
+        glNormalPointer(GL_FLOAT, 0, nullptr);
+        if (geometry.indices) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, geometry.indices);
+        for (const Uploaded::Range& range : geometry.ranges) {
+            const Material& m =
+                instance.material ? *instance.material : instance.mesh->materials[range.material];
             glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, &m.ambient.x);
             glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &m.diffuse.x);
             glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, &m.specular.x);
             glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, &m.emission.x);
             glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
-            glVertexPointer(3, GL_FLOAT, 0, batch.positions.data());
-            glNormalPointer(GL_FLOAT, 0, batch.normals.data());
-            glDrawArrays(GL_TRIANGLES, 0, GLsizei(batch.positions.size() / 3));
+            if (geometry.indices)
+                glDrawElements(GL_TRIANGLES, GLsizei(range.count), GL_UNSIGNED_INT,
+                               reinterpret_cast<const void*>(range.first * sizeof(GLuint)));
+            else
+                glDrawArrays(GL_TRIANGLES, GLint(range.first), GLsizei(range.count));
         }
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     }
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);

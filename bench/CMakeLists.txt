@@ -1,0 +1,5 @@
+# Benchmarks: facet against OpenGL on Mesa's llvmpipe, side by side in one process.
+add_executable(compare_llvmpipe compare_llvmpipe.cpp)
+target_compile_definitions(compare_llvmpipe PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           ASSIMP_MODELS="/usr/share/assimp/models")
+target_link_libraries(compare_llvmpipe PRIVATE facet gl_reference)

@@ -1,0 +1,133 @@
+// facet against OpenGL on llvmpipe: the same scenes, frames alternated between the two in one
+// process so that machine load falls on both alike; medians and spread of the frame times, and
+// the ratio. A frame is everything up to the pixels in memory: facet's render(), GL's draw,
+// glFinish and glReadPixels. GL draws from buffer objects uploaded once (its best case).
+//
+//   compare_llvmpipe [--frames N] [--size WxH]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <facet/facet.hpp>
+
+#include "gl_reference.hpp"
+
+namespace {
+
+using namespace facet;
+using Clock = std::chrono::steady_clock;
+
+struct Stats {
+    double median, min, max;
+};
+
+Stats statsOf(std::vector<double> ms) {
+    std::sort(ms.begin(), ms.end());
+    const std::size_t n = ms.size();
+    return {n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]), ms.front(), ms.back()};
+}
+
+std::string cpuName() {
+    std::ifstream in("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+    return "unknown CPU";
+}
+
+Scene sceneOf(std::shared_ptr<const Mesh> mesh, const char* material, float aspect) {
+    Scene s;
+    s.instances.push_back(
+        {std::move(mesh), glm::mat4(1.0f), material ? findMaterial(material) : std::nullopt});
+    frameBounds(s.camera, s.bounds(), orbitDirection(30, 20), aspect);
+    Light light;
+    light.position = {1, 2, 3, 0};
+    s.lights = {light};
+    return s;
+}
+
+std::shared_ptr<const Mesh> loaded(const std::string& path) {
+    Mesh m = loadMesh(path);
+    prepareNormals(m, {});
+    return std::make_shared<const Mesh>(std::move(m));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int frames = 9, width = 1920, height = 1080;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) {
+            frames = std::max(1, std::atoi(argv[++i]));
+        } else if (!std::strcmp(argv[i], "--size") && i + 1 < argc &&
+                   std::sscanf(argv[++i], "%dx%d", &width, &height) == 2) {
+        } else {
+            std::fprintf(stderr, "usage: compare_llvmpipe [--frames N] [--size WxH]\n");
+            return 2;
+        }
+    }
+    const float aspect = float(width) / float(height);
+    struct Case {
+        std::string name;
+        Scene scene;
+    };
+    std::vector<Case> cases;
+    cases.push_back(
+        {"sphere_1.3M", sceneOf(std::make_shared<const Mesh>(makeSphere(8)), "gold", aspect)});
+    cases.push_back(
+        {"engine_121k", sceneOf(loaded(std::string(ASSIMP_MODELS) +
+                                       "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"),
+                                nullptr, aspect)});
+    cases.push_back(
+        {"bunny_3.7k", sceneOf(loaded(FACET_SOURCE_DIR "/data/bunny.ply"), "brass", aspect)});
+
+    testing::GlReference gl;
+    const char* lpThreads = std::getenv("LP_NUM_THREADS");
+    std::printf("# %s, %u hardware threads; facet: all of them; %s, LP_NUM_THREADS=%s\n",
+                cpuName().c_str(), std::thread::hardware_concurrency(), gl.renderer().c_str(),
+                lpThreads ? lpThreads : "(default)");
+    std::printf(
+        "# %dx%d, %d frames each after one warm-up, alternating facet and GL; times in ms\n", width,
+        height, frames);
+    std::printf("%-14s %-8s %10s %10s %10s %10s %10s %10s %8s\n", "scene", "mode", "facet_med",
+                "facet_min", "facet_max", "gl_med", "gl_min", "gl_max", "speedup");
+    Renderer renderer;
+    for (const Case& c : cases) {
+        for (ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud, ShadeMode::phong}) {
+            RenderOptions options;
+            options.width = width;
+            options.height = height;
+            options.mode = mode;
+            renderer.render(c.scene, options);
+            gl.render(c.scene, options);
+            std::vector<double> ours, theirs;
+            for (int f = 0; f < frames; ++f) {
+                auto start = Clock::now();
+                renderer.render(c.scene, options);
+                ours.push_back(
+                    std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+                start = Clock::now();
+                gl.render(c.scene, options);
+                theirs.push_back(
+                    std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+            }
+            const Stats a = statsOf(ours), b = statsOf(theirs);
+            const char* modeName = mode == ShadeMode::flat      ? "flat"
+                                   : mode == ShadeMode::gouraud ? "gouraud"
+                                                                : "phong";
+            std::printf("%-14s %-8s %10.2f %10.2f %10.2f %10.2f %10.2f %10.2f %7.2fx\n",
+                        c.name.c_str(), modeName, a.median, a.min, a.max, b.median, b.min, b.max,
+                        b.median / a.median);
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}
