@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <glm/trigonometric.hpp>
+
 #include <facet/material.hpp>
 
 #include "shade/lighting.hpp"
@@ -107,6 +109,23 @@ TEST(Lighting, SpotConeAndExponent) {
     const shade::Lighting lighting = lightingWith(light);
     EXPECT_NEAR(litColor(lighting, Material{}, {1, 0, 0}, {0, 0, 1}).r, 0.61243340f, kTolerance);
     EXPECT_NEAR(litColor(lighting, Material{}, {2, 0, 0}, {0, 0, 1}).r, 0.04f, kTolerance);
+}
+
+TEST(Lighting, SpotConeOnADirectionalLight) {
+    // GL applies the cone to directional lights as well (checked against llvmpipe in the parity
+    // tests). L = (0,0,1) everywhere; s = normalize(0.1, 0, −1); −L·s = 1/√1.01 = 0.99503719
+    // (5.7°, inside a 8° cutoff); spot = 0.99503719^20 = 0.90528695;
+    // c = 0.04 + 0.90528695·(1·0.8) = 0.76422956. Aimed 30° away instead: 0.04.
+    Light light;
+    light.position = {0, 0, 1, 0};
+    light.spotDirection = {0.1f, 0, -1};
+    light.spotCutoff = 8.0f;
+    light.spotExponent = 20.0f;
+    EXPECT_NEAR(litColor(lightingWith(light), Material{}, {0, 0, -2}, {0, 0, 1}).r, 0.76422956f,
+                kTolerance);
+    light.spotDirection = {std::tan(glm::radians(30.0f)), 0, -1};
+    EXPECT_NEAR(litColor(lightingWith(light), Material{}, {0, 0, -2}, {0, 0, 1}).r, 0.04f,
+                kTolerance);
 }
 
 TEST(Lighting, LightBehindKeepsOnlyAmbient) {

@@ -102,6 +102,21 @@ Scene sphereChromeHeadlight() {
     return framedScene(sphere(), findMaterial("chrome"), 0, 0);  // GL's default LIGHT0
 }
 
+Scene sphereDirectionalSpots() {
+    // GL applies a spot cone to directional lights too: the first is inside its cone
+    // (5.7° off a 8° cutoff, so dimmed by cos^20 = 0.905), the second outside (dark).
+    Scene s = framedScene(sphere(), findMaterial("polished_gold"), 0, 0);
+    Light inside = directional({0, 0, 1});
+    inside.spotDirection = {0.1f, 0, -1};
+    inside.spotCutoff = 8;
+    inside.spotExponent = 20;
+    Light outside = directional({1, 1, 0}, {0, 0, 1});
+    outside.spotDirection = {0, 0, -1};
+    outside.spotCutoff = 30;
+    s.lights = {inside, outside};
+    return s;
+}
+
 Scene stlCopperOrtho() {
     // Binary STL: corners welded, normals computed; orthographic camera.
     Scene s = framedScene(loadPrepared(models("STL/Spider_binary.stl")), findMaterial("copper"), 60,
@@ -220,6 +235,8 @@ const ParityCase kCases[] = {
     {"spider_mtl_phong", spiderFileMaterials, ShadeMode::phong},
     {"sphere_chrome_gouraud", sphereChromeHeadlight, ShadeMode::gouraud},
     {"sphere_chrome_phong", sphereChromeHeadlight, ShadeMode::phong},
+    {"sphere_directional_spots_gouraud", sphereDirectionalSpots, ShadeMode::gouraud},
+    {"sphere_directional_spots_phong", sphereDirectionalSpots, ShadeMode::phong},
     {"stl_copper_ortho_flat", stlCopperOrtho, ShadeMode::flat},
     {"stl_copper_ortho_gouraud", stlCopperOrtho, ShadeMode::gouraud},
     {"stl_copper_ortho_phong_cull", stlCopperOrtho, ShadeMode::phong, true},

@@ -92,7 +92,7 @@ void addLightingFlags(CLI::App& app, LightingFlags& f) {
                    "Constant, linear, quadratic attenuation C,L,Q of the --light before it")
         ->allow_extra_args(false);
     app.add_option("--spot", f.spot,
-                   "Spot cone DX,DY,DZ,CUTOFF[,EXPONENT] of the --light before it (point lights)")
+                   "Spot cone DX,DY,DZ,CUTOFF[,EXPONENT] of the --light before it")
         ->allow_extra_args(false);
     app.add_option("--ambient", f.ambient,
                    "The scene's ambient light R,G,B (GL default 0.2,0.2,0.2)");

@@ -27,7 +27,7 @@ Lighting makeLighting(const std::vector<Light>& lights, const LightModel& model,
         e.specular = glm::vec3(light.specular);
         // GL transforms the spot direction by the upper 3×3 of the modelview.
         e.spotDirection = glm::normalize(glm::mat3(toEye) * light.spotDirection);
-        e.spot = e.positional && light.spotCutoff != 180.0f;
+        e.spot = light.spotCutoff != 180.0f;
         e.spotCosCutoff = std::cos(glm::radians(light.spotCutoff));
         e.spotExponent = light.spotExponent;
         e.k0 = light.constantAttenuation;

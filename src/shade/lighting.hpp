@@ -28,7 +28,7 @@ struct EyeLight {
     bool positional = false;  // GL_POSITION's w ≠ 0
     glm::vec3 ambient, diffuse, specular;
     glm::vec3 spotDirection;  // unit, eye space
-    bool spot = false;        // cutoff ≠ 180 (positional lights only, as in Mesa)
+    bool spot = false;        // cutoff ≠ 180
     float spotCosCutoff = -1.0f;
     float spotExponent = 0.0f;
     float k0 = 1.0f, k1 = 0.0f, k2 = 0.0f;  // constant, linear, quadratic attenuation
@@ -70,12 +70,13 @@ inline glm::vec4 evaluateLighting(const Lighting& lighting, const SurfaceMateria
             toLight /= d;
             // att = 1 / (k0 + k1·d + k2·d²)
             attenuation = 1.0f / (light.k0 + d * (light.k1 + d * light.k2));
-            if (light.spot) {
-                // spot = (−L⊙s)^exponent inside the cone, 0 outside
-                const float cosAngle = glm::dot(-toLight, light.spotDirection);
-                if (cosAngle < light.spotCosCutoff) continue;
-                attenuation *= std::pow(std::max(cosAngle, 0.0f), light.spotExponent);
-            }
+        }
+        if (light.spot) {
+            // spot = (−L⊙s)^exponent inside the cone, 0 outside; GL applies it to directional
+            // lights too, where L is the same everywhere (Mesa's llvmpipe does)
+            const float cosAngle = glm::dot(-toLight, light.spotDirection);
+            if (cosAngle < light.spotCosCutoff) continue;
+            attenuation *= std::pow(std::max(cosAngle, 0.0f), light.spotExponent);
         }
         glm::vec3 term = m.ambient * light.ambient;  // a_cm·a_cli, not limited by n·L
         const float nDotL = glm::dot(n, toLight);

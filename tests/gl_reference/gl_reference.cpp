@@ -50,13 +50,13 @@ void main() {
             l = d / dist;
             att = 1.0 / (gl_LightSource[i].constantAttenuation + gl_LightSource[i].linearAttenuation * dist +
                          gl_LightSource[i].quadraticAttenuation * dist * dist);
-            if (gl_LightSource[i].spotCutoff != 180.0) {
-                float cosAngle = dot(-l, normalize(gl_LightSource[i].spotDirection));
-                if (cosAngle < gl_LightSource[i].spotCosCutoff) continue;
-                att *= pow(max(cosAngle, 0.0), gl_LightSource[i].spotExponent);
-            }
         } else {
             l = normalize(gl_LightSource[i].position.xyz);
+        }
+        if (gl_LightSource[i].spotCutoff != 180.0) {
+            float cosAngle = dot(-l, normalize(gl_LightSource[i].spotDirection));
+            if (cosAngle < gl_LightSource[i].spotCosCutoff) continue;
+            att *= pow(max(cosAngle, 0.0), gl_LightSource[i].spotExponent);
         }
         vec3 term = gl_FrontMaterial.ambient.rgb * gl_LightSource[i].ambient.rgb;
         float nl = dot(n, l);
