@@ -1,0 +1,151 @@
+// The CLI as a user drives it: outputs, reports, the chart's answer key.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+    int exitCode;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+Result facet(const std::string& arguments) {
+    const fs::path dir = fs::temp_directory_path();
+    const fs::path out = dir / ("facet_cli_out_" + std::to_string(::getpid()));
+    const fs::path err = dir / ("facet_cli_err_" + std::to_string(::getpid()));
+    const std::string command = "timeout 120 " + std::string(FACET_CLI) + " " + arguments + " >" +
+                                out.string() + " 2>" + err.string();
+    const int status = std::system(command.c_str());
+    Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+}
+
+const std::string kBunny = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+
+// PNG: 8-byte signature, then the IHDR chunk: length, "IHDR", width, height (big-endian), bit
+// depth, color type (2 RGB, 6 RGBA).
+struct PngHeader {
+    bool valid;
+    std::uint32_t width, height;
+    int colorType;
+};
+PngHeader pngHeader(const std::string& bytes) {
+    if (bytes.size() < 33 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 ||
+        bytes.compare(12, 4, "IHDR") != 0)
+        return {false, 0, 0, 0};
+    auto be32 = [&](std::size_t at) {
+        return std::uint32_t((unsigned char)bytes[at]) << 24 |
+               std::uint32_t((unsigned char)bytes[at + 1]) << 16 |
+               std::uint32_t((unsigned char)bytes[at + 2]) << 8 |
+               std::uint32_t((unsigned char)bytes[at + 3]);
+    };
+    return {true, be32(16), be32(20), (unsigned char)bytes[25]};
+}
+
+TEST(Cli, RendersPngToStandardOutput) {
+    const Result r = facet("render '" + kBunny + "' -o - --size 320x200");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const PngHeader h = pngHeader(r.out);
+    ASSERT_TRUE(h.valid);
+    EXPECT_EQ(h.width, 320u);
+    EXPECT_EQ(h.height, 200u);
+    EXPECT_EQ(h.colorType, 2);  // opaque background: RGB
+}
+
+TEST(Cli, TransparentBackgroundGivesRgba) {
+    const Result r = facet("render '" + kBunny + "' -o - --size 64x64 --background 0,0,0,0");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(pngHeader(r.out).colorType, 6);
+}
+
+TEST(Cli, StatsLine) {
+    const fs::path png = fs::temp_directory_path() / "facet_cli_stats.png";
+    const Result r =
+        facet("render '" + kBunny + "' -o " + png.string() + " --repeat 3 --stats --threads 2");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json stats = nlohmann::json::parse(r.err);
+    for (const char* key :
+         {"load_ms", "prepare_ms", "render_ms_median", "render_ms_mean", "write_ms"})
+        EXPECT_GE(stats.at(key).get<double>(), 0.0) << key;
+    EXPECT_EQ(stats.at("triangles").get<int>(), 3674);  // the bunny's face count (its PLY header)
+    EXPECT_EQ(stats.at("threads").get<int>(), 2);
+    EXPECT_EQ(stats.at("frames").get<int>(), 3);
+    EXPECT_TRUE(fs::exists(png));
+    fs::remove(png);
+}
+
+TEST(Cli, Info) {
+    const Result r = facet("info '" + kBunny + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("triangles:  3674"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("vertices:   1839"), std::string::npos) << r.out;  // "element vertex 1839"
+    EXPECT_NE(r.out.find("format:     ply"), std::string::npos) << r.out;
+}
+
+TEST(Cli, MaterialsList) {
+    const Result r = facet("materials --list");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::size_t lines = 0;
+    for (char c : r.out) lines += c == '\n';
+    EXPECT_EQ(lines, 1u + 21u);  // header + the 21 rows of data/materials.csv
+    EXPECT_NE(r.out.find("polished_silver  6"), std::string::npos) << r.out;
+}
+
+TEST(Cli, QuizPrintsTheAnswerKeyInTheDemoOrder) {
+    const fs::path png = fs::temp_directory_path() / "facet_cli_quiz.png";
+    const Result r = facet("materials --quiz -o " + png.string() + " --size 500x216");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    // The lecture's demo: 1 bronze, 2 black plastic, 3 brass, 4 pewter, 5 silver, 6 polished
+    // silver, 7 gold, 8 chrome, 9 copper, 10 slate.
+    EXPECT_EQ(r.out,
+              "1 bronze\n2 black plastic\n3 brass\n4 pewter\n5 silver\n6 polished silver\n7 "
+              "gold\n8 chrome\n"
+              "9 copper\n10 slate\n");
+    const PngHeader h = pngHeader(slurp(png));
+    EXPECT_TRUE(h.valid);
+    EXPECT_EQ(h.width, 500u);
+    fs::remove(png);
+}
+
+TEST(Cli, ChartLabelsAreDrawn) {
+    // The labelled chart and the quiz differ only by the names under the spheres.
+    const Result labelled = facet("materials -o - --size 500x216");
+    const Result quiz = facet("materials --quiz -o - --size 500x216");
+    ASSERT_EQ(labelled.exitCode, 0);
+    ASSERT_EQ(quiz.exitCode, 0);
+    EXPECT_NE(labelled.out, quiz.out);
+    EXPECT_NE(quiz.err.find("10 slate"),
+              std::string::npos);  // key on stderr when the PNG is on stdout
+}
+
+TEST(Cli, VersionAndHelp) {
+    const Result v = facet("--version");
+    EXPECT_EQ(v.exitCode, 0);
+    EXPECT_NE(v.out.find("facet "), std::string::npos);
+    for (const char* command : {"render", "info", "materials"}) {
+        const Result h = facet(std::string(command) + " --help");
+        EXPECT_EQ(h.exitCode, 0) << command;
+        EXPECT_NE(h.out.find("Usage"), std::string::npos) << command;
+    }
+}
+
+}  // namespace
