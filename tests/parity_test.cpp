@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <memory>
 
@@ -247,6 +248,58 @@ const ParityCase kCases[] = {
     {"plane_through_eye_phong", planeThroughTheEye, ShadeMode::phong},
     {"plane_through_eye_flat_cull", planeThroughTheEye, ShadeMode::flat, true},
 };
+
+TEST(FillRule, TiesOnPixelCentersMatchLlvmpipeExactly) {
+    // A grid whose every vertex lies exactly on a pixel center, seen orthographically: edges run
+    // through rows and columns of centers, so each of those pixels is decided by the tie rule
+    // alone. Three emissive materials in turn make any pixel given to the wrong triangle show.
+    // Shifted by a quarter pixel, no center lies on an edge: a control.
+    static testing::GlReference gl;
+    for (float offset : {0.5f, 0.0f, 0.25f}) {
+        auto mesh = std::make_shared<Mesh>();
+        const int n = 8;
+        for (int j = 0; j <= n; ++j)
+            for (int i = 0; i <= n; ++i) {
+                mesh->positions.push_back(
+                    {-28.0f + offset + 7.0f * i, -28.0f + offset + 7.0f * j, 0});
+                mesh->normals.push_back({0, 0, 1});
+            }
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+                if ((i + j) % 2) {
+                    mesh->triangles.push_back({a, b, d});
+                    mesh->triangles.push_back({a, d, c});
+                } else {
+                    mesh->triangles.push_back({a, b, c});
+                    mesh->triangles.push_back({b, d, c});
+                }
+            }
+        for (std::size_t t = 0; t < mesh->triangles.size(); ++t)
+            mesh->triangleMaterials.push_back(t % 3);
+        mesh->materials.resize(3);
+        for (int m = 0; m < 3; ++m) {
+            mesh->materials[m].ambient = mesh->materials[m].diffuse = {0, 0, 0, 1};
+            mesh->materials[m].emission = {m == 0, m == 1, m == 2, 1};
+        }
+        Scene s;
+        s.instances.push_back({mesh, glm::mat4(1.0f), std::nullopt});
+        s.camera.projection = Projection::orthographic;
+        s.camera.eye = {0, 0, 5};
+        s.camera.orthoHeight = 64;  // one world unit per pixel; centers at x.5
+        s.camera.near = 1;
+        s.camera.far = 10;
+        RenderOptions o;
+        o.width = o.height = 64;
+        o.mode = ShadeMode::flat;
+        const Frame ours = render(s, o), theirs = gl.render(s, o);
+        int differing = 0;
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x)
+                differing += std::memcmp(ours.pixel(x, y), theirs.pixel(x, y), 3) != 0;
+        EXPECT_EQ(differing, 0) << "offset " << offset;
+    }
+}
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Parity, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<ParityCase>& info) {

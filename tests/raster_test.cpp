@@ -69,10 +69,11 @@ std::vector<int> coverageCounts(const DrawData& draw) {
     return counts;
 }
 
-// The reference: GL's point-sampling rule with the D3D10 top-left tie-break, written from the
-// definitions. A pixel center S is covered when, for every edge PQ, S lies strictly on the side of
-// the third vertex R, or exactly on PQ where PQ is a top edge (horizontal, R below it; y points
-// down) or a left edge (not horizontal, R to its right).
+// The reference: GL's point-sampling rule with the top-left tie-break taken in GL's window
+// coordinates (y up), written from the definitions. A pixel center S is covered when, for every
+// edge PQ, S lies strictly on the side of the third vertex R, or exactly on PQ where PQ is a top
+// edge in window coordinates (horizontal, R below it there — above it in the image, whose y
+// points down) or a left edge (not horizontal, R to its right).
 struct Point {
     std::int64_t x, y;
 };
@@ -82,7 +83,7 @@ std::int64_t cross(Point p, Point q, Point s) {
 }
 
 bool isTopOrLeft(Point p, Point q, Point r) {
-    if (p.y == q.y) return r.y > p.y;
+    if (p.y == q.y) return r.y < p.y;  // image y: R above the edge
     // The edge's x at height r.y, compared with r.x, without dividing:
     // x(r.y) = p.x + (r.y − p.y)(q.x − p.x)/(q.y − p.y) < r.x.
     const std::int64_t dy = q.y - p.y;

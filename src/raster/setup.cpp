@@ -70,9 +70,11 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
         t.a[k] = -sign * (to.y - from.y);
         t.b[k] = sign * (to.x - from.x);
         t.c[k] = -(t.a[k] * from.x + t.b[k] * from.y);
-        // Top-left rule: a center on a left edge (inside lies toward +x) or a top edge
-        // (horizontal, inside toward +y, which is down) belongs to the triangle.
-        const bool topLeft = t.a[k] > 0 || (t.a[k] == 0 && t.b[k] > 0);
+        // The top-left rule in GL's window coordinates (y up), as llvmpipe applies it to GL
+        // framebuffers: a center on a left edge (inside toward +x) or on a horizontal edge with
+        // the inside toward window +y — up the image, which is −y here — belongs to the triangle.
+        // In the image that is a bottom-left rule; the parity tests check ties against llvmpipe.
+        const bool topLeft = t.a[k] > 0 || (t.a[k] == 0 && t.b[k] < 0);
         t.bias[k] = topLeft ? 0 : 1;
         t.c[k] -= t.bias[k];
         minFx = std::min(minFx, v[k].x), maxFx = std::max(maxFx, v[k].x);

@@ -1,5 +1,5 @@
 // Triangle setup: clip, project to the window, snap to fixed point, decide facing and culling,
-// and turn each triangle into three integer edge functions with the top-left fill rule built in.
+// and turn each triangle into three integer edge functions with GL's fill rule built in.
 // The output is what the tile rasterizer needs and nothing more.
 #pragma once
 
