@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <facet/error.hpp>
 #include <facet/mesh.hpp>
 
 namespace facet {
@@ -93,6 +94,19 @@ TEST(Normals, VerticesSharedAcrossMaterialsAreSplit) {
             if (m.triangleMaterials[t] != m.triangleMaterials[u])
                 for (int a = 0; a < 3; ++a)
                     for (int b = 0; b < 3; ++b) EXPECT_NE(m.triangles[t][a], m.triangles[u][b]);
+}
+
+TEST(Mesh, InconsistentArraysAreRefused) {
+    Mesh m = cube();
+    EXPECT_NO_THROW(validateMesh(m));
+    m.triangles[3].y = 8;  // one past the last vertex
+    EXPECT_THROW(validateMesh(m), Error);
+    m = cube();
+    m.triangleMaterials[0] = 1;  // there is one material
+    EXPECT_THROW(validateMesh(m), Error);
+    m = cube();
+    m.normals.resize(3);
+    EXPECT_THROW(validateMesh(m), Error);
 }
 
 TEST(Sphere, IsAUnitSphereWithOutwardFaces) {

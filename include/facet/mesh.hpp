@@ -32,6 +32,11 @@ struct Mesh {
 
 Bounds computeBounds(const Mesh& mesh);
 
+// Throws facet::Error when the mesh's arrays disagree: an index past the vertices, a material
+// index past the materials, a count of normals or triangle materials that is neither zero nor
+// one per vertex or triangle. The renderer checks every mesh it is given.
+void validateMesh(const Mesh& mesh);
+
 // Normals the way a renderer of record does them. When the mesh has no normals (or
 // `smoothAngleDeg` is given), positions that repeat are welded first, then each vertex gets the
 // normalized sum of the area-weighted normals of the faces around it — but only across edges

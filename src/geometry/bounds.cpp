@@ -1,4 +1,7 @@
+#include <facet/error.hpp>
 #include <facet/mesh.hpp>
+
+#include <string>
 
 #include <glm/geometric.hpp>
 
@@ -17,6 +20,25 @@ Bounds computeBounds(const Mesh& mesh) {
         b.max = glm::max(b.max, p);
     }
     return b;
+}
+
+void validateMesh(const Mesh& mesh) {
+    const std::size_t vertices = mesh.positions.size(), triangles = mesh.triangles.size();
+    if (!mesh.normals.empty() && mesh.normals.size() != vertices)
+        throw Error("mesh", std::to_string(mesh.normals.size()) + " normals for " +
+                                std::to_string(vertices) + " vertices");
+    if (!mesh.triangleMaterials.empty() && mesh.triangleMaterials.size() != triangles)
+        throw Error("mesh", std::to_string(mesh.triangleMaterials.size()) +
+                                " triangle materials for " + std::to_string(triangles) +
+                                " triangles");
+    for (const glm::uvec3& t : mesh.triangles)
+        if (t.x >= vertices || t.y >= vertices || t.z >= vertices)
+            throw Error("mesh", "a triangle refers to a vertex past the " +
+                                    std::to_string(vertices) + " there are");
+    for (std::uint32_t m : mesh.triangleMaterials)
+        if (m >= mesh.materials.size())
+            throw Error("mesh", "a triangle refers to material " + std::to_string(m) + " of " +
+                                    std::to_string(mesh.materials.size()));
 }
 
 }  // namespace facet

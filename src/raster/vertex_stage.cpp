@@ -6,6 +6,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include <facet/error.hpp>
+
 namespace facet::raster {
 namespace {
 
@@ -43,7 +45,9 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
     std::size_t firstVertex = 0;
     std::vector<std::uint32_t> vertexMaterial;
     for (const Instance& instance : scene.instances) {
+        if (!instance.mesh) throw Error("scene", "an instance has no mesh");
         const Mesh& mesh = *instance.mesh;
+        validateMesh(mesh);
         const glm::mat4 modelView = view * instance.model;
         const glm::mat4 mvp = projection * modelView;
         const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
@@ -53,12 +57,16 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
         const std::uint32_t firstMaterial = std::uint32_t(draw.materials.size());
         if (instance.material) {
             draw.materials.push_back(shade::makeSurfaceMaterial(*instance.material, draw.lighting));
+        } else if (mesh.materials.empty()) {
+            draw.materials.push_back(shade::makeSurfaceMaterial(Material{}, draw.lighting));
         } else {
             for (const Material& m : mesh.materials)
                 draw.materials.push_back(shade::makeSurfaceMaterial(m, draw.lighting));
         }
+        // No per-triangle materials: every triangle has the first (or only) one.
+        const bool oneMaterial = instance.material || mesh.triangleMaterials.empty();
         auto materialOfTriangle = [&](std::size_t t) {
-            return instance.material ? firstMaterial : firstMaterial + mesh.triangleMaterials[t];
+            return oneMaterial ? firstMaterial : firstMaterial + mesh.triangleMaterials[t];
         };
 
         for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -76,6 +84,9 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
         }
 
         const bool haveNormals = mesh.normals.size() == mesh.positions.size();
+        if (!haveNormals && options.mode != ShadeMode::flat && !mesh.triangles.empty())
+            throw Error("mesh",
+                        "has no normals for smooth shading (facet::prepareNormals computes them)");
         tbb::parallel_for(
             tbb::blocked_range<std::size_t>(0, mesh.positions.size(), kVertexGrain),
             [&](const tbb::blocked_range<std::size_t>& range) {
