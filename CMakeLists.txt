@@ -35,6 +35,8 @@ add_library(facet
   src/io/atomic_file.cpp
   src/io/declared_sizes.cpp
   src/io/import_assimp.cpp
+  src/io/load_mesh.cpp
+  src/io/ply_reader.cpp
   src/io/png_writer.cpp
   src/overlay/text.cpp
   src/raster/clip.cpp

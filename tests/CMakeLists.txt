@@ -24,6 +24,8 @@ endfunction()
 facet_test(lighting_test lighting_test.cpp)
 facet_test(raster_test raster_test.cpp)
 facet_test(geometry_test geometry_test.cpp)
+facet_test(ply_test ply_test.cpp)
+target_link_libraries(ply_test PRIVATE assimp::assimp)
 facet_test(scene_test scene_test.cpp)
 # Mesa's driver is unloaded at exit with a few allocations of its own still live, which
 # LeakSanitizer reports without a stack; leaks in facet are caught by every other test binary.

@@ -1,4 +1,4 @@
-// A look at the header of formats that announce their element counts (OFF, PLY) before Assimp
+// A look at the header of formats that announce their element counts (OFF) before Assimp
 // reads them: a file that claims more vertices or faces than its bytes can hold is truncated or
 // corrupt, and handing it on would make the importer reserve gigabytes first and fail later.
 #pragma once
@@ -10,6 +10,7 @@ namespace facet::io {
 
 // Throws facet::Error naming `path` when its header's counts cannot fit in `fileSize` bytes.
 // Formats without such a header, and headers it does not understand, pass (Assimp judges them).
+// PLY has its own reader, which checks its counts as it goes.
 void checkDeclaredSizes(const std::string& path, const std::string& extension,
                         std::uintmax_t fileSize);
 

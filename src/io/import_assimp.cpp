@@ -2,24 +2,19 @@
 // triangulated, points and lines dropped. Assimp reports what it cannot parse; the checks after
 // it catch what it lets through (no triangles, indices out of range, non-finite coordinates).
 #include <facet/error.hpp>
-#include <facet/io.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
-#include "io/declared_sizes.hpp"
+#include "io/importers.hpp"
 
-namespace facet {
+namespace facet::io {
 namespace {
-
-constexpr const char* kNoTriangles = "has no triangles (only points, lines or nothing)";
 
 glm::vec4 toVec4(const aiColor4D& c) {
     return {c.r, c.g, c.b, c.a};
@@ -49,25 +44,9 @@ Material toGlMaterial(const aiMaterial& in) {
     return m;
 }
 
-bool finite(const aiVector3D& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-
 }  // namespace
 
-Mesh loadMesh(const std::string& path, LoadReport* report) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (!fs::exists(path, ec)) throw Error(path, "no such file");
-    if (fs::is_directory(path, ec)) throw Error(path, "is a directory, not a mesh file");
-    if (!std::ifstream(path, std::ios::binary)) throw Error(path, "cannot be opened for reading");
-    const std::uintmax_t fileSize = fs::file_size(path, ec);
-    if (fileSize == 0) throw Error(path, "is empty");
-    std::string extension = fs::path(path).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
-    if (!extension.empty()) extension.erase(0, 1);
-    io::checkDeclaredSizes(path, extension, fileSize);
-
+Mesh importWithAssimp(const std::string& path, const std::string& extension, LoadReport& report) {
     Assimp::Importer importer;
     // Mixed meshes are split by primitive type; the point and line parts are skipped below.
     const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
@@ -88,13 +67,8 @@ Mesh loadMesh(const std::string& path, LoadReport* report) {
         throw Error(path, "is incomplete (Assimp could not read all of it)");
     }
 
-    LoadReport local;
-    LoadReport& out = report ? *report : local;
-    out = LoadReport{};
-    out.format = extension;
-
     Mesh mesh;
-    // Assimp names the material it invents for formats without any (PLY, STL, OFF) this way.
+    // Assimp names the material it invents for formats without any (STL, OFF) this way.
     bool anyRealMaterial = false;
     for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
         mesh.materials.push_back(toGlMaterial(*scene->mMaterials[i]));
@@ -104,7 +78,6 @@ Mesh loadMesh(const std::string& path, LoadReport* report) {
     if (!anyRealMaterial) mesh.materials.assign(1, Material{});
 
     bool allHaveNormals = true;
-    std::size_t skipped = 0;
     for (unsigned mi = 0; mi < scene->mNumMeshes; ++mi) {
         const aiMesh& am = *scene->mMeshes[mi];
         if (!(am.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
@@ -123,57 +96,22 @@ Mesh loadMesh(const std::string& path, LoadReport* report) {
         for (unsigned f = 0; f < am.mNumFaces; ++f) {
             const aiFace& face = am.mFaces[f];
             if (face.mNumIndices != 3) continue;
-            bool usable = true;
-            for (int k = 0; k < 3; ++k) {
+            for (int k = 0; k < 3; ++k)
                 if (face.mIndices[k] >= am.mNumVertices)
                     throw Error(path, "a face refers to vertex " +
                                           std::to_string(face.mIndices[k]) + " of a mesh with " +
                                           std::to_string(am.mNumVertices) + " vertices");
-                usable &= finite(am.mVertices[face.mIndices[k]]);
-            }
-            if (!usable) {
-                ++skipped;
-                continue;
-            }
             mesh.triangles.push_back(
                 {first + face.mIndices[0], first + face.mIndices[1], first + face.mIndices[2]});
             mesh.triangleMaterials.push_back(material);
         }
     }
     if (!allHaveNormals) mesh.normals.clear();
-    for (const glm::vec3& n : mesh.normals)
-        if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) {
-            out.warnings.push_back(
-                "the file's normals are not all finite; computing normals instead");
-            mesh.normals.clear();
-            break;
-        }
     // STL stores one normal per facet, repeated at its corners: those are face normals, not
     // vertex normals, and its corners are not shared. Weld them and compute real normals.
-    if (out.format == "stl") mesh.normals.clear();
-
-    out.skippedTriangles = skipped;
-    if (skipped > 0)
-        out.warnings.push_back("skipped " + std::to_string(skipped) +
-                               " triangles with NaN or infinite coordinates");
-    if (mesh.triangles.empty())
-        throw Error(path, skipped > 0 ? "has no triangle with finite coordinates" : kNoTriangles);
-    // Drop positions no triangle uses (they would only widen the bounds).
-    std::vector<std::uint32_t> remap(mesh.positions.size(), UINT32_MAX);
-    std::vector<glm::vec3> positions, normals;
-    for (glm::uvec3& t : mesh.triangles)
-        for (int k = 0; k < 3; ++k) {
-            std::uint32_t& r = remap[t[k]];
-            if (r == UINT32_MAX) {
-                r = std::uint32_t(positions.size());
-                positions.push_back(mesh.positions[t[k]]);
-                if (!mesh.normals.empty()) normals.push_back(mesh.normals[t[k]]);
-            }
-            t[k] = r;
-        }
-    mesh.positions = std::move(positions);
-    mesh.normals = std::move(normals);
+    if (extension == "stl") mesh.normals.clear();
+    (void)report;
     return mesh;
 }
 
-}  // namespace facet
+}  // namespace facet::io

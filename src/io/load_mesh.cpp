@@ -1,0 +1,107 @@
+// loadMesh: the checks every file gets, the reader for its format, and the same clean-up after
+// every reader (triangles with non-finite corners skipped, unused vertices dropped).
+#include <facet/error.hpp>
+#include <facet/io.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "io/declared_sizes.hpp"
+#include "io/importers.hpp"
+
+namespace facet {
+namespace {
+
+bool finite(const glm::vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+bool startsWithPly(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char magic[4] = {};
+    in.read(magic, 4);
+    return in && std::string_view(magic, 3) == "ply" && (magic[3] == '\n' || magic[3] == '\r');
+}
+
+// Skips triangles with a non-finite corner and vertices no triangle uses.
+void finish(const std::string& path, Mesh& mesh, LoadReport& report) {
+    std::size_t skipped = 0;
+    std::vector<glm::uvec3> triangles;
+    std::vector<std::uint32_t> materials;
+    triangles.reserve(mesh.triangles.size());
+    materials.reserve(mesh.triangles.size());
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const glm::uvec3 tri = mesh.triangles[t];
+        if (!finite(mesh.positions[tri.x]) || !finite(mesh.positions[tri.y]) ||
+            !finite(mesh.positions[tri.z])) {
+            ++skipped;
+            continue;
+        }
+        triangles.push_back(tri);
+        materials.push_back(mesh.triangleMaterials.empty() ? 0 : mesh.triangleMaterials[t]);
+    }
+    mesh.triangles = std::move(triangles);
+    mesh.triangleMaterials = std::move(materials);
+    report.skippedTriangles = skipped;
+    if (skipped > 0)
+        report.warnings.push_back("skipped " + std::to_string(skipped) +
+                                  " triangles with NaN or infinite coordinates");
+    if (mesh.triangles.empty())
+        throw Error(path,
+                    skipped > 0 ? "has no triangle with finite coordinates" : io::kNoTriangles);
+    if (!std::all_of(mesh.normals.begin(), mesh.normals.end(), finite)) {
+        report.warnings.push_back(
+            "the file's normals are not all finite; computing normals instead");
+        mesh.normals.clear();
+    }
+    // Drop positions no triangle uses (they would only widen the bounds).
+    std::vector<std::uint32_t> remap(mesh.positions.size(), UINT32_MAX);
+    std::vector<glm::vec3> positions, normals;
+    for (glm::uvec3& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) {
+            std::uint32_t& r = remap[t[k]];
+            if (r == UINT32_MAX) {
+                r = std::uint32_t(positions.size());
+                positions.push_back(mesh.positions[t[k]]);
+                if (!mesh.normals.empty()) normals.push_back(mesh.normals[t[k]]);
+            }
+            t[k] = r;
+        }
+    mesh.positions = std::move(positions);
+    mesh.normals = std::move(normals);
+}
+
+}  // namespace
+
+Mesh loadMesh(const std::string& path, LoadReport* report) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw Error(path, "no such file");
+    if (fs::is_directory(path, ec)) throw Error(path, "is a directory, not a mesh file");
+    if (!std::ifstream(path, std::ios::binary)) throw Error(path, "cannot be opened for reading");
+    const std::uintmax_t fileSize = fs::file_size(path, ec);
+    if (ec) throw Error(path, "cannot be read: " + ec.message());
+    if (fileSize == 0) throw Error(path, "is empty");
+    std::string extension = fs::path(path).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+    if (!extension.empty()) extension.erase(0, 1);
+
+    LoadReport local;
+    LoadReport& out = report ? *report : local;
+    out = LoadReport{};
+    out.format = extension;
+    Mesh mesh;
+    if (extension == "ply" || startsWithPly(path)) {
+        out.format = "ply";
+        mesh = io::readPly(path, fileSize, out);
+    } else {
+        io::checkDeclaredSizes(path, extension, fileSize);
+        mesh = io::importWithAssimp(path, extension, out);
+    }
+    finish(path, mesh, out);
+    return mesh;
+}
+
+}  // namespace facet

@@ -1,0 +1,388 @@
+// PLY (Turk's polygon file format): a text header declaring elements and their properties,
+// then the elements in ASCII or binary (either byte order). Vertices give x, y, z and, when all
+// three are there, nx, ny, nz; faces give a list of vertex indices (fan-triangulated); other
+// elements and properties are read past. Every count is checked against the bytes left, so a
+// truncated or corrupt file is refused before anything large is allocated.
+#include <facet/error.hpp>
+
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string_view>
+#include <vector>
+
+#include "io/importers.hpp"
+
+namespace facet::io {
+namespace {
+
+enum class Encoding { ascii, littleEndian, bigEndian };
+enum class Scalar { i8, u8, i16, u16, i32, u32, f32, f64 };
+
+struct Property {
+    std::string name;
+    bool isList = false;
+    Scalar countType = Scalar::u8;
+    Scalar type = Scalar::f32;
+};
+
+struct Element {
+    std::string name;
+    std::uint64_t count = 0;
+    std::vector<Property> properties;
+};
+
+std::optional<Scalar> scalarNamed(const std::string& name) {
+    static const std::pair<const char*, Scalar> names[] = {
+        {"char", Scalar::i8},    {"int8", Scalar::i8},     {"uchar", Scalar::u8},
+        {"uint8", Scalar::u8},   {"short", Scalar::i16},   {"int16", Scalar::i16},
+        {"ushort", Scalar::u16}, {"uint16", Scalar::u16},  {"int", Scalar::i32},
+        {"int32", Scalar::i32},  {"uint", Scalar::u32},    {"uint32", Scalar::u32},
+        {"float", Scalar::f32},  {"float32", Scalar::f32}, {"double", Scalar::f64},
+        {"float64", Scalar::f64}};
+    for (const auto& [n, s] : names)
+        if (name == n) return s;
+    return std::nullopt;
+}
+
+std::size_t sizeOf(Scalar s) {
+    switch (s) {
+        case Scalar::i8:
+        case Scalar::u8:
+            return 1;
+        case Scalar::i16:
+        case Scalar::u16:
+            return 2;
+        case Scalar::f64:
+            return 8;
+        default:
+            return 4;
+    }
+}
+
+bool isInteger(Scalar s) {
+    return s != Scalar::f32 && s != Scalar::f64;
+}
+
+// Reads the element data after the header, value by value.
+class Body {
+  public:
+    Body(const std::string& path, std::string_view bytes, Encoding encoding,
+         std::size_t headerLines)
+        : path_(path), bytes_(bytes), encoding_(encoding), line_(headerLines + 1) {}
+
+    std::size_t remaining() const { return bytes_.size() - at_; }
+
+    double read(Scalar type, const char* what) {
+        return encoding_ == Encoding::ascii ? readText(type, what) : readBinary(type, what);
+    }
+
+    [[noreturn]] void fail(const std::string& problem) const {
+        if (encoding_ == Encoding::ascii)
+            throw Error(path_, "line " + std::to_string(line_) + ": " + problem);
+        throw Error(path_, problem);
+    }
+
+  private:
+    double readText(Scalar type, const char* what) {
+        while (at_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[at_]))) {
+            if (bytes_[at_] == '\n') ++line_;
+            ++at_;
+        }
+        if (at_ == bytes_.size())
+            fail(std::string("the file ends in the middle of ") + what + " (truncated)");
+        const char* begin = bytes_.data() + at_;
+        const char* end = bytes_.data() + bytes_.size();
+        double value = 0;
+        std::from_chars_result r;
+        if (isInteger(type)) {
+            std::int64_t i = 0;
+            r = std::from_chars(begin, end, i);
+            value = double(i);
+        } else {
+            // Read at the declared precision, so that a float is rounded once, correctly. "nan"
+            // and "inf" are read as what they say: loadMesh skips their triangles.
+            if (type == Scalar::f32) {
+                float f = 0;
+                r = std::from_chars(begin, end, f);
+                value = f;
+            } else {
+                r = std::from_chars(begin, end, value);
+            }
+        }
+        if (r.ec != std::errc() ||
+            (r.ptr < end && !std::isspace(static_cast<unsigned char>(*r.ptr)))) {
+            const char* stop = begin;
+            while (stop < end && !std::isspace(static_cast<unsigned char>(*stop)) &&
+                   stop - begin < 32)
+                ++stop;
+            fail("'" + std::string(begin, stop) + "' is not " +
+                 (isInteger(type) ? "an integer" : "a number") + " (in " + what + ")");
+        }
+        at_ = std::size_t(r.ptr - bytes_.data());
+        return value;
+    }
+
+    double readBinary(Scalar type, const char* what) {
+        const std::size_t size = sizeOf(type);
+        if (remaining() < size)
+            fail(std::string("the file ends in the middle of ") + what + " (truncated)");
+        unsigned char raw[8];
+        std::memcpy(raw, bytes_.data() + at_, size);
+        at_ += size;
+        const bool swap =
+            (encoding_ == Encoding::bigEndian) == (std::endian::native == std::endian::little);
+        if (swap)
+            for (std::size_t i = 0; i < size / 2; ++i) std::swap(raw[i], raw[size - 1 - i]);
+        switch (type) {
+            case Scalar::i8:
+                return double(std::int8_t(raw[0]));
+            case Scalar::u8:
+                return double(raw[0]);
+            case Scalar::i16:
+                return double(load<std::int16_t>(raw));
+            case Scalar::u16:
+                return double(load<std::uint16_t>(raw));
+            case Scalar::i32:
+                return double(load<std::int32_t>(raw));
+            case Scalar::u32:
+                return double(load<std::uint32_t>(raw));
+            case Scalar::f32:
+                return double(load<float>(raw));
+            case Scalar::f64:
+                return load<double>(raw);
+        }
+        return 0;
+    }
+
+    template <class T>
+    static T load(const unsigned char* raw) {
+        T v;
+        std::memcpy(&v, raw, sizeof v);
+        return v;
+    }
+
+    const std::string& path_;
+    std::string_view bytes_;
+    Encoding encoding_;
+    std::size_t at_ = 0;
+    std::size_t line_;
+};
+
+struct Header {
+    Encoding encoding = Encoding::ascii;
+    std::vector<Element> elements;
+    std::size_t bodyOffset = 0;
+    std::size_t lines = 0;
+    std::vector<std::string> warnings;
+};
+
+Header parseHeader(const std::string& path, const std::string& bytes) {
+    Header h;
+    std::size_t at = 0;
+    bool sawFormat = false;
+    for (;;) {
+        const std::size_t newline = bytes.find('\n', at);
+        if (newline == std::string::npos)
+            throw Error(path, "the PLY header has no end_header line (truncated?)");
+        std::string line = bytes.substr(at, newline - at);
+        at = newline + 1;
+        ++h.lines;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        std::istringstream words(line);
+        std::string keyword;
+        words >> keyword;
+        auto bad = [&](const std::string& problem) {
+            throw Error(path, "line " + std::to_string(h.lines) + " of the PLY header: " + problem);
+        };
+        if (h.lines == 1) {
+            if (keyword != "ply")
+                throw Error(path, "is not a PLY file (it does not start with 'ply')");
+            continue;
+        }
+        if (keyword == "format") {
+            std::string kind, version;
+            words >> kind >> version;
+            if (kind == "ascii")
+                h.encoding = Encoding::ascii;
+            else if (kind == "binary_little_endian")
+                h.encoding = Encoding::littleEndian;
+            else if (kind == "binary_big_endian")
+                h.encoding = Encoding::bigEndian;
+            else
+                bad("unknown format '" + kind + "'");
+            sawFormat = true;
+        } else if (keyword == "comment" || keyword == "obj_info" || keyword.empty()) {
+        } else if (keyword == "element") {
+            Element e;
+            std::string count;
+            words >> e.name >> count;
+            const auto r = std::from_chars(count.data(), count.data() + count.size(), e.count);
+            if (e.name.empty() || count.empty() || r.ec != std::errc() ||
+                r.ptr != count.data() + count.size())
+                bad("expected 'element NAME COUNT'");
+            h.elements.push_back(e);
+        } else if (keyword == "property") {
+            if (h.elements.empty()) bad("a property before any element");
+            Property p;
+            std::string type;
+            words >> type;
+            if (type == "list") {
+                std::string countType, itemType;
+                words >> countType >> itemType >> p.name;
+                const auto c = scalarNamed(countType), t = scalarNamed(itemType);
+                if (!c || !t || !isInteger(*c) || p.name.empty())
+                    bad("expected 'property list COUNTTYPE TYPE NAME'");
+                p.isList = true;
+                p.countType = *c;
+                p.type = *t;
+            } else {
+                const auto t = scalarNamed(type);
+                words >> p.name;
+                if (!t || p.name.empty())
+                    bad("expected 'property TYPE NAME' with a PLY type, got '" + line + "'");
+                p.type = *t;
+            }
+            h.elements.back().properties.push_back(p);
+        } else if (keyword == "end_header") {
+            break;
+        } else {
+            // Some writers put free text in the header (Blender 2.4's "Created by …").
+            h.warnings.push_back("ignored line " + std::to_string(h.lines) +
+                                 " of the PLY header: '" + line.substr(0, 60) + "'");
+        }
+    }
+    if (!sawFormat) throw Error(path, "the PLY header has no format line");
+    h.bodyOffset = at;
+    return h;
+}
+
+// The fewest bytes one instance of the element can take: what a count is checked against.
+std::uint64_t minimumBytes(const Element& e, Encoding encoding) {
+    std::uint64_t bytes = 0;
+    for (const Property& p : e.properties)
+        bytes += encoding == Encoding::ascii ? 2 : sizeOf(p.isList ? p.countType : p.type);
+    return bytes;
+}
+
+int indexOf(const Element& e, const char* name) {
+    for (std::size_t i = 0; i < e.properties.size(); ++i)
+        if (e.properties[i].name == name && !e.properties[i].isList) return int(i);
+    return -1;
+}
+
+}  // namespace
+
+Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& report) {
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes(std::size_t(fileSize), '\0');
+    if (!in.read(bytes.data(), std::streamsize(bytes.size()))) throw Error(path, "cannot be read");
+    const Header header = parseHeader(path, bytes);
+    report.warnings.insert(report.warnings.end(), header.warnings.begin(), header.warnings.end());
+    Body body(path, std::string_view(bytes).substr(header.bodyOffset), header.encoding,
+              header.lines);
+
+    Mesh mesh;
+    mesh.materials = {Material{}};
+    bool sawVertices = false;
+    std::size_t degenerate = 0;
+    for (const Element& e : header.elements) {
+        const std::uint64_t least = minimumBytes(e, header.encoding);
+        if (least > 0 && e.count > body.remaining() / least)
+            throw Error(path, "declares " + std::to_string(e.count) + " " + e.name +
+                                  " elements, more than the " + std::to_string(body.remaining()) +
+                                  " bytes after its header can hold (truncated or corrupt)");
+        const bool isVertex = e.name == "vertex" && !sawVertices;
+        const bool isFace = e.name == "face";
+        int x = -1, y = -1, z = -1, nx = -1, ny = -1, nz = -1, indices = -1;
+        if (isVertex) {
+            sawVertices = true;
+            x = indexOf(e, "x"), y = indexOf(e, "y"), z = indexOf(e, "z");
+            nx = indexOf(e, "nx"), ny = indexOf(e, "ny"), nz = indexOf(e, "nz");
+            if (x < 0 || y < 0 || z < 0) throw Error(path, "its vertex element has no x, y and z");
+            if (nx < 0 || ny < 0 || nz < 0) nx = ny = nz = -1;
+            mesh.positions.reserve(e.count);
+            if (nx >= 0) mesh.normals.reserve(e.count);
+        }
+        if (isFace) {
+            for (std::size_t i = 0; i < e.properties.size(); ++i)
+                if (e.properties[i].isList && (e.properties[i].name == "vertex_indices" ||
+                                               e.properties[i].name == "vertex_index"))
+                    indices = int(i);
+            if (indices < 0) throw Error(path, "its face element has no vertex_indices list");
+            mesh.triangles.reserve(e.count);
+        }
+        const std::string what = e.name + " element";
+        std::vector<std::int64_t> polygon;
+        for (std::uint64_t n = 0; n < e.count; ++n) {
+            double values[6] = {0, 0, 0, 0, 0, 0};
+            for (std::size_t pi = 0; pi < e.properties.size(); ++pi) {
+                const Property& p = e.properties[pi];
+                if (!p.isList) {
+                    const double v = body.read(p.type, what.c_str());
+                    const int at = int(pi);
+                    if (at == x)
+                        values[0] = v;
+                    else if (at == y)
+                        values[1] = v;
+                    else if (at == z)
+                        values[2] = v;
+                    else if (at == nx)
+                        values[3] = v;
+                    else if (at == ny)
+                        values[4] = v;
+                    else if (at == nz)
+                        values[5] = v;
+                    continue;
+                }
+                const double count = body.read(p.countType, what.c_str());
+                const std::uint64_t itemBytes =
+                    header.encoding == Encoding::ascii ? 2 : sizeOf(p.type);
+                if (!(count >= 0 && count <= double(body.remaining() / itemBytes + 1)))
+                    body.fail(e.name + " " + std::to_string(n) + " has a list of " +
+                              std::to_string(std::int64_t(count)) +
+                              " entries, more than the file holds");
+                const bool keep = isFace && int(pi) == indices;
+                polygon.clear();
+                for (std::uint64_t k = 0; k < std::uint64_t(count); ++k) {
+                    const double v = body.read(p.type, what.c_str());
+                    if (keep) polygon.push_back(std::int64_t(v));
+                }
+                if (!keep) continue;
+                for (std::int64_t i : polygon)
+                    if (i < 0 || i > std::int64_t(UINT32_MAX))
+                        throw Error(path, "face " + std::to_string(n) + " refers to vertex " +
+                                              std::to_string(i));
+                if (polygon.size() < 3) {
+                    ++degenerate;
+                    continue;
+                }
+                for (std::size_t k = 1; k + 1 < polygon.size(); ++k)  // a fan over the polygon
+                    mesh.triangles.push_back({std::uint32_t(polygon[0]), std::uint32_t(polygon[k]),
+                                              std::uint32_t(polygon[k + 1])});
+            }
+            if (isVertex) {
+                mesh.positions.emplace_back(values[0], values[1], values[2]);
+                if (nx >= 0) mesh.normals.emplace_back(values[3], values[4], values[5]);
+            }
+        }
+    }
+    if (!sawVertices) throw Error(path, "has no vertex element");
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+            if (mesh.triangles[t][k] >= mesh.positions.size())
+                throw Error(path, "a face refers to vertex " +
+                                      std::to_string(mesh.triangles[t][k]) + " of " +
+                                      std::to_string(mesh.positions.size()));
+    if (degenerate > 0)
+        report.warnings.push_back("skipped " + std::to_string(degenerate) +
+                                  " faces with fewer than 3 corners");
+    mesh.triangleMaterials.assign(mesh.triangles.size(), 0);
+    return mesh;
+}
+
+}  // namespace facet::io
