@@ -82,20 +82,6 @@ TEST(Normals, WeldMergesRepeatedCorners) {
     EXPECT_EQ(separate.triangles.size(), 12u);
 }
 
-TEST(Normals, VerticesSharedAcrossMaterialsAreSplit) {
-    Mesh m = cube();
-    m.materials = {Material{}, Material{}};
-    for (std::size_t t = 0; t < 2; ++t) m.triangleMaterials[t] = 1;  // the −Z face
-    prepareNormals(m, {});
-    // The −Z face's 4 corners are all shared with other faces: 4 copies.
-    EXPECT_EQ(m.positions.size(), 12u);
-    for (std::size_t t = 0; t < 12; ++t)
-        for (std::size_t u = 0; u < 12; ++u)
-            if (m.triangleMaterials[t] != m.triangleMaterials[u])
-                for (int a = 0; a < 3; ++a)
-                    for (int b = 0; b < 3; ++b) EXPECT_NE(m.triangles[t][a], m.triangles[u][b]);
-}
-
 TEST(Mesh, InconsistentArraysAreRefused) {
     Mesh m = cube();
     EXPECT_NO_THROW(validateMesh(m));

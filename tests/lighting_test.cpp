@@ -128,6 +128,23 @@ TEST(Lighting, SpotConeOnADirectionalLight) {
                 kTolerance);
 }
 
+TEST(Lighting, ShininessZeroTakesZeroToTheZerothAsOne) {
+    // Seen from behind: n = (0,0,−1), L = (0, 0.6, −0.8) so n·L = 0.8 > 0, V = (0,0,1),
+    // H = normalize(0, 0.6, 0.2) so n·H = −0.316 < 0. With shininess 0 GL takes (n⊙H)^0 = 0^0
+    // as 1 (llvmpipe's fixed function gives full white), so c = 1 from the specular alone.
+    Light light;
+    light.position = {0, 0.6f, -0.8f, 0};
+    LightModel dark;
+    dark.ambient = {0, 0, 0, 1};
+    Material m;
+    m.ambient = m.diffuse = {0, 0, 0, 1};
+    m.specular = {1, 1, 1, 1};
+    m.shininess = 0;
+    EXPECT_NEAR(litColor(lightingWith(light, dark), m, {0, 0, -5}, {0, 0, -1}).r, 1.0f, kTolerance);
+    m.shininess = 1;  // any positive exponent: max(n·H, 0)^s = 0
+    EXPECT_NEAR(litColor(lightingWith(light, dark), m, {0, 0, -5}, {0, 0, -1}).r, 0.0f, kTolerance);
+}
+
 TEST(Lighting, LightBehindKeepsOnlyAmbient) {
     // n·L < 0: no diffuse and no specular (f = 0), but the light's ambient stays:
     // c = 0.2·0.2 + 0.2·0.5 = 0.14, even with a white specular material.

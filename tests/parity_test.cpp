@@ -118,6 +118,25 @@ Scene sphereDirectionalSpots() {
     return s;
 }
 
+Scene backOfAPlaneShininessZero() {
+    // A square seen from behind, lit from behind it, with shininess 0: n·L > 0 but n·H < 0,
+    // where GL takes (n⊙H)^0 as 1. Half of it is a second material with shininess 5 (dark).
+    auto mesh = std::make_shared<Mesh>();
+    mesh->positions = {{-1, -1, 0}, {-1, 1, 0}, {1, -1, 0}, {1, 1, 0}};
+    mesh->normals.assign(4, {0, 0, -1});
+    mesh->triangles = {{0, 1, 2}, {2, 1, 3}};  // clockwise from the camera: facing away
+    mesh->triangleMaterials = {0, 1};
+    Material glossless;
+    glossless.specular = {0.9f, 0.8f, 0.7f, 1};
+    glossless.shininess = 0;
+    Material glossy = glossless;
+    glossy.shininess = 5;
+    mesh->materials = {glossless, glossy};
+    Scene s = framedScene(mesh, std::nullopt, 0, 0);
+    s.lights = {directional({0, 0.6f, -0.8f})};
+    return s;
+}
+
 Scene stlCopperOrtho() {
     // Binary STL: corners welded, normals computed; orthographic camera.
     Scene s = framedScene(loadPrepared(models("STL/Spider_binary.stl")), findMaterial("copper"), 60,
@@ -238,6 +257,9 @@ const ParityCase kCases[] = {
     {"sphere_chrome_phong", sphereChromeHeadlight, ShadeMode::phong},
     {"sphere_directional_spots_gouraud", sphereDirectionalSpots, ShadeMode::gouraud},
     {"sphere_directional_spots_phong", sphereDirectionalSpots, ShadeMode::phong},
+    {"back_of_plane_shininess_0_flat", backOfAPlaneShininessZero, ShadeMode::flat},
+    {"back_of_plane_shininess_0_gouraud", backOfAPlaneShininessZero, ShadeMode::gouraud},
+    {"back_of_plane_shininess_0_phong", backOfAPlaneShininessZero, ShadeMode::phong},
     {"stl_copper_ortho_flat", stlCopperOrtho, ShadeMode::flat},
     {"stl_copper_ortho_gouraud", stlCopperOrtho, ShadeMode::gouraud},
     {"stl_copper_ortho_phong_cull", stlCopperOrtho, ShadeMode::phong, true},

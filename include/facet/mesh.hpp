@@ -41,8 +41,7 @@ void validateMesh(const Mesh& mesh);
 // `smoothAngleDeg` is given), positions that repeat are welded first, then each vertex gets the
 // normalized sum of the area-weighted normals of the faces around it — but only across edges
 // whose dihedral angle is at most `smoothAngleDeg`: vertices on sharper edges are split so that
-// each side keeps its own normal. 180 smooths everything. Last, a vertex shared by triangles of
-// different materials is copied, so that every vertex has one material to be lit with.
+// each side keeps its own normal. 180 smooths everything.
 struct NormalOptions {
     bool recompute = false;  // ignore normals from the file
     float smoothAngleDeg = 180.0f;

@@ -104,33 +104,6 @@ void smoothWithinAngle(Mesh& mesh, float smoothAngleDeg) {
     mesh.triangles = std::move(triangles);
 }
 
-// Gives every vertex a single material: a vertex shared by triangles of different materials is
-// copied, so lighting at the vertex (gouraud) knows which material to use.
-void splitVerticesByMaterial(Mesh& mesh) {
-    if (mesh.materials.size() < 2) return;
-    constexpr std::uint32_t kUnused = UINT32_MAX;
-    std::vector<std::uint32_t> materialOf(mesh.positions.size(), kUnused);
-    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> copies(mesh.positions.size());
-    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-        const std::uint32_t material = mesh.triangleMaterials[f];
-        for (int k = 0; k < 3; ++k) {
-            std::uint32_t& v = mesh.triangles[f][k];
-            if (materialOf[v] == kUnused) materialOf[v] = material;
-            if (materialOf[v] == material) continue;
-            auto& list = copies[v];
-            auto it = std::find_if(list.begin(), list.end(),
-                                   [&](auto& c) { return c.first == material; });
-            if (it == list.end()) {
-                list.emplace_back(material, std::uint32_t(mesh.positions.size()));
-                mesh.positions.push_back(mesh.positions[v]);
-                if (!mesh.normals.empty()) mesh.normals.push_back(mesh.normals[v]);
-                it = list.end() - 1;
-            }
-            v = it->second;
-        }
-    }
-}
-
 }  // namespace
 
 glm::vec3 faceNormal(const Mesh& mesh, std::size_t triangle) {
@@ -146,7 +119,6 @@ void prepareNormals(Mesh& mesh, const NormalOptions& options) {
         else
             smoothWithinAngle(mesh, std::max(options.smoothAngleDeg, 0.0f));
     }
-    splitVerticesByMaterial(mesh);
 }
 
 }  // namespace facet

@@ -16,7 +16,8 @@
 namespace facet::raster {
 
 struct DrawData {
-    // One entry per vertex of every instance, instances one after another.
+    // One entry per vertex of every instance, instances one after another (for gouraud, with
+    // a copy of each vertex for every further material that uses it).
     std::vector<glm::vec4> clip;         // clip-space position
     std::vector<glm::vec3> eyePosition;  // eye-space position
     std::vector<glm::vec3> eyeNormal;    // unit eye-space normal

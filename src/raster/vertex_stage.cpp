@@ -1,5 +1,9 @@
 #include "raster/vertex_stage.hpp"
 
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
 #include <tbb/parallel_for.h>
 
 #include <glm/geometric.hpp>
@@ -18,6 +22,61 @@ glm::vec3 normalizedOrZero(glm::vec3 v) {
     return len > 0.0f ? v / len : glm::vec3(0.0f);
 }
 
+// One instance's share of the frame's vertex arrays. Gouraud lights a vertex with one
+// material, so a vertex used by triangles of several materials gets a copy for each further
+// material (`copies`: the mesh vertex each copy repeats, and its material).
+struct InstanceVertices {
+    std::size_t first = 0;                // where its vertices start in the frame's arrays
+    std::vector<std::uint32_t> material;  // per mesh vertex (gouraud only)
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> copies;
+    std::size_t count(const Mesh& mesh) const { return mesh.positions.size() + copies.size(); }
+};
+
+// Appends the instance's materials and triangles to the frame; for gouraud, decides which
+// material each vertex is lit with.
+InstanceVertices assemble(const Instance& instance, std::size_t firstVertex, bool mirrored,
+                          bool gouraud, DrawData& draw) {
+    const Mesh& mesh = *instance.mesh;
+    const std::uint32_t firstMaterial = std::uint32_t(draw.materials.size());
+    if (instance.material) {
+        draw.materials.push_back(shade::makeSurfaceMaterial(*instance.material, draw.lighting));
+    } else if (mesh.materials.empty()) {
+        draw.materials.push_back(shade::makeSurfaceMaterial(Material{}, draw.lighting));
+    } else {
+        for (const Material& m : mesh.materials)
+            draw.materials.push_back(shade::makeSurfaceMaterial(m, draw.lighting));
+    }
+    // No per-triangle materials: every triangle has the first (or only) one.
+    const bool oneMaterial = instance.material || mesh.triangleMaterials.empty();
+
+    InstanceVertices v;
+    v.first = firstVertex;
+    constexpr std::uint32_t kUnset = UINT32_MAX;
+    if (gouraud) v.material.assign(mesh.positions.size(), kUnset);
+    std::unordered_map<std::uint64_t, std::uint32_t> copyOf;  // (vertex, material) → copy
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const std::uint32_t material =
+            oneMaterial ? firstMaterial : firstMaterial + mesh.triangleMaterials[t];
+        glm::uvec3 tri = mesh.triangles[t];
+        for (int k = 0; gouraud && k < 3; ++k) {
+            std::uint32_t& owner = v.material[tri[k]];
+            if (owner == kUnset) owner = material;
+            if (owner == material) continue;
+            const std::uint64_t key = std::uint64_t(tri[k]) << 32 | material;
+            auto [it, added] =
+                copyOf.try_emplace(key, std::uint32_t(mesh.positions.size() + v.copies.size()));
+            if (added) v.copies.emplace_back(tri[k], material);
+            tri[k] = it->second;
+        }
+        draw.triangles.push_back(tri + glm::uvec3(std::uint32_t(firstVertex)));
+        draw.materialOf.push_back(material);
+        draw.mirrored.push_back(mirrored ? 1 : 0);
+    }
+    for (std::uint32_t& m : v.material)
+        if (m == kUnset) m = firstMaterial;  // a vertex no triangle uses
+    return v;
+}
+
 }  // namespace
 
 void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& draw) {
@@ -34,73 +93,53 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
     draw.materialOf.clear();
     draw.mirrored.clear();
 
+    // Assembly first, so that the vertex arrays can be sized once.
+    std::vector<InstanceVertices> instances;
     std::size_t vertexCount = 0;
-    for (const Instance& instance : scene.instances) vertexCount += instance.mesh->positions.size();
+    for (const Instance& instance : scene.instances) {
+        if (!instance.mesh) throw Error("scene", "an instance has no mesh");
+        const Mesh& mesh = *instance.mesh;
+        validateMesh(mesh);
+        if (mesh.normals.size() != mesh.positions.size() && options.mode != ShadeMode::flat &&
+            !mesh.triangles.empty())
+            throw Error("mesh",
+                        "has no normals for smooth shading (facet::prepareNormals computes them)");
+        const bool mirrored = glm::determinant(glm::mat3(view * instance.model)) < 0.0f;
+        instances.push_back(assemble(instance, vertexCount, mirrored, gouraud, draw));
+        vertexCount += instances.back().count(mesh);
+    }
     draw.clip.resize(vertexCount);
     draw.eyePosition.resize(vertexCount);
     draw.eyeNormal.resize(vertexCount);
     draw.frontColor.resize(gouraud ? vertexCount : 0);
     draw.backColor.resize(gouraud && draw.twoSided ? vertexCount : 0);
 
-    std::size_t firstVertex = 0;
-    std::vector<std::uint32_t> vertexMaterial;
-    for (const Instance& instance : scene.instances) {
-        if (!instance.mesh) throw Error("scene", "an instance has no mesh");
+    for (std::size_t n = 0; n < scene.instances.size(); ++n) {
+        const Instance& instance = scene.instances[n];
+        const InstanceVertices& iv = instances[n];
         const Mesh& mesh = *instance.mesh;
-        validateMesh(mesh);
         const glm::mat4 modelView = view * instance.model;
         const glm::mat4 mvp = projection * modelView;
         const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
-        const std::uint8_t mirrored = glm::determinant(glm::mat3(modelView)) < 0.0f ? 1 : 0;
-
-        // This instance's materials, appended to the frame's list.
-        const std::uint32_t firstMaterial = std::uint32_t(draw.materials.size());
-        if (instance.material) {
-            draw.materials.push_back(shade::makeSurfaceMaterial(*instance.material, draw.lighting));
-        } else if (mesh.materials.empty()) {
-            draw.materials.push_back(shade::makeSurfaceMaterial(Material{}, draw.lighting));
-        } else {
-            for (const Material& m : mesh.materials)
-                draw.materials.push_back(shade::makeSurfaceMaterial(m, draw.lighting));
-        }
-        // No per-triangle materials: every triangle has the first (or only) one.
-        const bool oneMaterial = instance.material || mesh.triangleMaterials.empty();
-        auto materialOfTriangle = [&](std::size_t t) {
-            return oneMaterial ? firstMaterial : firstMaterial + mesh.triangleMaterials[t];
-        };
-
-        for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-            draw.triangles.push_back(mesh.triangles[t] + glm::uvec3(std::uint32_t(firstVertex)));
-            draw.materialOf.push_back(materialOfTriangle(t));
-            draw.mirrored.push_back(mirrored);
-        }
-        // A vertex takes the material of the triangles that use it (prepareNormals splits
-        // vertices shared across materials, so there is one).
-        if (gouraud) {
-            vertexMaterial.assign(mesh.positions.size(), firstMaterial);
-            for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-                for (int k = 0; k < 3; ++k)
-                    vertexMaterial[mesh.triangles[t][k]] = materialOfTriangle(t);
-        }
-
         const bool haveNormals = mesh.normals.size() == mesh.positions.size();
-        if (!haveNormals && options.mode != ShadeMode::flat && !mesh.triangles.empty())
-            throw Error("mesh",
-                        "has no normals for smooth shading (facet::prepareNormals computes them)");
+        const std::size_t meshVertices = mesh.positions.size();
         tbb::parallel_for(
-            tbb::blocked_range<std::size_t>(0, mesh.positions.size(), kVertexGrain),
+            tbb::blocked_range<std::size_t>(0, iv.count(mesh), kVertexGrain),
             [&](const tbb::blocked_range<std::size_t>& range) {
                 for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                    const std::size_t out = firstVertex + i;
-                    const glm::vec4 p(mesh.positions[i], 1.0f);
+                    const bool copy = i >= meshVertices;
+                    const std::size_t source = copy ? iv.copies[i - meshVertices].first : i;
+                    const std::size_t out = iv.first + i;
+                    const glm::vec4 p(mesh.positions[source], 1.0f);
                     draw.clip[out] = mvp * p;
                     const glm::vec4 eye = modelView * p;
                     draw.eyePosition[out] = glm::vec3(eye) / eye.w;
-                    draw.eyeNormal[out] = haveNormals
-                                              ? normalizedOrZero(normalMatrix * mesh.normals[i])
-                                              : glm::vec3(0);
+                    draw.eyeNormal[out] =
+                        haveNormals ? normalizedOrZero(normalMatrix * mesh.normals[source])
+                                    : glm::vec3(0);
                     if (!gouraud) continue;
-                    const shade::SurfaceMaterial& m = draw.materials[vertexMaterial[i]];
+                    const shade::SurfaceMaterial& m =
+                        draw.materials[copy ? iv.copies[i - meshVertices].second : iv.material[i]];
                     draw.frontColor[out] = shade::evaluateLighting(
                         draw.lighting, m, draw.eyePosition[out], draw.eyeNormal[out]);
                     if (draw.twoSided)
@@ -108,7 +147,6 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
                             draw.lighting, m, draw.eyePosition[out], -draw.eyeNormal[out]);
                 }
             });
-        firstVertex += mesh.positions.size();
     }
 }
 

@@ -6,10 +6,12 @@
 //
 // with ⊙ the dot product clamped at 0, L_i the unit vector to light i, f_i = 1 when n·L_i > 0,
 // H_i = normalize(L_i + V), V = (0,0,1) for the infinite viewer or the unit vector to the eye for
-// the local one, and the result clamped to [0,1]. With SpecularModel::phong the highlight is the
+// the local one, and the result clamped to [0,1]; 0^0 is 1, as in GL (shininess 0 gives the
+// whole specular color wherever n·L > 0). With SpecularModel::phong the highlight is the
 // lecture's (V⊙R)^s with R = 2(n·L)n − L instead.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -88,8 +90,8 @@ inline glm::vec4 evaluateLighting(const Lighting& lighting, const SurfaceMateria
             } else {
                 highlight = glm::dot(toEye, 2.0f * nDotL * n - toLight);  // V·R
             }
-            if (highlight > 0.0f)
-                term += std::pow(highlight, m.shininess) * m.specular * light.specular;
+            // (n⊙H)^s with 0^0 = 1: shininess 0 lights the whole lit side, as GL does.
+            term += std::pow(std::max(highlight, 0.0f), m.shininess) * m.specular * light.specular;
         }
         c += attenuation * term;
     }

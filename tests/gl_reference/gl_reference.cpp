@@ -62,10 +62,11 @@ void main() {
         float nl = dot(n, l);
         if (nl > 0.0) {
             term += nl * gl_FrontMaterial.diffuse.rgb * gl_LightSource[i].diffuse.rgb;
-            float s = phongSpecular ? dot(v, 2.0 * nl * n - l) : dot(n, normalize(l + v));
-            if (s > 0.0)
-                term += pow(s, gl_FrontMaterial.shininess) * gl_FrontMaterial.specular.rgb *
-                        gl_LightSource[i].specular.rgb;
+            float s = max(phongSpecular ? dot(v, 2.0 * nl * n - l) : dot(n, normalize(l + v)), 0.0);
+            // GLSL leaves pow(0, 0) undefined; fixed-function GL takes it as 1.
+            float highlight = gl_FrontMaterial.shininess == 0.0 ? 1.0
+                              : (s > 0.0 ? pow(s, gl_FrontMaterial.shininess) : 0.0);
+            term += highlight * gl_FrontMaterial.specular.rgb * gl_LightSource[i].specular.rgb;
         }
         c += att * term;
     }
