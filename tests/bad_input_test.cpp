@@ -179,7 +179,8 @@ TEST_F(BadInput, UsageErrors) {
     expectRenderFails(model, "unobtainium", 2, "--material unobtainium");
     expectRenderFails(model, "--eye", 2, "--eye 1,2");
     expectRenderFails(model, "--light-diffuse", 2, "--light-diffuse 1,0,0");
-    expectRenderFails(model, "--kd", 2, "--kd 2,0,0");
+    expectRenderFails(model, "--kd", 2, "--kd 1,0");
+    expectRenderFails(model, "--background", 2, "--background 2,0,0");
     expectRenderFails(model, "--threads", 2, "--threads 0");
     const Outcome o = run("render");
     EXPECT_EQ(o.exitCode, 2);

@@ -81,10 +81,11 @@ Scene bunnyGold() {
 }
 
 Scene wusonBrassLocal() {
-    // Wuson (OBJ with its own normals), a point light with attenuation, the local viewer.
+    // Wuson (OBJ with its own normals), a bright point light with attenuation, the local viewer.
     Scene s = framedScene(loadPrepared(models("OBJ/WusonOBJ.obj")), findMaterial("brass"), -40, 10);
     const glm::vec3 c = s.bounds().center();
     s.lights = {point(c + glm::vec3(2, 2, 3), {0.6f, 0.1f, 0.02f})};
+    s.lights[0].diffuse = {2.5f, 2.2f, 2.0f, 1};  // brighter than 1, which GL does not clamp
     s.lightModel.localViewer = true;
     return s;
 }

@@ -210,7 +210,6 @@ std::vector<Light> makeLights(const CLI::App& app, const LightingFlags& f) {
             light.spotExponent = s.size() > 4 ? s[4] : 0.0f;
         } else {
             const glm::vec4 c = colorOf(parseNumbers(text, 3, 4, name));
-            checkUnit(c, name);
             (name == "--light-ambient"   ? light.ambient
              : name == "--light-diffuse" ? light.diffuse
                                          : light.specular) = c;
@@ -230,7 +229,6 @@ LightModel makeLightModel(const LightingFlags& f) {
     LightModel model;
     if (!f.ambient.empty()) {
         model.ambient = colorOf(parseNumbers(f.ambient, 3, 4, "--ambient"));
-        checkUnit(model.ambient, "--ambient");
     }
     model.localViewer = f.localViewer;
     model.twoSided = f.twoSided;
@@ -253,7 +251,6 @@ std::optional<Material> makeMaterial(const MaterialFlags& f, std::vector<Materia
         for (int i = 0; i < 4; ++i) {
             if (colors[i].first->empty()) continue;
             *colors[i].second = colorOf(parseNumbers(*colors[i].first, 3, 4, names[i]));
-            checkUnit(*colors[i].second, names[i]);
         }
         if (f.shininess) m.shininess = *f.shininess;
     };
