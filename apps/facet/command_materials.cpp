@@ -51,7 +51,9 @@ int runMaterials(const CLI::App& command, MaterialsFlags& f) {
     ChartOptions options;
     options.render = makeRenderOptions(f.image);
     options.labels = !f.quiz;
-    if (!f.lighting.light.empty()) options.lights = makeLights(command, f.lighting);
+    std::vector<std::string> advice;
+    if (!f.lighting.light.empty()) options.lights = makeLights(command, f.lighting, advice);
+    for (const std::string& w : advice) std::cerr << "facet: warning: " << w << "\n";
     options.lightModel = makeLightModel(f.lighting);
     const Frame frame = renderMaterialsChart(options);
     writeFileAtomically(f.output, encodePng(frame, options.render.background.a < 1.0f));

@@ -60,7 +60,10 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     Scene scene;
     Instance instance;
     instance.material = makeMaterial(f.material, mesh.materials);
-    scene.lights = makeLights(command, f.lighting);
+    std::vector<std::string> advice;
+    scene.lights = makeLights(command, f.lighting, advice);
+    if (!f.quiet)
+        for (const std::string& w : advice) std::cerr << "facet: warning: " << w << "\n";
     scene.lightModel = makeLightModel(f.lighting);
     scene.camera = makeCamera(f.camera, computeBounds(mesh), aspect);
     instance.mesh = std::make_shared<const Mesh>(std::move(mesh));

@@ -1,7 +1,6 @@
 #include "scene_flags.hpp"
 
 #include <cmath>
-#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -161,7 +160,8 @@ RenderOptions makeRenderOptions(const ImageFlags& f) {
     return o;
 }
 
-std::vector<Light> makeLights(const CLI::App& app, const LightingFlags& f) {
+std::vector<Light> makeLights(const CLI::App& app, const LightingFlags& f,
+                              std::vector<std::string>& warnings) {
     std::vector<Light> lights;
     std::map<std::string, std::size_t> used;  // how many values of each flag are consumed
     for (const CLI::Option* option : app.parse_order()) {
@@ -218,9 +218,10 @@ std::vector<Light> makeLights(const CLI::App& app, const LightingFlags& f) {
     for (std::size_t i = 1; i < lights.size(); ++i) {
         const Light& l = lights[i];
         if (glm::vec3(l.ambient + l.diffuse + l.specular) == glm::vec3(0.0f))
-            std::cerr << "facet: warning: light " << i + 1
-                      << " has no color (OpenGL's default for lights after the first); give it "
-                         "--light-diffuse and --light-specular\n";
+            warnings.push_back(
+                "light " + std::to_string(i + 1) +
+                " has no color (OpenGL's default for lights after the first); give it "
+                "--light-diffuse and --light-specular");
     }
     return lights;
 }

@@ -56,8 +56,9 @@ void addCameraFlags(CLI::App& app, CameraFlags& flags);
 
 RenderOptions makeRenderOptions(const ImageFlags& flags);
 // The lights in the order given, each --light-* flag applied to the --light before it. Needs the
-// parsed app for that order.
-std::vector<Light> makeLights(const CLI::App& app, const LightingFlags& flags);
+// parsed app for that order. Advice for the user (a light left without color) goes to `warnings`.
+std::vector<Light> makeLights(const CLI::App& app, const LightingFlags& flags,
+                              std::vector<std::string>& warnings);
 LightModel makeLightModel(const LightingFlags& flags);
 // The material every instance gets, if the flags ask for one: --material, then the overrides.
 // With overrides but no --material, `fileMaterials` are overridden in place instead.
