@@ -67,6 +67,14 @@ target_compile_options(facet_cli PRIVATE -Wall -Wextra)
 target_compile_definitions(facet_cli PRIVATE FACET_VERSION="${PROJECT_VERSION}")
 target_link_libraries(facet_cli PRIVATE facet CLI11::CLI11 nlohmann_json::nlohmann_json)
 
+# The README's library example, compiled so that it stays true.
+add_executable(render_sphere_example examples/render_sphere.cpp)
+target_link_libraries(render_sphere_example PRIVATE facet)
+
+include(GNUInstallDirs)
+install(TARGETS facet_cli facet)
+install(DIRECTORY include/facet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
 if(FACET_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -47,7 +47,7 @@ Scene sceneOf(std::shared_ptr<const Mesh> mesh, const char* material, float aspe
     Scene s;
     s.instances.push_back(
         {std::move(mesh), glm::mat4(1.0f), material ? findMaterial(material) : std::nullopt});
-    frameBounds(s.camera, s.bounds(), orbitDirection(30, 20), aspect);
+    frameSphere(s.camera, s.boundingSphere(), orbitDirection(30, 20), aspect);
     Light light;
     light.position = {1, 2, 3, 0};
     s.lights = {light};

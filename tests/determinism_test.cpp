@@ -17,7 +17,7 @@ TEST(Determinism, OneTwoAndSevenThreadsGiveIdenticalBytes) {
     Scene scene;
     scene.instances.push_back(
         {std::make_shared<const Mesh>(std::move(mesh)), glm::mat4(1.0f), std::nullopt});
-    frameBounds(scene.camera, scene.bounds(), orbitDirection(35, 25), 4.0f / 3.0f);
+    frameSphere(scene.camera, scene.boundingSphere(), orbitDirection(35, 25), 4.0f / 3.0f);
     Light light;
     light.position = {1, 2, 3, 0};
     scene.lights = {light};

@@ -57,7 +57,7 @@ Scene framedScene(std::shared_ptr<const Mesh> mesh, std::optional<Material> mate
     instance.material = std::move(material);
     scene.instances.push_back(instance);
     scene.camera.projection = projection;
-    frameBounds(scene.camera, scene.bounds(), orbitDirection(azimuth, elevation),
+    frameSphere(scene.camera, scene.boundingSphere(), orbitDirection(azimuth, elevation),
                 float(kWidth) / kHeight);
     return scene;
 }

@@ -51,6 +51,16 @@ DrawData drawDataFor(const std::vector<glm::vec4>& clip, const std::vector<glm::
     d.options.height = height;
     d.options.cullBackFaces = cull;
     d.options.mode = ShadeMode::gouraud;
+    // What the vertex stage does for each vertex: classify it, project it if nothing cuts it.
+    d.guardX = 1.0f + 2.0f * raster::kGuardBand / float(width);
+    d.guardY = 1.0f + 2.0f * raster::kGuardBand / float(height);
+    d.outcode.resize(clip.size());
+    d.window.resize(clip.size());
+    for (std::size_t i = 0; i < clip.size(); ++i) {
+        d.outcode[i] = raster::outcodeOf(clip[i], d.guardX, d.guardY);
+        if (!(d.outcode[i] & raster::kClipPlanes) && !raster::toWindow(clip[i], width, height, d.window[i]))
+            d.outcode[i] |= raster::kNoProjection;
+    }
     return d;
 }
 

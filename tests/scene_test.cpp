@@ -52,21 +52,29 @@ TEST(MaterialLibrary, FindsNamesHoweverWritten) {
 TEST(Camera, FramingFitsTheBoundingSphere) {
     // After framing, the bounding sphere's silhouette lies inside the view: the angle from the
     // view axis to the sphere's tangent, asin(r/d), is at most half of each field of view.
-    Bounds b;
-    b.min = {-1, -2, -0.5f};
-    b.max = {3, 1, 0.5f};
+    BoundingSphere b;
+    b.center = {1, -0.5f, 0};
+    b.radius = 2.5f;
     for (float aspect : {0.5f, 1.0f, 2.0f}) {
         Camera camera;
         camera.fovY = 40.0f;
-        frameBounds(camera, b, orbitDirection(30, 20), aspect);
-        const float d = glm::length(camera.eye - b.center());
-        const float tangent = std::asin(b.radius() / d);
+        frameSphere(camera, b, orbitDirection(30, 20), aspect);
+        const float d = glm::length(camera.eye - b.center);
+        const float tangent = std::asin(b.radius / d);
         const float halfY = glm::radians(20.0f), halfX = std::atan(std::tan(halfY) * aspect);
         EXPECT_LE(tangent, std::min(halfX, halfY) + 1e-5f);
         EXPECT_GE(tangent, 0.9f * std::min(halfX, halfY));  // and is not lost in the middle
-        EXPECT_LE(camera.near, d - b.radius());
-        EXPECT_GE(camera.far, d + b.radius());
+        EXPECT_LE(camera.near, d - b.radius);
+        EXPECT_GE(camera.far, d + b.radius);
     }
+}
+
+TEST(Camera, BoundingSphereOfASphereIsTheSphere) {
+    // A subdivided icosahedron's vertices lie on the unit sphere: center 0, radius 1 (the box's
+    // half-diagonal would be √3).
+    const BoundingSphere s = computeBoundingSphere(makeSphere(3));
+    EXPECT_NEAR(glm::length(s.center), 0.0f, 1e-6f);
+    EXPECT_NEAR(s.radius, 1.0f, 1e-6f);
 }
 
 TEST(Camera, OrbitDirection) {

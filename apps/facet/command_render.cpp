@@ -65,9 +65,9 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     if (!f.quiet)
         for (const std::string& w : advice) std::cerr << "facet: warning: " << w << "\n";
     scene.lightModel = makeLightModel(f.lighting);
-    scene.camera = makeCamera(f.camera, computeBounds(mesh), aspect);
     instance.mesh = std::make_shared<const Mesh>(std::move(mesh));
     scene.instances.push_back(instance);
+    scene.camera = makeCamera(f.camera, scene, aspect);
     const double prepareMs = millisecondsSince(start);
 
     Renderer renderer;

@@ -263,7 +263,7 @@ std::optional<Material> makeMaterial(const MaterialFlags& f, std::vector<Materia
     return chosen;
 }
 
-Camera makeCamera(const CameraFlags& f, const Bounds& bounds, float aspect) {
+Camera makeCamera(const CameraFlags& f, const Scene& scene, float aspect) {
     Camera camera;
     camera.projection = f.ortho ? Projection::orthographic : Projection::perspective;
     camera.fovY = f.fov;
@@ -275,8 +275,8 @@ Camera makeCamera(const CameraFlags& f, const Bounds& bounds, float aspect) {
     if (glm::length(front) < 1e-3f)
         front = glm::vec3(0, -1, 0) - camera.up * glm::dot(glm::vec3(0, -1, 0), camera.up);
     front = glm::normalize(front);
-    glm::vec3 target =
-        f.target.empty() ? bounds.center() : vec3Of(parseNumbers(f.target, 3, 3, "--target"));
+    glm::vec3 target = f.target.empty() ? scene.bounds().center()
+                                        : vec3Of(parseNumbers(f.target, 3, 3, "--target"));
     glm::vec3 offset = front;
     float distance = 0.0f;
     if (!f.eye.empty()) {
@@ -298,23 +298,17 @@ Camera makeCamera(const CameraFlags& f, const Bounds& bounds, float aspect) {
     }
     if (glm::length(glm::cross(camera.up, offset)) < 1e-6f)
         throw UsageError("--up", "is parallel to the direction of view");
+    // The sphere around the target that holds the model: framed whole, or hugged by near and far.
+    const BoundingSphere sphere = scene.boundingSphere(target);
     if (f.eye.empty()) {
-        Bounds framed = bounds;
-        if (!f.target.empty()) {  // keep the given target at the center of the frame
-            const glm::vec3 reach =
-                glm::max(glm::abs(bounds.max - target), glm::abs(bounds.min - target));
-            framed.min = target - reach;
-            framed.max = target + reach;
-        }
-        frameBounds(camera, framed, offset, aspect);
+        frameSphere(camera, sphere, offset, aspect);
     } else {
         camera.target = target;
         camera.eye = target + offset * distance;
-        const float radius = std::max(bounds.radius(), 1e-6f);
-        const float toCenter = glm::length(bounds.center() - camera.eye);
-        camera.near = std::max(toCenter - radius * 1.05f, (toCenter + radius) * 1e-4f);
-        camera.far = toCenter + radius * 1.05f;
-        camera.orthoHeight = 2.1f * radius * std::max(1.0f, 1.0f / aspect);
+        const float radius = std::max(sphere.radius, 1e-6f) * 1.05f;
+        camera.near = std::max(distance - radius, (distance + radius) * 1e-4f);
+        camera.far = distance + radius;
+        camera.orthoHeight = 2.0f * radius * std::max(1.0f, 1.0f / aspect);
     }
     if (f.near) camera.near = *f.near;
     if (f.far) camera.far = *f.far;

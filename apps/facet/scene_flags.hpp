@@ -64,7 +64,8 @@ LightModel makeLightModel(const LightingFlags& flags);
 // With overrides but no --material, `fileMaterials` are overridden in place instead.
 std::optional<Material> makeMaterial(const MaterialFlags& flags,
                                      std::vector<Material>& fileMaterials);
-Camera makeCamera(const CameraFlags& flags, const Bounds& bounds, float aspect);
+// The camera for the scene's instances: given by the flags, or framed automatically.
+Camera makeCamera(const CameraFlags& flags, const Scene& scene, float aspect);
 
 // "X,Y,Z" and the like: between minCount and maxCount finite numbers, or a UsageError naming
 // the flag.

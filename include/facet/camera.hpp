@@ -6,7 +6,7 @@
 
 namespace facet {
 
-struct Bounds;
+struct BoundingSphere;
 
 enum class Projection { perspective, orthographic };
 
@@ -29,9 +29,9 @@ struct Camera {
 // horizon, both in degrees.
 glm::vec3 orbitDirection(float azimuthDeg, float elevationDeg);
 
-// Frames the bounds: aims at their center and backs off along `direction` until the bounding
-// sphere fits the narrower of the two fields of view (with a 5% margin); near and far hug the
-// sphere. For orthographic cameras the view height is set to fit the sphere the same way.
-void frameBounds(Camera& camera, const Bounds& bounds, glm::vec3 direction, float aspect);
+// Frames a bounding sphere: aims at its center and backs off along `direction` until the
+// sphere (enlarged by 5%) fits the narrower of the two fields of view; near and far hug it. For
+// orthographic cameras the view height is set to fit the sphere the same way.
+void frameSphere(Camera& camera, const BoundingSphere& sphere, glm::vec3 direction, float aspect);
 
 }  // namespace facet

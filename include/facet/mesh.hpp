@@ -19,6 +19,13 @@ struct Bounds {
     float radius() const;  // half the diagonal: the radius of a sphere holding the box
 };
 
+// A sphere holding every vertex: centered on the bounding box, reaching the farthest vertex
+// (for a sphere mesh, the sphere itself; the box's half-diagonal would be √3 times too big).
+struct BoundingSphere {
+    glm::vec3 center{0.0f};
+    float radius = 0.0f;
+};
+
 struct Mesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;                // one per position, or empty until computed
@@ -31,6 +38,7 @@ struct Mesh {
 };
 
 Bounds computeBounds(const Mesh& mesh);
+BoundingSphere computeBoundingSphere(const Mesh& mesh);
 
 // Throws facet::Error when the mesh's arrays disagree: an index past the vertices, a material
 // index past the materials, a count of normals or triangle materials that is neither zero nor

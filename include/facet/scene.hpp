@@ -26,6 +26,8 @@ struct Scene {
     Camera camera;
 
     Bounds bounds() const;  // of every instance, in world space
+    // Around `center` (default: the center of the bounds), reaching the farthest vertex.
+    BoundingSphere boundingSphere(std::optional<glm::vec3> center = std::nullopt) const;
 };
 
 }  // namespace facet

@@ -1,6 +1,7 @@
 #include <facet/error.hpp>
 #include <facet/mesh.hpp>
 
+#include <algorithm>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -20,6 +21,14 @@ Bounds computeBounds(const Mesh& mesh) {
         b.max = glm::max(b.max, p);
     }
     return b;
+}
+
+BoundingSphere computeBoundingSphere(const Mesh& mesh) {
+    BoundingSphere s;
+    s.center = computeBounds(mesh).center();
+    for (const glm::vec3& p : mesh.positions)
+        s.radius = std::max(s.radius, glm::length(p - s.center));
+    return s;
 }
 
 void validateMesh(const Mesh& mesh) {

@@ -1,5 +1,7 @@
 #include "raster/clip.hpp"
 
+#include <array>
+
 #include <glm/geometric.hpp>
 
 namespace facet::raster {
@@ -27,34 +29,42 @@ int clipAgainst(const glm::vec4& plane, const ClipVertex* in, int count, ClipVer
     return n;
 }
 
-}  // namespace
-
-ClipResult clipTriangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, float guardX,
-                        float guardY, ClipPolygon& polygon) {
-    // Planes in clip space, the inside being dot(plane, v) ≥ 0. A vertex past a side plane is
-    // past the guard band, so sides are only cut where fixed point would overflow.
-    const glm::vec4 planes[] = {
+// Planes in clip space, the inside being dot(plane, v) ≥ 0: the six clipped against (a vertex
+// past a side plane is past the guard band, so sides are only cut where fixed point would
+// overflow), then the viewport's four sides.
+std::array<glm::vec4, 10> planesOf(float guardX, float guardY) {
+    return {{
         {0, 0, 1, 1},        // near:  z ≥ −w
         {0, 0, -1, 1},       // far:   z ≤ w
         {1, 0, 0, guardX},   // left:  x ≥ −guardX·w
         {-1, 0, 0, guardX},  // right
         {0, 1, 0, guardY},   // bottom
         {0, -1, 0, guardY},  // top
-    };
-    // The viewport's own sides, for rejecting triangles wholly outside it.
-    const glm::vec4 viewSides[] = {{1, 0, 0, 1}, {-1, 0, 0, 1}, {0, 1, 0, 1}, {0, -1, 0, 1}};
-    for (const glm::vec4& side : viewSides)
-        if (glm::dot(side, a) < 0 && glm::dot(side, b) < 0 && glm::dot(side, c) < 0)
-            return ClipResult::outside;
+        {1, 0, 0, 1},        // the viewport: x ≥ −w
+        {-1, 0, 0, 1},
+        {0, 1, 0, 1},
+        {0, -1, 0, 1},
+    }};
+}
 
-    unsigned crossing = 0;
-    for (int i = 0; i < 6; ++i) {
-        const float da = glm::dot(planes[i], a), db = glm::dot(planes[i], b),
-                    dc = glm::dot(planes[i], c);
-        if (da < 0 && db < 0 && dc < 0) return ClipResult::outside;
-        if (da < 0 || db < 0 || dc < 0) crossing |= 1u << i;
-    }
+}  // namespace
+
+std::uint32_t outcodeOf(const glm::vec4& v, float guardX, float guardY) {
+    const std::array<glm::vec4, 10> planes = planesOf(guardX, guardY);
+    std::uint32_t code = 0;
+    for (int i = 0; i < 10; ++i)
+        if (!(glm::dot(planes[i], v) >= 0.0f)) code |= 1u << i;  // NaN counts as outside
+    return code;
+}
+
+ClipResult clipTriangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, float guardX,
+                        float guardY, ClipPolygon& polygon) {
+    const std::uint32_t oa = outcodeOf(a, guardX, guardY), ob = outcodeOf(b, guardX, guardY),
+                        oc = outcodeOf(c, guardX, guardY);
+    if (oa & ob & oc & kOutsideMask) return ClipResult::outside;
+    const std::uint32_t crossing = (oa | ob | oc) & kClipPlanes;
     if (crossing == 0) return ClipResult::inside;
+    const std::array<glm::vec4, 10> planes = planesOf(guardX, guardY);
 
     ClipVertex buffers[2][9];
     buffers[0][0] = {a, {1, 0, 0}};

@@ -11,6 +11,7 @@
 
 #include <facet/render.hpp>
 
+#include "raster/viewport.hpp"
 #include "shade/lighting.hpp"
 
 namespace facet::raster {
@@ -21,6 +22,8 @@ struct DrawData {
     std::vector<glm::vec4> clip;         // clip-space position
     std::vector<glm::vec3> eyePosition;  // eye-space position
     std::vector<glm::vec3> eyeNormal;    // unit eye-space normal
+    std::vector<std::uint32_t> outcode;  // the clip planes it lies beyond (raster/clip.hpp)
+    std::vector<WindowVertex> window;    // its window position, where no clip plane cuts it
     std::vector<glm::vec4> frontColor;   // gouraud: lit color
     std::vector<glm::vec4> backColor;    // gouraud with two-sided lighting: lit with −normal
 
@@ -33,6 +36,7 @@ struct DrawData {
     shade::Lighting lighting;
     RenderOptions options;
     bool twoSided = false;
+    float guardX = 1.0f, guardY = 1.0f;  // the guard band's half-extent in NDC units
 };
 
 }  // namespace facet::raster

@@ -7,29 +7,10 @@
 
 #include "raster/clip.hpp"
 #include "raster/fixed_point.hpp"
+#include "raster/viewport.hpp"
 
 namespace facet::raster {
 namespace {
-
-struct WindowVertex {
-    std::int64_t x, y;  // fixed point, y down (row 0 at the top)
-    float z;            // window depth in [0, 1]
-    float invW;
-};
-
-bool toWindow(const glm::vec4& clip, const TileGrid& grid, WindowVertex& out) {
-    const float invW = 1.0f / clip.w;
-    const glm::vec3 ndc = glm::vec3(clip) * invW;
-    if (!std::isfinite(ndc.x) || !std::isfinite(ndc.y) || !std::isfinite(ndc.z)) return false;
-    // The viewport transform; GL's window y points up, the frame's rows go down.
-    const float x = (ndc.x + 1.0f) * 0.5f * float(grid.width);
-    const float y = (1.0f - ndc.y) * 0.5f * float(grid.height);
-    out.x = std::llrint(x * float(kSubpixelOne));
-    out.y = std::llrint(y * float(kSubpixelOne));
-    out.z = std::clamp((ndc.z + 1.0f) * 0.5f, 0.0f, 1.0f);
-    out.invW = invW;
-    return true;
-}
 
 // Lighting for flat shading, once per triangle (and once more for its back, if two-sided).
 glm::vec4 flatColor(const DrawData& draw, std::uint32_t t, bool backFacing) {
@@ -75,8 +56,7 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
         // the inside toward window +y — up the image, which is −y here — belongs to the triangle.
         // In the image that is a bottom-left rule; the parity tests check ties against llvmpipe.
         const bool topLeft = t.a[k] > 0 || (t.a[k] == 0 && t.b[k] < 0);
-        t.bias[k] = topLeft ? 0 : 1;
-        t.c[k] -= t.bias[k];
+        if (!topLeft) t.c[k] -= 1;
         minFx = std::min(minFx, v[k].x), maxFx = std::max(maxFx, v[k].x);
         minFy = std::min(minFy, v[k].y), maxFy = std::max(maxFy, v[k].y);
     }
@@ -91,7 +71,22 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
         std::min<std::int64_t>(grid.height - 1, floorDiv(maxFy - kHalfPixel, kSubpixelOne)));
     if (t.minX > t.maxX || t.minY > t.maxY) return;
 
-    t.invDoubleArea = 1.0f / float(sign * area);
+    // The weight planes, in double: l1 = ((p−v0)×(v2−v0))/det, l2 = ((v1−v0)×(p−v0))/det.
+    double ex1 = double(v[1].fx) - v[0].fx, ey1 = double(v[1].fy) - v[0].fy;
+    double ex2 = double(v[2].fx) - v[0].fx, ey2 = double(v[2].fy) - v[0].fy;
+    double det = ex1 * ey2 - ex2 * ey1;
+    if (det == 0.0) {  // flat before snapping only: fall back on the snapped corners
+        ex1 = double(v[1].x - v[0].x) / kSubpixelOne, ey1 = double(v[1].y - v[0].y) / kSubpixelOne;
+        ex2 = double(v[2].x - v[0].x) / kSubpixelOne, ey2 = double(v[2].y - v[0].y) / kSubpixelOne;
+        det = ex1 * ey2 - ex2 * ey1;
+    }
+    t.originX = v[0].fx;
+    t.originY = v[0].fy;
+    const double invDet = 1.0 / det;
+    t.l1dx = float(ey2 * invDet);
+    t.l1dy = float(-ex2 * invDet);
+    t.l2dx = float(-ey1 * invDet);
+    t.l2dy = float(ex1 * invDet);
     t.z0 = v[0].z;
     t.dz1 = v[1].z - v[0].z;
     t.dz2 = v[2].z - v[0].z;
@@ -131,30 +126,31 @@ void SetupChunk::reset(std::size_t tileCount) {
 
 void setupTriangles(const DrawData& draw, const TileGrid& grid, std::size_t begin, std::size_t end,
                     SetupChunk& chunk) {
-    // The guard band in NDC units: window x within [−kGuardBand, width + kGuardBand].
-    const float guardX = 1.0f + 2.0f * kGuardBand / float(grid.width);
-    const float guardY = 1.0f + 2.0f * kGuardBand / float(grid.height);
     ClipPolygon polygon;
     for (std::size_t t = begin; t < end; ++t) {
         const glm::uvec3 tri = draw.triangles[t];
-        const glm::vec4 &a = draw.clip[tri.x], &b = draw.clip[tri.y], &c = draw.clip[tri.z];
         glm::vec4 flatCache[2];
         bool flatDone[2] = {false, false};
-        const ClipResult result = clipTriangle(a, b, c, guardX, guardY, polygon);
-        if (result == ClipResult::outside) continue;
-        if (result == ClipResult::inside) {
-            WindowVertex v[3];
-            if (!toWindow(a, grid, v[0]) || !toWindow(b, grid, v[1]) || !toWindow(c, grid, v[2]))
-                continue;
+        // The vertex stage classified every vertex against the planes: most triangles need
+        // neither clipping nor their own viewport transform.
+        const std::uint32_t all = draw.outcode[tri.x] & draw.outcode[tri.y] & draw.outcode[tri.z];
+        const std::uint32_t any = draw.outcode[tri.x] | draw.outcode[tri.y] | draw.outcode[tri.z];
+        if (all & kOutsideMask) continue;  // wholly beyond one plane
+        if (!(any & kClipPlanes)) {
+            if (any & kNoProjection) continue;
+            const WindowVertex v[3] = {draw.window[tri.x], draw.window[tri.y], draw.window[tri.z]};
             setupOne(draw, grid, std::uint32_t(t), v, nullptr, flatCache, flatDone, chunk);
             continue;
         }
+        const ClipResult result = clipTriangle(draw.clip[tri.x], draw.clip[tri.y], draw.clip[tri.z],
+                                               draw.guardX, draw.guardY, polygon);
+        if (result == ClipResult::outside) continue;
         // A fan over the clipped polygon; each piece carries its corners' barycentrics in the
         // original triangle, so attributes still come from the original vertices.
         WindowVertex window[9];
         bool ok = true;
         for (int i = 0; i < polygon.count; ++i)
-            ok &= toWindow(polygon.vertices[i].clip, grid, window[i]);
+            ok &= toWindow(polygon.vertices[i].clip, grid.width, grid.height, window[i]);
         if (!ok) continue;
         for (int i = 1; i + 1 < polygon.count; ++i) {
             const WindowVertex v[3] = {window[0], window[i], window[i + 1]};

@@ -14,17 +14,19 @@
 
 namespace facet::raster {
 
-// Edge k runs between vertices k+1 and k+2 (mod 3) and is ≥ 0 inside; its value at a pixel,
-// divided by twice the area, is the barycentric weight of vertex k there.
+// Coverage comes from the snapped vertices: edge k runs between vertices k+1 and k+2 (mod 3)
+// and is ≥ 0 inside. Depth and attributes come from where the vertices really are, as in
+// llvmpipe: planes of the barycentric weights l1 and l2 over the unsnapped window positions
+// (for a triangle seen nearly edge-on, snapping moves z by far more than a depth step).
 struct SetupTriangle {
-    std::int64_t c[3];    // edge value at the fixed-point origin, minus 1 where the edge is not
-                          // top or left (so pixel centers exactly on it fall outside)
-    std::int64_t a[3];    // change per fixed-point unit in x
-    std::int64_t b[3];    // change per fixed-point unit in y
-    std::int8_t bias[3];  // the 1 taken off c, to add back for barycentrics
+    std::int64_t c[3];  // edge value at the fixed-point origin, minus 1 where the fill rule
+                        // leaves centers exactly on the edge outside
+    std::int64_t a[3];  // change per fixed-point unit in x
+    std::int64_t b[3];  // change per fixed-point unit in y
     std::int32_t minX, minY, maxX, maxY;  // covered pixels lie in here (inclusive, in viewport)
-    float invDoubleArea;
-    float z0, dz1, dz2;  // window z at vertex 0, and its differences to vertices 1 and 2
+    float originX, originY;               // vertex 0, unsnapped, in pixels (y down)
+    float l1dx, l1dy, l2dx, l2dy;  // l1 = l1dx·(x − originX) + l1dy·(y − originY); l2 likewise
+    float z0, dz1, dz2;            // window z at vertex 0, and its differences to vertices 1 and 2
     float invW[3];
     std::uint32_t source;    // the triangle in DrawData
     std::int32_t baryIndex;  // −1, or where the clipped corners' barycentrics are

@@ -22,10 +22,11 @@ void rasterTriangle(const SetupTriangle& t, const Shader& shader, int x0, int y0
         const std::size_t row = std::size_t(s.y) * frame.width + s.x;
         std::uint8_t* rgba = &frame.rgba[row * 4];
         float* depth = &frame.depth[row];
+        const float dy = float(s.y) + 0.5f - t.originY;
         for (std::int64_t i = s.first; i <= s.last; ++i) {
-            // Barycentric weights from the exact edge values (the fill-rule bias added back).
-            const float l1 = float(s.e[1] + s.step[1] * i + t.bias[1]) * t.invDoubleArea;
-            const float l2 = float(s.e[2] + s.step[2] * i + t.bias[2]) * t.invDoubleArea;
+            const float dx = float(s.x + i) + 0.5f - t.originX;  // from vertex 0 to the center
+            const float l1 = t.l1dx * dx + t.l1dy * dy;
+            const float l2 = t.l2dx * dx + t.l2dy * dy;
             const float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;  // window z is linear on screen
             if (!(z < depth[i])) continue;                   // GL_LESS
             depth[i] = z;

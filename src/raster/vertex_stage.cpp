@@ -12,6 +12,9 @@
 
 #include <facet/error.hpp>
 
+#include "raster/clip.hpp"
+#include "raster/fixed_point.hpp"
+
 namespace facet::raster {
 namespace {
 
@@ -111,6 +114,11 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
     draw.clip.resize(vertexCount);
     draw.eyePosition.resize(vertexCount);
     draw.eyeNormal.resize(vertexCount);
+    draw.outcode.resize(vertexCount);
+    draw.window.resize(vertexCount);
+    // The guard band in NDC units: window x within [−kGuardBand, width + kGuardBand].
+    draw.guardX = 1.0f + 2.0f * kGuardBand / float(options.width);
+    draw.guardY = 1.0f + 2.0f * kGuardBand / float(options.height);
     draw.frontColor.resize(gouraud ? vertexCount : 0);
     draw.backColor.resize(gouraud && draw.twoSided ? vertexCount : 0);
 
@@ -132,6 +140,11 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
                     const std::size_t out = iv.first + i;
                     const glm::vec4 p(mesh.positions[source], 1.0f);
                     draw.clip[out] = mvp * p;
+                    std::uint32_t code = outcodeOf(draw.clip[out], draw.guardX, draw.guardY);
+                    if (!(code & kClipPlanes) &&
+                        !toWindow(draw.clip[out], options.width, options.height, draw.window[out]))
+                        code |= kNoProjection;
+                    draw.outcode[out] = code;
                     const glm::vec4 eye = modelView * p;
                     draw.eyePosition[out] = glm::vec3(eye) / eye.w;
                     draw.eyeNormal[out] =

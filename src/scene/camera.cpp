@@ -29,9 +29,9 @@ glm::vec3 orbitDirection(float azimuthDeg, float elevationDeg) {
     return {std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
 }
 
-void frameBounds(Camera& camera, const Bounds& bounds, glm::vec3 direction, float aspect) {
-    const float radius = std::max(bounds.radius(), 1e-6f) * 1.05f;
-    const glm::vec3 center = bounds.center();
+void frameSphere(Camera& camera, const BoundingSphere& sphere, glm::vec3 direction, float aspect) {
+    const float radius = std::max(sphere.radius, 1e-6f) * 1.05f;
+    const glm::vec3 center = sphere.center;
     float distance;
     if (camera.projection == Projection::orthographic) {
         camera.orthoHeight = 2.0f * radius * std::max(1.0f, 1.0f / aspect);

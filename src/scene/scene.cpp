@@ -1,5 +1,8 @@
 #include <facet/scene.hpp>
 
+#include <algorithm>
+
+#include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 
 namespace facet {
@@ -16,6 +19,16 @@ Bounds Scene::bounds() const {
         }
     }
     return b;
+}
+
+BoundingSphere Scene::boundingSphere(std::optional<glm::vec3> center) const {
+    BoundingSphere s;
+    s.center = center ? *center : bounds().center();
+    for (const Instance& instance : instances)
+        for (const glm::vec3& p : instance.mesh->positions)
+            s.radius = std::max(
+                s.radius, glm::length(glm::vec3(instance.model * glm::vec4(p, 1.0f)) - s.center));
+    return s;
 }
 
 }  // namespace facet
