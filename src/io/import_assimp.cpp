@@ -46,7 +46,7 @@ Material toGlMaterial(const aiMaterial& in) {
 
 }  // namespace
 
-Mesh importWithAssimp(const std::string& path, const std::string& extension, LoadReport& report) {
+Mesh importWithAssimp(const std::string& path, const std::string& extension) {
     Assimp::Importer importer;
     // Mixed meshes are split by primitive type; the point and line parts are skipped below.
     const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
@@ -110,7 +110,6 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
     // STL stores one normal per facet, repeated at its corners: those are face normals, not
     // vertex normals, and its corners are not shared. Weld them and compute real normals.
     if (extension == "stl") mesh.normals.clear();
-    (void)report;
     return mesh;
 }
 

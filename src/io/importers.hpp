@@ -14,7 +14,7 @@ namespace facet::io {
 inline constexpr const char* kNoTriangles = "has no triangles (only points, lines or nothing)";
 
 // Every format Assimp reads.
-Mesh importWithAssimp(const std::string& path, const std::string& extension, LoadReport& report);
+Mesh importWithAssimp(const std::string& path, const std::string& extension);
 
 // PLY, ASCII and binary, read natively: Assimp's PLY importer crashes or hangs on malformed
 // files (seen with mutated copies of its own test models), and PLY is the classic format of
