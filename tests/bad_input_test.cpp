@@ -182,6 +182,7 @@ TEST_F(BadInput, UsageErrors) {
     expectRenderFails(model, "--kd", 2, "--kd 1,0");
     expectRenderFails(model, "--background", 2, "--background 2,0,0");
     expectRenderFails(model, "--threads", 2, "--threads 0");
+    expectRenderFails(model, "--png-level", 2, "--png-level 10");
     const Outcome o = run("render");
     EXPECT_EQ(o.exitCode, 2);
     EXPECT_FALSE(run("frobnicate").exitCode == 0);

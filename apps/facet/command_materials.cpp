@@ -56,7 +56,8 @@ int runMaterials(const CLI::App& command, MaterialsFlags& f) {
     for (const std::string& w : advice) std::cerr << "facet: warning: " << w << "\n";
     options.lightModel = makeLightModel(f.lighting);
     const Frame frame = renderMaterialsChart(options);
-    writeFileAtomically(f.output, encodePng(frame, options.render.background.a < 1.0f));
+    writeFileAtomically(f.output,
+                        encodePng(frame, options.render.background.a < 1.0f, f.image.pngLevel));
     if (f.quiz) {
         for (const LibraryMaterial& m : demoMaterials()) {
             std::string name = m.material.name;

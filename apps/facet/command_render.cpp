@@ -80,7 +80,7 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     }
 
     start = Clock::now();
-    writeFileAtomically(f.output, encodePng(*frame, options.background.a < 1.0f));
+    writeFileAtomically(f.output, encodePng(*frame, options.background.a < 1.0f, f.image.pngLevel));
     const double writeMs = millisecondsSince(start);
 
     if (f.stats) {

@@ -71,6 +71,9 @@ void addImageFlags(CLI::App& app, ImageFlags& f, const std::string& defaultSize,
     app.add_option("--background", f.background,
                    "Background R,G,B[,A] in [0,1]; A = 0 gives a transparent PNG")
         ->default_val(defaultBackground);
+    app.add_option("--png-level", f.pngLevel, "PNG compression: 1 fastest … 9 smallest (0 stores)")
+        ->check(CLI::Range(0, 9))
+        ->default_val(6);
     app.add_option("--threads", f.threads, "Render threads (default: every core)")
         ->check(CLI::Range(1, 1024));
 }

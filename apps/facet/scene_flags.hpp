@@ -24,6 +24,7 @@ struct ImageFlags {
     bool cull = false;
     std::string background;
     int threads = 0;
+    int pngLevel = 6;
 };
 
 struct LightingFlags {

@@ -21,8 +21,9 @@ struct LoadReport {
 // malformed, truncated or unsupported file, or one with no triangles.
 Mesh loadMesh(const std::string& path, LoadReport* report = nullptr);
 
-// Encodes a frame as PNG: RGB when the background is opaque, RGBA otherwise.
-std::vector<std::uint8_t> encodePng(const Frame& frame, bool withAlpha);
+// Encodes a frame as PNG: RGB, or RGBA `withAlpha`. The zlib level runs from 0 (stored) and 1
+// (fastest) to 9 (smallest); 6 is zlib's own default.
+std::vector<std::uint8_t> encodePng(const Frame& frame, bool withAlpha, int compressionLevel = 6);
 
 // Writes bytes whole or not at all: to a temporary file beside `path`, then renamed. "-" is
 // standard output.

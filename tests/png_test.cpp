@@ -1,0 +1,54 @@
+// PNG output decoded again by libspng's decoder: the same pixels at every compression level.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <random>
+
+#include <spng.h>
+
+#include <facet/error.hpp>
+#include <facet/io.hpp>
+
+namespace facet {
+namespace {
+
+std::vector<std::uint8_t> decode(const std::vector<std::uint8_t>& png, int format,
+                                 spng_ihdr& header) {
+    std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(0), spng_ctx_free);
+    EXPECT_EQ(spng_set_png_buffer(ctx.get(), png.data(), png.size()), 0);
+    EXPECT_EQ(spng_get_ihdr(ctx.get(), &header), 0);
+    std::size_t size = 0;
+    EXPECT_EQ(spng_decoded_image_size(ctx.get(), format, &size), 0);
+    std::vector<std::uint8_t> pixels(size);
+    EXPECT_EQ(spng_decode_image(ctx.get(), pixels.data(), size, format, 0), 0);
+    return pixels;
+}
+
+TEST(Png, DecodesToTheSamePixelsAtEveryLevel) {
+    Frame frame;
+    frame.width = 97;  // odd sizes: no row happens to align
+    frame.height = 31;
+    frame.rgba.resize(std::size_t(frame.width) * frame.height * 4);
+    std::mt19937 rng(3);
+    for (std::size_t i = 0; i < frame.rgba.size(); ++i)
+        frame.rgba[i] = std::uint8_t(i % 7 == 0 ? rng() : i / 97);  // noise over gradients
+    for (int level : {0, 1, 6, 9}) {
+        spng_ihdr header{};
+        const std::vector<std::uint8_t> rgba =
+            decode(encodePng(frame, true, level), SPNG_FMT_RGBA8, header);
+        EXPECT_EQ(header.width, 97u);
+        EXPECT_EQ(header.color_type, SPNG_COLOR_TYPE_TRUECOLOR_ALPHA);
+        EXPECT_EQ(rgba, frame.rgba) << "level " << level;
+        const std::vector<std::uint8_t> rgb =
+            decode(encodePng(frame, false, level), SPNG_FMT_RGB8, header);
+        EXPECT_EQ(header.color_type, SPNG_COLOR_TYPE_TRUECOLOR);
+        ASSERT_EQ(rgb.size(), frame.rgba.size() / 4 * 3);
+        for (std::size_t p = 0; p < rgb.size() / 3; ++p)
+            for (int k = 0; k < 3; ++k)
+                ASSERT_EQ(rgb[3 * p + k], frame.rgba[4 * p + k]) << "level " << level;
+    }
+    EXPECT_THROW(encodePng(frame, false, 10), Error);
+}
+
+}  // namespace
+}  // namespace facet
