@@ -43,11 +43,7 @@ int runMaterials(const CLI::App& command, MaterialsFlags& f) {
         if (f.output.empty()) return 0;
     }
     if (f.output.empty()) throw UsageError("-o", "give -o CHART.png to draw the chart, or --list");
-    std::string extension = std::filesystem::path(f.output).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
-    if (f.output != "-" && extension != ".png")
-        throw UsageError("-o",
-                         "'" + f.output + "': facet writes PNG (.png, or - for standard output)");
+    requirePngOutput(f.output);
     ChartOptions options;
     options.render = makeRenderOptions(f.image);
     options.labels = !f.quiz;

@@ -31,17 +31,9 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
         .count();
 }
 
-std::string lowercaseExtension(const std::string& path) {
-    std::string e = std::filesystem::path(path).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), ::tolower);
-    return e;
-}
-
 int runRender(const CLI::App& command, RenderFlags& f) {
     using Clock = std::chrono::steady_clock;
-    if (f.output != "-" && lowercaseExtension(f.output) != ".png")
-        throw UsageError("-o",
-                         "'" + f.output + "': facet writes PNG (.png, or - for standard output)");
+    requirePngOutput(f.output);
     RenderOptions options = makeRenderOptions(f.image);  // refuses absurd sizes before any work
     const float aspect = float(options.width) / float(options.height);
 

@@ -1,6 +1,8 @@
 #include "scene_flags.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -53,6 +55,14 @@ std::vector<float> parseNumbers(const std::string& text, std::size_t minCount, s
         throw UsageError(flag, "expects " + want + " comma-separated numbers, got '" + text + "'");
     }
     return values;
+}
+
+void requirePngOutput(const std::string& output) {
+    std::string extension = std::filesystem::path(output).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+    if (output != "-" && extension != ".png")
+        throw UsageError("-o",
+                         "'" + output + "': facet writes PNG (.png, or - for standard output)");
 }
 
 void addImageFlags(CLI::App& app, ImageFlags& f, const std::string& defaultSize,

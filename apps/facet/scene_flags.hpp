@@ -68,6 +68,9 @@ std::optional<Material> makeMaterial(const MaterialFlags& flags,
 // The camera for the scene's instances: given by the flags, or framed automatically.
 Camera makeCamera(const CameraFlags& flags, const Scene& scene, float aspect);
 
+// Refuses an -o that is neither "-" nor a .png file (facet writes PNG only, for now).
+void requirePngOutput(const std::string& output);
+
 // "X,Y,Z" and the like: between minCount and maxCount finite numbers, or a UsageError naming
 // the flag.
 std::vector<float> parseNumbers(const std::string& text, std::size_t minCount, std::size_t maxCount,
