@@ -1,6 +1,5 @@
 // facet materials: the material library, and the lecture's materials chart.
 #include <algorithm>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>

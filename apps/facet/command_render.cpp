@@ -1,7 +1,6 @@
 // facet render MODEL -o OUT.png: load, prepare, render (N times with --repeat), write.
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <thread>
