@@ -16,7 +16,6 @@ struct Bounds {
     glm::vec3 min{0.0f};
     glm::vec3 max{0.0f};
     glm::vec3 center() const { return 0.5f * (min + max); }
-    float radius() const;  // half the diagonal: the radius of a sphere holding the box
 };
 
 // A sphere holding every vertex: centered on the bounding box, reaching the farthest vertex

@@ -8,10 +8,6 @@
 
 namespace facet {
 
-float Bounds::radius() const {
-    return 0.5f * glm::length(max - min);
-}
-
 Bounds computeBounds(const Mesh& mesh) {
     Bounds b;
     if (mesh.positions.empty()) return b;

@@ -11,13 +11,11 @@
 
 namespace facet::raster {
 
-// One covered run of a row: pixels [x + first, x + last], with the edge values at pixel x.
+// One covered run of a row: pixels [x + first, x + last] of row y.
 struct Span {
     int y;
-    int x;  // the pixel the edge values below are taken at
+    int x;
     std::int64_t first, last;
-    std::int64_t e[3];     // edge values at pixel x (fill-rule bias included)
-    std::int64_t step[3];  // their change from one pixel to the next
 };
 
 // Calls visit(span) for every row of `t` inside [x0, x1] × [y0, y1] with covered pixels.
@@ -29,14 +27,12 @@ void forEachSpan(const SetupTriangle& t, int x0, int y0, int x1, int y1, Visit&&
     const std::int64_t sampleX = std::int64_t(minX) * kSubpixelOne + kHalfPixel;
     Span span;
     span.x = minX;
-    for (int k = 0; k < 3; ++k) span.step[k] = t.a[k] * kSubpixelOne;
     for (int y = minY; y <= maxY; ++y) {
         const std::int64_t sampleY = std::int64_t(y) * kSubpixelOne + kHalfPixel;
         std::int64_t first = 0, last = maxX - minX;
         for (int k = 0; k < 3; ++k) {
             const std::int64_t e = t.c[k] + t.a[k] * sampleX + t.b[k] * sampleY;
-            const std::int64_t step = span.step[k];
-            span.e[k] = e;
+            const std::int64_t step = t.a[k] * kSubpixelOne;  // from one pixel to the next
             if (step > 0) {
                 // the first i with e + i·step ≥ 0
                 if (e < 0) first = std::max(first, floorDiv(-e + step - 1, step));
