@@ -29,6 +29,7 @@ pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 
 add_library(facet
   src/geometry/bounds.cpp
+  src/geometry/edges.cpp
   src/geometry/normals.cpp
   src/geometry/sphere.cpp
   src/geometry/weld.cpp
@@ -38,6 +39,14 @@ add_library(facet
   src/io/load_mesh.cpp
   src/io/ply_reader.cpp
   src/io/png_writer.cpp
+  src/io/svg_writer.cpp
+  src/lines/chain.cpp
+  src/lines/draw_lines.cpp
+  src/lines/edge_cache.cpp
+  src/lines/intersections.cpp
+  src/lines/line_items.cpp
+  src/lines/line_raster.cpp
+  src/lines/visibility.cpp
   src/overlay/text.cpp
   src/raster/clip.cpp
   src/raster/renderer.cpp
@@ -60,6 +69,7 @@ add_executable(facet_cli
   apps/facet/command_info.cpp
   apps/facet/command_materials.cpp
   apps/facet/command_render.cpp
+  apps/facet/line_flags.cpp
   apps/facet/scene_flags.cpp
 )
 set_target_properties(facet_cli PROPERTIES OUTPUT_NAME facet RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

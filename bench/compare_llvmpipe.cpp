@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
                 "facet_min", "facet_max", "gl_med", "gl_min", "gl_max", "speedup");
     Renderer renderer;
     for (const Case& c : cases) {
-        for (ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud, ShadeMode::phong}) {
+        for (RenderMode mode : {RenderMode::flat, RenderMode::gouraud, RenderMode::phong}) {
             RenderOptions options;
             options.width = width;
             options.height = height;
@@ -120,8 +120,8 @@ int main(int argc, char** argv) {
                     std::chrono::duration<double, std::milli>(Clock::now() - start).count());
             }
             const Stats a = statsOf(ours), b = statsOf(theirs);
-            const char* modeName = mode == ShadeMode::flat      ? "flat"
-                                   : mode == ShadeMode::gouraud ? "gouraud"
+            const char* modeName = mode == RenderMode::flat      ? "flat"
+                                   : mode == RenderMode::gouraud ? "gouraud"
                                                                 : "phong";
             std::printf("%-14s %-8s %10.2f %10.2f %10.2f %10.2f %10.2f %10.2f %7.2fx\n",
                         c.name.c_str(), modeName, a.median, a.min, a.max, b.median, b.min, b.max,

@@ -21,7 +21,7 @@ TEST(Determinism, OneTwoAndSevenThreadsGiveIdenticalBytes) {
     Light light;
     light.position = {1, 2, 3, 0};
     scene.lights = {light};
-    for (ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud, ShadeMode::phong}) {
+    for (RenderMode mode : {RenderMode::flat, RenderMode::gouraud, RenderMode::phong}) {
         RenderOptions options;
         options.width = 1024;
         options.height = 768;

@@ -28,7 +28,7 @@ Scene triangleScene(bool clockwise = false) {
     return s;
 }
 
-RenderOptions smallImage(ShadeMode mode) {
+RenderOptions smallImage(RenderMode mode) {
     RenderOptions o;
     o.width = 200;
     o.height = 200;
@@ -49,7 +49,7 @@ TEST(Modes, FlatLightsAtTheProvokingVertexOrTheCentroid) {
     light.constantAttenuation = 0;
     light.quadraticAttenuation = 1;
     s.lights = {light};
-    RenderOptions o = smallImage(ShadeMode::flat);
+    RenderOptions o = smallImage(RenderMode::flat);
     const Frame atVertex = render(s, o);
     o.flatLighting = FlatLighting::centroid;
     const Frame atCentroid = render(s, o);
@@ -68,7 +68,7 @@ TEST(Modes, EmissionAloneIsExact) {
     m.ambient = m.diffuse = m.specular = {0, 0, 0, 1};
     m.emission = {0.25f, 0.5f, 0.75f, 1};
     s.instances[0].material = m;
-    for (ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud, ShadeMode::phong}) {
+    for (RenderMode mode : {RenderMode::flat, RenderMode::gouraud, RenderMode::phong}) {
         const Frame f = render(s, smallImage(mode));
         const std::uint8_t* p = f.pixel(100, 110);
         EXPECT_EQ(p[0], 64);
@@ -79,7 +79,7 @@ TEST(Modes, EmissionAloneIsExact) {
 }
 
 TEST(Modes, CullingDropsClockwiseTriangles) {
-    RenderOptions o = smallImage(ShadeMode::gouraud);
+    RenderOptions o = smallImage(RenderMode::gouraud);
     o.cullBackFaces = true;
     EXPECT_LT(render(triangleScene(false), o).depth[110 * 200 + 100], 1.0f);
     EXPECT_EQ(render(triangleScene(true), o).depth[110 * 200 + 100], 1.0f);
@@ -88,7 +88,7 @@ TEST(Modes, CullingDropsClockwiseTriangles) {
 }
 
 TEST(Modes, TransparentBackground) {
-    RenderOptions o = smallImage(ShadeMode::phong);
+    RenderOptions o = smallImage(RenderMode::phong);
     o.background = {0.5f, 0.5f, 0.5f, 0.0f};
     const Frame f = render(triangleScene(), o);
     EXPECT_EQ(f.pixel(5, 5)[3], 0);        // corner: background, transparent
@@ -116,8 +116,8 @@ TEST(Modes, NearerSurfaceWinsWhateverTheOrder) {
         s.instances[0].mesh = mesh;
         return s;
     };
-    const Frame a = render(make(true), smallImage(ShadeMode::flat));
-    const Frame b = render(make(false), smallImage(ShadeMode::flat));
+    const Frame a = render(make(true), smallImage(RenderMode::flat));
+    const Frame b = render(make(false), smallImage(RenderMode::flat));
     EXPECT_EQ(a.rgba, b.rgba);
     EXPECT_EQ(a.pixel(100, 110)[1], 255);  // green, the nearer one (emission 1 clamps to 255)
 }

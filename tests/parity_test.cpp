@@ -65,7 +65,7 @@ Scene framedScene(std::shared_ptr<const Mesh> mesh, std::optional<Material> mate
 struct ParityCase {
     const char* name;
     std::function<Scene()> scene;
-    ShadeMode mode;
+    RenderMode mode;
     bool cull = false;
 };
 
@@ -244,32 +244,32 @@ TEST_P(Parity, MatchesOpenGL) {
 }
 
 const ParityCase kCases[] = {
-    {"bunny_gold_flat", bunnyGold, ShadeMode::flat},
-    {"bunny_gold_gouraud", bunnyGold, ShadeMode::gouraud},
-    {"bunny_gold_phong", bunnyGold, ShadeMode::phong},
-    {"bunny_lecture_specular_phong", bunnyLectureSpecular, ShadeMode::phong},
-    {"wuson_brass_local_flat", wusonBrassLocal, ShadeMode::flat},
-    {"wuson_brass_local_gouraud", wusonBrassLocal, ShadeMode::gouraud},
-    {"wuson_brass_local_phong", wusonBrassLocal, ShadeMode::phong},
-    {"spider_mtl_flat", spiderFileMaterials, ShadeMode::flat},
-    {"spider_mtl_gouraud", spiderFileMaterials, ShadeMode::gouraud},
-    {"spider_mtl_phong", spiderFileMaterials, ShadeMode::phong},
-    {"sphere_chrome_gouraud", sphereChromeHeadlight, ShadeMode::gouraud},
-    {"sphere_chrome_phong", sphereChromeHeadlight, ShadeMode::phong},
-    {"sphere_directional_spots_gouraud", sphereDirectionalSpots, ShadeMode::gouraud},
-    {"sphere_directional_spots_phong", sphereDirectionalSpots, ShadeMode::phong},
-    {"back_of_plane_shininess_0_flat", backOfAPlaneShininessZero, ShadeMode::flat},
-    {"back_of_plane_shininess_0_gouraud", backOfAPlaneShininessZero, ShadeMode::gouraud},
-    {"back_of_plane_shininess_0_phong", backOfAPlaneShininessZero, ShadeMode::phong},
-    {"stl_copper_ortho_flat", stlCopperOrtho, ShadeMode::flat},
-    {"stl_copper_ortho_gouraud", stlCopperOrtho, ShadeMode::gouraud},
-    {"stl_copper_ortho_phong_cull", stlCopperOrtho, ShadeMode::phong, true},
-    {"fels_two_sided_gouraud", felsTwoSided, ShadeMode::gouraud},
-    {"fels_two_sided_phong", felsTwoSided, ShadeMode::phong},
-    {"fels_two_sided_flat", felsTwoSided, ShadeMode::flat},
-    {"plane_through_eye_gouraud", planeThroughTheEye, ShadeMode::gouraud},
-    {"plane_through_eye_phong", planeThroughTheEye, ShadeMode::phong},
-    {"plane_through_eye_flat_cull", planeThroughTheEye, ShadeMode::flat, true},
+    {"bunny_gold_flat", bunnyGold, RenderMode::flat},
+    {"bunny_gold_gouraud", bunnyGold, RenderMode::gouraud},
+    {"bunny_gold_phong", bunnyGold, RenderMode::phong},
+    {"bunny_lecture_specular_phong", bunnyLectureSpecular, RenderMode::phong},
+    {"wuson_brass_local_flat", wusonBrassLocal, RenderMode::flat},
+    {"wuson_brass_local_gouraud", wusonBrassLocal, RenderMode::gouraud},
+    {"wuson_brass_local_phong", wusonBrassLocal, RenderMode::phong},
+    {"spider_mtl_flat", spiderFileMaterials, RenderMode::flat},
+    {"spider_mtl_gouraud", spiderFileMaterials, RenderMode::gouraud},
+    {"spider_mtl_phong", spiderFileMaterials, RenderMode::phong},
+    {"sphere_chrome_gouraud", sphereChromeHeadlight, RenderMode::gouraud},
+    {"sphere_chrome_phong", sphereChromeHeadlight, RenderMode::phong},
+    {"sphere_directional_spots_gouraud", sphereDirectionalSpots, RenderMode::gouraud},
+    {"sphere_directional_spots_phong", sphereDirectionalSpots, RenderMode::phong},
+    {"back_of_plane_shininess_0_flat", backOfAPlaneShininessZero, RenderMode::flat},
+    {"back_of_plane_shininess_0_gouraud", backOfAPlaneShininessZero, RenderMode::gouraud},
+    {"back_of_plane_shininess_0_phong", backOfAPlaneShininessZero, RenderMode::phong},
+    {"stl_copper_ortho_flat", stlCopperOrtho, RenderMode::flat},
+    {"stl_copper_ortho_gouraud", stlCopperOrtho, RenderMode::gouraud},
+    {"stl_copper_ortho_phong_cull", stlCopperOrtho, RenderMode::phong, true},
+    {"fels_two_sided_gouraud", felsTwoSided, RenderMode::gouraud},
+    {"fels_two_sided_phong", felsTwoSided, RenderMode::phong},
+    {"fels_two_sided_flat", felsTwoSided, RenderMode::flat},
+    {"plane_through_eye_gouraud", planeThroughTheEye, RenderMode::gouraud},
+    {"plane_through_eye_phong", planeThroughTheEye, RenderMode::phong},
+    {"plane_through_eye_flat_cull", planeThroughTheEye, RenderMode::flat, true},
 };
 
 TEST(FillRule, TiesOnPixelCentersMatchLlvmpipeExactly) {
@@ -314,7 +314,7 @@ TEST(FillRule, TiesOnPixelCentersMatchLlvmpipeExactly) {
         s.camera.far = 10;
         RenderOptions o;
         o.width = o.height = 64;
-        o.mode = ShadeMode::flat;
+        o.mode = RenderMode::flat;
         const Frame ours = render(s, o), theirs = gl.render(s, o);
         int differing = 0;
         for (int y = 0; y < 64; ++y)

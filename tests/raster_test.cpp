@@ -50,7 +50,7 @@ DrawData drawDataFor(const std::vector<glm::vec4>& clip, const std::vector<glm::
     d.options.width = width;
     d.options.height = height;
     d.options.cullBackFaces = cull;
-    d.options.mode = ShadeMode::gouraud;
+    d.options.mode = RenderMode::gouraud;
     // What the vertex stage does for each vertex: classify it, project it if nothing cuts it.
     d.guardX = 1.0f + 2.0f * raster::kGuardBand / float(width);
     d.guardY = 1.0f + 2.0f * raster::kGuardBand / float(height);

@@ -1,4 +1,4 @@
-// facet render MODEL -o OUT.png: load, prepare, render (N times with --repeat), write.
+// facet render MODEL -o OUT.png|OUT.svg: load, prepare, render (N times with --repeat), write.
 #include <algorithm>
 #include <chrono>
 #include <iostream>
@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "line_flags.hpp"
 #include "scene_flags.hpp"
 
 namespace facet::cli {
@@ -19,6 +20,7 @@ struct RenderFlags {
     LightingFlags lighting;
     MaterialFlags material;
     CameraFlags camera;
+    LineFlags lines;
     std::optional<float> smoothAngle;
     int repeat = 1;
     bool stats = false;
@@ -32,8 +34,13 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 
 int runRender(const CLI::App& command, RenderFlags& f) {
     using Clock = std::chrono::steady_clock;
-    requirePngOutput(f.output);
+    const OutputFormat format = outputFormat(f.output);
     RenderOptions options = makeRenderOptions(f.image);  // refuses absurd sizes before any work
+    applyLineFlags(command, f.lines, options);
+    if (format == OutputFormat::svg && !isLineMode(options.mode))
+        throw UsageError("-o", "'" + f.output +
+                                   "': SVG holds line drawings; use --mode wireframe, "
+                                   "hidden-line or outline");
     const float aspect = float(options.width) / float(options.height);
 
     auto start = Clock::now();
@@ -71,7 +78,10 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     }
 
     start = Clock::now();
-    writeFileAtomically(f.output, encodePng(*frame, options.background.a < 1.0f, f.image.pngLevel));
+    writeFileAtomically(f.output,
+                        format == OutputFormat::svg
+                            ? encodeSvg(*frame, options.lines, options.background)
+                            : encodePng(*frame, options.background.a < 1.0f, f.image.pngLevel));
     const double writeMs = millisecondsSince(start);
 
     if (f.stats) {
@@ -103,17 +113,20 @@ int runRender(const CLI::App& command, RenderFlags& f) {
 
 Run addRenderCommand(CLI::App& app) {
     auto flags = std::make_shared<RenderFlags>();
-    CLI::App* command = app.add_subcommand("render", "Render a mesh file to a PNG image");
+    CLI::App* command = app.add_subcommand("render", "Render a mesh file to a PNG image or an SVG drawing");
     command
         ->add_option("model", flags->model,
                      "The mesh file (OBJ, PLY, STL, OFF, glTF/GLB, 3DS, … anything Assimp reads)")
         ->required();
-    command->add_option("-o,--output", flags->output, "The PNG to write, or - for standard output")
+    command
+        ->add_option("-o,--output", flags->output,
+                     "The image to write: .png, .svg (line modes), or - for PNG on standard output")
         ->required();
     addImageFlags(*command, flags->image, "800x600", "0,0,0,1");
     addCameraFlags(*command, flags->camera);
     addLightingFlags(*command, flags->lighting);
     addMaterialFlags(*command, flags->material);
+    addLineFlags(*command, flags->lines);
     command
         ->add_option("--smooth-angle", flags->smoothAngle,
                      "Recompute normals, averaging only across edges flatter than DEG degrees")

@@ -28,6 +28,12 @@ void checkUnit(const glm::vec4& c, const std::string& flag) {
 
 }  // namespace
 
+glm::vec4 parseColor(const std::string& text, const std::string& flag) {
+    const glm::vec4 color = colorOf(parseNumbers(text, 3, 4, flag));
+    checkUnit(color, flag);
+    return color;
+}
+
 std::vector<float> parseNumbers(const std::string& text, std::size_t minCount, std::size_t maxCount,
                                 const std::string& flag) {
     std::vector<float> values;
@@ -57,6 +63,17 @@ std::vector<float> parseNumbers(const std::string& text, std::size_t minCount, s
     return values;
 }
 
+OutputFormat outputFormat(const std::string& output) {
+    std::string extension = std::filesystem::path(output).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+    if (extension == ".svg") return OutputFormat::svg;
+    if (output != "-" && extension != ".png")
+        throw UsageError("-o", "'" + output +
+                                   "': facet writes PNG (.png, or - for standard output) or "
+                                   "SVG (.svg, line drawings)");
+    return OutputFormat::png;
+}
+
 void requirePngOutput(const std::string& output) {
     std::string extension = std::filesystem::path(output).extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
@@ -70,8 +87,10 @@ void addImageFlags(CLI::App& app, ImageFlags& f, const std::string& defaultSize,
     f.size = defaultSize;
     f.background = defaultBackground;
     app.add_option("--size", f.size, "Image size WxH")->default_val(defaultSize);
-    app.add_option("--mode", f.mode, "Shading: flat, gouraud (GL_SMOOTH) or phong (per pixel)")
-        ->check(CLI::IsMember({"flat", "gouraud", "phong"}))
+    app.add_option("--mode", f.mode,
+                   "Lines: wireframe, hidden-line, outline; shading: flat, gouraud (GL_SMOOTH), "
+                   "phong (per pixel)")
+        ->check(CLI::IsMember({"wireframe", "hidden-line", "outline", "flat", "gouraud", "phong"}))
         ->default_val("gouraud");
     app.add_option("--flat-at", f.flatAt,
                    "Where flat mode lights a face: vertex (GL_FLAT's provoking vertex) or centroid")
@@ -161,14 +180,16 @@ RenderOptions makeRenderOptions(const ImageFlags& f) {
     }
     o.width = w;
     o.height = h;
-    o.mode = f.mode == "flat"    ? ShadeMode::flat
-             : f.mode == "phong" ? ShadeMode::phong
-                                 : ShadeMode::gouraud;
+    o.mode = f.mode == "wireframe"     ? RenderMode::wireframe
+             : f.mode == "hidden-line" ? RenderMode::hiddenLine
+             : f.mode == "outline"     ? RenderMode::outline
+             : f.mode == "flat"        ? RenderMode::flat
+             : f.mode == "phong"       ? RenderMode::phong
+                                       : RenderMode::gouraud;
     o.flatLighting =
         f.flatAt == "centroid" ? FlatLighting::centroid : FlatLighting::provokingVertex;
     o.cullBackFaces = f.cull;
-    o.background = colorOf(parseNumbers(f.background, 3, 4, "--background"));
-    checkUnit(o.background, "--background");
+    o.background = parseColor(f.background, "--background");
     o.threads = f.threads;
     return o;
 }

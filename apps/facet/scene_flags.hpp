@@ -68,8 +68,14 @@ std::optional<Material> makeMaterial(const MaterialFlags& flags,
 // The camera for the scene's instances: given by the flags, or framed automatically.
 Camera makeCamera(const CameraFlags& flags, const Scene& scene, float aspect);
 
-// Refuses an -o that is neither "-" nor a .png file (facet writes PNG only, for now).
+// Refuses an -o that is neither "-" nor a .png file.
 void requirePngOutput(const std::string& output);
+// What an -o asks for by its extension: .svg, else .png or "-" (anything else is refused).
+enum class OutputFormat { png, svg };
+OutputFormat outputFormat(const std::string& output);
+
+// "R,G,B[,A]" with every component in [0, 1], or a UsageError naming the flag.
+glm::vec4 parseColor(const std::string& text, const std::string& flag);
 
 // "X,Y,Z" and the like: between minCount and maxCount finite numbers, or a UsageError naming
 // the flag.

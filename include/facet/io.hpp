@@ -1,4 +1,4 @@
-// Files in and out: mesh import (through Assimp) and PNG export.
+// Files in and out: mesh import (through Assimp), PNG export and SVG export of line drawings.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +24,12 @@ Mesh loadMesh(const std::string& path, LoadReport* report = nullptr);
 // Encodes a frame as PNG: RGB, or RGBA `withAlpha`. The zlib level runs from 0 (stored) and 1
 // (fastest) to 9 (smallest); 6 is zlib's own default.
 std::vector<std::uint8_t> encodePng(const Frame& frame, bool withAlpha, int compressionLevel = 6);
+
+// Encodes the frame's lines (Frame::visibleLines, and hiddenLines in the hidden style) as SVG:
+// one <polyline> per chained polyline, in image coordinates to 1/100 pixel, stroked with the
+// options' width and color over a rectangle of the background color.
+std::vector<std::uint8_t> encodeSvg(const Frame& frame, const LineOptions& options,
+                                    const glm::vec4& background);
 
 // Writes bytes whole or not at all: to a temporary file beside `path`, then renamed. "-" is
 // standard output.

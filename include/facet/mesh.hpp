@@ -58,6 +58,10 @@ void prepareNormals(Mesh& mesh, const NormalOptions& options);
 // Merges vertices at exactly the same position (STL repeats every corner) and drops normals.
 void weldPositions(Mesh& mesh);
 
+// For each vertex, the lowest index of a vertex at exactly the same position (itself if none):
+// what welding would merge, without changing the mesh.
+std::vector<std::uint32_t> firstAtSamePosition(const std::vector<glm::vec3>& positions);
+
 // Unit normal of a triangle, counter-clockwise front; zero for a degenerate one.
 glm::vec3 faceNormal(const Mesh& mesh, std::size_t triangle);
 

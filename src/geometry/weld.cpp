@@ -22,18 +22,30 @@ struct PositionHash {
 
 }  // namespace
 
-void weldPositions(Mesh& mesh) {
+std::vector<std::uint32_t> firstAtSamePosition(const std::vector<glm::vec3>& positions) {
     std::unordered_map<glm::vec3, std::uint32_t, PositionHash> firstIndex;
-    firstIndex.reserve(mesh.positions.size());
+    firstIndex.reserve(positions.size());
+    std::vector<std::uint32_t> first(positions.size());
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        // +0 turns -0 into 0, so the two zeros weld (their bits differ).
+        const glm::vec3 p = positions[i] + glm::vec3(0.0f);
+        first[i] = firstIndex.try_emplace(p, std::uint32_t(i)).first->second;
+    }
+    return first;
+}
+
+void weldPositions(Mesh& mesh) {
+    const std::vector<std::uint32_t> first = firstAtSamePosition(mesh.positions);
     std::vector<std::uint32_t> remap(mesh.positions.size());
     std::vector<glm::vec3> welded;
     welded.reserve(mesh.positions.size());
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-        // +0 turns -0 into 0, so the two zeros weld (their bits differ).
-        glm::vec3 p = mesh.positions[i] + glm::vec3(0.0f);
-        auto [it, inserted] = firstIndex.try_emplace(p, std::uint32_t(welded.size()));
-        if (inserted) welded.push_back(p);
-        remap[i] = it->second;
+        if (first[i] == i) {
+            remap[i] = std::uint32_t(welded.size());
+            welded.push_back(mesh.positions[i] + glm::vec3(0.0f));
+        } else {
+            remap[i] = remap[first[i]];
+        }
     }
     for (glm::uvec3& t : mesh.triangles) t = {remap[t.x], remap[t.y], remap[t.z]};
     mesh.positions = std::move(welded);

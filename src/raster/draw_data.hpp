@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -32,8 +33,13 @@ struct DrawData {
     std::vector<std::uint32_t> materialOf;  // index into materials
     std::vector<std::uint8_t> mirrored;     // 1 where the instance's transform flips orientation
 
+    // Per instance: where its vertices and its triangles start in the arrays above (mesh vertex
+    // i is vertex firstVertex + i; copies for further materials come after the mesh's own).
+    std::vector<std::uint32_t> firstVertex, firstTriangle;
+
     std::vector<shade::SurfaceMaterial> materials;
     shade::Lighting lighting;
+    glm::mat4 projection{1.0f};  // eye space to clip space
     RenderOptions options;
     bool twoSided = false;
     float guardX = 1.0f, guardY = 1.0f;  // the guard band's half-extent in NDC units

@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "lines/draw_lines.hpp"
 #include "raster/draw_data.hpp"
 #include "raster/setup.hpp"
 #include "raster/tile_raster.hpp"
@@ -28,6 +29,8 @@ struct Renderer::State {
     raster::DrawData draw;
     std::vector<raster::SetupChunk> chunks;
     Frame frame;
+    raster::SurfaceIds ids;
+    lines::LineStage lines;
     std::unique_ptr<tbb::task_arena> arena;
     int arenaThreads = 0;
 };
@@ -68,9 +71,19 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     grid.columns = (options.width + raster::TileGrid::kTileSize - 1) / raster::TileGrid::kTileSize;
     grid.rows = (options.height + raster::TileGrid::kTileSize - 1) / raster::TileGrid::kTileSize;
 
+    const bool drawsLines = lines::drawsLines(options);
+    const bool visibility = lines::decidesVisibility(options);
+    if (visibility) {
+        s.ids.triangle.resize(frame.depth.size());
+        s.ids.depthSlope.resize(frame.depth.size());
+    }
+    raster::SurfaceIds* ids = visibility ? &s.ids : nullptr;
+
     s.arena->execute([&] {
         raster::runVertexStage(scene, options, s.draw);
-        const std::size_t triangles = s.draw.triangles.size();
+        // The wire frame draws no surface: every edge shows.
+        const std::size_t triangles =
+            options.mode == RenderMode::wireframe ? 0 : s.draw.triangles.size();
         const std::size_t chunkCount =
             std::max<std::size_t>(1, (triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
         s.chunks.resize(chunkCount);
@@ -81,9 +94,15 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
                                    std::min(triangles, begin + kTrianglesPerChunk), s.chunks[c]);
         });
         tbb::parallel_for(0, grid.count(), [&](int tile) {
-            raster::rasterTile(s.draw, s.chunks, grid, tile, frame);
+            raster::rasterTile(s.draw, s.chunks, grid, tile, frame, ids);
         });
+        if (drawsLines) s.lines.draw(scene, s.draw, ids, frame);
     });
+    if (!drawsLines) {
+        frame.visibleLines.clear();
+        frame.hiddenLines.clear();
+        frame.hasLines = false;
+    }
     return frame;
 }
 

@@ -98,7 +98,7 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
         t.baryIndex = std::int32_t(chunk.barycentrics.size());
         chunk.barycentrics.push_back(*bary);
     }
-    if (draw.options.mode == ShadeMode::flat) {
+    if (draw.options.mode == RenderMode::flat) {
         const int side = backFacing ? 1 : 0;
         if (!flatDone[side])
             flatCache[side] = flatColor(draw, source, backFacing), flatDone[side] = true;

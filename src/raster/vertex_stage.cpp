@@ -86,15 +86,18 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
     const float aspect = float(options.width) / float(options.height);
     const glm::mat4 view = scene.camera.viewMatrix();
     const glm::mat4 projection = scene.camera.projectionMatrix(aspect);
-    const bool gouraud = options.mode == ShadeMode::gouraud;
+    const bool gouraud = options.mode == RenderMode::gouraud;
 
     draw.options = options;
+    draw.projection = projection;
     draw.twoSided = scene.lightModel.twoSided;
     draw.lighting = shade::makeLighting(scene.lights, scene.lightModel, view);
     draw.materials.clear();
     draw.triangles.clear();
     draw.materialOf.clear();
     draw.mirrored.clear();
+    draw.firstVertex.clear();
+    draw.firstTriangle.clear();
 
     // Assembly first, so that the vertex arrays can be sized once.
     std::vector<InstanceVertices> instances;
@@ -103,11 +106,13 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
         if (!instance.mesh) throw Error("scene", "an instance has no mesh");
         const Mesh& mesh = *instance.mesh;
         validateMesh(mesh);
-        if (mesh.normals.size() != mesh.positions.size() && options.mode != ShadeMode::flat &&
-            !mesh.triangles.empty())
+        const bool smooth = options.mode == RenderMode::gouraud || options.mode == RenderMode::phong;
+        if (mesh.normals.size() != mesh.positions.size() && smooth && !mesh.triangles.empty())
             throw Error("mesh",
                         "has no normals for smooth shading (facet::prepareNormals computes them)");
         const bool mirrored = glm::determinant(glm::mat3(view * instance.model)) < 0.0f;
+        draw.firstVertex.push_back(std::uint32_t(vertexCount));
+        draw.firstTriangle.push_back(std::uint32_t(draw.triangles.size()));
         instances.push_back(assemble(instance, vertexCount, mirrored, gouraud, draw));
         vertexCount += instances.back().count(mesh);
     }

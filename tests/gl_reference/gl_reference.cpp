@@ -8,6 +8,9 @@
 #include <GL/glu.h>
 
 #include <algorithm>
+#include <array>
+#include <map>
+#include <set>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -234,8 +237,10 @@ std::string GlReference::renderer() const {
     return reinterpret_cast<const char*>(glGetString(GL_RENDERER));
 }
 
-Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
-    State& s = *state_;
+namespace {
+
+// Makes the context current on a framebuffer of the options' size, cleared to the background.
+void beginFrame(GlReference::State& s, const RenderOptions& options) {
     eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, s.context);
     if (s.width != options.width || s.height != options.height) {
         if (!s.framebuffer) {
@@ -263,6 +268,50 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
     glClearColor(bg.r, bg.g, bg.b, bg.a);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+void loadProjection(const Scene& scene, const RenderOptions& options) {
+    const Camera& cam = scene.camera;
+    const double aspect = double(options.width) / double(options.height);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    if (cam.projection == Projection::perspective) {
+        gluPerspective(cam.fovY, aspect, cam.near, cam.far);
+    } else {
+        const double h = 0.5 * cam.orthoHeight, w = h * aspect;
+        glOrtho(-w, w, -h, h, cam.near, cam.far);
+    }
+    glMatrixMode(GL_MODELVIEW);
+}
+
+void loadModelView(const Camera& cam, const Instance& instance) {
+    glLoadIdentity();
+    gluLookAt(cam.eye.x, cam.eye.y, cam.eye.z, cam.target.x, cam.target.y, cam.target.z, cam.up.x,
+              cam.up.y, cam.up.z);
+    glMultMatrixf(&instance.model[0][0]);
+}
+
+Frame readFrame(const RenderOptions& options) {
+    Frame frame;
+    frame.width = options.width;
+    frame.height = options.height;
+    frame.rgba.resize(std::size_t(options.width) * options.height * 4);
+    std::vector<std::uint8_t> bottomUp(frame.rgba.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, options.width, options.height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
+    if (glGetError() != GL_NO_ERROR) fail("GL reported an error");
+    const std::size_t row = std::size_t(options.width) * 4;
+    for (int y = 0; y < options.height; ++y)
+        std::copy_n(&bottomUp[std::size_t(options.height - 1 - y) * row], row,
+                    &frame.rgba[std::size_t(y) * row]);
+    return frame;
+}
+
+}  // namespace
+
+Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
+    State& s = *state_;
+    beginFrame(s, options);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_DITHER);
@@ -275,19 +324,10 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
     }
 
     const Camera& cam = scene.camera;
-    const double aspect = double(options.width) / double(options.height);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    if (cam.projection == Projection::perspective) {
-        gluPerspective(cam.fovY, aspect, cam.near, cam.far);
-    } else {
-        const double h = 0.5 * cam.orthoHeight, w = h * aspect;
-        glOrtho(-w, w, -h, h, cam.near, cam.far);
-    }
+    loadProjection(scene, options);
 
     // Lights: GL_POSITION and GL_SPOT_DIRECTION go through the modelview current at the call,
     // so world-space lights are given under the view matrix alone.
-    glMatrixMode(GL_MODELVIEW);
     glEnable(GL_LIGHTING);
     glEnable(GL_NORMALIZE);
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, &scene.lightModel.ambient.x);
@@ -334,7 +374,7 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
         glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadraticAttenuation);
     }
 
-    const bool phong = options.mode == ShadeMode::phong;
+    const bool phong = options.mode == RenderMode::phong;
     if (phong) {
         glUseProgram(s.program);
         glUniform1i(glGetUniformLocation(s.program, "lightCount"), lightCount);
@@ -346,17 +386,14 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
         if (scene.lightModel.specular != SpecularModel::blinn)
             fail("fixed-function GL has only Blinn specular");
         glUseProgram(0);
-        glShadeModel(options.mode == ShadeMode::flat ? GL_FLAT : GL_SMOOTH);
+        glShadeModel(options.mode == RenderMode::flat ? GL_FLAT : GL_SMOOTH);
     }
 
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     for (const Instance& instance : scene.instances) {
-        glLoadIdentity();
-        gluLookAt(cam.eye.x, cam.eye.y, cam.eye.z, cam.target.x, cam.target.y, cam.target.z,
-                  cam.up.x, cam.up.y, cam.up.z);
-        glMultMatrixf(&instance.model[0][0]);
-        const Uploaded& geometry = s.upload(instance.mesh, options.mode == ShadeMode::flat);
+        loadModelView(cam, instance);
+        const Uploaded& geometry = s.upload(instance.mesh, options.mode == RenderMode::flat);
         glBindBuffer(GL_ARRAY_BUFFER, geometry.positions);
         glVertexPointer(3, GL_FLOAT, 0, nullptr);
         glBindBuffer(GL_ARRAY_BUFFER, geometry.normals);
@@ -382,19 +419,65 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
 
-    Frame frame;
-    frame.width = options.width;
-    frame.height = options.height;
-    frame.rgba.resize(std::size_t(options.width) * options.height * 4);
-    std::vector<std::uint8_t> bottomUp(frame.rgba.size());
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, options.width, options.height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
-    if (glGetError() != GL_NO_ERROR) fail("GL reported an error");
-    const std::size_t row = std::size_t(options.width) * 4;
-    for (int y = 0; y < options.height; ++y)
-        std::copy_n(&bottomUp[std::size_t(options.height - 1 - y) * row], row,
-                    &frame.rgba[std::size_t(y) * row]);
-    return frame;
+    return readFrame(options);
+}
+
+Frame GlReference::renderLines(const Scene& scene, const RenderOptions& options,
+                               bool hiddenRemoved) {
+    State& s = *state_;
+    beginFrame(s, options);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_LINE_SMOOTH);
+    glLineWidth(1.0f);
+    loadProjection(scene, options);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    for (const Instance& instance : scene.instances) {
+        const Mesh& mesh = *instance.mesh;
+        loadModelView(scene.camera, instance);
+        if (hiddenRemoved) {
+            glEnable(GL_DEPTH_TEST);
+            glDepthFunc(GL_LESS);
+            glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(1.0f, 1.0f);
+            glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
+            glDrawElements(GL_TRIANGLES, GLsizei(mesh.triangles.size() * 3), GL_UNSIGNED_INT,
+                           mesh.triangles.data());
+            glDisable(GL_POLYGON_OFFSET_FILL);
+            glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        }
+    }
+    for (const Instance& instance : scene.instances) {
+        const Mesh& mesh = *instance.mesh;
+        loadModelView(scene.camera, instance);
+        // Unique edges between positions (a mesh split at seams still shares its edges).
+        std::map<std::array<float, 3>, std::uint32_t> firstAt;
+        std::vector<std::uint32_t> welded(mesh.positions.size());
+        for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+            const glm::vec3& p = mesh.positions[i];
+            welded[i] = firstAt.try_emplace({p.x, p.y, p.z}, std::uint32_t(i)).first->second;
+        }
+        std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+        for (const glm::uvec3& t : mesh.triangles)
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t a = welded[t[k]], b = welded[t[(k + 1) % 3]];
+                if (a != b) edges.insert({std::min(a, b), std::max(a, b)});
+            }
+        std::vector<std::uint32_t> indices;
+        for (const auto& [a, b] : edges) indices.push_back(a), indices.push_back(b);
+        if (hiddenRemoved) {
+            glEnable(GL_DEPTH_TEST);
+            glDepthFunc(GL_LEQUAL);
+        } else {
+            glDisable(GL_DEPTH_TEST);
+        }
+        glColor4fv(&options.lines.color.x);
+        glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
+        glDrawElements(GL_LINES, GLsizei(indices.size()), GL_UNSIGNED_INT, indices.data());
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+    return readFrame(options);
 }
 
 ImageDifference compareRgb(const Frame& a, const Frame& b, const std::vector<bool>* mask) {

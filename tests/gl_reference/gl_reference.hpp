@@ -27,8 +27,15 @@ class GlReference {
     // RGBA8, rows top to bottom, like facet::Frame.
     Frame render(const Scene& scene, const RenderOptions& options);
 
+    // A line drawing the way GL programs make one: every unique edge of each mesh (found here,
+    // by position) as GL_LINES of width 1 in options.lines.color over options.background. With
+    // `hiddenRemoved`, the classic two-pass trick first: the triangles into the depth buffer only,
+    // pushed back by glPolygonOffset(1, 1), then the lines with GL_LEQUAL.
+    Frame renderLines(const Scene& scene, const RenderOptions& options, bool hiddenRemoved);
+
+    struct State;  // opaque
+
   private:
-    struct State;
     std::unique_ptr<State> state_;
 };
 

@@ -1,0 +1,127 @@
+// Edge adjacency by sorting: every triangle side becomes a (low, high) position pair; sorting the
+// pairs brings the sides of one edge together. Faces are then joined into pieces across edges
+// shared by exactly two faces wound opposite ways; a piece with no other kind of edge is closed.
+#include <facet/edges.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <tbb/parallel_sort.h>
+
+namespace facet {
+namespace {
+
+struct Side {
+    std::uint64_t key;   // low position index << 32 | high position index
+    std::uint32_t face;  // << 1 | 1 when the face runs from high to low
+    bool operator<(const Side& o) const { return key != o.key ? key < o.key : face < o.face; }
+};
+
+struct Pieces {
+    std::vector<std::uint32_t> parent;
+    std::uint32_t find(std::uint32_t i) {
+        while (parent[i] != i) i = parent[i] = parent[parent[i]];
+        return i;
+    }
+    void join(std::uint32_t a, std::uint32_t b) {
+        a = find(a), b = find(b);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+};
+
+}  // namespace
+
+MeshEdges buildEdges(const Mesh& mesh) {
+    MeshEdges out;
+    out.welded = firstAtSamePosition(mesh.positions);
+    const std::size_t faceCount = mesh.triangles.size();
+    std::vector<Side> sides;
+    sides.reserve(faceCount * 3);
+    for (std::size_t f = 0; f < faceCount; ++f) {
+        const glm::uvec3& t = mesh.triangles[f];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t from = out.welded[t[k]], to = out.welded[t[(k + 1) % 3]];
+            if (from == to) continue;
+            const bool reversed = from > to;
+            const std::uint64_t low = std::min(from, to), high = std::max(from, to);
+            sides.push_back({low << 32 | high, std::uint32_t(f) << 1 | (reversed ? 1u : 0u)});
+        }
+    }
+    tbb::parallel_sort(sides.begin(), sides.end());
+
+    Pieces pieces;
+    pieces.parent.resize(faceCount);
+    for (std::size_t f = 0; f < faceCount; ++f) pieces.parent[f] = std::uint32_t(f);
+    std::vector<std::uint32_t> openEdgeFace;  // a face of every edge that cannot close a piece
+    out.faces.reserve(sides.size());
+    for (std::size_t i = 0; i < sides.size();) {
+        std::size_t j = i;
+        while (j < sides.size() && sides[j].key == sides[i].key) ++j;
+        MeshEdges::Edge e;
+        e.v0 = std::uint32_t(sides[i].key >> 32);
+        e.v1 = std::uint32_t(sides[i].key);
+        e.firstFace = std::uint32_t(out.faces.size());
+        std::uint32_t last = UINT32_MAX;
+        for (std::size_t s = i; s < j; ++s) {
+            const std::uint32_t face = sides[s].face >> 1;
+            if (face != last) out.faces.push_back(face);  // a face folded onto itself: once
+            last = face;
+        }
+        e.faceCount = std::uint32_t(out.faces.size() - e.firstFace);
+        const bool closes = j - i == 2 && e.faceCount == 2 &&
+                            (sides[i].face & 1) != (sides[i + 1].face & 1);
+        if (closes)
+            pieces.join(sides[i].face >> 1, sides[i + 1].face >> 1);
+        else
+            openEdgeFace.push_back(sides[i].face >> 1);
+        out.edges.push_back(e);
+        i = j;
+    }
+    // Number the pieces in order of their lowest face (each root is its lowest face).
+    out.piece.resize(faceCount);
+    for (std::size_t f = 0; f < faceCount; ++f) {
+        const std::uint32_t root = pieces.find(std::uint32_t(f));
+        if (root == f) {
+            out.piece[f] = std::uint32_t(out.closedPiece.size());
+            out.closedPiece.push_back(1);
+        } else {
+            out.piece[f] = out.piece[root];
+        }
+    }
+    for (std::uint32_t f : openEdgeFace) out.closedPiece[out.piece[f]] = 0;
+    return out;
+}
+
+std::vector<std::uint8_t> classifyEdges(const Mesh& mesh, const MeshEdges& edges,
+                                        float creaseAngleDeg) {
+    std::vector<glm::vec3> normal(mesh.triangles.size());
+    for (std::size_t f = 0; f < normal.size(); ++f) normal[f] = faceNormal(mesh, f);
+    const float cosCrease = std::cos(glm::radians(std::clamp(creaseAngleDeg, 0.0f, 180.0f)));
+    const bool perTriangleMaterials = mesh.triangleMaterials.size() == mesh.triangles.size();
+
+    std::vector<std::uint8_t> classes(edges.edges.size(), 0);
+    for (std::size_t i = 0; i < edges.edges.size(); ++i) {
+        const MeshEdges::Edge& e = edges.edges[i];
+        const std::uint32_t* faces = &edges.faces[e.firstFace];
+        std::uint8_t c = 0;
+        if (e.faceCount == 1) c |= kEdgeBorder;
+        if (e.faceCount > 2) c |= kEdgeNonManifold;
+        for (std::uint32_t a = 0; a < e.faceCount; ++a) {
+            for (std::uint32_t b = a + 1; b < e.faceCount; ++b) {
+                const glm::vec3 &na = normal[faces[a]], &nb = normal[faces[b]];
+                // A degenerate face has no normal and says nothing about the angle.
+                const bool bothNormals = glm::dot(na, na) > 0.0f && glm::dot(nb, nb) > 0.0f;
+                if (bothNormals && glm::dot(na, nb) < cosCrease) c |= kEdgeCrease;
+                if (perTriangleMaterials &&
+                    mesh.triangleMaterials[faces[a]] != mesh.triangleMaterials[faces[b]])
+                    c |= kEdgeMaterialBoundary;
+            }
+        }
+        classes[i] = c;
+    }
+    return classes;
+}
+
+}  // namespace facet

@@ -1,0 +1,57 @@
+#include "lines/draw_lines.hpp"
+
+#include <algorithm>
+
+#include "lines/chain.hpp"
+#include "lines/intersections.hpp"
+#include "lines/line_raster.hpp"
+
+namespace facet::lines {
+
+bool drawsLines(const RenderOptions& options) {
+    return isLineMode(options.mode) || options.lines.edges != EdgeSet::none;
+}
+
+bool decidesVisibility(const RenderOptions& options) {
+    return drawsLines(options) && options.mode != RenderMode::wireframe;
+}
+
+void LineStage::draw(const Scene& scene, const raster::DrawData& draw,
+                     const raster::SurfaceIds* ids, Frame& frame) {
+    const RenderOptions& options = draw.options;
+    const LineOptions& style = options.lines;
+    const bool visibility = ids != nullptr;
+    const bool keepHidden = visibility && style.hidden != HiddenStyle::off;
+    const bool allEdges = options.mode == RenderMode::wireframe ||
+                          options.mode == RenderMode::hiddenLine ||
+                          (!isLineMode(options.mode) && style.edges == EdgeSet::all);
+
+    items_.clear();
+    computeFacing(draw, facing_);
+    collectEdges(scene, draw, cache_, allEdges ? EdgeSelection::all : EdgeSelection::feature,
+                 style.creaseAngleDeg, visibility, facing_, items_);
+    cache_.dropUnused();
+    if (style.intersections && visibility) collectIntersections(draw, items_);
+
+    // Lines just outside the image still reach in by half their width.
+    const float margin = 0.5f * style.width + 2.0f;
+    cutIntoRuns(items_, draw, frame, ids, keepHidden, margin, runs_);
+    chainRuns(runs_, true, frame.visibleLines);
+    if (keepHidden)
+        chainRuns(runs_, false, frame.hiddenLines);
+    else
+        frame.hiddenLines.clear();
+    frame.hasLines = true;
+
+    if (keepHidden) {
+        const Stroke hidden =
+            style.hidden == HiddenStyle::dashed ? dashedStroke(style) : faintStroke(style);
+        lineCoverage(frame.hiddenLines, hidden, frame.width, frame.height, coverage_);
+        compositeCoverage(coverage_, hidden.color, frame);
+    }
+    const Stroke visible{style.width, style.color, 0.0f, 0.0f};
+    lineCoverage(frame.visibleLines, visible, frame.width, frame.height, coverage_);
+    compositeCoverage(coverage_, visible.color, frame);
+}
+
+}  // namespace facet::lines

@@ -1,0 +1,36 @@
+// The line stage of a frame: choose the edges (and intersection lines), decide their visibility
+// against the surfaces just drawn, chain them into polylines, and draw those over the frame.
+#pragma once
+
+#include <vector>
+
+#include <facet/render.hpp>
+
+#include "lines/edge_cache.hpp"
+#include "lines/line_items.hpp"
+#include "lines/visibility.hpp"
+#include "raster/draw_data.hpp"
+#include "raster/tile_raster.hpp"
+
+namespace facet::lines {
+
+// Whether the options draw any line, and whether visibility is decided for them.
+bool drawsLines(const RenderOptions& options);
+bool decidesVisibility(const RenderOptions& options);
+
+// Keeps each mesh's edges and the frame's work areas from one frame to the next.
+class LineStage {
+  public:
+    // `ids` holds the surfaces when visibility is decided (null for the wire frame).
+    void draw(const Scene& scene, const raster::DrawData& draw, const raster::SurfaceIds* ids,
+              Frame& frame);
+
+  private:
+    EdgeCache cache_;
+    LineItems items_;
+    std::vector<std::int8_t> facing_;
+    std::vector<Run> runs_;
+    std::vector<float> coverage_;
+};
+
+}  // namespace facet::lines

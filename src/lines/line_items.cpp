@@ -1,0 +1,93 @@
+#include "lines/line_items.hpp"
+
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+#include <tbb/parallel_for.h>
+
+namespace facet::lines {
+
+void computeFacing(const raster::DrawData& draw, std::vector<std::int8_t>& facing) {
+    facing.resize(draw.triangles.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, draw.triangles.size(), 16384),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t t = range.begin(); t != range.end(); ++t) {
+                              const glm::uvec3 v = draw.triangles[t];
+                              const glm::dvec4 a(draw.clip[v.x]), b(draw.clip[v.y]),
+                                  c(draw.clip[v.z]);
+                              // det of the rows (x, y, w): w₀w₁w₂ times twice the NDC area.
+                              const double det = a.x * (b.y * c.w - b.w * c.y) -
+                                                 a.y * (b.x * c.w - b.w * c.x) +
+                                                 a.w * (b.x * c.y - b.y * c.x);
+                              facing[t] = det > 0.0 ? 1 : det < 0.0 ? -1 : 0;
+                          }
+                      });
+}
+
+namespace {
+
+// For each closed piece of the instance: 1 when every vertex is in front of the near plane, so
+// that the eye is outside it and nothing has cut it open.
+std::vector<std::uint8_t> piecesSeenWhole(const Mesh& mesh, const MeshEdges& edges,
+                                          const raster::DrawData& draw, std::uint32_t firstVertex) {
+    std::vector<std::uint8_t> whole(edges.closedPiece);
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+        std::uint8_t& w = whole[edges.piece[f]];
+        if (!w) continue;
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec4& c = draw.clip[firstVertex + mesh.triangles[f][k]];
+            if (!(c.z > -c.w && c.w > 0.0f)) w = 0;
+        }
+    }
+    return whole;
+}
+
+}  // namespace
+
+void collectEdges(const Scene& scene, const raster::DrawData& draw, EdgeCache& cache,
+                  EdgeSelection selection, float creaseAngleDeg, bool cullClosedBacks,
+                  const std::vector<std::int8_t>& facing, LineItems& out) {
+    constexpr std::uint8_t kFeature =
+        kEdgeBorder | kEdgeCrease | kEdgeMaterialBoundary | kEdgeNonManifold;
+    for (std::size_t n = 0; n < scene.instances.size(); ++n) {
+        const Mesh& mesh = *scene.instances[n].mesh;
+        if (mesh.triangles.empty()) continue;
+        const CachedEdges& cached = cache.get(mesh, creaseAngleDeg);
+        const MeshEdges& edges = cached.edges;
+        const std::uint32_t firstVertex = draw.firstVertex[n];
+        const std::uint32_t firstTriangle = draw.firstTriangle[n];
+        const bool mirrored = !draw.mirrored.empty() && draw.mirrored[firstTriangle];
+        std::vector<std::uint8_t> whole;
+        if (cullClosedBacks) whole = piecesSeenWhole(mesh, edges, draw, firstVertex);
+
+        for (std::size_t i = 0; i < edges.edges.size(); ++i) {
+            const MeshEdges::Edge& e = edges.edges[i];
+            const std::uint32_t* faces = &edges.faces[e.firstFace];
+            bool front = false, back = false, allHiddenBacks = cullClosedBacks;
+            for (std::uint32_t k = 0; k < e.faceCount; ++k) {
+                const std::int8_t f = facing[firstTriangle + faces[k]];
+                front |= f > 0, back |= f < 0;
+                // The object's outside faces the viewer where the screen winding (flipped by a
+                // mirroring transform) is counter-clockwise.
+                const bool towardViewer = mirrored ? f < 0 : f > 0;
+                if (allHiddenBacks && (towardViewer || !whole[edges.piece[faces[k]]]))
+                    allHiddenBacks = false;
+            }
+            const bool silhouette = front && back;
+            if (selection == EdgeSelection::feature && !silhouette && !(cached.classes[i] & kFeature))
+                continue;
+            LineItem item;
+            item.a = draw.clip[firstVertex + e.v0];
+            item.b = draw.clip[firstVertex + e.v1];
+            item.keyA = firstVertex + e.v0;
+            item.keyB = firstVertex + e.v1;
+            item.ownerBegin = std::uint32_t(out.owners.size());
+            item.ownerCount = e.faceCount;
+            item.knownHidden = allHiddenBacks;
+            for (std::uint32_t k = 0; k < e.faceCount; ++k)
+                out.owners.push_back(firstTriangle + faces[k]);
+            out.items.push_back(item);
+        }
+    }
+}
+
+}  // namespace facet::lines

@@ -1,0 +1,141 @@
+#include "lines/line_raster.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+
+#include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
+
+namespace facet::lines {
+namespace {
+
+struct Segment {
+    glm::vec2 a, b;
+};
+
+// Splits the polylines into the segments to draw, cutting dashes out where there is a pattern.
+void segmentsOf(const Polylines& lines, const Stroke& stroke, std::vector<Segment>& out) {
+    const bool dashed = stroke.dash > 0.0f && stroke.gap > 0.0f;
+    const float period = stroke.dash + stroke.gap;
+    for (std::size_t l = 0; l < lines.count(); ++l) {
+        float along = 0.0f;  // length drawn so far along this polyline, for the dash phase
+        for (std::uint32_t i = lines.offsets[l]; i + 1 < lines.offsets[l + 1]; ++i) {
+            const glm::vec2 a = lines.points[i], b = lines.points[i + 1];
+            if (!dashed) {
+                out.push_back({a, b});
+                continue;
+            }
+            const float length = glm::distance(a, b);
+            if (length <= 0.0f) continue;
+            // Dashes start at multiples of the period from the polyline's start.
+            float s = std::floor(along / period) * period;
+            for (; s < along + length; s += period) {
+                const float from = std::max(s, along), to = std::min(s + stroke.dash, along + length);
+                if (from < to)
+                    out.push_back({a + (b - a) * ((from - along) / length),
+                                   a + (b - a) * ((to - along) / length)});
+            }
+            along += length;
+        }
+    }
+}
+
+float coverageAt(float distance, float radius) {
+    const float upper = std::min(0.5f, distance + radius);
+    const float lower = std::max(-0.5f, distance - radius);
+    return std::max(0.0f, upper - lower);
+}
+
+float distanceToSegment(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
+    const glm::vec2 d = b - a;
+    const float len2 = glm::dot(d, d);
+    const float t = len2 > 0.0f ? std::clamp(glm::dot(p - a, d) / len2, 0.0f, 1.0f) : 0.0f;
+    return glm::distance(p, a + t * d);
+}
+
+// Raises coverage to c if it is below: the maximum, whichever thread comes first. Non-negative
+// floats order as their bit patterns do.
+void raise(std::uint32_t& cell, float c) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &c, 4);
+    std::atomic_ref<std::uint32_t> target(cell);
+    std::uint32_t seen = target.load(std::memory_order_relaxed);
+    while (seen < bits && !target.compare_exchange_weak(seen, bits, std::memory_order_relaxed)) {
+    }
+}
+
+// Every pixel within reach of the segment, walked along its major axis.
+void drawSegment(const Segment& s, float radius, int width, int height, std::uint32_t* cells) {
+    const glm::vec2 d = s.b - s.a;
+    const bool xMajor = std::abs(d.x) >= std::abs(d.y);
+    // Work in (u, v) = (major, minor) so one loop serves both orientations.
+    const glm::vec2 a = xMajor ? s.a : glm::vec2(s.a.y, s.a.x);
+    const glm::vec2 b = xMajor ? s.b : glm::vec2(s.b.y, s.b.x);
+    const int uSize = xMajor ? width : height, vSize = xMajor ? height : width;
+    const float slope = b.x != a.x ? (b.y - a.y) / (b.x - a.x) : 0.0f;
+    const float reach = radius * std::sqrt(1.0f + slope * slope) + 1.0f;
+    const float uMin = std::min(a.x, b.x), uMax = std::max(a.x, b.x);
+    const int u0 = std::max(0, int(std::floor(uMin - radius - 0.5f)));
+    const int u1 = std::min(uSize - 1, int(std::ceil(uMax + radius + 0.5f)));
+    for (int u = u0; u <= u1; ++u) {
+        const float cu = float(u) + 0.5f;
+        const float vLine = a.y + (std::clamp(cu, uMin, uMax) - a.x) * slope;
+        const int v0 = std::max(0, int(std::floor(vLine - reach - 0.5f)));
+        const int v1 = std::min(vSize - 1, int(std::ceil(vLine + reach + 0.5f)));
+        for (int v = v0; v <= v1; ++v) {
+            const float c = coverageAt(distanceToSegment({cu, float(v) + 0.5f}, a, b), radius);
+            if (c <= 0.0f) continue;
+            const std::size_t pixel =
+                xMajor ? std::size_t(v) * width + u : std::size_t(u) * width + v;
+            raise(cells[pixel], c);
+        }
+    }
+}
+
+}  // namespace
+
+Stroke dashedStroke(const LineOptions& options) {
+    const float unit = std::max(1.0f, options.width);
+    return {options.width, options.color, 4.0f * unit, 3.0f * unit};
+}
+
+Stroke faintStroke(const LineOptions& options) {
+    glm::vec4 color = options.color;
+    color.a /= 3.0f;
+    return {options.width, color, 0.0f, 0.0f};
+}
+
+void lineCoverage(const Polylines& lines, const Stroke& stroke, int width, int height,
+                  std::vector<float>& coverage) {
+    coverage.assign(std::size_t(width) * height, 0.0f);
+    std::vector<Segment> segments;
+    segmentsOf(lines, stroke, segments);
+    auto* cells = reinterpret_cast<std::uint32_t*>(coverage.data());
+    const float radius = 0.5f * stroke.width;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, segments.size(), 1024),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t i = range.begin(); i != range.end(); ++i)
+                              drawSegment(segments[i], radius, width, height, cells);
+                      });
+}
+
+void compositeCoverage(const std::vector<float>& coverage, const glm::vec4& color, Frame& frame) {
+    const float src[4] = {std::clamp(color.r, 0.0f, 1.0f), std::clamp(color.g, 0.0f, 1.0f),
+                          std::clamp(color.b, 0.0f, 1.0f), 1.0f};
+    const float opacity = std::clamp(color.a, 0.0f, 1.0f);
+    tbb::parallel_for(0, frame.height, [&](int y) {
+        for (int x = 0; x < frame.width; ++x) {
+            const std::size_t pixel = std::size_t(y) * frame.width + x;
+            const float a = std::min(1.0f, coverage[pixel]) * opacity;
+            if (a <= 0.0f) continue;
+            std::uint8_t* out = &frame.rgba[pixel * 4];
+            for (int k = 0; k < 4; ++k)
+                out[k] = std::uint8_t(
+                    std::lrint(255.0f * (src[k] * a) + float(out[k]) * (1.0f - a)));
+        }
+    });
+}
+
+}  // namespace facet::lines

@@ -1,0 +1,35 @@
+// Antialiased lines by coverage. A line of width w is the set of points within w/2 of its
+// polyline (round caps and joins, as SVG's stroke-linecap/linejoin="round"); a pixel's coverage is
+// the overlap of its unit extent across the line with the line's width. Coverage is kept per
+// pixel as the maximum over every segment, so joints, crossings and the two runs that meet at a
+// vertex never darken twice, and the result does not depend on drawing order.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include <facet/render.hpp>
+
+namespace facet::lines {
+
+struct Stroke {
+    float width = 1.0f;
+    glm::vec4 color{0.0f, 0.0f, 0.0f, 1.0f};
+    float dash = 0.0f, gap = 0.0f;  // dash pattern along each polyline, pixels; 0: solid
+};
+
+// The dash pattern for hidden lines drawn dashed, shared with the SVG writer.
+Stroke dashedStroke(const LineOptions& options);
+// Hidden lines drawn faint: the line color at a third of its opacity.
+Stroke faintStroke(const LineOptions& options);
+
+// Coverage of `lines` in [0, 1] per pixel, written into `coverage` (width·height floats).
+void lineCoverage(const Polylines& lines, const Stroke& stroke, int width, int height,
+                  std::vector<float>& coverage);
+
+// Blends the stroke color over the frame by coverage: C = Cs·a + Cd·(1 − a), a = coverage·As.
+void compositeCoverage(const std::vector<float>& coverage, const glm::vec4& color, Frame& frame);
+
+}  // namespace facet::lines

@@ -1,0 +1,195 @@
+#include "lines/visibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <tbb/parallel_for.h>
+
+namespace facet::lines {
+namespace {
+
+constexpr double kDepthEpsilon = 1.0 / (1 << 20);
+constexpr std::size_t kItemsPerTask = 4096;
+
+// Liang–Barsky in homogeneous clip space: the part of a→b inside near, far and the sides
+// widened by guard (NDC units). False when nothing is left.
+bool clipSegment(const glm::dvec4& a, const glm::dvec4& b, double guardX, double guardY,
+                 double& t0, double& t1) {
+    t0 = 0.0, t1 = 1.0;
+    const double da[6] = {a.z + a.w, a.w - a.z, guardX * a.w + a.x, guardX * a.w - a.x,
+                          guardY * a.w + a.y, guardY * a.w - a.y};
+    const double db[6] = {b.z + b.w, b.w - b.z, guardX * b.w + b.x, guardX * b.w - b.x,
+                          guardY * b.w + b.y, guardY * b.w - b.y};
+    for (int k = 0; k < 6; ++k) {
+        if (da[k] < 0.0 && db[k] < 0.0) return false;
+        if (da[k] < 0.0) t0 = std::max(t0, da[k] / (da[k] - db[k]));
+        else if (db[k] < 0.0) t1 = std::min(t1, da[k] / (da[k] - db[k]));
+    }
+    return t0 < t1;
+}
+
+struct WindowPoint {
+    double x, y, z;  // pixels, y down; window depth
+};
+
+WindowPoint toWindow(const glm::dvec4& c, int width, int height) {
+    return {(c.x / c.w + 1.0) * 0.5 * width, (1.0 - c.y / c.w) * 0.5 * height,
+            (c.z / c.w + 1.0) * 0.5};
+}
+
+// The steepest change of the triangle's window depth per pixel: from its plane in homogeneous
+// clip space, q·c = 0 for its three corners, so that it holds for corners behind the eye too.
+double depthSlope(const raster::DrawData& draw, std::uint32_t triangle, int width, int height) {
+    const glm::uvec3 v = draw.triangles[triangle];
+    const glm::dvec4 a(draw.clip[v.x]), b(draw.clip[v.y]), c(draw.clip[v.z]);
+    auto det3 = [](double a0, double a1, double a2, double b0, double b1, double b2, double c0,
+                   double c1, double c2) {
+        return a0 * (b1 * c2 - b2 * c1) - a1 * (b0 * c2 - b2 * c0) + a2 * (b0 * c1 - b1 * c0);
+    };
+    const double qx = det3(a.y, a.z, a.w, b.y, b.z, b.w, c.y, c.z, c.w);
+    const double qy = -det3(a.x, a.z, a.w, b.x, b.z, b.w, c.x, c.z, c.w);
+    const double qz = det3(a.x, a.y, a.w, b.x, b.y, b.w, c.x, c.y, c.w);
+    if (qz == 0.0) return std::numeric_limits<double>::infinity();  // seen edge-on
+    // z_ndc = −(qx·x_ndc + qy·y_ndc + qw)/qz; x_ndc = 2x/W − 1, y_ndc = 1 − 2y/H, z = (z_ndc+1)/2
+    const double dzdx = -qx / (qz * width), dzdy = qy / (qz * height);
+    return std::hypot(dzdx, dzdy);
+}
+
+struct Judge {
+    const LineItems& lines;
+    const raster::DrawData& draw;
+    const Frame& frame;
+    const raster::SurfaceIds& ids;
+
+    bool owns(const LineItem& item, std::uint32_t triangle) const {
+        for (std::uint32_t k = 0; k < item.ownerCount; ++k)
+            if (lines.owners[item.ownerBegin + k] == triangle) return true;
+        return false;
+    }
+
+    double gentlestOwnerSlope(const LineItem& item) const {
+        double s = std::numeric_limits<double>::infinity();
+        for (std::uint32_t k = 0; k < item.ownerCount; ++k)
+            s = std::min(s, depthSlope(draw, lines.owners[item.ownerBegin + k], frame.width,
+                                       frame.height));
+        return std::isfinite(s) ? s : 0.0;
+    }
+
+    // −1: outside the image (no surface known); 0 hidden; 1 visible.
+    int visibleAt(const LineItem& item, double px, double py, double z, int cx, int cy,
+                  double& ownerSlope) const {
+        if (cx < 0 || cy < 0 || cx >= frame.width || cy >= frame.height) return -1;
+        const std::size_t pixel = std::size_t(cy) * frame.width + cx;
+        const std::uint32_t t = ids.triangle[pixel];
+        if (t == raster::SurfaceIds::kNoSurface || owns(item, t)) return 1;
+        const glm::vec2 slope = ids.depthSlope[pixel];
+        const double dx = px - (cx + 0.5), dy = py - (cy + 0.5);
+        const double reach = std::hypot(dx, dy);
+        if (ownerSlope < 0.0) ownerSlope = gentlestOwnerSlope(item);
+        const double zT = double(frame.depth[pixel]) + slope.x * dx + slope.y * dy;
+        const double margin = reach * (std::hypot(double(slope.x), double(slope.y)) + ownerSlope);
+        return z <= zT + margin + kDepthEpsilon ? 1 : 0;
+    }
+};
+
+void cutOne(const Judge* judge, const LineItems& lines, std::size_t index, int width, int height,
+            double guardX, double guardY, bool keepHidden, std::vector<Run>& out,
+            std::vector<std::pair<double, int>>& pieces) {
+    const LineItem& item = lines.items[index];
+    if (item.knownHidden && !keepHidden) return;
+    const glm::dvec4 ca(item.a), cb(item.b);
+    double t0, t1;
+    if (!clipSegment(ca, cb, guardX, guardY, t0, t1)) return;
+    const WindowPoint p0 = toWindow(ca + t0 * (cb - ca), width, height);
+    const WindowPoint p1 = toWindow(ca + t1 * (cb - ca), width, height);
+    const std::uint64_t keyA = t0 == 0.0 ? item.keyA : kUniqueEnd;
+    const std::uint64_t keyB = t1 == 1.0 ? item.keyB : kUniqueEnd;
+    if (!std::isfinite(p0.x + p0.y + p1.x + p1.y)) return;  // an end at the eye itself
+    const glm::vec2 a(float(p0.x), float(p0.y)), b(float(p1.x), float(p1.y));
+    if (!judge || item.knownHidden) {
+        out.push_back({a, b, keyA, keyB, !item.knownHidden});
+        return;
+    }
+
+    // Walk the pixel cells from p0 to p1 (Amanatides–Woo); pieces: (end parameter, state).
+    pieces.clear();
+    const double dx = p1.x - p0.x, dy = p1.y - p0.y;
+    int cx = int(std::floor(p0.x)), cy = int(std::floor(p0.y));
+    const int endX = int(std::floor(p1.x)), endY = int(std::floor(p1.y));
+    const int stepX = dx > 0 ? 1 : -1, stepY = dy > 0 ? 1 : -1;
+    const double inf = std::numeric_limits<double>::infinity();
+    const double tDeltaX = dx != 0.0 ? std::abs(1.0 / dx) : inf;
+    const double tDeltaY = dy != 0.0 ? std::abs(1.0 / dy) : inf;
+    double tMaxX = dx > 0 ? (cx + 1 - p0.x) / dx : dx < 0 ? (cx - p0.x) / dx : inf;
+    double tMaxY = dy > 0 ? (cy + 1 - p0.y) / dy : dy < 0 ? (cy - p0.y) / dy : inf;
+    double ownerSlope = -1.0;
+    double t = 0.0;
+    const int maxCells = std::abs(endX - cx) + std::abs(endY - cy) + 3;  // + rounding
+    for (int n = 0; n < maxCells; ++n) {
+        const bool last = cx == endX && cy == endY;
+        const double tNext = last ? 1.0 : std::min({tMaxX, tMaxY, 1.0});
+        const double tm = 0.5 * (t + tNext);
+        const int state = judge->visibleAt(item, p0.x + tm * dx, p0.y + tm * dy,
+                                           p0.z + tm * (p1.z - p0.z), cx, cy, ownerSlope);
+        if (!pieces.empty() && pieces.back().second == state)
+            pieces.back().first = tNext;
+        else
+            pieces.emplace_back(tNext, state);
+        if (last || tNext >= 1.0) break;
+        if (tMaxX < tMaxY) cx += stepX, tMaxX += tDeltaX;
+        else cy += stepY, tMaxY += tDeltaY;
+        t = tNext;
+    }
+    pieces.back().first = 1.0;
+    // Pieces outside the image take the state of the piece before them (or after, at the start).
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+        if (pieces[i].second < 0) pieces[i].second = i > 0 ? pieces[i - 1].second : -1;
+    for (std::size_t i = pieces.size(); i-- > 0;)
+        if (pieces[i].second < 0) pieces[i].second = i + 1 < pieces.size() ? pieces[i + 1].second : 1;
+
+    double start = 0.0;
+    glm::vec2 from = a;
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        if (i + 1 < pieces.size() && pieces[i + 1].second == pieces[i].second) continue;
+        const double end = pieces[i].first;
+        const bool atEnd = end >= 1.0;
+        const glm::vec2 to = atEnd ? b : glm::vec2(float(p0.x + end * dx), float(p0.y + end * dy));
+        const bool visible = pieces[i].second == 1;
+        if (visible || keepHidden)
+            out.push_back({from, to, start == 0.0 ? keyA : kUniqueEnd, atEnd ? keyB : kUniqueEnd,
+                           visible});
+        start = end, from = to;
+    }
+}
+
+}  // namespace
+
+void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Frame& frame,
+                 const raster::SurfaceIds* ids, bool keepHidden, float margin,
+                 std::vector<Run>& out) {
+    out.clear();
+    const int width = frame.width, height = frame.height;
+    const double guardX = 1.0 + 2.0 * margin / width, guardY = 1.0 + 2.0 * margin / height;
+    const std::size_t tasks = (lines.items.size() + kItemsPerTask - 1) / kItemsPerTask;
+    std::vector<std::vector<Run>> parts(tasks);
+    std::optional<Judge> judge;
+    if (ids) judge.emplace(Judge{lines, draw, frame, *ids});
+    tbb::parallel_for(std::size_t(0), tasks, [&](std::size_t task) {
+        std::vector<std::pair<double, int>> pieces;
+        const std::size_t end = std::min(lines.items.size(), (task + 1) * kItemsPerTask);
+        for (std::size_t i = task * kItemsPerTask; i < end; ++i)
+            cutOne(judge ? &*judge : nullptr, lines, i, width, height, guardX, guardY, keepHidden,
+                   parts[task], pieces);
+    });
+    std::size_t total = 0;
+    for (const auto& part : parts) total += part.size();
+    out.reserve(total);
+    for (const auto& part : parts) out.insert(out.end(), part.begin(), part.end());
+}
+
+}  // namespace facet::lines

@@ -1,0 +1,44 @@
+// Visibility of lines against the frame's surfaces, decided per pixel the line crosses.
+//
+// Each line is clipped, projected and walked cell by cell through the pixel grid; the piece in
+// each cell is judged at its midpoint p against the nearest surface at the cell's center c:
+//   - no surface, or a triangle the line lies on (its owner): visible. Owners never hide their
+//     own edges, so no depth fight can break a line up, whatever the slope.
+//   - another triangle T: visible when z_line(p) ≤ z_T(c) + ∇z_T·(p − c) + |p − c|·(|∇z_T| +
+//     |∇z_F|) + 2⁻²⁰, F the owner with the gentlest slope. T's plane is carried from c to p;
+//     the slope margin covers T not reaching p: on a convex solid each face plane supports the
+//     whole solid, so z_T − z_F ≥ −|∇z_T − ∇z_F|·|p − c| at p and a visible edge always passes.
+//     A hidden line passes only where it is within the depth T gains over |p − c| ≤ 0.71 px,
+//     i.e. where it comes out from behind T within that pixel.
+// So visibility changes are placed to the pixel cell the line crosses them in (a piece is at
+// most √2 px long), and whether a piece is visible is exact whenever the center's surface
+// covers the piece.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include <facet/render.hpp>
+
+#include "lines/line_items.hpp"
+#include "raster/draw_data.hpp"
+#include "raster/tile_raster.hpp"
+
+namespace facet::lines {
+
+// A straight stretch of one line, all visible or all hidden, in image coordinates.
+struct Run {
+    glm::vec2 a, b;
+    std::uint64_t keyA, keyB;  // the line's key where the run reaches its end, else kUniqueEnd
+    bool visible;
+};
+
+// Cuts every item into runs, in item order. Without `ids` (wire frame) every line is visible.
+// `margin` (pixels) keeps lines just outside the image, whose width reaches in.
+void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Frame& frame,
+                 const raster::SurfaceIds* ids, bool keepHidden, float margin,
+                 std::vector<Run>& out);
+
+}  // namespace facet::lines
