@@ -1,5 +1,6 @@
 // The same scene gives the same bytes whatever the thread count: tiles are owned by one thread
-// at a time and drawn in submission order.
+// at a time and drawn in submission order; lines are cut in fixed blocks and their coverage is a
+// maximum, which no order changes.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -21,11 +22,18 @@ TEST(Determinism, OneTwoAndSevenThreadsGiveIdenticalBytes) {
     Light light;
     light.position = {1, 2, 3, 0};
     scene.lights = {light};
-    for (RenderMode mode : {RenderMode::flat, RenderMode::gouraud, RenderMode::phong}) {
+    for (RenderMode mode : {RenderMode::flat, RenderMode::gouraud, RenderMode::phong,
+                            RenderMode::wireframe, RenderMode::hiddenLine, RenderMode::outline}) {
         RenderOptions options;
         options.width = 1024;
         options.height = 768;
         options.mode = mode;
+        // Lines: hidden parts dashed and intersections too, so every line path runs.
+        if (mode == RenderMode::hiddenLine || mode == RenderMode::outline) {
+            options.lines.hidden = HiddenStyle::dashed;
+            options.lines.intersections = true;
+        }
+        if (mode == RenderMode::phong) options.lines.edges = EdgeSet::feature;
         options.threads = 1;
         const Frame one = render(scene, options);
         options.threads = 2;
@@ -35,9 +43,15 @@ TEST(Determinism, OneTwoAndSevenThreadsGiveIdenticalBytes) {
         EXPECT_TRUE(one.rgba == two.rgba) << int(mode);
         EXPECT_TRUE(one.rgba == seven.rgba) << int(mode);
         EXPECT_TRUE(one.depth == two.depth && one.depth == seven.depth) << int(mode);
+        EXPECT_TRUE(one.visibleLines.points == seven.visibleLines.points &&
+                    one.visibleLines.offsets == seven.visibleLines.offsets &&
+                    one.hiddenLines.points == seven.hiddenLines.points &&
+                    one.visibleLines.points == two.visibleLines.points)
+            << int(mode);
         std::size_t drawn = 0;
         for (float z : one.depth) drawn += z < 1.0f;
-        EXPECT_GT(drawn, one.depth.size() / 10);
+        if (mode != RenderMode::wireframe) EXPECT_GT(drawn, one.depth.size() / 10);
+        if (isLineMode(mode) || mode == RenderMode::phong) EXPECT_GT(one.visibleLines.count(), 100u);
     }
 }
 

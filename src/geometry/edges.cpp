@@ -54,7 +54,7 @@ MeshEdges buildEdges(const Mesh& mesh) {
     Pieces pieces;
     pieces.parent.resize(faceCount);
     for (std::size_t f = 0; f < faceCount; ++f) pieces.parent[f] = std::uint32_t(f);
-    std::vector<std::uint32_t> openEdgeFace;  // a face of every edge that cannot close a piece
+    std::vector<std::uint32_t> openEdgeFace;  // the faces of every edge that cannot close a piece
     out.faces.reserve(sides.size());
     for (std::size_t i = 0; i < sides.size();) {
         std::size_t j = i;
@@ -75,7 +75,7 @@ MeshEdges buildEdges(const Mesh& mesh) {
         if (closes)
             pieces.join(sides[i].face >> 1, sides[i + 1].face >> 1);
         else
-            openEdgeFace.push_back(sides[i].face >> 1);
+            for (std::size_t s = i; s < j; ++s) openEdgeFace.push_back(sides[s].face >> 1);
         out.edges.push_back(e);
         i = j;
     }

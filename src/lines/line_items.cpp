@@ -62,17 +62,19 @@ void collectEdges(const Scene& scene, const raster::DrawData& draw, EdgeCache& c
         for (std::size_t i = 0; i < edges.edges.size(); ++i) {
             const MeshEdges::Edge& e = edges.edges[i];
             const std::uint32_t* faces = &edges.faces[e.firstFace];
-            bool front = false, back = false, allHiddenBacks = cullClosedBacks;
+            bool toward = false, away = false, allHiddenBacks = cullClosedBacks;
             for (std::uint32_t k = 0; k < e.faceCount; ++k) {
                 const std::int8_t f = facing[firstTriangle + faces[k]];
-                front |= f > 0, back |= f < 0;
                 // The object's outside faces the viewer where the screen winding (flipped by a
                 // mirroring transform) is counter-clockwise.
                 const bool towardViewer = mirrored ? f < 0 : f > 0;
+                toward |= towardViewer, away |= !towardViewer;
                 if (allHiddenBacks && (towardViewer || !whole[edges.piece[faces[k]]]))
                     allHiddenBacks = false;
             }
-            const bool silhouette = front && back;
+            // Where the faces toward the viewer end: next to a back face, or one seen edge-on
+            // (a sphere seen along an axis has a ring of them on its outline).
+            const bool silhouette = toward && away;
             if (selection == EdgeSelection::feature && !silhouette && !(cached.classes[i] & kFeature))
                 continue;
             LineItem item;

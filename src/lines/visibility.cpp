@@ -72,12 +72,12 @@ struct Judge {
         return false;
     }
 
-    double gentlestOwnerSlope(const LineItem& item) const {
-        double s = std::numeric_limits<double>::infinity();
+    double steepestOwnerSlope(const LineItem& item) const {
+        double s = 0.0;
         for (std::uint32_t k = 0; k < item.ownerCount; ++k)
-            s = std::min(s, depthSlope(draw, lines.owners[item.ownerBegin + k], frame.width,
+            s = std::max(s, depthSlope(draw, lines.owners[item.ownerBegin + k], frame.width,
                                        frame.height));
-        return std::isfinite(s) ? s : 0.0;
+        return s;
     }
 
     // −1: outside the image (no surface known); 0 hidden; 1 visible.
@@ -90,7 +90,7 @@ struct Judge {
         const glm::vec2 slope = ids.depthSlope[pixel];
         const double dx = px - (cx + 0.5), dy = py - (cy + 0.5);
         const double reach = std::hypot(dx, dy);
-        if (ownerSlope < 0.0) ownerSlope = gentlestOwnerSlope(item);
+        if (ownerSlope < 0.0) ownerSlope = steepestOwnerSlope(item);
         const double zT = double(frame.depth[pixel]) + slope.x * dx + slope.y * dy;
         const double margin = reach * (std::hypot(double(slope.x), double(slope.y)) + ownerSlope);
         return z <= zT + margin + kDepthEpsilon ? 1 : 0;

@@ -5,9 +5,10 @@
 //   - no surface, or a triangle the line lies on (its owner): visible. Owners never hide their
 //     own edges, so no depth fight can break a line up, whatever the slope.
 //   - another triangle T: visible when z_line(p) ≤ z_T(c) + ∇z_T·(p − c) + |p − c|·(|∇z_T| +
-//     |∇z_F|) + 2⁻²⁰, F the owner with the gentlest slope. T's plane is carried from c to p;
-//     the slope margin covers T not reaching p: on a convex solid each face plane supports the
-//     whole solid, so z_T − z_F ≥ −|∇z_T − ∇z_F|·|p − c| at p and a visible edge always passes.
+//     |∇z_F|) + 2⁻²⁰, F the owner with the steepest slope. T's plane is carried from c to p;
+//     the slope margin covers T not reaching p: on a convex solid the plane of a front face F
+//     supports the whole solid, so z_F(c) ≤ z_T(c), hence z_T(p) − z_line(p) ≥
+//     −|∇z_T − ∇z_F|·|p − c| and a visible edge always passes.
 //     A hidden line passes only where it is within the depth T gains over |p − c| ≤ 0.71 px,
 //     i.e. where it comes out from behind T within that pixel.
 // So visibility changes are placed to the pixel cell the line crosses them in (a piece is at
