@@ -3,3 +3,7 @@ add_executable(compare_llvmpipe compare_llvmpipe.cpp)
 target_compile_definitions(compare_llvmpipe PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            ASSIMP_MODELS="/usr/share/assimp/models")
 target_link_libraries(compare_llvmpipe PRIVATE facet gl_reference)
+
+# Big smooth meshes for the line benchmarks (the bunny subdivided four times: 940k triangles).
+add_executable(loop_subdivide loop_subdivide.cpp)
+target_link_libraries(loop_subdivide PRIVATE facet)

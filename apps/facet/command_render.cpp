@@ -41,6 +41,7 @@ int runRender(const CLI::App& command, RenderFlags& f) {
         throw UsageError("-o", "'" + f.output +
                                    "': SVG holds line drawings; use --mode wireframe, "
                                    "hidden-line or outline");
+    options.lines.drawInImage = format != OutputFormat::svg;  // the SVG takes the vectors only
     const float aspect = float(options.width) / float(options.height);
 
     auto start = Clock::now();
@@ -54,7 +55,8 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     start = Clock::now();
     NormalOptions normalOptions;
     if (f.smoothAngle) normalOptions = {true, *f.smoothAngle};
-    prepareNormals(mesh, normalOptions);
+    // Line drawings light nothing, so they need no normals.
+    if (!isLineMode(options.mode)) prepareNormals(mesh, normalOptions);
     Scene scene;
     Instance instance;
     instance.material = makeMaterial(f.material, mesh.materials);
@@ -113,7 +115,8 @@ int runRender(const CLI::App& command, RenderFlags& f) {
 
 Run addRenderCommand(CLI::App& app) {
     auto flags = std::make_shared<RenderFlags>();
-    CLI::App* command = app.add_subcommand("render", "Render a mesh file to a PNG image or an SVG drawing");
+    CLI::App* command =
+        app.add_subcommand("render", "Render a mesh file to a PNG image or an SVG drawing");
     command
         ->add_option("model", flags->model,
                      "The mesh file (OBJ, PLY, STL, OFF, glTF/GLB, 3DS, … anything Assimp reads)")

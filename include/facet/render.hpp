@@ -16,9 +16,9 @@ enum class RenderMode {
     wireframe,   // every edge, hidden ones too
     hiddenLine,  // every edge, only its visible parts
     outline,     // silhouettes, creases, borders and material boundaries, only visible parts
-    flat,     // one color per face, lit with the face normal
-    gouraud,  // GL_SMOOTH: lit at the vertices, colors interpolated
-    phong,    // normals interpolated and renormalized, lit at every pixel
+    flat,        // one color per face, lit with the face normal
+    gouraud,     // GL_SMOOTH: lit at the vertices, colors interpolated
+    phong,       // normals interpolated and renormalized, lit at every pixel
 };
 
 enum class FlatLighting {
@@ -44,10 +44,11 @@ enum class HiddenStyle { off, dashed, faint };
 struct LineOptions {
     EdgeSet edges = EdgeSet::none;
     HiddenStyle hidden = HiddenStyle::off;
-    float width = 1.0f;                   // pixels, fractional; antialiased by coverage
+    float width = 1.0f;  // pixels, fractional; antialiased by coverage
     glm::vec4 color{0.0f, 0.0f, 0.0f, 1.0f};
-    float creaseAngleDeg = 30.0f;         // an edge sharper than this is a crease
-    bool intersections = false;           // also draw where surfaces pass through each other
+    float creaseAngleDeg = 30.0f;  // an edge sharper than this is a crease
+    bool intersections = false;    // also draw where surfaces pass through each other
+    bool drawInImage = true;       // false: only Frame's polylines (for vector output)
 };
 
 // The largest image side facet renders; bigger requests are refused before anything is allocated.
@@ -81,7 +82,7 @@ struct Frame {
     std::vector<std::uint8_t> rgba;  // width * height * 4
     std::vector<float> depth;        // width * height, 1 where nothing was drawn
     Polylines visibleLines;
-    Polylines hiddenLines;           // only with a hidden style
+    Polylines hiddenLines;  // only with a hidden style
     bool hasLines = false;
 
     const std::uint8_t* pixel(int x, int y) const {

@@ -6,17 +6,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/parallel_for.h>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
-#include <tbb/parallel_sort.h>
 
 namespace facet {
 namespace {
 
+// A triangle side, in the bucket of its lower position index.
 struct Side {
-    std::uint64_t key;   // low position index << 32 | high position index
+    std::uint32_t high;  // the higher position index
     std::uint32_t face;  // << 1 | 1 when the face runs from high to low
-    bool operator<(const Side& o) const { return key != o.key ? key < o.key : face < o.face; }
+    bool operator<(const Side& o) const { return high != o.high ? high < o.high : face < o.face; }
 };
 
 struct Pieces {
@@ -37,47 +38,68 @@ MeshEdges buildEdges(const Mesh& mesh) {
     MeshEdges out;
     out.welded = firstAtSamePosition(mesh.positions);
     const std::size_t faceCount = mesh.triangles.size();
-    std::vector<Side> sides;
-    sides.reserve(faceCount * 3);
+    // Sides bucketed by their low end (a counting sort: vertex indices are dense), then each
+    // small bucket sorted, gives the same order as sorting all sides by (low, high, face).
+    std::vector<std::uint32_t> bucketStart(mesh.positions.size() + 1, 0);
     for (std::size_t f = 0; f < faceCount; ++f) {
         const glm::uvec3& t = mesh.triangles[f];
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t from = out.welded[t[k]], to = out.welded[t[(k + 1) % 3]];
-            if (from == to) continue;
-            const bool reversed = from > to;
-            const std::uint64_t low = std::min(from, to), high = std::max(from, to);
-            sides.push_back({low << 32 | high, std::uint32_t(f) << 1 | (reversed ? 1u : 0u)});
+            if (from != to) ++bucketStart[std::min(from, to) + 1];
         }
     }
-    tbb::parallel_sort(sides.begin(), sides.end());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) bucketStart[v + 1] += bucketStart[v];
+    std::vector<Side> sides(bucketStart.back());
+    {
+        std::vector<std::uint32_t> fill(bucketStart.begin(), bucketStart.end() - 1);
+        for (std::size_t f = 0; f < faceCount; ++f) {
+            const glm::uvec3& t = mesh.triangles[f];
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t from = out.welded[t[k]], to = out.welded[t[(k + 1) % 3]];
+                if (from == to) continue;
+                sides[fill[std::min(from, to)]++] = {std::max(from, to),
+                                                     std::uint32_t(f) << 1 | (from > to ? 1u : 0u)};
+            }
+        }
+    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.positions.size(), 8192),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t v = range.begin(); v != range.end(); ++v)
+                              std::sort(sides.begin() + bucketStart[v],
+                                        sides.begin() + bucketStart[v + 1]);
+                      });
 
     Pieces pieces;
     pieces.parent.resize(faceCount);
     for (std::size_t f = 0; f < faceCount; ++f) pieces.parent[f] = std::uint32_t(f);
     std::vector<std::uint32_t> openEdgeFace;  // the faces of every edge that cannot close a piece
     out.faces.reserve(sides.size());
-    for (std::size_t i = 0; i < sides.size();) {
-        std::size_t j = i;
-        while (j < sides.size() && sides[j].key == sides[i].key) ++j;
-        MeshEdges::Edge e;
-        e.v0 = std::uint32_t(sides[i].key >> 32);
-        e.v1 = std::uint32_t(sides[i].key);
-        e.firstFace = std::uint32_t(out.faces.size());
-        std::uint32_t last = UINT32_MAX;
-        for (std::size_t s = i; s < j; ++s) {
-            const std::uint32_t face = sides[s].face >> 1;
-            if (face != last) out.faces.push_back(face);  // a face folded onto itself: once
-            last = face;
+    out.edges.reserve(sides.size() / 2 + 1);
+    for (std::uint32_t low = 0; low < mesh.positions.size(); ++low) {
+        const std::size_t bucketEnd = bucketStart[low + 1];
+        for (std::size_t i = bucketStart[low]; i < bucketEnd;) {
+            std::size_t j = i;
+            while (j < bucketEnd && sides[j].high == sides[i].high) ++j;
+            MeshEdges::Edge e;
+            e.v0 = low;
+            e.v1 = sides[i].high;
+            e.firstFace = std::uint32_t(out.faces.size());
+            std::uint32_t last = UINT32_MAX;
+            for (std::size_t s = i; s < j; ++s) {
+                const std::uint32_t face = sides[s].face >> 1;
+                if (face != last) out.faces.push_back(face);  // a face folded onto itself: once
+                last = face;
+            }
+            e.faceCount = std::uint32_t(out.faces.size() - e.firstFace);
+            const bool closes =
+                j - i == 2 && e.faceCount == 2 && (sides[i].face & 1) != (sides[i + 1].face & 1);
+            if (closes)
+                pieces.join(sides[i].face >> 1, sides[i + 1].face >> 1);
+            else
+                for (std::size_t s = i; s < j; ++s) openEdgeFace.push_back(sides[s].face >> 1);
+            out.edges.push_back(e);
+            i = j;
         }
-        e.faceCount = std::uint32_t(out.faces.size() - e.firstFace);
-        const bool closes = j - i == 2 && e.faceCount == 2 &&
-                            (sides[i].face & 1) != (sides[i + 1].face & 1);
-        if (closes)
-            pieces.join(sides[i].face >> 1, sides[i + 1].face >> 1);
-        else
-            for (std::size_t s = i; s < j; ++s) openEdgeFace.push_back(sides[s].face >> 1);
-        out.edges.push_back(e);
-        i = j;
     }
     // Number the pieces in order of their lowest face (each root is its lowest face).
     out.piece.resize(faceCount);

@@ -4,7 +4,6 @@
 #include <facet/mesh.hpp>
 
 #include <cstring>
-#include <unordered_map>
 
 namespace facet {
 namespace {
@@ -23,13 +22,30 @@ struct PositionHash {
 }  // namespace
 
 std::vector<std::uint32_t> firstAtSamePosition(const std::vector<glm::vec3>& positions) {
-    std::unordered_map<glm::vec3, std::uint32_t, PositionHash> firstIndex;
-    firstIndex.reserve(positions.size());
+    // Open addressing with linear probing over a power-of-two table at most half full: the
+    // standard map's node per entry made this a tenth of a second for half a million vertices.
+    std::size_t capacity = 16;
+    while (capacity < 2 * positions.size()) capacity *= 2;
+    constexpr std::uint32_t kEmpty = UINT32_MAX;
+    std::vector<std::uint32_t> table(capacity, kEmpty);
     std::vector<std::uint32_t> first(positions.size());
+    const PositionHash hash;
     for (std::size_t i = 0; i < positions.size(); ++i) {
         // +0 turns -0 into 0, so the two zeros weld (their bits differ).
         const glm::vec3 p = positions[i] + glm::vec3(0.0f);
-        first[i] = firstIndex.try_emplace(p, std::uint32_t(i)).first->second;
+        std::size_t slot = (hash(p) * 0x9E3779B97F4A7C15ull >> 20) & (capacity - 1);
+        while (true) {
+            const std::uint32_t held = table[slot];
+            if (held == kEmpty) {
+                table[slot] = first[i] = std::uint32_t(i);
+                break;
+            }
+            if (positions[held] + glm::vec3(0.0f) == p) {
+                first[i] = held;
+                break;
+            }
+            slot = (slot + 1) & (capacity - 1);
+        }
     }
     return first;
 }

@@ -2,6 +2,7 @@
 // is a few long strokes rather than one segment per edge. Each run is used exactly once.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <facet/render.hpp>
@@ -10,7 +11,17 @@
 
 namespace facet::lines {
 
-// Chains the runs whose `visible` equals `visible`; the same runs always give the same polylines.
-void chainRuns(const std::vector<Run>& runs, bool visible, Polylines& out);
+// Work areas kept from frame to frame (freed memory would come back page by page).
+struct ChainScratch {
+    std::vector<const Run*> chosen;
+    std::vector<std::uint32_t> start, at, fill;
+    std::vector<std::uint8_t> used;
+    std::vector<glm::vec2> backward;
+};
+
+// Chains the runs whose `visible` equals `visible`; shared ends are keys below `keyCount`. The
+// same runs always give the same polylines.
+void chainRuns(const RunBlocks& runs, bool visible, std::uint32_t keyCount, ChainScratch& scratch,
+               Polylines& out);
 
 }  // namespace facet::lines

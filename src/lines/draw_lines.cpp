@@ -36,21 +36,22 @@ void LineStage::draw(const Scene& scene, const raster::DrawData& draw,
     // Lines just outside the image still reach in by half their width.
     const float margin = 0.5f * style.width + 2.0f;
     cutIntoRuns(items_, draw, frame, ids, keepHidden, margin, runs_);
-    chainRuns(runs_, true, frame.visibleLines);
+    chainRuns(runs_, true, std::uint32_t(draw.clip.size()), chain_, frame.visibleLines);
     if (keepHidden)
-        chainRuns(runs_, false, frame.hiddenLines);
+        chainRuns(runs_, false, std::uint32_t(draw.clip.size()), chain_, frame.hiddenLines);
     else
         frame.hiddenLines.clear();
     frame.hasLines = true;
 
+    if (!style.drawInImage) return;
     if (keepHidden) {
         const Stroke hidden =
             style.hidden == HiddenStyle::dashed ? dashedStroke(style) : faintStroke(style);
-        lineCoverage(frame.hiddenLines, hidden, frame.width, frame.height, coverage_);
+        lineCoverage(frame.hiddenLines, hidden, frame.width, frame.height, segments_, coverage_);
         compositeCoverage(coverage_, hidden.color, frame);
     }
     const Stroke visible{style.width, style.color, 0.0f, 0.0f};
-    lineCoverage(frame.visibleLines, visible, frame.width, frame.height, coverage_);
+    lineCoverage(frame.visibleLines, visible, frame.width, frame.height, segments_, coverage_);
     compositeCoverage(coverage_, visible.color, frame);
 }
 

@@ -6,8 +6,10 @@
 
 #include <facet/render.hpp>
 
+#include "lines/chain.hpp"
 #include "lines/edge_cache.hpp"
 #include "lines/line_items.hpp"
+#include "lines/line_raster.hpp"
 #include "lines/visibility.hpp"
 #include "raster/draw_data.hpp"
 #include "raster/tile_raster.hpp"
@@ -29,7 +31,9 @@ class LineStage {
     EdgeCache cache_;
     LineItems items_;
     std::vector<std::int8_t> facing_;
-    std::vector<Run> runs_;
+    RunBlocks runs_;
+    ChainScratch chain_;
+    std::vector<Segment> segments_;
     std::vector<float> coverage_;
 };
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
+#include <glm/geometric.hpp>
 
 namespace facet::lines {
 namespace {
@@ -45,7 +45,7 @@ bool intersect(const glm::dvec3 (&a)[3], const glm::dvec3 (&b)[3], glm::dvec3& f
     const double oa = glm::dot(na, a[0]), ob = glm::dot(nb, b[0]);
     double db[3], da[3];
     for (int k = 0; k < 3; ++k) db[k] = side(na, oa, b[k]), da[k] = side(nb, ob, a[k]);
-    auto oneSide = [](const double (&d)[3]) {
+    auto oneSide = [](const double(&d)[3]) {
         return (d[0] > 0 && d[1] > 0 && d[2] > 0) || (d[0] < 0 && d[1] < 0 && d[2] < 0);
     };
     if (oneSide(db) || oneSide(da)) return false;
@@ -152,9 +152,10 @@ void collectIntersections(const raster::DrawData& draw, LineItems& out) {
     for (const auto& segments : found) {
         for (const Segment3& s : segments) {
             LineItem item;
-            item.a = draw.projection * glm::vec4(s.a, 1.0f);
-            item.b = draw.projection * glm::vec4(s.b, 1.0f);
-            item.keyA = item.keyB = kUniqueEnd;
+            item.a = kPointEnd | std::uint32_t(out.points.size());
+            out.points.push_back(draw.projection * glm::vec4(s.a, 1.0f));
+            item.b = kPointEnd | std::uint32_t(out.points.size());
+            out.points.push_back(draw.projection * glm::vec4(s.b, 1.0f));
             item.ownerBegin = std::uint32_t(out.owners.size());
             item.ownerCount = 2;
             item.knownHidden = false;

@@ -1,26 +1,27 @@
 #include "lines/line_items.hpp"
 
+#include <algorithm>
+
+#include <tbb/parallel_for.h>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
-#include <tbb/parallel_for.h>
 
 namespace facet::lines {
 
 void computeFacing(const raster::DrawData& draw, std::vector<std::int8_t>& facing) {
     facing.resize(draw.triangles.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, draw.triangles.size(), 16384),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                          for (std::size_t t = range.begin(); t != range.end(); ++t) {
-                              const glm::uvec3 v = draw.triangles[t];
-                              const glm::dvec4 a(draw.clip[v.x]), b(draw.clip[v.y]),
-                                  c(draw.clip[v.z]);
-                              // det of the rows (x, y, w): w₀w₁w₂ times twice the NDC area.
-                              const double det = a.x * (b.y * c.w - b.w * c.y) -
-                                                 a.y * (b.x * c.w - b.w * c.x) +
-                                                 a.w * (b.x * c.y - b.y * c.x);
-                              facing[t] = det > 0.0 ? 1 : det < 0.0 ? -1 : 0;
-                          }
-                      });
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, draw.triangles.size(), 16384),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t t = range.begin(); t != range.end(); ++t) {
+                const glm::uvec3 v = draw.triangles[t];
+                const glm::dvec4 a(draw.clip[v.x]), b(draw.clip[v.y]), c(draw.clip[v.z]);
+                // det of the rows (x, y, w): w₀w₁w₂ times twice the NDC area.
+                const double det = a.x * (b.y * c.w - b.w * c.y) - a.y * (b.x * c.w - b.w * c.x) +
+                                   a.w * (b.x * c.y - b.y * c.x);
+                facing[t] = det > 0.0 ? 1 : det < 0.0 ? -1 : 0;
+            }
+        });
 }
 
 namespace {
@@ -53,6 +54,8 @@ void collectEdges(const Scene& scene, const raster::DrawData& draw, EdgeCache& c
         if (mesh.triangles.empty()) continue;
         const CachedEdges& cached = cache.get(mesh, creaseAngleDeg);
         const MeshEdges& edges = cached.edges;
+        out.items.reserve(out.items.size() + edges.edges.size());
+        out.owners.reserve(out.owners.size() + edges.faces.size());
         const std::uint32_t firstVertex = draw.firstVertex[n];
         const std::uint32_t firstTriangle = draw.firstTriangle[n];
         const bool mirrored = !draw.mirrored.empty() && draw.mirrored[firstTriangle];
@@ -75,17 +78,16 @@ void collectEdges(const Scene& scene, const raster::DrawData& draw, EdgeCache& c
             // Where the faces toward the viewer end: next to a back face, or one seen edge-on
             // (a sphere seen along an axis has a ring of them on its outline).
             const bool silhouette = toward && away;
-            if (selection == EdgeSelection::feature && !silhouette && !(cached.classes[i] & kFeature))
+            if (selection == EdgeSelection::feature && !silhouette &&
+                !(cached.classes[i] & kFeature))
                 continue;
             LineItem item;
-            item.a = draw.clip[firstVertex + e.v0];
-            item.b = draw.clip[firstVertex + e.v1];
-            item.keyA = firstVertex + e.v0;
-            item.keyB = firstVertex + e.v1;
+            item.a = firstVertex + e.v0;
+            item.b = firstVertex + e.v1;
             item.ownerBegin = std::uint32_t(out.owners.size());
-            item.ownerCount = e.faceCount;
+            item.ownerCount = std::uint16_t(std::min<std::uint32_t>(e.faceCount, UINT16_MAX));
             item.knownHidden = allHiddenBacks;
-            for (std::uint32_t k = 0; k < e.faceCount; ++k)
+            for (std::uint32_t k = 0; k < item.ownerCount; ++k)
                 out.owners.push_back(firstTriangle + faces[k]);
             out.items.push_back(item);
         }

@@ -14,21 +14,27 @@
 
 namespace facet::lines {
 
-// An end shared by other lines (a welded vertex) has a key below kUniqueEnd; lines are chained
-// into polylines where their keys meet.
-inline constexpr std::uint64_t kUniqueEnd = 1ull << 63;
+// An end is a DrawData vertex (a welded mesh vertex, shared by the lines that meet there, which
+// are chained into polylines through it), or with kPointEnd set, one of LineItems::points that
+// no other line shares.
+inline constexpr std::uint32_t kPointEnd = 1u << 31;
 
 struct LineItem {
-    glm::vec4 a, b;                        // clip-space ends
-    std::uint64_t keyA, keyB;
-    std::uint32_t ownerBegin, ownerCount;  // into LineItems::owners: DrawData triangles it lies on
+    std::uint32_t a, b;
+    std::uint32_t ownerBegin;  // into LineItems::owners: the DrawData triangles it lies on
+    std::uint16_t ownerCount;
     bool knownHidden;  // lies only on back faces of closed pieces, so is hidden without a test
 };
 
 struct LineItems {
     std::vector<LineItem> items;
     std::vector<std::uint32_t> owners;
-    void clear() { items.clear(), owners.clear(); }
+    std::vector<glm::vec4> points;  // clip-space ends of lines that do not end at a vertex
+    void clear() { items.clear(), owners.clear(), points.clear(); }
+
+    const glm::vec4& clipOf(const raster::DrawData& draw, std::uint32_t end) const {
+        return end & kPointEnd ? points[end & ~kPointEnd] : draw.clip[end];
+    }
 };
 
 enum class EdgeSelection { all, feature };

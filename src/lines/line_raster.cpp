@@ -5,18 +5,15 @@
 #include <cmath>
 #include <cstring>
 
-#include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
+#include <glm/geometric.hpp>
 
 namespace facet::lines {
 namespace {
 
-struct Segment {
-    glm::vec2 a, b;
-};
-
 // Splits the polylines into the segments to draw, cutting dashes out where there is a pattern.
 void segmentsOf(const Polylines& lines, const Stroke& stroke, std::vector<Segment>& out) {
+    out.clear();
     const bool dashed = stroke.dash > 0.0f && stroke.gap > 0.0f;
     const float period = stroke.dash + stroke.gap;
     for (std::size_t l = 0; l < lines.count(); ++l) {
@@ -32,7 +29,8 @@ void segmentsOf(const Polylines& lines, const Stroke& stroke, std::vector<Segmen
             // Dashes start at multiples of the period from the polyline's start.
             float s = std::floor(along / period) * period;
             for (; s < along + length; s += period) {
-                const float from = std::max(s, along), to = std::min(s + stroke.dash, along + length);
+                const float from = std::max(s, along),
+                            to = std::min(s + stroke.dash, along + length);
                 if (from < to)
                     out.push_back({a + (b - a) * ((from - along) / length),
                                    a + (b - a) * ((to - along) / length)});
@@ -48,13 +46,6 @@ float coverageAt(float distance, float radius) {
     return std::max(0.0f, upper - lower);
 }
 
-float distanceToSegment(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
-    const glm::vec2 d = b - a;
-    const float len2 = glm::dot(d, d);
-    const float t = len2 > 0.0f ? std::clamp(glm::dot(p - a, d) / len2, 0.0f, 1.0f) : 0.0f;
-    return glm::distance(p, a + t * d);
-}
-
 // Raises coverage to c if it is below: the maximum, whichever thread comes first. Non-negative
 // floats order as their bit patterns do.
 void raise(std::uint32_t& cell, float c) {
@@ -66,7 +57,8 @@ void raise(std::uint32_t& cell, float c) {
     }
 }
 
-// Every pixel within reach of the segment, walked along its major axis.
+// Every pixel whose center lies within radius + ½ of the segment (where coverage can be
+// nonzero), walked along the segment's major axis.
 void drawSegment(const Segment& s, float radius, int width, int height, std::uint32_t* cells) {
     const glm::vec2 d = s.b - s.a;
     const bool xMajor = std::abs(d.x) >= std::abs(d.y);
@@ -75,18 +67,27 @@ void drawSegment(const Segment& s, float radius, int width, int height, std::uin
     const glm::vec2 b = xMajor ? s.b : glm::vec2(s.b.y, s.b.x);
     const int uSize = xMajor ? width : height, vSize = xMajor ? height : width;
     const float slope = b.x != a.x ? (b.y - a.y) / (b.x - a.x) : 0.0f;
-    const float reach = radius * std::sqrt(1.0f + slope * slope) + 1.0f;
+    const float limit = radius + 0.5f;
+    // Across a column, the band |distance| < limit spans limit·√(1 + slope²) each side.
+    const float reach = limit * std::sqrt(1.0f + slope * slope);
     const float uMin = std::min(a.x, b.x), uMax = std::max(a.x, b.x);
-    const int u0 = std::max(0, int(std::floor(uMin - radius - 0.5f)));
-    const int u1 = std::min(uSize - 1, int(std::ceil(uMax + radius + 0.5f)));
+    const int u0 = std::max(0, int(std::ceil(uMin - limit - 0.5f)));
+    const int u1 = std::min(uSize - 1, int(std::floor(uMax + limit - 0.5f)));
+    const glm::vec2 ab = b - a;
+    const float len2 = glm::dot(ab, ab);
+    const float invLen2 = len2 > 0.0f ? 1.0f / len2 : 0.0f;
     for (int u = u0; u <= u1; ++u) {
         const float cu = float(u) + 0.5f;
         const float vLine = a.y + (std::clamp(cu, uMin, uMax) - a.x) * slope;
-        const int v0 = std::max(0, int(std::floor(vLine - reach - 0.5f)));
-        const int v1 = std::min(vSize - 1, int(std::ceil(vLine + reach + 0.5f)));
+        const int v0 = std::max(0, int(std::ceil(vLine - reach - 0.5f)));
+        const int v1 = std::min(vSize - 1, int(std::floor(vLine + reach - 0.5f)));
         for (int v = v0; v <= v1; ++v) {
-            const float c = coverageAt(distanceToSegment({cu, float(v) + 0.5f}, a, b), radius);
-            if (c <= 0.0f) continue;
+            const glm::vec2 p(cu, float(v) + 0.5f);
+            const float t = std::clamp(glm::dot(p - a, ab) * invLen2, 0.0f, 1.0f);
+            const glm::vec2 off = p - (a + t * ab);
+            const float d2 = glm::dot(off, off);
+            if (d2 >= limit * limit) continue;
+            const float c = coverageAt(std::sqrt(d2), radius);
             const std::size_t pixel =
                 xMajor ? std::size_t(v) * width + u : std::size_t(u) * width + v;
             raise(cells[pixel], c);
@@ -108,9 +109,8 @@ Stroke faintStroke(const LineOptions& options) {
 }
 
 void lineCoverage(const Polylines& lines, const Stroke& stroke, int width, int height,
-                  std::vector<float>& coverage) {
+                  std::vector<Segment>& segments, std::vector<float>& coverage) {
     coverage.assign(std::size_t(width) * height, 0.0f);
-    std::vector<Segment> segments;
     segmentsOf(lines, stroke, segments);
     auto* cells = reinterpret_cast<std::uint32_t*>(coverage.data());
     const float radius = 0.5f * stroke.width;
@@ -132,8 +132,8 @@ void compositeCoverage(const std::vector<float>& coverage, const glm::vec4& colo
             if (a <= 0.0f) continue;
             std::uint8_t* out = &frame.rgba[pixel * 4];
             for (int k = 0; k < 4; ++k)
-                out[k] = std::uint8_t(
-                    std::lrint(255.0f * (src[k] * a) + float(out[k]) * (1.0f - a)));
+                out[k] =
+                    std::uint8_t(std::lrint(255.0f * (src[k] * a) + float(out[k]) * (1.0f - a)));
         }
     });
 }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 #include <facet/render.hpp>
@@ -25,9 +26,14 @@ Stroke dashedStroke(const LineOptions& options);
 // Hidden lines drawn faint: the line color at a third of its opacity.
 Stroke faintStroke(const LineOptions& options);
 
-// Coverage of `lines` in [0, 1] per pixel, written into `coverage` (width·height floats).
+struct Segment {
+    glm::vec2 a, b;
+};
+
+// Coverage of `lines` in [0, 1] per pixel, written into `coverage` (width·height floats);
+// `segments` is a work area kept between calls.
 void lineCoverage(const Polylines& lines, const Stroke& stroke, int width, int height,
-                  std::vector<float>& coverage);
+                  std::vector<Segment>& segments, std::vector<float>& coverage);
 
 // Blends the stroke color over the frame by coverage: C = Cs·a + Cd·(1 − a), a = coverage·As.
 void compositeCoverage(const std::vector<float>& coverage, const glm::vec4& color, Frame& frame);

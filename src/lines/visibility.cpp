@@ -5,10 +5,10 @@
 #include <limits>
 #include <optional>
 
+#include <tbb/parallel_for.h>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
-#include <tbb/parallel_for.h>
 
 namespace facet::lines {
 namespace {
@@ -18,17 +18,19 @@ constexpr std::size_t kItemsPerTask = 4096;
 
 // Liang–Barsky in homogeneous clip space: the part of a→b inside near, far and the sides
 // widened by guard (NDC units). False when nothing is left.
-bool clipSegment(const glm::dvec4& a, const glm::dvec4& b, double guardX, double guardY,
-                 double& t0, double& t1) {
+bool clipSegment(const glm::dvec4& a, const glm::dvec4& b, double guardX, double guardY, double& t0,
+                 double& t1) {
     t0 = 0.0, t1 = 1.0;
-    const double da[6] = {a.z + a.w, a.w - a.z, guardX * a.w + a.x, guardX * a.w - a.x,
-                          guardY * a.w + a.y, guardY * a.w - a.y};
-    const double db[6] = {b.z + b.w, b.w - b.z, guardX * b.w + b.x, guardX * b.w - b.x,
-                          guardY * b.w + b.y, guardY * b.w - b.y};
+    const double da[6] = {a.z + a.w,          a.w - a.z,          guardX * a.w + a.x,
+                          guardX * a.w - a.x, guardY * a.w + a.y, guardY * a.w - a.y};
+    const double db[6] = {b.z + b.w,          b.w - b.z,          guardX * b.w + b.x,
+                          guardX * b.w - b.x, guardY * b.w + b.y, guardY * b.w - b.y};
     for (int k = 0; k < 6; ++k) {
         if (da[k] < 0.0 && db[k] < 0.0) return false;
-        if (da[k] < 0.0) t0 = std::max(t0, da[k] / (da[k] - db[k]));
-        else if (db[k] < 0.0) t1 = std::min(t1, da[k] / (da[k] - db[k]));
+        if (da[k] < 0.0)
+            t0 = std::max(t0, da[k] / (da[k] - db[k]));
+        else if (db[k] < 0.0)
+            t1 = std::min(t1, da[k] / (da[k] - db[k]));
     }
     return t0 < t1;
 }
@@ -75,8 +77,8 @@ struct Judge {
     double steepestOwnerSlope(const LineItem& item) const {
         double s = 0.0;
         for (std::uint32_t k = 0; k < item.ownerCount; ++k)
-            s = std::max(s, depthSlope(draw, lines.owners[item.ownerBegin + k], frame.width,
-                                       frame.height));
+            s = std::max(
+                s, depthSlope(draw, lines.owners[item.ownerBegin + k], frame.width, frame.height));
         return s;
     }
 
@@ -97,18 +99,18 @@ struct Judge {
     }
 };
 
-void cutOne(const Judge* judge, const LineItems& lines, std::size_t index, int width, int height,
-            double guardX, double guardY, bool keepHidden, std::vector<Run>& out,
-            std::vector<std::pair<double, int>>& pieces) {
+void cutOne(const Judge* judge, const raster::DrawData& draw, const LineItems& lines,
+            std::size_t index, int width, int height, double guardX, double guardY, bool keepHidden,
+            std::vector<Run>& out, std::vector<std::pair<double, int>>& pieces) {
     const LineItem& item = lines.items[index];
     if (item.knownHidden && !keepHidden) return;
-    const glm::dvec4 ca(item.a), cb(item.b);
+    const glm::dvec4 ca(lines.clipOf(draw, item.a)), cb(lines.clipOf(draw, item.b));
     double t0, t1;
     if (!clipSegment(ca, cb, guardX, guardY, t0, t1)) return;
     const WindowPoint p0 = toWindow(ca + t0 * (cb - ca), width, height);
     const WindowPoint p1 = toWindow(ca + t1 * (cb - ca), width, height);
-    const std::uint64_t keyA = t0 == 0.0 ? item.keyA : kUniqueEnd;
-    const std::uint64_t keyB = t1 == 1.0 ? item.keyB : kUniqueEnd;
+    const std::uint32_t keyA = t0 == 0.0 && !(item.a & kPointEnd) ? item.a : kUniqueEnd;
+    const std::uint32_t keyB = t1 == 1.0 && !(item.b & kPointEnd) ? item.b : kUniqueEnd;
     if (!std::isfinite(p0.x + p0.y + p1.x + p1.y)) return;  // an end at the eye itself
     const glm::vec2 a(float(p0.x), float(p0.y)), b(float(p1.x), float(p1.y));
     if (!judge || item.knownHidden) {
@@ -141,8 +143,10 @@ void cutOne(const Judge* judge, const LineItems& lines, std::size_t index, int w
         else
             pieces.emplace_back(tNext, state);
         if (last || tNext >= 1.0) break;
-        if (tMaxX < tMaxY) cx += stepX, tMaxX += tDeltaX;
-        else cy += stepY, tMaxY += tDeltaY;
+        if (tMaxX < tMaxY)
+            cx += stepX, tMaxX += tDeltaX;
+        else
+            cy += stepY, tMaxY += tDeltaY;
         t = tNext;
     }
     pieces.back().first = 1.0;
@@ -150,7 +154,8 @@ void cutOne(const Judge* judge, const LineItems& lines, std::size_t index, int w
     for (std::size_t i = 0; i < pieces.size(); ++i)
         if (pieces[i].second < 0) pieces[i].second = i > 0 ? pieces[i - 1].second : -1;
     for (std::size_t i = pieces.size(); i-- > 0;)
-        if (pieces[i].second < 0) pieces[i].second = i + 1 < pieces.size() ? pieces[i + 1].second : 1;
+        if (pieces[i].second < 0)
+            pieces[i].second = i + 1 < pieces.size() ? pieces[i + 1].second : 1;
 
     double start = 0.0;
     glm::vec2 from = a;
@@ -161,8 +166,8 @@ void cutOne(const Judge* judge, const LineItems& lines, std::size_t index, int w
         const glm::vec2 to = atEnd ? b : glm::vec2(float(p0.x + end * dx), float(p0.y + end * dy));
         const bool visible = pieces[i].second == 1;
         if (visible || keepHidden)
-            out.push_back({from, to, start == 0.0 ? keyA : kUniqueEnd, atEnd ? keyB : kUniqueEnd,
-                           visible});
+            out.push_back(
+                {from, to, start == 0.0 ? keyA : kUniqueEnd, atEnd ? keyB : kUniqueEnd, visible});
         start = end, from = to;
     }
 }
@@ -170,26 +175,21 @@ void cutOne(const Judge* judge, const LineItems& lines, std::size_t index, int w
 }  // namespace
 
 void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Frame& frame,
-                 const raster::SurfaceIds* ids, bool keepHidden, float margin,
-                 std::vector<Run>& out) {
-    out.clear();
+                 const raster::SurfaceIds* ids, bool keepHidden, float margin, RunBlocks& parts) {
     const int width = frame.width, height = frame.height;
     const double guardX = 1.0 + 2.0 * margin / width, guardY = 1.0 + 2.0 * margin / height;
     const std::size_t tasks = (lines.items.size() + kItemsPerTask - 1) / kItemsPerTask;
-    std::vector<std::vector<Run>> parts(tasks);
+    parts.resize(tasks);
     std::optional<Judge> judge;
     if (ids) judge.emplace(Judge{lines, draw, frame, *ids});
     tbb::parallel_for(std::size_t(0), tasks, [&](std::size_t task) {
         std::vector<std::pair<double, int>> pieces;
+        parts[task].clear();
         const std::size_t end = std::min(lines.items.size(), (task + 1) * kItemsPerTask);
         for (std::size_t i = task * kItemsPerTask; i < end; ++i)
-            cutOne(judge ? &*judge : nullptr, lines, i, width, height, guardX, guardY, keepHidden,
-                   parts[task], pieces);
+            cutOne(judge ? &*judge : nullptr, draw, lines, i, width, height, guardX, guardY,
+                   keepHidden, parts[task], pieces);
     });
-    std::size_t total = 0;
-    for (const auto& part : parts) total += part.size();
-    out.reserve(total);
-    for (const auto& part : parts) out.insert(out.end(), part.begin(), part.end());
 }
 
 }  // namespace facet::lines

@@ -29,17 +29,22 @@
 
 namespace facet::lines {
 
+inline constexpr std::uint32_t kUniqueEnd = UINT32_MAX;
+
 // A straight stretch of one line, all visible or all hidden, in image coordinates.
 struct Run {
     glm::vec2 a, b;
-    std::uint64_t keyA, keyB;  // the line's key where the run reaches its end, else kUniqueEnd
+    std::uint32_t keyA,
+        keyB;  // the line's end (a vertex) where the run reaches it, else kUniqueEnd
     bool visible;
 };
 
-// Cuts every item into runs, in item order. Without `ids` (wire frame) every line is visible.
-// `margin` (pixels) keeps lines just outside the image, whose width reaches in.
+// The runs of a frame, in item order: block after block of items (kept between frames).
+using RunBlocks = std::vector<std::vector<Run>>;
+
+// Cuts every item into runs. Without `ids` (wire frame) every line is visible. `margin`
+// (pixels) keeps lines just outside the image, whose width reaches in.
 void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Frame& frame,
-                 const raster::SurfaceIds* ids, bool keepHidden, float margin,
-                 std::vector<Run>& out);
+                 const raster::SurfaceIds* ids, bool keepHidden, float margin, RunBlocks& out);
 
 }  // namespace facet::lines

@@ -9,10 +9,10 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
-#include <set>
 #include <cmath>
 #include <cstdlib>
+#include <map>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -101,6 +101,8 @@ struct Uploaded {
     std::shared_ptr<const Mesh> mesh;  // held, so that its address is not reused while cached
     bool flat = false;
     GLuint positions = 0, normals = 0, indices = 0;
+    GLuint edges = 0;  // unshaded meshes: every unique edge (by position) as GL_LINES indices
+    std::size_t edgeIndexCount = 0, triangleIndexCount = 0;
     struct Range {
         std::size_t first, count;
         std::uint32_t material;
@@ -162,6 +164,27 @@ Uploaded uploadMesh(const std::shared_ptr<const Mesh>& meshPointer, bool flat) {
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, u.indices);
         glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(GLuint)),
                      indices.data(), GL_STATIC_DRAW);
+        u.triangleIndexCount = indices.size();
+        // Unique edges between positions (a mesh split at seams still shares its edges).
+        std::map<std::array<float, 3>, std::uint32_t> firstAt;
+        std::vector<std::uint32_t> welded(mesh.positions.size());
+        for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+            const glm::vec3& p = mesh.positions[i];
+            welded[i] = firstAt.try_emplace({p.x, p.y, p.z}, std::uint32_t(i)).first->second;
+        }
+        std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+        for (const glm::uvec3& t : mesh.triangles)
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t a = welded[t[k]], b = welded[t[(k + 1) % 3]];
+                if (a != b) edges.insert({std::min(a, b), std::max(a, b)});
+            }
+        std::vector<GLuint> edgeIndices;
+        for (const auto& [a, b] : edges) edgeIndices.push_back(a), edgeIndices.push_back(b);
+        glGenBuffers(1, &u.edges);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, u.edges);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(edgeIndices.size() * sizeof(GLuint)),
+                     edgeIndices.data(), GL_STATIC_DRAW);
+        u.edgeIndexCount = edgeIndices.size();
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     }
     return u;
@@ -171,6 +194,7 @@ void release(Uploaded& u) {
     glDeleteBuffers(1, &u.positions);
     glDeleteBuffers(1, &u.normals);
     if (u.indices) glDeleteBuffers(1, &u.indices);
+    if (u.edges) glDeleteBuffers(1, &u.edges);
 }
 
 }  // namespace
@@ -432,50 +456,38 @@ Frame GlReference::renderLines(const Scene& scene, const RenderOptions& options,
     glLineWidth(1.0f);
     loadProjection(scene, options);
     glEnableClientState(GL_VERTEX_ARRAY);
-    for (const Instance& instance : scene.instances) {
-        const Mesh& mesh = *instance.mesh;
-        loadModelView(scene.camera, instance);
-        if (hiddenRemoved) {
+    for (int pass = hiddenRemoved ? 0 : 1; pass < 2; ++pass) {
+        if (pass == 0) {  // the surfaces, into depth only, pushed back
             glEnable(GL_DEPTH_TEST);
             glDepthFunc(GL_LESS);
             glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
             glEnable(GL_POLYGON_OFFSET_FILL);
             glPolygonOffset(1.0f, 1.0f);
-            glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
-            glDrawElements(GL_TRIANGLES, GLsizei(mesh.triangles.size() * 3), GL_UNSIGNED_INT,
-                           mesh.triangles.data());
-            glDisable(GL_POLYGON_OFFSET_FILL);
+        } else {  // the lines, tested against them
             glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        }
-    }
-    for (const Instance& instance : scene.instances) {
-        const Mesh& mesh = *instance.mesh;
-        loadModelView(scene.camera, instance);
-        // Unique edges between positions (a mesh split at seams still shares its edges).
-        std::map<std::array<float, 3>, std::uint32_t> firstAt;
-        std::vector<std::uint32_t> welded(mesh.positions.size());
-        for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-            const glm::vec3& p = mesh.positions[i];
-            welded[i] = firstAt.try_emplace({p.x, p.y, p.z}, std::uint32_t(i)).first->second;
-        }
-        std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
-        for (const glm::uvec3& t : mesh.triangles)
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t a = welded[t[k]], b = welded[t[(k + 1) % 3]];
-                if (a != b) edges.insert({std::min(a, b), std::max(a, b)});
+            glDisable(GL_POLYGON_OFFSET_FILL);
+            if (hiddenRemoved) {
+                glEnable(GL_DEPTH_TEST);
+                glDepthFunc(GL_LEQUAL);
+            } else {
+                glDisable(GL_DEPTH_TEST);
             }
-        std::vector<std::uint32_t> indices;
-        for (const auto& [a, b] : edges) indices.push_back(a), indices.push_back(b);
-        if (hiddenRemoved) {
-            glEnable(GL_DEPTH_TEST);
-            glDepthFunc(GL_LEQUAL);
-        } else {
-            glDisable(GL_DEPTH_TEST);
+            glColor4fv(&options.lines.color.x);
         }
-        glColor4fv(&options.lines.color.x);
-        glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
-        glDrawElements(GL_LINES, GLsizei(indices.size()), GL_UNSIGNED_INT, indices.data());
+        for (const Instance& instance : scene.instances) {
+            loadModelView(scene.camera, instance);
+            const Uploaded& geometry = s.upload(instance.mesh, false);
+            glBindBuffer(GL_ARRAY_BUFFER, geometry.positions);
+            glVertexPointer(3, GL_FLOAT, 0, nullptr);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, pass == 0 ? geometry.indices : geometry.edges);
+            glDrawElements(
+                pass == 0 ? GL_TRIANGLES : GL_LINES,
+                GLsizei(pass == 0 ? geometry.triangleIndexCount : geometry.edgeIndexCount),
+                GL_UNSIGNED_INT, nullptr);
+        }
     }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     glDisableClientState(GL_VERTEX_ARRAY);
     return readFrame(options);
 }
