@@ -2,8 +2,10 @@
 // process so that machine load falls on both alike; medians and spread of the frame times, and
 // the ratio. A frame is everything up to the pixels in memory: facet's render(), GL's draw,
 // glFinish and glReadPixels. GL draws from buffer objects uploaded once (its best case).
+// Line modes: GL draws GL_LINES of every unique edge (wireframe), after the polygon-offset depth
+// fill (hidden-line; also the yardstick for outline, which GL has no way to draw).
 //
-//   compare_llvmpipe [--frames N] [--size WxH]
+//   compare_llvmpipe [--frames N] [--size WxH] [--modes shaded|lines|all]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +21,7 @@
 #include <facet/facet.hpp>
 
 #include "gl_reference.hpp"
+#include "loop_subdivision.hpp"
 
 namespace {
 
@@ -64,13 +67,18 @@ std::shared_ptr<const Mesh> loaded(const std::string& path) {
 
 int main(int argc, char** argv) {
     int frames = 9, width = 1920, height = 1080;
+    std::string modes = "all";
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) {
             frames = std::max(1, std::atoi(argv[++i]));
+        } else if (!std::strcmp(argv[i], "--modes") && i + 1 < argc) {
+            modes = argv[++i];
         } else if (!std::strcmp(argv[i], "--size") && i + 1 < argc &&
                    std::sscanf(argv[++i], "%dx%d", &width, &height) == 2) {
         } else {
-            std::fprintf(stderr, "usage: compare_llvmpipe [--frames N] [--size WxH]\n");
+            std::fprintf(stderr,
+                         "usage: compare_llvmpipe [--frames N] [--size WxH] "
+                         "[--modes shaded|lines|all]\n");
             return 2;
         }
     }
@@ -88,6 +96,19 @@ int main(int argc, char** argv) {
                                 nullptr, aspect)});
     cases.push_back(
         {"bunny_3.7k", sceneOf(loaded(FACET_SOURCE_DIR "/data/bunny.ply"), "brass", aspect)});
+    {
+        Mesh bunny = loadMesh(FACET_SOURCE_DIR "/data/bunny.ply");
+        for (int pass = 0; pass < 4; ++pass) bunny = bench::loopSubdivide(bunny);
+        prepareNormals(bunny, {});
+        cases.push_back({"bunny_940k",
+                         sceneOf(std::make_shared<const Mesh>(std::move(bunny)), "brass", aspect)});
+    }
+    std::vector<RenderMode> chosen;
+    if (modes == "shaded" || modes == "all")
+        chosen.insert(chosen.end(), {RenderMode::flat, RenderMode::gouraud, RenderMode::phong});
+    if (modes == "lines" || modes == "all")
+        chosen.insert(chosen.end(),
+                      {RenderMode::wireframe, RenderMode::hiddenLine, RenderMode::outline});
 
     testing::GlReference gl;
     const char* lpThreads = std::getenv("LP_NUM_THREADS");
@@ -101,13 +122,20 @@ int main(int argc, char** argv) {
                 "facet_min", "facet_max", "gl_med", "gl_min", "gl_max", "speedup");
     Renderer renderer;
     for (const Case& c : cases) {
-        for (RenderMode mode : {RenderMode::flat, RenderMode::gouraud, RenderMode::phong}) {
+        for (RenderMode mode : chosen) {
             RenderOptions options;
             options.width = width;
             options.height = height;
             options.mode = mode;
+            const bool lines = isLineMode(mode);
+            auto glFrame = [&] {
+                if (lines)
+                    gl.renderLines(c.scene, options, mode != RenderMode::wireframe);
+                else
+                    gl.render(c.scene, options);
+            };
             renderer.render(c.scene, options);
-            gl.render(c.scene, options);
+            glFrame();
             std::vector<double> ours, theirs;
             for (int f = 0; f < frames; ++f) {
                 auto start = Clock::now();
@@ -115,14 +143,17 @@ int main(int argc, char** argv) {
                 ours.push_back(
                     std::chrono::duration<double, std::milli>(Clock::now() - start).count());
                 start = Clock::now();
-                gl.render(c.scene, options);
+                glFrame();
                 theirs.push_back(
                     std::chrono::duration<double, std::milli>(Clock::now() - start).count());
             }
             const Stats a = statsOf(ours), b = statsOf(theirs);
-            const char* modeName = mode == RenderMode::flat      ? "flat"
-                                   : mode == RenderMode::gouraud ? "gouraud"
-                                                                : "phong";
+            const char* modeName = mode == RenderMode::flat         ? "flat"
+                                   : mode == RenderMode::gouraud    ? "gouraud"
+                                   : mode == RenderMode::phong      ? "phong"
+                                   : mode == RenderMode::wireframe  ? "wire"
+                                   : mode == RenderMode::hiddenLine ? "hidden"
+                                                                    : "outline";
             std::printf("%-14s %-8s %10.2f %10.2f %10.2f %10.2f %10.2f %10.2f %7.2fx\n",
                         c.name.c_str(), modeName, a.median, a.min, a.max, b.median, b.min, b.max,
                         b.median / a.median);

@@ -183,9 +183,37 @@ TEST_F(BadInput, UsageErrors) {
     expectRenderFails(model, "--background", 2, "--background 2,0,0");
     expectRenderFails(model, "--threads", 2, "--threads 0");
     expectRenderFails(model, "--png-level", 2, "--png-level 10");
+    expectRenderFails(model, "--line-width", 2, "--mode hidden-line --line-width 0");
+    expectRenderFails(model, "--line-color", 2, "--mode outline --line-color 2,0,0");
+    expectRenderFails(model, "--line-color", 2, "--mode outline --line-color 1,0");
+    expectRenderFails(model, "--crease-angle", 2, "--mode outline --crease-angle 200");
+    expectRenderFails(model, "--edges", 2, "--edges some");
+    expectRenderFails(model, "--edges", 2, "--mode outline --edges all");
+    expectRenderFails(model, "--hidden", 2, "--mode wireframe --hidden dashed");
+    expectRenderFails(model, "--hidden", 2, "--hidden faint");
+    expectRenderFails(model, "--intersections", 2, "--mode wireframe --intersections");
     const Outcome o = run("render");
     EXPECT_EQ(o.exitCode, 2);
     EXPECT_FALSE(run("frobnicate").exitCode == 0);
+}
+
+TEST_F(BadInput, SvgOfAShadedModeIsRefused) {
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    const fs::path svg = dir_ / "shaded.svg";
+    const Outcome o = run("render '" + model + "' -o '" + svg.string() + "' --mode phong");
+    EXPECT_EQ(o.exitCode, 2);
+    EXPECT_NE(o.stderrText.find("SVG"), std::string::npos) << o.stderrText;
+    EXPECT_FALSE(fs::exists(svg));
+    const Outcome other = run("render '" + model + "' -o '" + (dir_ / "x.jpg").string() + "'");
+    EXPECT_EQ(other.exitCode, 2);
+    EXPECT_NE(other.stderrText.find(".svg"), std::string::npos) << other.stderrText;
+}
+
+TEST_F(BadInput, TruncatedModelInALineModeFailsCleanly) {
+    std::ifstream in(kModels + "/PLY/cube_binary.ply", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    expectRenderFails(file("cut.ply", bytes.substr(0, bytes.size() - 40)), "cut.ply", 1,
+                      "--mode hidden-line --size 64x48");
 }
 
 TEST_F(BadInput, UnwritableOutputLeavesNothing) {

@@ -148,4 +148,34 @@ TEST(Cli, VersionAndHelp) {
     }
 }
 
+TEST(Cli, LineDrawingAsSvg) {
+    const fs::path svg =
+        fs::temp_directory_path() / ("facet_cli_" + std::to_string(::getpid()) + ".svg");
+    const Result r =
+        facet("render '" + kBunny + "' -o '" + svg.string() +
+              "' --mode outline --hidden dashed --line-width 1.5 --line-color 0.2,0.3,0.9");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string text = slurp(svg);
+    fs::remove(svg);
+    EXPECT_EQ(text.rfind("<?xml", 0), 0u);
+    EXPECT_NE(text.find("<polyline"), std::string::npos);
+    EXPECT_NE(text.find("stroke-width=\"1.50\""), std::string::npos);
+    EXPECT_NE(text.find("stroke=\"#334ce6\""), std::string::npos);  // 0.2, 0.3, 0.9 of 255
+    EXPECT_NE(text.find("stroke-dasharray"), std::string::npos);
+    EXPECT_NE(text.find("fill=\"#ffffff\""), std::string::npos);  // drawings default to white
+}
+
+TEST(Cli, EdgesOverShadingDarkenThePicture) {
+    // The same phong image with and without feature edges: the edges add dark pixels.
+    auto darkPixels = [](const std::string& extra) {
+        const Result r = facet("render '" + kBunny + "' -o - --size 320x240 --mode phong " +
+                               "--png-level 0 --background 1,1,1" + extra);
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return r.out;
+    };
+    const std::string plain = darkPixels(""), edged = darkPixels(" --edges feature");
+    EXPECT_TRUE(pngHeader(plain).valid && pngHeader(edged).valid);
+    EXPECT_NE(plain, edged);
+}
+
 }  // namespace

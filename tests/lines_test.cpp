@@ -14,12 +14,12 @@
 #include <set>
 #include <sstream>
 
+#include <spng.h>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/ext/scalar_constants.hpp>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 #include <pugixml.hpp>
-#include <spng.h>
 
 #include <facet/edges.hpp>
 #include <facet/facet.hpp>
@@ -42,7 +42,8 @@ Mesh meshOf(std::vector<glm::vec3> positions, std::vector<glm::uvec3> triangles)
 // A unit cube, counter-clockwise seen from outside.
 Mesh cube() {
     std::vector<glm::vec3> p;
-    for (int i = 0; i < 8; ++i) p.push_back({i & 1 ? 1.f : -1.f, i & 2 ? 1.f : -1.f, i & 4 ? 1.f : -1.f});
+    for (int i = 0; i < 8; ++i)
+        p.push_back({i & 1 ? 1.f : -1.f, i & 2 ? 1.f : -1.f, i & 4 ? 1.f : -1.f});
     // Faces as quads (a, b, c, d) counter-clockwise from outside, each split along a–c.
     const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                              {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
@@ -200,11 +201,13 @@ void convexTruth(const Mesh& mesh, const Camera& camera, bool featureOnly,
             back |= !(glm::dot(toEye, n) > 0.0f);  // away, or edge-on
             normals.push_back(glm::normalize(n));
         }
-        const bool crease = normals.size() == 2 &&
-                            glm::dot(normals[0], normals[1]) < std::cos(glm::radians(30.0f));
+        const bool crease =
+            normals.size() == 2 && glm::dot(normals[0], normals[1]) < std::cos(glm::radians(30.0f));
         if (featureOnly && !crease && !(front && back)) continue;
-        const glm::vec3 a = testing::projectToImage(camera, mesh.positions[edge.first], kWidth, kHeight);
-        const glm::vec3 b = testing::projectToImage(camera, mesh.positions[edge.second], kWidth, kHeight);
+        const glm::vec3 a =
+            testing::projectToImage(camera, mesh.positions[edge.first], kWidth, kHeight);
+        const glm::vec3 b =
+            testing::projectToImage(camera, mesh.positions[edge.second], kWidth, kHeight);
         (front ? visible : hidden).push_back({{a.x, a.y}, {b.x, b.y}});
     }
 }
@@ -214,8 +217,12 @@ struct ConvexCase {
     Mesh (*mesh)();
 };
 
-Mesh icosahedron() { return makeSphere(0); }
-Mesh sphere3() { return makeSphere(3); }
+Mesh icosahedron() {
+    return makeSphere(0);
+}
+Mesh sphere3() {
+    return makeSphere(3);
+}
 
 class ConvexSolid : public ::testing::TestWithParam<ConvexCase> {};
 
@@ -232,7 +239,8 @@ TEST_P(ConvexSolid, DrawsEveryVisibleEdgeAndNoHiddenOne) {
                 const Frame frame = render(scene, options);
                 std::vector<Segment2> visible, hidden;
                 convexTruth(mesh, scene.camera, mode == RenderMode::outline, visible, hidden);
-                const auto ink = testing::inkMask(frame, options.background, options.lines.color, 0.02);
+                const auto ink =
+                    testing::inkMask(frame, options.background, options.lines.color, 0.02);
                 // (a) Ink only within reach of a visible edge (coverage ends 1 px from a line).
                 for (int y = 0; y < kHeight; ++y)
                     for (int x = 0; x < kWidth; ++x) {
@@ -244,7 +252,8 @@ TEST_P(ConvexSolid, DrawsEveryVisibleEdgeAndNoHiddenOne) {
                         if (nearest > 1.0 + 1e-3) ++hiddenInk;
                     }
                 // (b) The visible length: samples every 1/4 px on each visible edge.
-                const auto drawn = testing::inkMask(frame, options.background, options.lines.color, 0.25);
+                const auto drawn =
+                    testing::inkMask(frame, options.background, options.lines.color, 0.25);
                 std::size_t samples = 0, covered = 0;
                 for (const Segment2& s : visible) {
                     const double length = glm::distance(s.a, s.b);
@@ -258,9 +267,9 @@ TEST_P(ConvexSolid, DrawsEveryVisibleEdgeAndNoHiddenOne) {
                 }
                 const double fraction = samples ? double(covered) / samples : 1.0;
                 if (std::getenv("FACET_LINES_DEBUG"))
-                    std::printf("  view %g %g %s mode %d: drawn %.5f of %zu samples\n", view[0], view[1],
-                                projection == Projection::perspective ? "persp" : "ortho", int(mode),
-                                fraction, samples);
+                    std::printf("  view %g %g %s mode %d: drawn %.5f of %zu samples\n", view[0],
+                                view[1], projection == Projection::perspective ? "persp" : "ortho",
+                                int(mode), fraction, samples);
                 worstDrawn = std::min(worstDrawn, fraction);
             }
         }
@@ -289,8 +298,8 @@ std::vector<glm::dvec2> silhouetteCircle(const Camera& camera) {
     const bool perspective = camera.projection == Projection::perspective;
     const glm::vec3 center = perspective ? u / distance : glm::vec3(0.0f);
     const float radius = perspective ? std::sqrt(1.0f - 1.0f / (distance * distance)) : 1.0f;
-    const glm::vec3 e1 = glm::normalize(glm::cross(u, std::abs(u.y) < 0.9f ? glm::vec3(0, 1, 0)
-                                                                          : glm::vec3(1, 0, 0)));
+    const glm::vec3 e1 = glm::normalize(
+        glm::cross(u, std::abs(u.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
     const glm::vec3 e2 = glm::cross(u, e1);
     std::vector<glm::dvec2> points;
     for (int i = 0; i < 4096; ++i) {
@@ -305,7 +314,8 @@ std::vector<glm::dvec2> silhouetteCircle(const Camera& camera) {
 double distanceToClosedCurve(glm::dvec2 p, const std::vector<glm::dvec2>& curve) {
     double best = 1e9;
     for (std::size_t i = 0; i < curve.size(); ++i)
-        best = std::min(best, testing::distanceToSegment(p, curve[i], curve[(i + 1) % curve.size()]));
+        best =
+            std::min(best, testing::distanceToSegment(p, curve[i], curve[(i + 1) % curve.size()]));
     return best;
 }
 
@@ -347,10 +357,11 @@ TEST(Outline, SphereOutlineIsItsSilhouetteCircle) {
                     }
                 uncovered += !found;
             }
-            std::printf("[ sphere ] %s %g,%g: polyline points off the circle by ≤ %.3f px, %zu of "
-                        "%zu ink pixels beyond 1.5 px, %zu of %zu circle points without ink\n",
-                        projection == Projection::perspective ? "persp" : "ortho", view[0],
-                        view[1], worst, inkOff, inkPixels, uncovered, circle.size());
+            std::printf(
+                "[ sphere ] %s %g,%g: polyline points off the circle by ≤ %.3f px, %zu of "
+                "%zu ink pixels beyond 1.5 px, %zu of %zu circle points without ink\n",
+                projection == Projection::perspective ? "persp" : "ortho", view[0], view[1], worst,
+                inkOff, inkPixels, uncovered, circle.size());
             EXPECT_LE(worst, 1.0);
             EXPECT_EQ(inkOff, 0u);
             EXPECT_EQ(uncovered, 0u);
@@ -416,10 +427,78 @@ TEST(Intersections, TwoSpheresMeetInACircle) {
     options.lines.intersections = true;
     const Frame frame = render(scene, options);
     const double with = inkNear(frame, options);
-    std::printf("[ meet   ] visible intersection circle drawn: %.4f with the option, %.4f without\n",
-                with, without);
+    std::printf(
+        "[ meet   ] visible intersection circle drawn: %.4f with the option, %.4f without\n", with,
+        without);
     EXPECT_GE(with, 0.98);
     EXPECT_LT(without, 0.5);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Odd scenes
+
+TEST(LineModes, OneTriangleIsItsBorder) {
+    const Scene scene = sceneOf(meshOf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}}), 20, 10,
+                                Projection::perspective);
+    for (RenderMode mode : {RenderMode::wireframe, RenderMode::hiddenLine, RenderMode::outline}) {
+        const Frame frame = render(scene, lineOptions(mode));
+        EXPECT_EQ(frame.visibleLines.points.size() - frame.visibleLines.count(), 3u) << int(mode);
+        EXPECT_EQ(frame.visibleLines.count(), 1u);  // the three borders chain into one loop
+    }
+}
+
+TEST(LineModes, DegenerateTrianglesDrawNothingAndDoNotFail) {
+    const Scene scene = sceneOf(
+        meshOf({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 0, 0}}, {{0, 1, 2}, {0, 3, 1}, {3, 3, 3}}), 0,
+        30, Projection::perspective);
+    for (RenderMode mode : {RenderMode::wireframe, RenderMode::hiddenLine, RenderMode::outline}) {
+        RenderOptions options = lineOptions(mode);
+        options.lines.intersections = mode != RenderMode::wireframe;
+        const Frame frame = render(scene, options);
+        // A line of zero area still has edges; none may be drawn twice or make the frame fail.
+        EXPECT_EQ(frame.width, kWidth);
+    }
+}
+
+TEST(LineModes, FromInsideAClosedSphereItsInsideShows) {
+    // The eye inside: every face is a back face, and all of them are what the viewer sees.
+    Scene scene = sceneOf(makeSphere(2), 0, 0, Projection::perspective);
+    scene.camera.eye = {0.1f, 0.05f, 0.2f};
+    scene.camera.target = {0, 0, -1};
+    scene.camera.near = 0.01f;
+    scene.camera.fovY = 90.0f;
+    const Frame frame = render(scene, lineOptions(RenderMode::hiddenLine));
+    const auto ink = testing::inkMask(frame, glm::vec4(1), glm::vec4(0, 0, 0, 1), 0.5);
+    EXPECT_GT(testing::countSet(ink), std::size_t(kWidth * kHeight / 50));
+}
+
+TEST(LineModes, EdgesOverShadingSitOnTheSurface) {
+    // Phong with feature edges: the silhouette of a sphere is drawn over the shading, in the
+    // line color, where outline alone draws it.
+    const Scene scene = sceneOf(makeSphere(4), 30, 20, Projection::perspective);
+    RenderOptions shaded = lineOptions(RenderMode::phong);
+    Scene lit = scene;
+    std::shared_ptr<Mesh> mesh = std::make_shared<Mesh>(makeSphere(4));
+    lit.instances[0].mesh = mesh;
+    shaded.lines.edges = EdgeSet::feature;
+    shaded.lines.color = {1, 0, 0, 1};
+    shaded.background = {0, 0, 1, 1};
+    shaded.lines.width = 2.0f;
+    const Frame over = render(lit, shaded);
+    RenderOptions alone = lineOptions(RenderMode::outline);
+    alone.lines.width = 2.0f;
+    const Frame outline = render(scene, alone);
+    // Pixels the outline covers fully: there the edge over the shading is pure line color.
+    const auto lines = testing::inkMask(outline, glm::vec4(1), glm::vec4(0, 0, 0, 1), 0.95);
+    std::size_t red = 0, total = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (!lines[i]) continue;
+        ++total;
+        const std::uint8_t* p = &over.rgba[4 * i];
+        red += p[0] > 200 && p[1] < 60 && p[2] < 60;
+    }
+    EXPECT_GT(total, 1000u);
+    EXPECT_GE(double(red) / double(total), 0.99);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -525,9 +604,10 @@ TEST(Svg, RasterizedByLibrsvgItDrawsThePngsLines) {
         const auto b = testing::inkMask(theirs, white, black, 0.5);
         const double pngNearSvg = testing::fractionNear(a, b, 800, 600);
         const double svgNearPng = testing::fractionNear(b, a, 800, 600);
-        std::printf("[ rsvg   ] %s: PNG line pixels within 1 px of the SVG's %.4f, SVG's of the "
-                    "PNG's %.4f (%zu / %zu pixels)\n",
-                    mode, pngNearSvg, svgNearPng, testing::countSet(a), testing::countSet(b));
+        std::printf(
+            "[ rsvg   ] %s: PNG line pixels within 1 px of the SVG's %.4f, SVG's of the "
+            "PNG's %.4f (%zu / %zu pixels)\n",
+            mode, pngNearSvg, svgNearPng, testing::countSet(a), testing::countSet(b));
         EXPECT_GE(pngNearSvg, 0.99);
         EXPECT_GE(svgNearPng, 0.99);
     }

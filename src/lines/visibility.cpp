@@ -59,7 +59,7 @@ double depthSlope(const raster::DrawData& draw, std::uint32_t triangle, int widt
     if (qz == 0.0) return std::numeric_limits<double>::infinity();  // seen edge-on
     // z_ndc = −(qx·x_ndc + qy·y_ndc + qw)/qz; x_ndc = 2x/W − 1, y_ndc = 1 − 2y/H, z = (z_ndc+1)/2
     const double dzdx = -qx / (qz * width), dzdy = qy / (qz * height);
-    return std::hypot(dzdx, dzdy);
+    return std::sqrt(dzdx * dzdx + dzdy * dzdy);
 }
 
 struct Judge {
@@ -91,10 +91,11 @@ struct Judge {
         if (t == raster::SurfaceIds::kNoSurface || owns(item, t)) return 1;
         const glm::vec2 slope = ids.depthSlope[pixel];
         const double dx = px - (cx + 0.5), dy = py - (cy + 0.5);
-        const double reach = std::hypot(dx, dy);
+        const double reach = std::sqrt(dx * dx + dy * dy);
         if (ownerSlope < 0.0) ownerSlope = steepestOwnerSlope(item);
         const double zT = double(frame.depth[pixel]) + slope.x * dx + slope.y * dy;
-        const double margin = reach * (std::hypot(double(slope.x), double(slope.y)) + ownerSlope);
+        const double margin =
+            reach * (std::sqrt(double(slope.x) * slope.x + double(slope.y) * slope.y) + ownerSlope);
         return z <= zT + margin + kDepthEpsilon ? 1 : 0;
     }
 };
