@@ -46,6 +46,7 @@ add_library(facet
   src/lines/intersections.cpp
   src/lines/line_items.cpp
   src/lines/line_raster.cpp
+  src/lines/triangle_views.cpp
   src/lines/visibility.cpp
   src/overlay/text.cpp
   src/raster/clip.cpp

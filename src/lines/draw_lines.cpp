@@ -27,15 +27,15 @@ void LineStage::draw(const Scene& scene, const raster::DrawData& draw,
                           (!isLineMode(options.mode) && style.edges == EdgeSet::all);
 
     items_.clear();
-    computeFacing(draw, facing_);
+    computeTriangleViews(draw, frame.width, frame.height, views_);
     collectEdges(scene, draw, cache_, allEdges ? EdgeSelection::all : EdgeSelection::feature,
-                 style.creaseAngleDeg, visibility, facing_, items_);
+                 style.creaseAngleDeg, visibility, views_, items_);
     cache_.dropUnused();
     if (style.intersections && visibility) collectIntersections(draw, items_);
 
     // Lines just outside the image still reach in by half their width.
     const float margin = 0.5f * style.width + 2.0f;
-    cutIntoRuns(items_, draw, frame, ids, keepHidden, margin, runs_);
+    cutIntoRuns(items_, draw, views_, frame, ids, keepHidden, margin, runs_);
     chainRuns(runs_, true, std::uint32_t(draw.clip.size()), chain_, frame.visibleLines);
     if (keepHidden)
         chainRuns(runs_, false, std::uint32_t(draw.clip.size()), chain_, frame.hiddenLines);

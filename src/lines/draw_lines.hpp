@@ -10,6 +10,7 @@
 #include "lines/edge_cache.hpp"
 #include "lines/line_items.hpp"
 #include "lines/line_raster.hpp"
+#include "lines/triangle_views.hpp"
 #include "lines/visibility.hpp"
 #include "raster/draw_data.hpp"
 #include "raster/tile_raster.hpp"
@@ -30,7 +31,7 @@ class LineStage {
   private:
     EdgeCache cache_;
     LineItems items_;
-    std::vector<std::int8_t> facing_;
+    TriangleViews views_;
     RunBlocks runs_;
     ChainScratch chain_;
     std::vector<Segment> segments_;

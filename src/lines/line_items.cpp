@@ -2,27 +2,10 @@
 
 #include <algorithm>
 
-#include <tbb/parallel_for.h>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
 namespace facet::lines {
-
-void computeFacing(const raster::DrawData& draw, std::vector<std::int8_t>& facing) {
-    facing.resize(draw.triangles.size());
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, draw.triangles.size(), 16384),
-        [&](const tbb::blocked_range<std::size_t>& range) {
-            for (std::size_t t = range.begin(); t != range.end(); ++t) {
-                const glm::uvec3 v = draw.triangles[t];
-                const glm::dvec4 a(draw.clip[v.x]), b(draw.clip[v.y]), c(draw.clip[v.z]);
-                // det of the rows (x, y, w): w₀w₁w₂ times twice the NDC area.
-                const double det = a.x * (b.y * c.w - b.w * c.y) - a.y * (b.x * c.w - b.w * c.x) +
-                                   a.w * (b.x * c.y - b.y * c.x);
-                facing[t] = det > 0.0 ? 1 : det < 0.0 ? -1 : 0;
-            }
-        });
-}
 
 namespace {
 
@@ -46,7 +29,7 @@ std::vector<std::uint8_t> piecesSeenWhole(const Mesh& mesh, const MeshEdges& edg
 
 void collectEdges(const Scene& scene, const raster::DrawData& draw, EdgeCache& cache,
                   EdgeSelection selection, float creaseAngleDeg, bool cullClosedBacks,
-                  const std::vector<std::int8_t>& facing, LineItems& out) {
+                  const TriangleViews& views, LineItems& out) {
     constexpr std::uint8_t kFeature =
         kEdgeBorder | kEdgeCrease | kEdgeMaterialBoundary | kEdgeNonManifold;
     for (std::size_t n = 0; n < scene.instances.size(); ++n) {
@@ -67,7 +50,7 @@ void collectEdges(const Scene& scene, const raster::DrawData& draw, EdgeCache& c
             const std::uint32_t* faces = &edges.faces[e.firstFace];
             bool toward = false, away = false, allHiddenBacks = cullClosedBacks;
             for (std::uint32_t k = 0; k < e.faceCount; ++k) {
-                const std::int8_t f = facing[firstTriangle + faces[k]];
+                const std::int8_t f = views.facing[firstTriangle + faces[k]];
                 // The object's outside faces the viewer where the screen winding (flipped by a
                 // mirroring transform) is counter-clockwise.
                 const bool towardViewer = mirrored ? f < 0 : f > 0;

@@ -10,6 +10,7 @@
 #include <facet/scene.hpp>
 
 #include "lines/edge_cache.hpp"
+#include "lines/triangle_views.hpp"
 #include "raster/draw_data.hpp"
 
 namespace facet::lines {
@@ -39,15 +40,10 @@ struct LineItems {
 
 enum class EdgeSelection { all, feature };
 
-// Per DrawData triangle: +1 counter-clockwise on screen (GL's front), −1 clockwise, 0 edge-on.
-// From the homogeneous determinant of the clip-space (x, y, w), right even for triangles that
-// reach behind the eye.
-void computeFacing(const raster::DrawData& draw, std::vector<std::int8_t>& facing);
-
 // Appends the chosen edges of every instance. With `cullClosedBacks`, edges whose faces are all
 // back faces of closed pieces wholly in front of the near plane are marked knownHidden.
 void collectEdges(const Scene& scene, const raster::DrawData& draw, EdgeCache& cache,
                   EdgeSelection selection, float creaseAngleDeg, bool cullClosedBacks,
-                  const std::vector<std::int8_t>& facing, LineItems& out);
+                  const TriangleViews& views, LineItems& out);
 
 }  // namespace facet::lines

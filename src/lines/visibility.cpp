@@ -44,29 +44,12 @@ WindowPoint toWindow(const glm::dvec4& c, int width, int height) {
             (c.z / c.w + 1.0) * 0.5};
 }
 
-// The steepest change of the triangle's window depth per pixel: from its plane in homogeneous
-// clip space, q·c = 0 for its three corners, so that it holds for corners behind the eye too.
-double depthSlope(const raster::DrawData& draw, std::uint32_t triangle, int width, int height) {
-    const glm::uvec3 v = draw.triangles[triangle];
-    const glm::dvec4 a(draw.clip[v.x]), b(draw.clip[v.y]), c(draw.clip[v.z]);
-    auto det3 = [](double a0, double a1, double a2, double b0, double b1, double b2, double c0,
-                   double c1, double c2) {
-        return a0 * (b1 * c2 - b2 * c1) - a1 * (b0 * c2 - b2 * c0) + a2 * (b0 * c1 - b1 * c0);
-    };
-    const double qx = det3(a.y, a.z, a.w, b.y, b.z, b.w, c.y, c.z, c.w);
-    const double qy = -det3(a.x, a.z, a.w, b.x, b.z, b.w, c.x, c.z, c.w);
-    const double qz = det3(a.x, a.y, a.w, b.x, b.y, b.w, c.x, c.y, c.w);
-    if (qz == 0.0) return std::numeric_limits<double>::infinity();  // seen edge-on
-    // z_ndc = −(qx·x_ndc + qy·y_ndc + qw)/qz; x_ndc = 2x/W − 1, y_ndc = 1 − 2y/H, z = (z_ndc+1)/2
-    const double dzdx = -qx / (qz * width), dzdy = qy / (qz * height);
-    return std::sqrt(dzdx * dzdx + dzdy * dzdy);
-}
-
 struct Judge {
     const LineItems& lines;
     const raster::DrawData& draw;
     const Frame& frame;
     const raster::SurfaceIds& ids;
+    const TriangleViews& views;
 
     bool owns(const LineItem& item, std::uint32_t triangle) const {
         for (std::uint32_t k = 0; k < item.ownerCount; ++k)
@@ -75,10 +58,9 @@ struct Judge {
     }
 
     double steepestOwnerSlope(const LineItem& item) const {
-        double s = 0.0;
+        float s = 0.0f;
         for (std::uint32_t k = 0; k < item.ownerCount; ++k)
-            s = std::max(
-                s, depthSlope(draw, lines.owners[item.ownerBegin + k], frame.width, frame.height));
+            s = std::max(s, views.depthSlope[lines.owners[item.ownerBegin + k]]);
         return s;
     }
 
@@ -175,14 +157,15 @@ void cutOne(const Judge* judge, const raster::DrawData& draw, const LineItems& l
 
 }  // namespace
 
-void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Frame& frame,
-                 const raster::SurfaceIds* ids, bool keepHidden, float margin, RunBlocks& parts) {
+void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const TriangleViews& views,
+                 const Frame& frame, const raster::SurfaceIds* ids, bool keepHidden, float margin,
+                 RunBlocks& parts) {
     const int width = frame.width, height = frame.height;
     const double guardX = 1.0 + 2.0 * margin / width, guardY = 1.0 + 2.0 * margin / height;
     const std::size_t tasks = (lines.items.size() + kItemsPerTask - 1) / kItemsPerTask;
     parts.resize(tasks);
     std::optional<Judge> judge;
-    if (ids) judge.emplace(Judge{lines, draw, frame, *ids});
+    if (ids) judge.emplace(Judge{lines, draw, frame, *ids, views});
     tbb::parallel_for(std::size_t(0), tasks, [&](std::size_t task) {
         std::vector<std::pair<double, int>> pieces;
         parts[task].clear();

@@ -24,6 +24,7 @@
 #include <facet/render.hpp>
 
 #include "lines/line_items.hpp"
+#include "lines/triangle_views.hpp"
 #include "raster/draw_data.hpp"
 #include "raster/tile_raster.hpp"
 
@@ -44,7 +45,8 @@ using RunBlocks = std::vector<std::vector<Run>>;
 
 // Cuts every item into runs. Without `ids` (wire frame) every line is visible. `margin`
 // (pixels) keeps lines just outside the image, whose width reaches in.
-void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Frame& frame,
-                 const raster::SurfaceIds* ids, bool keepHidden, float margin, RunBlocks& out);
+void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const TriangleViews& views,
+                 const Frame& frame, const raster::SurfaceIds* ids, bool keepHidden, float margin,
+                 RunBlocks& out);
 
 }  // namespace facet::lines
