@@ -5,18 +5,33 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <string>
+#include <string_view>
 
 #include "lines/line_raster.hpp"
 
 namespace facet {
 namespace {
 
-void append(std::string& out, double value) {
+using Bytes = std::vector<std::uint8_t>;
+
+void append(Bytes& out, std::string_view text) {
+    const std::size_t at = out.size();
+    out.resize(at + text.size());
+    std::memcpy(out.data() + at, text.data(), text.size());
+}
+
+void append(Bytes& out, char c) {
+    out.push_back(std::uint8_t(c));
+}
+
+void append(Bytes& out, double value) {
     char buffer[32];
     // Hundredths of a pixel: far below what a 1-pixel line shows.
-    auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, 2);
-    out.append(buffer, end);
+    auto [end, ec] =
+        std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, 2);
+    out.insert(out.end(), buffer, end);
 }
 
 std::string hexColor(const glm::vec4& c) {
@@ -29,57 +44,59 @@ std::string hexColor(const glm::vec4& c) {
     return s;
 }
 
-void appendGroup(std::string& out, const Polylines& lines, const lines::Stroke& stroke) {
+void appendGroup(Bytes& out, const Polylines& lines, const lines::Stroke& stroke) {
     if (lines.count() == 0) return;
-    out += "<g fill=\"none\" stroke=\"" + hexColor(stroke.color) + "\" stroke-opacity=\"";
+    append(out, "<g fill=\"none\" stroke=\"" + hexColor(stroke.color) + "\" stroke-opacity=\"");
     append(out, std::clamp(stroke.color.a, 0.0f, 1.0f));
-    out += "\" stroke-width=\"";
+    append(out, "\" stroke-width=\"");
     append(out, stroke.width);
-    out += "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
+    append(out, "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"");
     if (stroke.dash > 0.0f) {
-        out += " stroke-dasharray=\"";
+        append(out, " stroke-dasharray=\"");
         append(out, stroke.dash);
-        out += ' ';
+        append(out, ' ');
         append(out, stroke.gap);
-        out += '"';
+        append(out, '"');
     }
-    out += ">\n";
+    append(out, ">\n");
     for (std::size_t l = 0; l < lines.count(); ++l) {
-        out += "<polyline points=\"";
+        append(out, "<polyline points=\"");
         for (std::uint32_t i = lines.offsets[l]; i < lines.offsets[l + 1]; ++i) {
-            if (i != lines.offsets[l]) out += ' ';
+            if (i != lines.offsets[l]) append(out, ' ');
             append(out, lines.points[i].x);
-            out += ',';
+            append(out, ',');
             append(out, lines.points[i].y);
         }
-        out += "\"/>\n";
+        append(out, "\"/>\n");
     }
-    out += "</g>\n";
+    append(out, "</g>\n");
 }
 
 }  // namespace
 
 std::vector<std::uint8_t> encodeSvg(const Frame& frame, const LineOptions& options,
                                     const glm::vec4& background) {
-    std::string out;
-    out.reserve(64 + 16 * (frame.visibleLines.points.size() + frame.hiddenLines.points.size()));
-    out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    Bytes out;
+    // "1234.56,789.01 " per point, and a polyline's tags.
+    out.reserve(512 + 16 * (frame.visibleLines.points.size() + frame.hiddenLines.points.size()) +
+                24 * (frame.visibleLines.count() + frame.hiddenLines.count()));
+    append(out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     const std::string w = std::to_string(frame.width), h = std::to_string(frame.height);
-    out += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + w +
-           "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h + "\">\n";
+    append(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + w +
+                    "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h + "\">\n");
     if (background.a > 0.0f) {
-        out += "<rect width=\"" + w + "\" height=\"" + h + "\" fill=\"" + hexColor(background) +
-               "\" fill-opacity=\"";
+        append(out, "<rect width=\"" + w + "\" height=\"" + h + "\" fill=\"" +
+                        hexColor(background) + "\" fill-opacity=\"");
         append(out, std::clamp(background.a, 0.0f, 1.0f));
-        out += "\"/>\n";
+        append(out, "\"/>\n");
     }
     if (options.hidden == HiddenStyle::dashed)
         appendGroup(out, frame.hiddenLines, lines::dashedStroke(options));
     else if (options.hidden == HiddenStyle::faint)
         appendGroup(out, frame.hiddenLines, lines::faintStroke(options));
     appendGroup(out, frame.visibleLines, {options.width, options.color, 0.0f, 0.0f});
-    out += "</svg>\n";
-    return std::vector<std::uint8_t>(out.begin(), out.end());
+    append(out, "</svg>\n");
+    return out;
 }
 
 }  // namespace facet

@@ -9,6 +9,11 @@
 namespace facet::lines {
 namespace {
 
+// Cell side over the mean triangle size. Frames of the 940k-triangle bunny with intersections:
+// 0.75 → 4.1 s, 1.5 → 0.69 s, 3 → 0.39 s, 6 → 0.32 s, 12 → 0.51 s (small cells repeat the
+// overlap test of a pair in every cell both reach).
+constexpr double kCellScale = 5.0;
+
 struct Box {
     glm::vec3 min, max;
 };
@@ -86,9 +91,16 @@ void collectIntersections(const raster::DrawData& draw, LineItems& out) {
         all.min = glm::min(all.min, boxes[t].min);
         all.max = glm::max(all.max, boxes[t].max);
     }
-    // About one cell per triangle, cubic cells.
+    // Cubic cells a few times the average triangle: most triangles fall in one cell or two.
     const glm::vec3 extent = glm::max(all.max - all.min, glm::vec3(1e-20f));
-    const float cell = std::cbrt(extent.x * extent.y * extent.z / float(count));
+    double meanSize = 0.0;
+    for (const Box& b : boxes) {
+        const glm::vec3 size = b.max - b.min;
+        meanSize += std::max({size.x, size.y, size.z});
+    }
+    meanSize /= double(count);
+    const float cell =
+        std::max(float(kCellScale * meanSize), std::max({extent.x, extent.y, extent.z}) / 1024.0f);
     glm::ivec3 dims;
     for (int k = 0; k < 3; ++k)
         dims[k] = std::clamp(int(std::ceil(extent[k] / std::max(cell, 1e-20f))), 1, 1024);
