@@ -47,11 +47,11 @@ void LineStage::draw(const Scene& scene, const raster::DrawData& draw,
     if (keepHidden) {
         const Stroke hidden =
             style.hidden == HiddenStyle::dashed ? dashedStroke(style) : faintStroke(style);
-        lineCoverage(frame.hiddenLines, hidden, frame.width, frame.height, segments_, coverage_);
+        lineCoverage(frame.hiddenLines, hidden, frame.width, frame.height, lineScratch_, coverage_);
         compositeCoverage(coverage_, hidden.color, frame);
     }
     const Stroke visible{style.width, style.color, 0.0f, 0.0f};
-    lineCoverage(frame.visibleLines, visible, frame.width, frame.height, segments_, coverage_);
+    lineCoverage(frame.visibleLines, visible, frame.width, frame.height, lineScratch_, coverage_);
     compositeCoverage(coverage_, visible.color, frame);
 }
 

@@ -1,7 +1,6 @@
 #include "lines/line_raster.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -10,6 +9,8 @@
 
 namespace facet::lines {
 namespace {
+
+constexpr int kBandRows = 16;  // rows per band: many bands to share out, few repeated segments
 
 // Splits the polylines into the segments to draw, cutting dashes out where there is a pattern.
 void segmentsOf(const Polylines& lines, const Stroke& stroke, std::vector<Segment>& out) {
@@ -46,41 +47,34 @@ float coverageAt(float distance, float radius) {
     return std::max(0.0f, upper - lower);
 }
 
-// Raises coverage to c if it is below: the maximum, whichever thread comes first. Non-negative
-// floats order as their bit patterns do.
-void raise(std::uint32_t& cell, float c) {
-    std::uint32_t bits;
-    std::memcpy(&bits, &c, 4);
-    std::atomic_ref<std::uint32_t> target(cell);
-    std::uint32_t seen = target.load(std::memory_order_relaxed);
-    while (seen < bits && !target.compare_exchange_weak(seen, bits, std::memory_order_relaxed)) {
-    }
-}
-
 // Every pixel whose center lies within radius + ½ of the segment (where coverage can be
 // nonzero), walked along the segment's major axis.
-void drawSegment(const Segment& s, float radius, int width, int height, std::uint32_t* cells) {
+// Only rows [rowBegin, rowEnd) are touched: one band of the image, owned by one task.
+void drawSegment(const Segment& s, float radius, int width, int rowBegin, int rowEnd,
+                 float* coverage) {
     const glm::vec2 d = s.b - s.a;
     const bool xMajor = std::abs(d.x) >= std::abs(d.y);
     // Work in (u, v) = (major, minor) so one loop serves both orientations.
     const glm::vec2 a = xMajor ? s.a : glm::vec2(s.a.y, s.a.x);
     const glm::vec2 b = xMajor ? s.b : glm::vec2(s.b.y, s.b.x);
-    const int uSize = xMajor ? width : height, vSize = xMajor ? height : width;
+    // The band of rows, in (u, v).
+    const int uLow = xMajor ? 0 : rowBegin, uHigh = xMajor ? width : rowEnd;
+    const int vLow = xMajor ? rowBegin : 0, vHigh = xMajor ? rowEnd : width;
     const float slope = b.x != a.x ? (b.y - a.y) / (b.x - a.x) : 0.0f;
     const float limit = radius + 0.5f;
     // Across a column, the band |distance| < limit spans limit·√(1 + slope²) each side.
     const float reach = limit * std::sqrt(1.0f + slope * slope);
     const float uMin = std::min(a.x, b.x), uMax = std::max(a.x, b.x);
-    const int u0 = std::max(0, int(std::ceil(uMin - limit - 0.5f)));
-    const int u1 = std::min(uSize - 1, int(std::floor(uMax + limit - 0.5f)));
+    const int u0 = std::max(uLow, int(std::ceil(uMin - limit - 0.5f)));
+    const int u1 = std::min(uHigh - 1, int(std::floor(uMax + limit - 0.5f)));
     const glm::vec2 ab = b - a;
     const float len2 = glm::dot(ab, ab);
     const float invLen2 = len2 > 0.0f ? 1.0f / len2 : 0.0f;
     for (int u = u0; u <= u1; ++u) {
         const float cu = float(u) + 0.5f;
         const float vLine = a.y + (std::clamp(cu, uMin, uMax) - a.x) * slope;
-        const int v0 = std::max(0, int(std::ceil(vLine - reach - 0.5f)));
-        const int v1 = std::min(vSize - 1, int(std::floor(vLine + reach - 0.5f)));
+        const int v0 = std::max(vLow, int(std::ceil(vLine - reach - 0.5f)));
+        const int v1 = std::min(vHigh - 1, int(std::floor(vLine + reach - 0.5f)));
         for (int v = v0; v <= v1; ++v) {
             const glm::vec2 p(cu, float(v) + 0.5f);
             const float t = std::clamp(glm::dot(p - a, ab) * invLen2, 0.0f, 1.0f);
@@ -90,7 +84,7 @@ void drawSegment(const Segment& s, float radius, int width, int height, std::uin
             const float c = coverageAt(std::sqrt(d2), radius);
             const std::size_t pixel =
                 xMajor ? std::size_t(v) * width + u : std::size_t(u) * width + v;
-            raise(cells[pixel], c);
+            coverage[pixel] = std::max(coverage[pixel], c);
         }
     }
 }
@@ -109,16 +103,41 @@ Stroke faintStroke(const LineOptions& options) {
 }
 
 void lineCoverage(const Polylines& lines, const Stroke& stroke, int width, int height,
-                  std::vector<Segment>& segments, std::vector<float>& coverage) {
+                  LineScratch& scratch, std::vector<float>& coverage) {
     coverage.assign(std::size_t(width) * height, 0.0f);
+    std::vector<Segment>& segments = scratch.segments;
     segmentsOf(lines, stroke, segments);
-    auto* cells = reinterpret_cast<std::uint32_t*>(coverage.data());
-    const float radius = 0.5f * stroke.width;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, segments.size(), 1024),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                          for (std::size_t i = range.begin(); i != range.end(); ++i)
-                              drawSegment(segments[i], radius, width, height, cells);
-                      });
+    const float radius = 0.5f * stroke.width, limit = radius + 0.5f;
+    // Segments binned into bands of rows (counting sort), each band drawn by one task: no pixel
+    // is shared between tasks, and the maximum makes the order within a band irrelevant.
+    const int bands = (height + kBandRows - 1) / kBandRows;
+    auto bandRange = [&](const Segment& s, int& first, int& last) {
+        const float top = std::min(s.a.y, s.b.y) - limit, bottom = std::max(s.a.y, s.b.y) + limit;
+        first = std::clamp(int(std::floor(top)) / kBandRows, 0, bands - 1);
+        last = std::clamp(int(std::floor(bottom)) / kBandRows, 0, bands - 1);
+        if (bottom < 0.0f || top >= float(height)) first = 1, last = 0;  // off the image
+    };
+    std::vector<std::uint32_t>& start = scratch.bandStart;
+    std::vector<std::uint32_t>& members = scratch.bandMembers;
+    start.assign(std::size_t(bands) + 1, 0);
+    for (const Segment& s : segments) {
+        int first, last;
+        bandRange(s, first, last);
+        for (int b = first; b <= last; ++b) ++start[b + 1];
+    }
+    for (int b = 0; b < bands; ++b) start[b + 1] += start[b];
+    members.resize(start[bands]);
+    scratch.fill.assign(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        int first, last;
+        bandRange(segments[i], first, last);
+        for (int b = first; b <= last; ++b) members[scratch.fill[b]++] = std::uint32_t(i);
+    }
+    tbb::parallel_for(0, bands, [&](int band) {
+        const int rowBegin = band * kBandRows, rowEnd = std::min(height, rowBegin + kBandRows);
+        for (std::uint32_t k = start[band]; k < start[band + 1]; ++k)
+            drawSegment(segments[members[k]], radius, width, rowBegin, rowEnd, coverage.data());
+    });
 }
 
 void compositeCoverage(const std::vector<float>& coverage, const glm::vec4& color, Frame& frame) {

@@ -30,10 +30,15 @@ struct Segment {
     glm::vec2 a, b;
 };
 
-// Coverage of `lines` in [0, 1] per pixel, written into `coverage` (width·height floats);
-// `segments` is a work area kept between calls.
+// Work areas kept between frames.
+struct LineScratch {
+    std::vector<Segment> segments;
+    std::vector<std::uint32_t> bandStart, bandMembers, fill;
+};
+
+// Coverage of `lines` in [0, 1] per pixel, written into `coverage` (width·height floats).
 void lineCoverage(const Polylines& lines, const Stroke& stroke, int width, int height,
-                  std::vector<Segment>& segments, std::vector<float>& coverage);
+                  LineScratch& scratch, std::vector<float>& coverage);
 
 // Blends the stroke color over the frame by coverage: C = Cs·a + Cd·(1 − a), a = coverage·As.
 void compositeCoverage(const std::vector<float>& coverage, const glm::vec4& color, Frame& frame);
