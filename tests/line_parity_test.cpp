@@ -54,6 +54,15 @@ const LineCase kCases[] = {
     {"spider_stl_ortho",
      [] { return framed(load(models("STL/Spider_binary.stl")), 60, 25, Projection::orthographic); }},
     {"sphere", [] { return framed(std::make_shared<const Mesh>(makeSphere(3)), 10, 20); }},
+    // CAD tessellation: long slivers seen edge-on along every cylinder; a visibility margin
+    // grown from the slopes of a line's own faces once let hidden lines through here.
+    {"engine",
+     [] {
+         return framed(load(models("glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb")),
+                       250, 25);
+     }},
+    {"terrain_3ds", [] { return framed(load(models("3DS/fels.3ds")), 150, 30); }},
+    {"boxes_3ds", [] { return framed(load(models("3DS/test1.3ds")), 15, 25); }},
 };
 
 testing::GlReference& gl() {

@@ -27,7 +27,7 @@ void LineStage::draw(const Scene& scene, const raster::DrawData& draw,
                           (!isLineMode(options.mode) && style.edges == EdgeSet::all);
 
     items_.clear();
-    computeTriangleViews(draw, frame.width, frame.height, views_);
+    computeTriangleViews(draw, views_);
     collectEdges(scene, draw, cache_, allEdges ? EdgeSelection::all : EdgeSelection::feature,
                  style.creaseAngleDeg, visibility, views_, items_);
     cache_.dropUnused();
@@ -35,7 +35,7 @@ void LineStage::draw(const Scene& scene, const raster::DrawData& draw,
 
     // Lines just outside the image still reach in by half their width.
     const float margin = 0.5f * style.width + 2.0f;
-    cutIntoRuns(items_, draw, views_, frame, ids, keepHidden, margin, runs_);
+    cutIntoRuns(items_, draw, frame, ids, keepHidden, margin, runs_);
     chainRuns(runs_, true, std::uint32_t(draw.clip.size()), chain_, frame.visibleLines);
     if (keepHidden)
         chainRuns(runs_, false, std::uint32_t(draw.clip.size()), chain_, frame.hiddenLines);

@@ -6,14 +6,17 @@
 #include <optional>
 
 #include <tbb/parallel_for.h>
+
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include "raster/clip.hpp"
 
 namespace facet::lines {
 namespace {
 
 constexpr double kDepthEpsilon = 1.0 / (1 << 20);
+constexpr double kInsideSlack = 1e-3;  // pixels: a point on a shared side is inside both
 constexpr std::size_t kItemsPerTask = 4096;
 
 // Liang–Barsky in homogeneous clip space: the part of a→b inside near, far and the sides
@@ -49,7 +52,6 @@ struct Judge {
     const raster::DrawData& draw;
     const Frame& frame;
     const raster::SurfaceIds& ids;
-    const TriangleViews& views;
 
     bool owns(const LineItem& item, std::uint32_t triangle) const {
         for (std::uint32_t k = 0; k < item.ownerCount; ++k)
@@ -57,28 +59,63 @@ struct Judge {
         return false;
     }
 
-    double steepestOwnerSlope(const LineItem& item) const {
-        float s = 0.0f;
-        for (std::uint32_t k = 0; k < item.ownerCount; ++k)
-            s = std::max(s, views.depthSlope[lines.owners[item.ownerBegin + k]]);
-        return s;
+    // Whether window point p lies in the triangle's projection, to within kInsideSlack pixels;
+    // -1 when a corner has no window position (clipped, or past the guard band).
+    int contains(std::uint32_t triangle, double px, double py) const {
+        const glm::uvec3 v = draw.triangles[triangle];
+        for (int k = 0; k < 3; ++k)
+            if (draw.outcode[v[k]] & (raster::kClipPlanes | raster::kNoProjection)) return -1;
+        const raster::WindowVertex* w[3] = {&draw.window[v.x], &draw.window[v.y],
+                                            &draw.window[v.z]};
+        const double area = (double(w[1]->fx) - w[0]->fx) * (double(w[2]->fy) - w[0]->fy) -
+                            (double(w[2]->fx) - w[0]->fx) * (double(w[1]->fy) - w[0]->fy);
+        if (area == 0.0) return 0;
+        for (int k = 0; k < 3; ++k) {
+            const raster::WindowVertex& from = *w[k];
+            const raster::WindowVertex& to = *w[(k + 1) % 3];
+            const double ex = double(to.fx) - from.fx, ey = double(to.fy) - from.fy;
+            const double length = std::sqrt(ex * ex + ey * ey);
+            // Signed distance from the side, positive inside whichever way the triangle winds.
+            const double inside = (ex * (py - from.fy) - ey * (px - from.fx)) / length;
+            if ((area > 0.0 ? inside : -inside) < -kInsideSlack) return 0;
+        }
+        return 1;
     }
 
     // −1: outside the image (no surface known); 0 hidden; 1 visible.
-    int visibleAt(const LineItem& item, double px, double py, double z, int cx, int cy,
-                  double& ownerSlope) const {
-        if (cx < 0 || cy < 0 || cx >= frame.width || cy >= frame.height) return -1;
-        const std::size_t pixel = std::size_t(cy) * frame.width + cx;
+    int visibleAt(const LineItem& item, double px, double py, double z, int cx, int cy) const {
+        const int width = frame.width, height = frame.height;
+        if (cx < 0 || cy < 0 || cx >= width || cy >= height) return -1;
+        const std::size_t pixel = std::size_t(cy) * width + cx;
         const std::uint32_t t = ids.triangle[pixel];
         if (t == raster::SurfaceIds::kNoSurface || owns(item, t)) return 1;
-        const glm::vec2 slope = ids.depthSlope[pixel];
-        const double dx = px - (cx + 0.5), dy = py - (cy + 0.5);
-        const double reach = std::sqrt(dx * dx + dy * dy);
-        if (ownerSlope < 0.0) ownerSlope = steepestOwnerSlope(item);
-        const double zT = double(frame.depth[pixel]) + slope.x * dx + slope.y * dy;
-        const double margin =
-            reach * (std::sqrt(double(slope.x) * slope.x + double(slope.y) * slope.y) + ownerSlope);
-        return z <= zT + margin + kDepthEpsilon ? 1 : 0;
+
+        // The surfaces nearest the eye at the four pixel centers around p (its own cell's first):
+        // one that is nearer at p than the line, its depth carried there along its plane, and
+        // whose projection holds p, hides it. The line's own faces hold p at its own depth.
+        std::uint32_t seen[5];
+        int seenCount = 0;
+        auto hides = [&](std::size_t n, int x, int y, bool center) {
+            const std::uint32_t candidate = ids.triangle[n];
+            if (candidate == raster::SurfaceIds::kNoSurface) return false;
+            if (std::find(seen, seen + seenCount, candidate) != seen + seenCount) return false;
+            seen[seenCount++] = candidate;
+            if (owns(item, candidate)) return false;
+            const glm::vec2 slope = ids.depthSlope[n];
+            const double zAt =
+                double(frame.depth[n]) + slope.x * (px - (x + 0.5)) + slope.y * (py - (y + 0.5));
+            if (!(zAt < z - kDepthEpsilon)) return false;
+            // A triangle cut by the near plane has no window corners to test against: the one
+            // at the center is taken to reach p.
+            const int holds = contains(candidate, px, py);
+            return holds == 1 || (holds < 0 && center);
+        };
+        if (hides(pixel, cx, cy, true)) return 0;
+        const int x0 = int(std::floor(px - 0.5)), y0 = int(std::floor(py - 0.5));
+        for (int y = std::max(0, y0); y <= std::min(height - 1, y0 + 1); ++y)
+            for (int x = std::max(0, x0); x <= std::min(width - 1, x0 + 1); ++x)
+                if (hides(std::size_t(y) * width + x, x, y, false)) return 0;
+        return 1;
     }
 };
 
@@ -112,7 +149,6 @@ void cutOne(const Judge* judge, const raster::DrawData& draw, const LineItems& l
     const double tDeltaY = dy != 0.0 ? std::abs(1.0 / dy) : inf;
     double tMaxX = dx > 0 ? (cx + 1 - p0.x) / dx : dx < 0 ? (cx - p0.x) / dx : inf;
     double tMaxY = dy > 0 ? (cy + 1 - p0.y) / dy : dy < 0 ? (cy - p0.y) / dy : inf;
-    double ownerSlope = -1.0;
     double t = 0.0;
     const int maxCells = std::abs(endX - cx) + std::abs(endY - cy) + 3;  // + rounding
     for (int n = 0; n < maxCells; ++n) {
@@ -120,7 +156,7 @@ void cutOne(const Judge* judge, const raster::DrawData& draw, const LineItems& l
         const double tNext = last ? 1.0 : std::min({tMaxX, tMaxY, 1.0});
         const double tm = 0.5 * (t + tNext);
         const int state = judge->visibleAt(item, p0.x + tm * dx, p0.y + tm * dy,
-                                           p0.z + tm * (p1.z - p0.z), cx, cy, ownerSlope);
+                                           p0.z + tm * (p1.z - p0.z), cx, cy);
         if (!pieces.empty() && pieces.back().second == state)
             pieces.back().first = tNext;
         else
@@ -157,15 +193,14 @@ void cutOne(const Judge* judge, const raster::DrawData& draw, const LineItems& l
 
 }  // namespace
 
-void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const TriangleViews& views,
-                 const Frame& frame, const raster::SurfaceIds* ids, bool keepHidden, float margin,
-                 RunBlocks& parts) {
+void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Frame& frame,
+                 const raster::SurfaceIds* ids, bool keepHidden, float margin, RunBlocks& parts) {
     const int width = frame.width, height = frame.height;
     const double guardX = 1.0 + 2.0 * margin / width, guardY = 1.0 + 2.0 * margin / height;
     const std::size_t tasks = (lines.items.size() + kItemsPerTask - 1) / kItemsPerTask;
     parts.resize(tasks);
     std::optional<Judge> judge;
-    if (ids) judge.emplace(Judge{lines, draw, frame, *ids, views});
+    if (ids) judge.emplace(Judge{lines, draw, frame, *ids});
     tbb::parallel_for(std::size_t(0), tasks, [&](std::size_t task) {
         std::vector<std::pair<double, int>> pieces;
         parts[task].clear();
