@@ -2,6 +2,9 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <vector>
+
+#include <facet/edges.hpp>
 
 #include "commands.hpp"
 #include "scene_flags.hpp"
@@ -20,6 +23,18 @@ int runInfo(const std::string& path) {
         std::cerr << "facet: warning: " << path << ": " << w << "\n";
     const bool fileNormals = !mesh.normals.empty();
     const Bounds b = computeBounds(mesh);
+    // What line drawings will find: edges by kind (at the default crease angle) and whether the
+    // surface is closed.
+    const MeshEdges edges = buildEdges(mesh);
+    const std::vector<std::uint8_t> classes =
+        classifyEdges(mesh, edges, LineOptions{}.creaseAngleDeg);
+    std::size_t borders = 0, creases = 0, nonManifold = 0, closedPieces = 0;
+    for (std::uint8_t c : classes) {
+        borders += (c & kEdgeBorder) != 0;
+        creases += (c & kEdgeCrease) != 0;
+        nonManifold += (c & kEdgeNonManifold) != 0;
+    }
+    for (std::uint8_t closed : edges.closedPiece) closedPieces += closed;
     std::cout << "file:       " << path << "\n"
               << "format:     " << report.format << "\n"
               << "vertices:   " << mesh.positions.size() << "\n"
@@ -28,6 +43,11 @@ int runInfo(const std::string& path) {
               << "\n"
               << "bounds:     min " << b.min.x << "," << b.min.y << "," << b.min.z << "  max "
               << b.max.x << "," << b.max.y << "," << b.max.z << "\n"
+              << "edges:      " << edges.edges.size() << " (" << borders << " borders, " << creases
+              << " creases over " << LineOptions{}.creaseAngleDeg << " degrees, " << nonManifold
+              << " non-manifold)\n"
+              << "surface:    " << edges.closedPiece.size() << " connected pieces, " << closedPieces
+              << " closed\n"
               << "materials:  "
               << (mesh.materialsFromFile ? std::to_string(mesh.materials.size())
                                          : "none (GL's default)")

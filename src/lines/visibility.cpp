@@ -70,14 +70,15 @@ struct Judge {
         const double area = (double(w[1]->fx) - w[0]->fx) * (double(w[2]->fy) - w[0]->fy) -
                             (double(w[2]->fx) - w[0]->fx) * (double(w[1]->fy) - w[0]->fy);
         if (area == 0.0) return 0;
+        const double sign = area > 0.0 ? 1.0 : -1.0;
         for (int k = 0; k < 3; ++k) {
             const raster::WindowVertex& from = *w[k];
             const raster::WindowVertex& to = *w[(k + 1) % 3];
             const double ex = double(to.fx) - from.fx, ey = double(to.fy) - from.fy;
-            const double length = std::sqrt(ex * ex + ey * ey);
-            // Signed distance from the side, positive inside whichever way the triangle winds.
-            const double inside = (ex * (py - from.fy) - ey * (px - from.fx)) / length;
-            if ((area > 0.0 ? inside : -inside) < -kInsideSlack) return 0;
+            // |side| times the signed distance from it, positive inside either winding.
+            const double inside = sign * (ex * (py - from.fy) - ey * (px - from.fx));
+            if (inside < 0.0 && inside * inside > kInsideSlack * kInsideSlack * (ex * ex + ey * ey))
+                return 0;
         }
         return 1;
     }
