@@ -102,7 +102,7 @@ TEST(Cli, Info) {
     // A closed surface of genus 0: every edge has two faces, so E = 3F/2 = 5511, and Euler's
     // V − E + F = 1839 − 5511 + 3674 = 2 agrees.
     EXPECT_NE(r.out.find("edges:      5511 (0 borders"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("1 connected pieces, 1 closed"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("1 connected piece, 1 closed"), std::string::npos) << r.out;
 }
 
 TEST(Cli, MaterialsList) {

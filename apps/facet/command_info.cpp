@@ -46,8 +46,9 @@ int runInfo(const std::string& path) {
               << "edges:      " << edges.edges.size() << " (" << borders << " borders, " << creases
               << " creases over " << LineOptions{}.creaseAngleDeg << " degrees, " << nonManifold
               << " non-manifold)\n"
-              << "surface:    " << edges.closedPiece.size() << " connected pieces, " << closedPieces
-              << " closed\n"
+              << "surface:    " << edges.closedPiece.size()
+              << (edges.closedPiece.size() == 1 ? " connected piece, " : " connected pieces, ")
+              << closedPieces << " closed\n"
               << "materials:  "
               << (mesh.materialsFromFile ? std::to_string(mesh.materials.size())
                                          : "none (GL's default)")
