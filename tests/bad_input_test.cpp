@@ -4,6 +4,7 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -214,6 +215,24 @@ TEST_F(BadInput, TruncatedModelInALineModeFailsCleanly) {
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     expectRenderFails(file("cut.ply", bytes.substr(0, bytes.size() - 40)), "cut.ply", 1,
                       "--mode hidden-line --size 64x48");
+}
+
+TEST_F(BadInput, IntersectionsOfACrowdedFanAreRefusedAtOnce) {
+    // 40,000 slivers around one vertex: 800 million pairs of triangles in one neighborhood.
+    std::string obj = "v 0 0 0\n";
+    const int n = 40000;
+    for (int i = 0; i < n; ++i) {
+        const double a = 6.283185307179586 * i / n;
+        obj += "v " + std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " " +
+               std::to_string(0.3 * std::sin(7 * a)) + "\n";
+    }
+    for (int i = 0; i < n; ++i)
+        obj += "f 1 " + std::to_string(i + 2) + " " + std::to_string((i + 1) % n + 2) + "\n";
+    const std::string fan = file("fan.obj", obj);
+    expectRenderFails(fan, "--intersections", 1, "--mode outline --intersections --size 64x48");
+    // Without the option the same mesh draws.
+    EXPECT_EQ(run("render '" + fan + "' -o '" + output() + "' --mode outline --size 64x48").exitCode,
+              0);
 }
 
 TEST_F(BadInput, UnwritableOutputLeavesNothing) {

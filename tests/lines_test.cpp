@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -458,6 +459,21 @@ TEST(LineModes, DegenerateTrianglesDrawNothingAndDoNotFail) {
         // A line of zero area still has edges; none may be drawn twice or make the frame fail.
         EXPECT_EQ(frame.width, kWidth);
     }
+}
+
+TEST(LineModes, AbsurdLineOptionsAreRefused) {
+    const Scene scene = sceneOf(makeSphere(1), 0, 0, Projection::perspective);
+    RenderOptions options = lineOptions(RenderMode::outline);
+    for (float width : {0.0f, -1.0f, 1e9f, std::nanf("")}) {
+        options.lines.width = width;
+        EXPECT_THROW(render(scene, options), Error) << width;
+    }
+    options.lines.width = 1.0f;
+    options.lines.creaseAngleDeg = 400.0f;
+    EXPECT_THROW(render(scene, options), Error);
+    options.lines.creaseAngleDeg = 30.0f;
+    options.lines.color.r = INFINITY;
+    EXPECT_THROW(render(scene, options), Error);
 }
 
 TEST(LineModes, FromInsideAClosedSphereItsInsideShows) {

@@ -83,7 +83,6 @@ struct Frame {
     std::vector<float> depth;        // width * height, 1 where nothing was drawn
     Polylines visibleLines;
     Polylines hiddenLines;  // only with a hidden style
-    bool hasLines = false;
 
     const std::uint8_t* pixel(int x, int y) const {
         return &rgba[(std::size_t(y) * width + x) * 4];

@@ -1,12 +1,23 @@
 #include "lines/draw_lines.hpp"
 
-#include <algorithm>
+#include <cmath>
+
+#include <facet/error.hpp>
 
 #include "lines/chain.hpp"
 #include "lines/intersections.hpp"
 #include "lines/line_raster.hpp"
 
 namespace facet::lines {
+
+void validateLineOptions(const LineOptions& o) {
+    if (!(o.width > 0.0f && o.width <= 256.0f))
+        throw Error("lines", "the line width must lie in (0, 256] pixels");
+    if (!(o.creaseAngleDeg >= 0.0f && o.creaseAngleDeg <= 180.0f))
+        throw Error("lines", "the crease angle must lie in [0, 180] degrees");
+    for (int k = 0; k < 4; ++k)
+        if (!std::isfinite(o.color[k])) throw Error("lines", "the line color must be finite");
+}
 
 bool drawsLines(const RenderOptions& options) {
     return isLineMode(options.mode) || options.lines.edges != EdgeSet::none;
@@ -41,7 +52,6 @@ void LineStage::draw(const Scene& scene, const raster::DrawData& draw,
         chainRuns(runs_, false, std::uint32_t(draw.clip.size()), chain_, frame.hiddenLines);
     else
         frame.hiddenLines.clear();
-    frame.hasLines = true;
 
     if (!style.drawInImage) return;
     if (keepHidden) {

@@ -17,6 +17,10 @@
 
 namespace facet::lines {
 
+// Throws facet::Error for line options no drawing can honor (a width that is not a number or
+// outside (0, 256] pixels, a crease angle outside [0, 180], a color that is not finite).
+void validateLineOptions(const LineOptions& options);
+
 // Whether the options draw any line, and whether visibility is decided for them.
 bool drawsLines(const RenderOptions& options);
 bool decidesVisibility(const RenderOptions& options);

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <tbb/parallel_for.h>
+
+#include <facet/error.hpp>
 #include <glm/geometric.hpp>
 
 namespace facet::lines {
@@ -13,6 +16,8 @@ namespace {
 // 0.75 → 4.1 s, 1.5 → 0.69 s, 3 → 0.39 s, 6 → 0.32 s, 12 → 0.51 s (small cells repeat the
 // overlap test of a pair in every cell both reach).
 constexpr double kCellScale = 5.0;
+// The most pairs of triangles tested for one frame: a few seconds of work on two cores.
+constexpr double kPairBudget = 400e6;
 
 struct Box {
     glm::vec3 min, max;
@@ -99,28 +104,46 @@ void collectIntersections(const raster::DrawData& draw, LineItems& out) {
         meanSize += std::max({size.x, size.y, size.z});
     }
     meanSize /= double(count);
-    const float cell =
+    float cell =
         std::max(float(kCellScale * meanSize), std::max({extent.x, extent.y, extent.z}) / 1024.0f);
+
+    // Triangles per cell, in CSR order (triangles ascending within a cell). Cells grow until
+    // there are at most a few per triangle and the memberships fit a budget, so that long
+    // slivers or triangles scattered through a big volume cannot ask for gigabytes.
     glm::ivec3 dims;
-    for (int k = 0; k < 3; ++k)
-        dims[k] = std::clamp(int(std::ceil(extent[k] / std::max(cell, 1e-20f))), 1, 1024);
-    const glm::vec3 scale = glm::vec3(dims) / extent;
+    glm::vec3 scale;
+    std::size_t cellCount = 0;
+    std::vector<std::uint32_t> start, members;
     auto cellOf = [&](const glm::vec3& p) {
         return glm::clamp(glm::ivec3((p - all.min) * scale), glm::ivec3(0), dims - 1);
     };
     auto cellIndex = [&](int x, int y, int z) {
         return (std::size_t(z) * dims.y + y) * dims.x + x;
     };
-    const std::size_t cellCount = std::size_t(dims.x) * dims.y * dims.z;
-
-    // Triangles per cell, in CSR order (triangles ascending within a cell).
-    std::vector<std::uint32_t> start(cellCount + 1, 0), members;
     auto forCells = [&](std::size_t t, auto&& visit) {
         const glm::ivec3 lo = cellOf(boxes[t].min), hi = cellOf(boxes[t].max);
         for (int z = lo.z; z <= hi.z; ++z)
             for (int y = lo.y; y <= hi.y; ++y)
                 for (int x = lo.x; x <= hi.x; ++x) visit(cellIndex(x, y, z));
     };
+    const std::size_t cellBudget = std::max<std::size_t>(4096, 8 * count);
+    const std::size_t memberBudget = std::max<std::size_t>(1u << 20, 16 * count);
+    while (true) {
+        for (int k = 0; k < 3; ++k)
+            dims[k] = std::clamp(int(std::ceil(extent[k] / std::max(cell, 1e-20f))), 1, 1024);
+        cellCount = std::size_t(dims.x) * dims.y * dims.z;
+        scale = glm::vec3(dims) / extent;
+        std::size_t memberships = 0;
+        if (cellCount <= cellBudget) {
+            for (std::size_t t = 0; t < count && memberships <= memberBudget; ++t) {
+                const glm::ivec3 span = cellOf(boxes[t].max) - cellOf(boxes[t].min) + 1;
+                memberships += std::size_t(span.x) * span.y * span.z;
+            }
+            if (memberships <= memberBudget || cellCount == 1) break;
+        }
+        cell *= 2.0f;
+    }
+    start.assign(cellCount + 1, 0);
     for (std::size_t t = 0; t < count; ++t) forCells(t, [&](std::size_t c) { ++start[c + 1]; });
     for (std::size_t c = 0; c < cellCount; ++c) start[c + 1] += start[c];
     members.resize(start[cellCount]);
@@ -129,6 +152,20 @@ void collectIntersections(const raster::DrawData& draw, LineItems& out) {
         for (std::size_t t = 0; t < count; ++t)
             forCells(t, [&](std::size_t c) { members[next[c]++] = std::uint32_t(t); });
     }
+
+    // Crowded cells (a vertex shared by thousands of slivers, long slivers across each other)
+    // would take minutes of pair tests: refused with a message rather than left to run.
+    double pairs = 0.0;
+    for (std::size_t c = 0; c < cellCount; ++c) {
+        const double m = start[c + 1] - start[c];
+        pairs += 0.5 * m * (m - 1.0);
+    }
+    if (pairs > kPairBudget)
+        throw Error("--intersections",
+                    "this mesh needs " + std::to_string(std::llround(pairs / 1e6)) +
+                        " million triangle pairs tested (long slivers, or many triangles around "
+                        "one vertex), more than the " +
+                        std::to_string(std::llround(kPairBudget / 1e6)) + " million facet allows");
 
     // Pairs per cell, in parallel over runs of cells; each run keeps its segments in order.
     constexpr std::size_t kCellsPerTask = 4096;

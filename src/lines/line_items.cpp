@@ -2,11 +2,7 @@
 
 #include <algorithm>
 
-#include <glm/mat3x3.hpp>
-#include <glm/matrix.hpp>
-
 namespace facet::lines {
-
 namespace {
 
 // For each closed piece of the instance: 1 when every vertex is in front of the near plane, so

@@ -1,7 +1,7 @@
 #include "lines/triangle_views.hpp"
 
-#include <glm/vec4.hpp>
 #include <tbb/parallel_for.h>
+#include <glm/vec4.hpp>
 
 namespace facet::lines {
 

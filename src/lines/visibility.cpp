@@ -7,9 +7,8 @@
 
 #include <tbb/parallel_for.h>
 
-#include <glm/geometric.hpp>
-#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+
 #include "raster/clip.hpp"
 
 namespace facet::lines {

@@ -72,6 +72,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     grid.rows = (options.height + raster::TileGrid::kTileSize - 1) / raster::TileGrid::kTileSize;
 
     const bool drawsLines = lines::drawsLines(options);
+    if (drawsLines) lines::validateLineOptions(options.lines);
     const bool visibility = lines::decidesVisibility(options);
     if (visibility) {
         s.ids.triangle.resize(frame.depth.size());
@@ -101,7 +102,6 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     if (!drawsLines) {
         frame.visibleLines.clear();
         frame.hiddenLines.clear();
-        frame.hasLines = false;
     }
     return frame;
 }
