@@ -48,9 +48,9 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
         const WindowVertex& from = v[(k + 1) % 3];
         const WindowVertex& to = v[(k + 2) % 3];
         // E(p) = (to − from) × (p − from) = a·px + b·py + c
-        t.a[k] = -sign * (to.y - from.y);
-        t.b[k] = sign * (to.x - from.x);
-        t.c[k] = -(t.a[k] * from.x + t.b[k] * from.y);
+        t.a[k] = std::int32_t(-sign * (to.y - from.y));
+        t.b[k] = std::int32_t(sign * (to.x - from.x));
+        t.c[k] = -(std::int64_t(t.a[k]) * from.x + std::int64_t(t.b[k]) * from.y);
         // The top-left rule in GL's window coordinates (y up), as llvmpipe applies it to GL
         // framebuffers: a center on a left edge (inside toward +x) or on a horizontal edge with
         // the inside toward window +y — up the image, which is −y here — belongs to the triangle.

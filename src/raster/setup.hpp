@@ -21,8 +21,8 @@ namespace facet::raster {
 struct SetupTriangle {
     std::int64_t c[3];  // edge value at the fixed-point origin, minus 1 where the fill rule
                         // leaves centers exactly on the edge outside
-    std::int64_t a[3];  // change per fixed-point unit in x
-    std::int64_t b[3];  // change per fixed-point unit in y
+    std::int32_t a[3];  // change per fixed-point unit in x (an edge delta: below 2^24)
+    std::int32_t b[3];  // change per fixed-point unit in y
     std::int32_t minX, minY, maxX, maxY;  // covered pixels lie in here (inclusive, in viewport)
     float originX, originY;               // vertex 0, unsnapped, in pixels (y down)
     float l1dx, l1dy, l2dx, l2dy;  // l1 = l1dx·(x − originX) + l1dy·(y − originY); l2 likewise
