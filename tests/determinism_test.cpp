@@ -28,6 +28,7 @@ TEST(Determinism, OneTwoAndSevenThreadsGiveIdenticalBytes) {
         options.width = 1024;
         options.height = 768;
         options.mode = mode;
+        options.lines.polylines = true;
         // Lines: hidden parts dashed and intersections too, so every line path runs.
         if (mode == RenderMode::hiddenLine || mode == RenderMode::outline) {
             options.lines.hidden = HiddenStyle::dashed;

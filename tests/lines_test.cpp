@@ -169,6 +169,7 @@ RenderOptions lineOptions(RenderMode mode) {
     o.mode = mode;
     o.background = {1, 1, 1, 1};
     o.lines.color = {0, 0, 0, 1};
+    o.lines.polylines = true;
     return o;
 }
 

@@ -41,7 +41,9 @@ int runRender(const CLI::App& command, RenderFlags& f) {
         throw UsageError("-o", "'" + f.output +
                                    "': SVG holds line drawings; use --mode wireframe, "
                                    "hidden-line or outline");
-    options.lines.drawInImage = format != OutputFormat::svg;  // the SVG takes the vectors only
+    // The SVG takes the vectors only.
+    options.lines.drawInImage = format != OutputFormat::svg;
+    options.lines.polylines = format == OutputFormat::svg;
     const float aspect = float(options.width) / float(options.height);
 
     auto start = Clock::now();

@@ -25,7 +25,8 @@ Mesh loadMesh(const std::string& path, LoadReport* report = nullptr);
 // (fastest) to 9 (smallest); 6 is zlib's own default.
 std::vector<std::uint8_t> encodePng(const Frame& frame, bool withAlpha, int compressionLevel = 6);
 
-// Encodes the frame's lines (Frame::visibleLines, and hiddenLines in the hidden style) as SVG:
+// Encodes the frame's lines (Frame::visibleLines, and hiddenLines in the hidden style; render
+// with LineOptions::polylines) as SVG:
 // one <polyline> per chained polyline, in image coordinates to 1/100 pixel, stroked with the
 // options' width and color over a rectangle of the background color.
 std::vector<std::uint8_t> encodeSvg(const Frame& frame, const LineOptions& options,

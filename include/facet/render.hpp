@@ -48,7 +48,8 @@ struct LineOptions {
     glm::vec4 color{0.0f, 0.0f, 0.0f, 1.0f};
     float creaseAngleDeg = 30.0f;  // an edge sharper than this is a crease
     bool intersections = false;    // also draw where surfaces pass through each other
-    bool drawInImage = true;       // false: only Frame's polylines (for vector output)
+    bool drawInImage = true;       // draw the lines into the frame's pixels
+    bool polylines = false;        // also hand the drawing back as Frame's polylines (for SVG)
 };
 
 // The largest image side facet renders; bigger requests are refused before anything is allocated.
@@ -74,8 +75,9 @@ struct Polylines {
     void clear() { points.clear(), offsets.clear(); }
 };
 
-// A rendered image: RGBA8, rows top to bottom, and window-space depth in [0, 1]. When edges were
-// drawn, also the drawing as vectors: each edge piece once, chained where pieces meet.
+// A rendered image: RGBA8, rows top to bottom, and window-space depth in [0, 1]. With
+// LineOptions::polylines, also the line drawing as vectors: each edge piece once, chained where
+// pieces meet.
 struct Frame {
     int width = 0;
     int height = 0;

@@ -9,6 +9,16 @@
 #include "lines/line_raster.hpp"
 
 namespace facet::lines {
+namespace {
+
+void segmentsOf(const RunBlocks& runs, bool visible, std::vector<Segment>& out) {
+    out.clear();
+    for (const std::vector<Run>& block : runs)
+        for (const Run& run : block)
+            if (run.visible == visible) out.push_back({run.a, run.b});
+}
+
+}  // namespace
 
 void validateLineOptions(const LineOptions& o) {
     if (!(o.width > 0.0f && o.width <= 256.0f))
@@ -40,29 +50,43 @@ void LineStage::draw(const Scene& scene, const raster::DrawData& draw,
     items_.clear();
     computeTriangleViews(draw, views_);
     collectEdges(scene, draw, cache_, allEdges ? EdgeSelection::all : EdgeSelection::feature,
-                 style.creaseAngleDeg, visibility, views_, items_);
+                 style.creaseAngleDeg,
+                 !visibility  ? ClosedBacks::seen
+                 : keepHidden ? ClosedBacks::hidden
+                              : ClosedBacks::dropped,
+                 views_, items_);
     cache_.dropUnused();
     if (style.intersections && visibility) collectIntersections(draw, items_);
 
     // Lines just outside the image still reach in by half their width.
     const float margin = 0.5f * style.width + 2.0f;
     cutIntoRuns(items_, draw, frame, ids, keepHidden, margin, runs_);
-    chainRuns(runs_, true, std::uint32_t(draw.clip.size()), chain_, frame.visibleLines);
-    if (keepHidden)
-        chainRuns(runs_, false, std::uint32_t(draw.clip.size()), chain_, frame.hiddenLines);
-    else
-        frame.hiddenLines.clear();
+    // Chained only for those who take the vectors, and for dashes, whose pattern runs along
+    // whole polylines; solid lines are drawn from the runs as they are.
+    const bool dashed = style.drawInImage && keepHidden && style.hidden == HiddenStyle::dashed;
+    const std::uint32_t keys = std::uint32_t(draw.clip.size());
+    frame.visibleLines.clear();
+    frame.hiddenLines.clear();
+    if (style.polylines) chainRuns(runs_, true, keys, chain_, frame.visibleLines);
+    if (keepHidden && (style.polylines || dashed))
+        chainRuns(runs_, false, keys, chain_, frame.hiddenLines);
 
-    if (!style.drawInImage) return;
-    if (keepHidden) {
-        const Stroke hidden =
-            style.hidden == HiddenStyle::dashed ? dashedStroke(style) : faintStroke(style);
-        lineCoverage(frame.hiddenLines, hidden, frame.width, frame.height, lineScratch_, coverage_);
-        compositeCoverage(coverage_, hidden.color, frame);
+    if (style.drawInImage) {
+        if (keepHidden) {
+            const Stroke hidden = dashed ? dashedStroke(style) : faintStroke(style);
+            if (dashed)
+                strokeSegments(frame.hiddenLines, hidden, segments_);
+            else
+                segmentsOf(runs_, false, segments_);
+            lineCoverage(segments_, style.width, frame.width, frame.height, lineScratch_,
+                         coverage_);
+            compositeCoverage(coverage_, hidden.color, frame);
+        }
+        segmentsOf(runs_, true, segments_);
+        lineCoverage(segments_, style.width, frame.width, frame.height, lineScratch_, coverage_);
+        compositeCoverage(coverage_, style.color, frame);
     }
-    const Stroke visible{style.width, style.color, 0.0f, 0.0f};
-    lineCoverage(frame.visibleLines, visible, frame.width, frame.height, lineScratch_, coverage_);
-    compositeCoverage(coverage_, visible.color, frame);
+    if (!style.polylines) frame.hiddenLines.clear();  // chained for the dashes only
 }
 
 }  // namespace facet::lines

@@ -38,6 +38,7 @@ class LineStage {
     TriangleViews views_;
     RunBlocks runs_;
     ChainScratch chain_;
+    std::vector<Segment> segments_;
     LineScratch lineScratch_;
     std::vector<float> coverage_;
 };

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <tbb/parallel_for.h>
+
 namespace facet::lines {
 namespace {
 
@@ -24,52 +26,82 @@ std::vector<std::uint8_t> piecesSeenWhole(const Mesh& mesh, const MeshEdges& edg
 }  // namespace
 
 void collectEdges(const Scene& scene, const raster::DrawData& draw, EdgeCache& cache,
-                  EdgeSelection selection, float creaseAngleDeg, bool cullClosedBacks,
+                  EdgeSelection selection, float creaseAngleDeg, ClosedBacks closedBacks,
                   const TriangleViews& views, LineItems& out) {
     constexpr std::uint8_t kFeature =
         kEdgeBorder | kEdgeCrease | kEdgeMaterialBoundary | kEdgeNonManifold;
+    constexpr std::size_t kEdgesPerBlock = 16384;
     for (std::size_t n = 0; n < scene.instances.size(); ++n) {
         const Mesh& mesh = *scene.instances[n].mesh;
         if (mesh.triangles.empty()) continue;
         const CachedEdges& cached = cache.get(mesh, creaseAngleDeg);
         const MeshEdges& edges = cached.edges;
-        out.items.reserve(out.items.size() + edges.edges.size());
-        out.owners.reserve(out.owners.size() + edges.faces.size());
         const std::uint32_t firstVertex = draw.firstVertex[n];
         const std::uint32_t firstTriangle = draw.firstTriangle[n];
         const bool mirrored = !draw.mirrored.empty() && draw.mirrored[firstTriangle];
         std::vector<std::uint8_t> whole;
-        if (cullClosedBacks) whole = piecesSeenWhole(mesh, edges, draw, firstVertex);
+        if (closedBacks != ClosedBacks::seen)
+            whole = piecesSeenWhole(mesh, edges, draw, firstVertex);
 
-        for (std::size_t i = 0; i < edges.edges.size(); ++i) {
+        // 0: not drawn; 1: drawn; 2: drawn, known hidden.
+        auto choose = [&](std::size_t i) -> int {
             const MeshEdges::Edge& e = edges.edges[i];
             const std::uint32_t* faces = &edges.faces[e.firstFace];
-            bool toward = false, away = false, allHiddenBacks = cullClosedBacks;
+            bool toward = false, away = false, hiddenBacks = closedBacks != ClosedBacks::seen;
             for (std::uint32_t k = 0; k < e.faceCount; ++k) {
                 const std::int8_t f = views.facing[firstTriangle + faces[k]];
                 // The object's outside faces the viewer where the screen winding (flipped by a
                 // mirroring transform) is counter-clockwise.
                 const bool towardViewer = mirrored ? f < 0 : f > 0;
                 toward |= towardViewer, away |= !towardViewer;
-                if (allHiddenBacks && (towardViewer || !whole[edges.piece[faces[k]]]))
-                    allHiddenBacks = false;
+                if (hiddenBacks && (towardViewer || !whole[edges.piece[faces[k]]]))
+                    hiddenBacks = false;
             }
             // Where the faces toward the viewer end: next to a back face, or one seen edge-on
             // (a sphere seen along an axis has a ring of them on its outline).
             const bool silhouette = toward && away;
             if (selection == EdgeSelection::feature && !silhouette &&
                 !(cached.classes[i] & kFeature))
-                continue;
-            LineItem item;
-            item.a = firstVertex + e.v0;
-            item.b = firstVertex + e.v1;
-            item.ownerBegin = std::uint32_t(out.owners.size());
-            item.ownerCount = std::uint16_t(std::min<std::uint32_t>(e.faceCount, UINT16_MAX));
-            item.knownHidden = allHiddenBacks;
-            for (std::uint32_t k = 0; k < item.ownerCount; ++k)
-                out.owners.push_back(firstTriangle + faces[k]);
-            out.items.push_back(item);
+                return 0;
+            if (hiddenBacks) return closedBacks == ClosedBacks::dropped ? 0 : 2;
+            return 1;
+        };
+
+        // Two passes over blocks of edges in parallel: count, then write at the block's place.
+        const std::size_t blocks = (edges.edges.size() + kEdgesPerBlock - 1) / kEdgesPerBlock;
+        std::vector<std::size_t> itemStart(blocks + 1, 0), ownerStart(blocks + 1, 0);
+        tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+            const std::size_t end = std::min(edges.edges.size(), (b + 1) * kEdgesPerBlock);
+            for (std::size_t i = b * kEdgesPerBlock; i < end; ++i) {
+                if (!choose(i)) continue;
+                ++itemStart[b + 1];
+                ownerStart[b + 1] += std::min<std::uint32_t>(edges.edges[i].faceCount, UINT16_MAX);
+            }
+        });
+        itemStart[0] = out.items.size(), ownerStart[0] = out.owners.size();
+        for (std::size_t b = 0; b < blocks; ++b) {
+            itemStart[b + 1] += itemStart[b];
+            ownerStart[b + 1] += ownerStart[b];
         }
+        out.items.resize(itemStart[blocks]);
+        out.owners.resize(ownerStart[blocks]);
+        tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+            std::size_t item = itemStart[b], owner = ownerStart[b];
+            const std::size_t end = std::min(edges.edges.size(), (b + 1) * kEdgesPerBlock);
+            for (std::size_t i = b * kEdgesPerBlock; i < end; ++i) {
+                const int chosen = choose(i);
+                if (!chosen) continue;
+                const MeshEdges::Edge& e = edges.edges[i];
+                LineItem& line = out.items[item++];
+                line.a = firstVertex + e.v0;
+                line.b = firstVertex + e.v1;
+                line.ownerBegin = std::uint32_t(owner);
+                line.ownerCount = std::uint16_t(std::min<std::uint32_t>(e.faceCount, UINT16_MAX));
+                line.knownHidden = chosen == 2;
+                for (std::uint32_t k = 0; k < line.ownerCount; ++k)
+                    out.owners[owner++] = firstTriangle + edges.faces[e.firstFace + k];
+            }
+        });
     }
 }
 

@@ -40,10 +40,17 @@ struct LineItems {
 
 enum class EdgeSelection { all, feature };
 
-// Appends the chosen edges of every instance. With `cullClosedBacks`, edges whose faces are all
-// back faces of closed pieces wholly in front of the near plane are marked knownHidden.
+// Edges whose faces are all back faces of closed pieces wholly in front of the near plane: no
+// eye outside can see them.
+enum class ClosedBacks {
+    seen,     // drawn like any other (the wire frame)
+    hidden,   // drawn as known hidden (a hidden style draws them)
+    dropped,  // not drawn
+};
+
+// Appends the chosen edges of every instance, in each mesh's edge order.
 void collectEdges(const Scene& scene, const raster::DrawData& draw, EdgeCache& cache,
-                  EdgeSelection selection, float creaseAngleDeg, bool cullClosedBacks,
+                  EdgeSelection selection, float creaseAngleDeg, ClosedBacks closedBacks,
                   const TriangleViews& views, LineItems& out);
 
 }  // namespace facet::lines

@@ -13,7 +13,9 @@ namespace {
 constexpr int kBandRows = 16;  // rows per band: many bands to share out, few repeated segments
 
 // Splits the polylines into the segments to draw, cutting dashes out where there is a pattern.
-void segmentsOf(const Polylines& lines, const Stroke& stroke, std::vector<Segment>& out) {
+}  // namespace
+
+void strokeSegments(const Polylines& lines, const Stroke& stroke, std::vector<Segment>& out) {
     out.clear();
     const bool dashed = stroke.dash > 0.0f && stroke.gap > 0.0f;
     const float period = stroke.dash + stroke.gap;
@@ -40,6 +42,8 @@ void segmentsOf(const Polylines& lines, const Stroke& stroke, std::vector<Segmen
         }
     }
 }
+
+namespace {
 
 float coverageAt(float distance, float radius) {
     const float upper = std::min(0.5f, distance + radius);
@@ -70,6 +74,7 @@ void drawSegment(const Segment& s, float radius, int width, int rowBegin, int ro
     const glm::vec2 ab = b - a;
     const float len2 = glm::dot(ab, ab);
     const float invLen2 = len2 > 0.0f ? 1.0f / len2 : 0.0f;
+    const float invLen = std::sqrt(invLen2);
     for (int u = u0; u <= u1; ++u) {
         const float cu = float(u) + 0.5f;
         const float vLine = a.y + (std::clamp(cu, uMin, uMax) - a.x) * slope;
@@ -77,11 +82,20 @@ void drawSegment(const Segment& s, float radius, int width, int rowBegin, int ro
         const int v1 = std::min(vHigh - 1, int(std::floor(vLine + reach - 0.5f)));
         for (int v = v0; v <= v1; ++v) {
             const glm::vec2 p(cu, float(v) + 0.5f);
-            const float t = std::clamp(glm::dot(p - a, ab) * invLen2, 0.0f, 1.0f);
-            const glm::vec2 off = p - (a + t * ab);
-            const float d2 = glm::dot(off, off);
-            if (d2 >= limit * limit) continue;
-            const float c = coverageAt(std::sqrt(d2), radius);
+            const glm::vec2 ap = p - a;
+            const float along = glm::dot(ap, ab) * invLen2;
+            float distance;
+            if (along >= 0.0f && along <= 1.0f && len2 > 0.0f) {
+                // Beside the segment: the distance to its line, with no square root.
+                distance = std::abs(ap.x * ab.y - ap.y * ab.x) * invLen;
+            } else {
+                const glm::vec2 off = along < 0.0f || len2 == 0.0f ? ap : p - b;
+                const float d2 = glm::dot(off, off);
+                if (d2 >= limit * limit) continue;
+                distance = std::sqrt(d2);
+            }
+            if (distance >= limit) continue;
+            const float c = coverageAt(distance, radius);
             const std::size_t pixel =
                 xMajor ? std::size_t(v) * width + u : std::size_t(u) * width + v;
             coverage[pixel] = std::max(coverage[pixel], c);
@@ -102,12 +116,10 @@ Stroke faintStroke(const LineOptions& options) {
     return {options.width, color, 0.0f, 0.0f};
 }
 
-void lineCoverage(const Polylines& lines, const Stroke& stroke, int width, int height,
+void lineCoverage(const std::vector<Segment>& segments, float lineWidth, int width, int height,
                   LineScratch& scratch, std::vector<float>& coverage) {
     coverage.assign(std::size_t(width) * height, 0.0f);
-    std::vector<Segment>& segments = scratch.segments;
-    segmentsOf(lines, stroke, segments);
-    const float radius = 0.5f * stroke.width, limit = radius + 0.5f;
+    const float radius = 0.5f * lineWidth, limit = radius + 0.5f;
     // Segments binned into bands of rows (counting sort), each band drawn by one task: no pixel
     // is shared between tasks, and the maximum makes the order within a band irrelevant.
     const int bands = (height + kBandRows - 1) / kBandRows;

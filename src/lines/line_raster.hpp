@@ -32,12 +32,16 @@ struct Segment {
 
 // Work areas kept between frames.
 struct LineScratch {
-    std::vector<Segment> segments;
     std::vector<std::uint32_t> bandStart, bandMembers, fill;
 };
 
-// Coverage of `lines` in [0, 1] per pixel, written into `coverage` (width·height floats).
-void lineCoverage(const Polylines& lines, const Stroke& stroke, int width, int height,
+// The segments to draw for polylines in a stroke: each segment, or with a dash pattern its
+// dashes, the pattern starting over at each polyline (as SVG's stroke-dasharray does).
+void strokeSegments(const Polylines& lines, const Stroke& stroke, std::vector<Segment>& out);
+
+// Coverage in [0, 1] per pixel of segments `width` pixels wide, written into `coverage`
+// (width·height floats).
+void lineCoverage(const std::vector<Segment>& segments, float lineWidth, int width, int height,
                   LineScratch& scratch, std::vector<float>& coverage);
 
 // Blends the stroke color over the frame by coverage: C = Cs·a + Cd·(1 − a), a = coverage·As.
