@@ -449,6 +449,19 @@ TEST(LineModes, OneTriangleIsItsBorder) {
     }
 }
 
+TEST(LineModes, CullingDropsTheEdgesOfCulledFaces) {
+    // A cube from a corner: three faces toward the eye. With GL_CULL_FACE the wire frame keeps
+    // their 9 edges and 3 diagonals, as glPolygonMode(GL_LINE) does; without, all 18.
+    const Scene scene = sceneOf(cube(), 30, 25, Projection::perspective);
+    RenderOptions options = lineOptions(RenderMode::wireframe);
+    auto segments = [](const Frame& f) {
+        return f.visibleLines.points.size() - f.visibleLines.count();
+    };
+    EXPECT_EQ(segments(render(scene, options)), 18u);
+    options.cullBackFaces = true;
+    EXPECT_EQ(segments(render(scene, options)), 12u);
+}
+
 TEST(LineModes, DegenerateTrianglesDrawNothingAndDoNotFail) {
     const Scene scene = sceneOf(
         meshOf({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 0, 0}}, {{0, 1, 2}, {0, 3, 1}, {3, 3, 3}}), 0,

@@ -39,6 +39,7 @@ void collectEdges(const Scene& scene, const raster::DrawData& draw, EdgeCache& c
         const std::uint32_t firstVertex = draw.firstVertex[n];
         const std::uint32_t firstTriangle = draw.firstTriangle[n];
         const bool mirrored = !draw.mirrored.empty() && draw.mirrored[firstTriangle];
+        const bool cull = draw.options.cullBackFaces;
         std::vector<std::uint8_t> whole;
         if (closedBacks != ClosedBacks::seen)
             whole = piecesSeenWhole(mesh, edges, draw, firstVertex);
@@ -48,8 +49,10 @@ void collectEdges(const Scene& scene, const raster::DrawData& draw, EdgeCache& c
             const MeshEdges::Edge& e = edges.edges[i];
             const std::uint32_t* faces = &edges.faces[e.firstFace];
             bool toward = false, away = false, hiddenBacks = closedBacks != ClosedBacks::seen;
+            bool drawnFace = !cull;
             for (std::uint32_t k = 0; k < e.faceCount; ++k) {
                 const std::int8_t f = views.facing[firstTriangle + faces[k]];
+                drawnFace |= f > 0;  // GL culls by the winding on screen
                 // The object's outside faces the viewer where the screen winding (flipped by a
                 // mirroring transform) is counter-clockwise.
                 const bool towardViewer = mirrored ? f < 0 : f > 0;
@@ -60,6 +63,7 @@ void collectEdges(const Scene& scene, const raster::DrawData& draw, EdgeCache& c
             // Where the faces toward the viewer end: next to a back face, or one seen edge-on
             // (a sphere seen along an axis has a ring of them on its outline).
             const bool silhouette = toward && away;
+            if (!drawnFace) return 0;  // every face culled, as glPolygonMode(GL_LINE) culls
             if (selection == EdgeSelection::feature && !silhouette &&
                 !(cached.classes[i] & kFeature))
                 return 0;
