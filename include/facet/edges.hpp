@@ -42,7 +42,7 @@ enum EdgeClass : std::uint8_t {
 
 // The view-independent classes of every edge. Creases: the angle between the two faces'
 // normals is above `creaseAngleDeg` (0 makes every non-flat edge a crease); on a non-manifold
-// edge, between any two of its faces.
+// edge, between any two of its faces (past 16 faces, between the first and each other).
 std::vector<std::uint8_t> classifyEdges(const Mesh& mesh, const MeshEdges& edges,
                                         float creaseAngleDeg);
 

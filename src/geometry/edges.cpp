@@ -118,19 +118,27 @@ MeshEdges buildEdges(const Mesh& mesh) {
 
 std::vector<std::uint8_t> classifyEdges(const Mesh& mesh, const MeshEdges& edges,
                                         float creaseAngleDeg) {
+    constexpr std::size_t kGrain = 16384;
+    constexpr std::uint32_t kAllPairsUpTo = 16;  // faces on one edge compared pair by pair
     std::vector<glm::vec3> normal(mesh.triangles.size());
-    for (std::size_t f = 0; f < normal.size(); ++f) normal[f] = faceNormal(mesh, f);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, normal.size(), kGrain),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t f = range.begin(); f != range.end(); ++f)
+                              normal[f] = faceNormal(mesh, f);
+                      });
     const float cosCrease = std::cos(glm::radians(std::clamp(creaseAngleDeg, 0.0f, 180.0f)));
     const bool perTriangleMaterials = mesh.triangleMaterials.size() == mesh.triangles.size();
 
     std::vector<std::uint8_t> classes(edges.edges.size(), 0);
-    for (std::size_t i = 0; i < edges.edges.size(); ++i) {
-        const MeshEdges::Edge& e = edges.edges[i];
+    auto classify = [&](const MeshEdges::Edge& e) {
         const std::uint32_t* faces = &edges.faces[e.firstFace];
         std::uint8_t c = 0;
         if (e.faceCount == 1) c |= kEdgeBorder;
         if (e.faceCount > 2) c |= kEdgeNonManifold;
-        for (std::uint32_t a = 0; a < e.faceCount; ++a) {
+        // Every pair on an ordinary edge; against the first face past kAllPairsUpTo (such an
+        // edge is drawn as non-manifold anyway, and all pairs would cost the square).
+        const std::uint32_t firsts = e.faceCount <= kAllPairsUpTo ? e.faceCount : 1;
+        for (std::uint32_t a = 0; a < firsts; ++a) {
             for (std::uint32_t b = a + 1; b < e.faceCount; ++b) {
                 const glm::vec3 &na = normal[faces[a]], &nb = normal[faces[b]];
                 // A degenerate face has no normal and says nothing about the angle.
@@ -141,8 +149,13 @@ std::vector<std::uint8_t> classifyEdges(const Mesh& mesh, const MeshEdges& edges
                     c |= kEdgeMaterialBoundary;
             }
         }
-        classes[i] = c;
-    }
+        return c;
+    };
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, edges.edges.size(), kGrain),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t i = range.begin(); i != range.end(); ++i)
+                              classes[i] = classify(edges.edges[i]);
+                      });
     return classes;
 }
 
