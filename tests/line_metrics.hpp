@@ -38,6 +38,16 @@ inline std::size_t countSet(const std::vector<bool>& mask) {
     return std::size_t(std::count(mask.begin(), mask.end(), true));
 }
 
+// Whether a set pixel lies within `radius` pixels (Chebyshev) of the pixel holding point p.
+inline bool setNear(const std::vector<bool>& mask, int width, int height, glm::dvec2 p,
+                    int radius = 1) {
+    const int px = int(std::floor(p.x)), py = int(std::floor(p.y));
+    for (int y = std::max(0, py - radius); y <= std::min(height - 1, py + radius); ++y)
+        for (int x = std::max(0, px - radius); x <= std::min(width - 1, px + radius); ++x)
+            if (mask[std::size_t(y) * width + x]) return true;
+    return false;
+}
+
 // The fraction of `of`'s set pixels with a set pixel of `near` within `radius` (Chebyshev).
 inline double fractionNear(const std::vector<bool>& of, const std::vector<bool>& near, int width,
                            int height, int radius = 1) {
@@ -46,14 +56,7 @@ inline double fractionNear(const std::vector<bool>& of, const std::vector<bool>&
         for (int x = 0; x < width; ++x) {
             if (!of[std::size_t(y) * width + x]) continue;
             ++total;
-            bool found = false;
-            for (int dy = -radius; dy <= radius && !found; ++dy)
-                for (int dx = -radius; dx <= radius && !found; ++dx) {
-                    const int u = x + dx, v = y + dy;
-                    found = u >= 0 && v >= 0 && u < width && v < height &&
-                            near[std::size_t(v) * width + u];
-                }
-            close += found;
+            close += setNear(near, width, height, {x + 0.5, y + 0.5}, radius);
         }
     return total ? double(close) / double(total) : 1.0;
 }

@@ -52,14 +52,16 @@ const LineCase kCases[] = {
     {"wuson", [] { return framed(load(models("OBJ/WusonOBJ.obj")), -40, 10); }},
     {"spider_obj", [] { return framed(load(models("OBJ/spider.obj")), 20, 35); }},
     {"spider_stl_ortho",
-     [] { return framed(load(models("STL/Spider_binary.stl")), 60, 25, Projection::orthographic); }},
+     [] {
+         return framed(load(models("STL/Spider_binary.stl")), 60, 25, Projection::orthographic);
+     }},
     {"sphere", [] { return framed(std::make_shared<const Mesh>(makeSphere(3)), 10, 20); }},
     // CAD tessellation: long slivers seen edge-on along every cylinder; a visibility margin
     // grown from the slopes of a line's own faces once let hidden lines through here.
     {"engine",
      [] {
-         return framed(load(models("glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb")),
-                       250, 25);
+         return framed(load(models("glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb")), 250,
+                       25);
      }},
     {"terrain_3ds", [] { return framed(load(models("3DS/fels.3ds")), 150, 30); }},
     {"boxes_3ds", [] { return framed(load(models("3DS/test1.3ds")), 15, 25); }},
@@ -99,26 +101,28 @@ Agreement compare(const Scene& scene, RenderMode mode, RenderMode glMode) {
 class LineParity : public ::testing::TestWithParam<LineCase> {};
 
 void print(const char* what, const char* name, const Agreement& r) {
-    std::printf("[ %-6s ] %-18s within 1 px: facet near GL %.4f, GL near facet %.4f; same pixel: "
-                "%.3f, %.3f (%zu / %zu pixels)\n",
-                what, name,
-                r.facetNearGl, r.glNearFacet, r.facetOnGl, r.glOnFacet, r.facetPixels, r.glPixels);
+    std::printf(
+        "[ %-6s ] %-18s within 1 px: facet near GL %.4f, GL near facet %.4f; same pixel: "
+        "%.3f, %.3f (%zu / %zu pixels)\n",
+        what, name, r.facetNearGl, r.glNearFacet, r.facetOnGl, r.glOnFacet, r.facetPixels,
+        r.glPixels);
+}
+
+// The bar, for a drawing facet and GL both make.
+void expectAgreement(const char* what, const LineCase& c, RenderMode mode) {
+    const Agreement r = compare(c.scene(), mode, mode);
+    print(what, c.name, r);
+    EXPECT_GE(r.facetNearGl, 0.97);
+    EXPECT_GE(r.glNearFacet, 0.95);
+    EXPECT_GT(r.facetPixels, 1000u);
 }
 
 TEST_P(LineParity, WireframeMatchesGlLines) {
-    const Agreement r = compare(GetParam().scene(), RenderMode::wireframe, RenderMode::wireframe);
-    print("wire", GetParam().name, r);
-    EXPECT_GE(r.facetNearGl, 0.97);
-    EXPECT_GE(r.glNearFacet, 0.95);
-    EXPECT_GT(r.facetPixels, 1000u);
+    expectAgreement("wire", GetParam(), RenderMode::wireframe);
 }
 
 TEST_P(LineParity, HiddenLineMatchesGlTwoPass) {
-    const Agreement r = compare(GetParam().scene(), RenderMode::hiddenLine, RenderMode::hiddenLine);
-    print("hidden", GetParam().name, r);
-    EXPECT_GE(r.facetNearGl, 0.97);
-    EXPECT_GE(r.glNearFacet, 0.95);
-    EXPECT_GT(r.facetPixels, 1000u);
+    expectAgreement("hidden", GetParam(), RenderMode::hiddenLine);
 }
 
 // The comparison tells drawings apart: a wire frame is far from GL's hidden-line image.

@@ -349,16 +349,8 @@ TEST(Outline, SphereOutlineIsItsSilhouetteCircle) {
                 }
             // …and every point of the circle has ink within 1 px.
             std::size_t uncovered = 0;
-            for (const glm::dvec2& p : circle) {
-                bool found = false;
-                for (int dy = -1; dy <= 1 && !found; ++dy)
-                    for (int dx = -1; dx <= 1 && !found; ++dx) {
-                        const int x = int(std::floor(p.x)) + dx, y = int(std::floor(p.y)) + dy;
-                        found = x >= 0 && y >= 0 && x < kWidth && y < kHeight &&
-                                ink[std::size_t(y) * kWidth + x];
-                    }
-                uncovered += !found;
-            }
+            for (const glm::dvec2& p : circle)
+                uncovered += !testing::setNear(ink, kWidth, kHeight, p);
             std::printf(
                 "[ sphere ] %s %g,%g: polyline points off the circle by ≤ %.3f px, %zu of "
                 "%zu ink pixels beyond 1.5 px, %zu of %zu circle points without ink\n",
@@ -412,16 +404,7 @@ TEST(Intersections, TwoSpheresMeetInACircle) {
     auto inkNear = [&](const Frame& frame, const RenderOptions& options) {
         const auto ink = testing::inkMask(frame, options.background, options.lines.color, 0.25);
         std::size_t found = 0;
-        for (const glm::dvec2& p : visible) {
-            bool hit = false;
-            for (int dy = -1; dy <= 1 && !hit; ++dy)
-                for (int dx = -1; dx <= 1 && !hit; ++dx) {
-                    const int x = int(std::floor(p.x)) + dx, y = int(std::floor(p.y)) + dy;
-                    hit = x >= 0 && y >= 0 && x < kWidth && y < kHeight &&
-                          ink[std::size_t(y) * kWidth + x];
-                }
-            found += hit;
-        }
+        for (const glm::dvec2& p : visible) found += testing::setNear(ink, kWidth, kHeight, p);
         return double(found) / double(visible.size());
     };
     RenderOptions options = lineOptions(RenderMode::outline);
