@@ -18,8 +18,8 @@ struct MeshEdges {
         std::uint32_t faceCount;  // 1: border, 2: manifold, more: non-manifold
     };
     std::vector<Edge> edges;
-    std::vector<std::uint32_t> faces;        // the faces of each edge, edge after edge
-    std::vector<std::uint32_t> welded;       // per vertex: the first vertex at its position
+    std::vector<std::uint32_t> faces;   // the faces of each edge, edge after edge
+    std::vector<std::uint32_t> welded;  // per vertex: the first vertex at its position
     // Pieces: faces joined across edges with two faces wound opposite ways. A closed piece
     // has no other kind of edge; seen from outside, its back faces are never visible.
     std::vector<std::uint32_t> piece;       // per face: its piece, numbered from 0
@@ -37,7 +37,6 @@ enum EdgeClass : std::uint8_t {
     kEdgeCrease = 2,            // the faces' normals differ by more than the crease angle
     kEdgeMaterialBoundary = 4,  // the faces have different materials
     kEdgeNonManifold = 8,       // three or more faces
-    kEdgeSilhouette = 16,       // set per view
 };
 
 // The view-independent classes of every edge. Creases: the angle between the two faces'

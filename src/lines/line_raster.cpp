@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include <tbb/parallel_for.h>
 #include <glm/geometric.hpp>
