@@ -24,6 +24,7 @@ find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Freetype REQUIRED)
+find_package(hwy REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 
@@ -46,6 +47,7 @@ add_library(facet
   src/lines/intersections.cpp
   src/lines/line_items.cpp
   src/lines/line_raster.cpp
+  src/lines/segment_coverage.cpp
   src/lines/triangle_views.cpp
   src/lines/visibility.cpp
   src/overlay/text.cpp
@@ -63,7 +65,7 @@ add_library(facet
 target_include_directories(facet PUBLIC include PRIVATE src)
 target_compile_options(facet PRIVATE -Wall -Wextra)
 target_compile_definitions(facet PRIVATE FACET_FONT_PATH="${FACET_FONT_PATH}")
-target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb PkgConfig::SPNG Freetype::Freetype)
+target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb hwy::hwy PkgConfig::SPNG Freetype::Freetype)
 
 add_executable(facet_cli
   apps/facet/main.cpp

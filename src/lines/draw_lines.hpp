@@ -40,7 +40,7 @@ class LineStage {
     ChainScratch chain_;
     std::vector<Segment> segments_;
     LineScratch lineScratch_;
-    std::vector<float> coverage_;
+    Coverage coverage_;
 };
 
 }  // namespace facet::lines

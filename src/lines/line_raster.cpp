@@ -11,7 +11,6 @@ namespace {
 
 constexpr int kBandRows = 16;  // rows per band: many bands to share out, few repeated segments
 
-// Splits the polylines into the segments to draw, cutting dashes out where there is a pattern.
 }  // namespace
 
 void strokeSegments(const Polylines& lines, const Stroke& stroke, std::vector<Segment>& out) {
@@ -42,68 +41,6 @@ void strokeSegments(const Polylines& lines, const Stroke& stroke, std::vector<Se
     }
 }
 
-namespace {
-
-float coverageAt(float distance, float radius) {
-    const float upper = std::min(0.5f, distance + radius);
-    const float lower = std::max(-0.5f, distance - radius);
-    return std::max(0.0f, upper - lower);
-}
-
-// Every pixel whose center lies within radius + ½ of the segment (where coverage can be
-// nonzero), walked along the segment's major axis.
-// Only rows [rowBegin, rowEnd) are touched: one band of the image, owned by one task.
-void drawSegment(const Segment& s, float radius, int width, int rowBegin, int rowEnd,
-                 float* coverage) {
-    const glm::vec2 d = s.b - s.a;
-    const bool xMajor = std::abs(d.x) >= std::abs(d.y);
-    // Work in (u, v) = (major, minor) so one loop serves both orientations.
-    const glm::vec2 a = xMajor ? s.a : glm::vec2(s.a.y, s.a.x);
-    const glm::vec2 b = xMajor ? s.b : glm::vec2(s.b.y, s.b.x);
-    // The band of rows, in (u, v).
-    const int uLow = xMajor ? 0 : rowBegin, uHigh = xMajor ? width : rowEnd;
-    const int vLow = xMajor ? rowBegin : 0, vHigh = xMajor ? rowEnd : width;
-    const float slope = b.x != a.x ? (b.y - a.y) / (b.x - a.x) : 0.0f;
-    const float limit = radius + 0.5f;
-    // Across a column, the band |distance| < limit spans limit·√(1 + slope²) each side.
-    const float reach = limit * std::sqrt(1.0f + slope * slope);
-    const float uMin = std::min(a.x, b.x), uMax = std::max(a.x, b.x);
-    const int u0 = std::max(uLow, int(std::ceil(uMin - limit - 0.5f)));
-    const int u1 = std::min(uHigh - 1, int(std::floor(uMax + limit - 0.5f)));
-    const glm::vec2 ab = b - a;
-    const float len2 = glm::dot(ab, ab);
-    const float invLen2 = len2 > 0.0f ? 1.0f / len2 : 0.0f;
-    const float invLen = std::sqrt(invLen2);
-    for (int u = u0; u <= u1; ++u) {
-        const float cu = float(u) + 0.5f;
-        const float vLine = a.y + (std::clamp(cu, uMin, uMax) - a.x) * slope;
-        const int v0 = std::max(vLow, int(std::ceil(vLine - reach - 0.5f)));
-        const int v1 = std::min(vHigh - 1, int(std::floor(vLine + reach - 0.5f)));
-        for (int v = v0; v <= v1; ++v) {
-            const glm::vec2 p(cu, float(v) + 0.5f);
-            const glm::vec2 ap = p - a;
-            const float along = glm::dot(ap, ab) * invLen2;
-            float distance;
-            if (along >= 0.0f && along <= 1.0f && len2 > 0.0f) {
-                // Beside the segment: the distance to its line, with no square root.
-                distance = std::abs(ap.x * ab.y - ap.y * ab.x) * invLen;
-            } else {
-                const glm::vec2 off = along < 0.0f || len2 == 0.0f ? ap : p - b;
-                const float d2 = glm::dot(off, off);
-                if (d2 >= limit * limit) continue;
-                distance = std::sqrt(d2);
-            }
-            if (distance >= limit) continue;
-            const float c = coverageAt(distance, radius);
-            const std::size_t pixel =
-                xMajor ? std::size_t(v) * width + u : std::size_t(u) * width + v;
-            coverage[pixel] = std::max(coverage[pixel], c);
-        }
-    }
-}
-
-}  // namespace
-
 Stroke dashedStroke(const LineOptions& options) {
     const float unit = std::max(1.0f, options.width);
     return {options.width, options.color, 4.0f * unit, 3.0f * unit};
@@ -116,8 +53,9 @@ Stroke faintStroke(const LineOptions& options) {
 }
 
 void lineCoverage(const std::vector<Segment>& segments, float lineWidth, int width, int height,
-                  LineScratch& scratch, std::vector<float>& coverage) {
-    coverage.assign(std::size_t(width) * height, 0.0f);
+                  LineScratch& scratch, Coverage& coverage) {
+    coverage.stride = std::size_t(width) + coverageRowPadding();
+    coverage.values.assign(coverage.stride * height, 0.0f);
     const float radius = 0.5f * lineWidth, limit = radius + 0.5f;
     // Segments binned into bands of rows (counting sort), each band drawn by one task: no pixel
     // is shared between tasks, and the maximum makes the order within a band irrelevant.
@@ -146,19 +84,19 @@ void lineCoverage(const std::vector<Segment>& segments, float lineWidth, int wid
     }
     tbb::parallel_for(0, bands, [&](int band) {
         const int rowBegin = band * kBandRows, rowEnd = std::min(height, rowBegin + kBandRows);
-        for (std::uint32_t k = start[band]; k < start[band + 1]; ++k)
-            drawSegment(segments[members[k]], radius, width, rowBegin, rowEnd, coverage.data());
+        coverBand(segments.data(), members.data() + start[band], start[band + 1] - start[band],
+                  radius, width, coverage.stride, rowBegin, rowEnd, coverage.values.data());
     });
 }
 
-void compositeCoverage(const std::vector<float>& coverage, const glm::vec4& color, Frame& frame) {
+void compositeCoverage(const Coverage& coverage, const glm::vec4& color, Frame& frame) {
     const float src[4] = {std::clamp(color.r, 0.0f, 1.0f), std::clamp(color.g, 0.0f, 1.0f),
                           std::clamp(color.b, 0.0f, 1.0f), 1.0f};
     const float opacity = std::clamp(color.a, 0.0f, 1.0f);
     tbb::parallel_for(0, frame.height, [&](int y) {
         for (int x = 0; x < frame.width; ++x) {
             const std::size_t pixel = std::size_t(y) * frame.width + x;
-            const float a = std::min(1.0f, coverage[pixel]) * opacity;
+            const float a = std::min(1.0f, coverage.values[y * coverage.stride + x]) * opacity;
             if (a <= 0.0f) continue;
             std::uint8_t* out = &frame.rgba[pixel * 4];
             for (int k = 0; k < 4; ++k)

@@ -13,6 +13,8 @@
 
 #include <facet/render.hpp>
 
+#include "lines/segment_coverage.hpp"
+
 namespace facet::lines {
 
 struct Stroke {
@@ -26,10 +28,6 @@ Stroke dashedStroke(const LineOptions& options);
 // Hidden lines drawn faint: the line color at a third of its opacity.
 Stroke faintStroke(const LineOptions& options);
 
-struct Segment {
-    glm::vec2 a, b;
-};
-
 // Work areas kept between frames.
 struct LineScratch {
     std::vector<std::uint32_t> bandStart, bandMembers, fill;
@@ -39,12 +37,17 @@ struct LineScratch {
 // dashes, the pattern starting over at each polyline (as SVG's stroke-dasharray does).
 void strokeSegments(const Polylines& lines, const Stroke& stroke, std::vector<Segment>& out);
 
-// Coverage in [0, 1] per pixel of segments `width` pixels wide, written into `coverage`
-// (width·height floats).
+// Coverage per pixel, rows `stride` floats apart (a few past the image's width).
+struct Coverage {
+    std::vector<float> values;
+    std::size_t stride = 0;
+};
+
+// The coverage in [0, 1] of each pixel by segments `lineWidth` pixels wide.
 void lineCoverage(const std::vector<Segment>& segments, float lineWidth, int width, int height,
-                  LineScratch& scratch, std::vector<float>& coverage);
+                  LineScratch& scratch, Coverage& coverage);
 
 // Blends the stroke color over the frame by coverage: C = Cs·a + Cd·(1 − a), a = coverage·As.
-void compositeCoverage(const std::vector<float>& coverage, const glm::vec4& color, Frame& frame);
+void compositeCoverage(const Coverage& coverage, const glm::vec4& color, Frame& frame);
 
 }  // namespace facet::lines

@@ -58,63 +58,52 @@ struct Judge {
         return false;
     }
 
-    // Whether window point p lies in the triangle's projection, to within kInsideSlack pixels;
-    // -1 when a corner has no window position (clipped, or past the guard band).
-    int contains(std::uint32_t triangle, double px, double py) const {
-        const glm::uvec3 v = draw.triangles[triangle];
-        for (int k = 0; k < 3; ++k)
-            if (draw.outcode[v[k]] & (raster::kClipPlanes | raster::kNoProjection)) return -1;
-        const raster::WindowVertex* w[3] = {&draw.window[v.x], &draw.window[v.y],
-                                            &draw.window[v.z]};
-        const double area = (double(w[1]->fx) - w[0]->fx) * (double(w[2]->fy) - w[0]->fy) -
-                            (double(w[2]->fx) - w[0]->fx) * (double(w[1]->fy) - w[0]->fy);
-        if (area == 0.0) return 0;
-        const double sign = area > 0.0 ? 1.0 : -1.0;
-        for (int k = 0; k < 3; ++k) {
-            const raster::WindowVertex& from = *w[k];
-            const raster::WindowVertex& to = *w[(k + 1) % 3];
-            const double ex = double(to.fx) - from.fx, ey = double(to.fy) - from.fy;
-            // |side| times the signed distance from it, positive inside either winding.
-            const double inside = sign * (ex * (py - from.fy) - ey * (px - from.fx));
-            if (inside < 0.0 && inside * inside > kInsideSlack * kInsideSlack * (ex * ex + ey * ey))
-                return 0;
-        }
-        return 1;
-    }
-
     // −1: outside the image (no surface known); 0 hidden; 1 visible.
     int visibleAt(const LineItem& item, double px, double py, double z, int cx, int cy) const {
         const int width = frame.width, height = frame.height;
         if (cx < 0 || cy < 0 || cx >= width || cy >= height) return -1;
         const std::size_t pixel = std::size_t(cy) * width + cx;
-        const std::uint32_t t = ids.triangle[pixel];
+        const std::uint32_t t = ids.pixels[pixel].triangle;
         if (t == raster::SurfaceIds::kNoSurface || owns(item, t)) return 1;
-
-        // The surfaces nearest the eye at the four pixel centers around p (its own cell's first):
-        // one that is nearer at p than the line, its depth carried there along its plane, and
-        // whose projection holds p, hides it. The line's own faces hold p at its own depth.
-        std::uint32_t seen[5];
-        int seenCount = 0;
-        auto hides = [&](std::size_t n, int x, int y, bool center) {
-            const std::uint32_t candidate = ids.triangle[n];
-            if (candidate == raster::SurfaceIds::kNoSurface) return false;
-            if (std::find(seen, seen + seenCount, candidate) != seen + seenCount) return false;
-            seen[seenCount++] = candidate;
-            if (owns(item, candidate)) return false;
-            const glm::vec2 slope = ids.depthSlope[n];
-            const double zAt =
-                double(frame.depth[n]) + slope.x * (px - (x + 0.5)) + slope.y * (py - (y + 0.5));
-            if (!(zAt < z - kDepthEpsilon)) return false;
-            // A triangle cut by the near plane has no window corners to test against: the one
-            // at the center is taken to reach p.
-            const int holds = contains(candidate, px, py);
-            return holds == 1 || (holds < 0 && center);
-        };
-        if (hides(pixel, cx, cy, true)) return 0;
         const int x0 = int(std::floor(px - 0.5)), y0 = int(std::floor(py - 0.5));
         for (int y = std::max(0, y0); y <= std::min(height - 1, y0 + 1); ++y)
+            for (int x = std::max(0, x0); x <= std::min(width - 1, x0 + 1); ++x) {
+                const std::uint32_t u = ids.pixels[std::size_t(y) * width + x].triangle;
+                if (u != raster::SurfaceIds::kNoSurface && owns(item, u)) return 1;
+            }
+
+        // The surfaces nearest the eye at the four pixel centers around p (its own cell's first):
+        // one that is nearer at p than the line and whose projection holds p hides it. The
+        // setup record that drew the surface there gives both, from its depth and weight planes.
+        std::uint32_t seen[5];
+        int seenCount = 0;
+        auto hides = [&](std::size_t n, bool center) {
+            const raster::SurfaceIds::Pixel at = ids.pixels[n];
+            if (at.triangle == raster::SurfaceIds::kNoSurface) return false;
+            if (std::find(seen, seen + seenCount, at.record) != seen + seenCount) return false;
+            seen[seenCount++] = at.record;
+            if (owns(item, at.triangle)) return false;
+            const raster::SetupTriangle& r = ids.record(at.record);
+            const double dx = px - r.originX, dy = py - r.originY;
+            const double l1 = r.l1dx * dx + r.l1dy * dy, l2 = r.l2dx * dx + r.l2dy * dy;
+            const double zAt = r.z0 + l1 * r.dz1 + l2 * r.dz2;
+            if (!(zAt < z - kDepthEpsilon)) return false;
+            // Inside each side to within kInsideSlack pixels: a weight is the distance from the
+            // opposite side over the height, and its gradient is one over the height.
+            auto inside = [](double l, double gx, double gy) {
+                return l >= 0.0 || l * l <= kInsideSlack * kInsideSlack * (gx * gx + gy * gy);
+            };
+            if (inside(l1, r.l1dx, r.l1dy) && inside(l2, r.l2dx, r.l2dy) &&
+                inside(1.0 - l1 - l2, -(double(r.l1dx) + r.l2dx), -(double(r.l1dy) + r.l2dy)))
+                return true;
+            // A triangle cut by the clipping planes is drawn as a fan of records: p may lie in
+            // a piece no center saw, and the one seen at p's own cell is taken to reach it.
+            return center && r.baryIndex >= 0;
+        };
+        if (hides(pixel, true)) return 0;
+        for (int y = std::max(0, y0); y <= std::min(height - 1, y0 + 1); ++y)
             for (int x = std::max(0, x0); x <= std::min(width - 1, x0 + 1); ++x)
-                if (hides(std::size_t(y) * width + x, x, y, false)) return 0;
+                if (hides(std::size_t(y) * width + x, false)) return 0;
         return 1;
     }
 };

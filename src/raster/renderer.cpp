@@ -40,9 +40,7 @@ Renderer::~Renderer() = default;
 
 namespace {
 
-// Consecutive triangles set up together; enough chunks to keep every thread busy, few enough that
-// the tiles do not walk many empty bins.
-constexpr std::size_t kTrianglesPerChunk = 16384;
+using raster::kTrianglesPerChunk;
 
 int threadCount(int requested) {
     if (requested > 0) return requested;
@@ -75,8 +73,8 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     if (drawsLines) lines::validateLineOptions(options.lines);
     const bool visibility = lines::decidesVisibility(options);
     if (visibility) {
-        s.ids.triangle.resize(frame.depth.size());
-        s.ids.depthSlope.resize(frame.depth.size());
+        s.ids.pixels.resize(frame.depth.size());
+        s.ids.chunks = &s.chunks;
     }
     raster::SurfaceIds* ids = visibility ? &s.ids : nullptr;
 
@@ -87,6 +85,11 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
             options.mode == RenderMode::wireframe ? 0 : s.draw.triangles.size();
         const std::size_t chunkCount =
             std::max<std::size_t>(1, (triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
+        if (visibility && chunkCount > raster::SurfaceIds::kMaxChunks)
+            throw Error("lines", "too many triangles for a line drawing (at most " +
+                                     std::to_string(raster::SurfaceIds::kMaxChunks *
+                                                    kTrianglesPerChunk) +
+                                     ")");
         s.chunks.resize(chunkCount);
         tbb::parallel_for(std::size_t(0), chunkCount, [&](std::size_t c) {
             s.chunks[c].reset(grid.count());

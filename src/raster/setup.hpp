@@ -34,6 +34,10 @@ struct SetupTriangle {
     glm::vec4 flatColor;
 };
 
+// Consecutive triangles set up together; enough chunks to keep every thread busy, few enough that
+// the tiles do not walk many empty bins.
+inline constexpr std::size_t kTrianglesPerChunk = 16384;
+
 // The setup output of one run of consecutive triangles, binned by screen tile.
 struct SetupChunk {
     std::vector<SetupTriangle> triangles;

@@ -23,10 +23,8 @@ struct NoColor {
 
 // Every covered pixel of the triangle inside [x0, x1] × [y0, y1] is depth-tested and shaded.
 template <class Shader, bool kIds>
-void rasterTriangle(const SetupTriangle& t, const Shader& shader, int x0, int y0, int x1, int y1,
-                    Frame& frame, SurfaceIds* ids) {
-    // z = z0 + l1·dz1 + l2·dz2 with l1, l2 affine in the pixel position.
-    const glm::vec2 slope(t.l1dx * t.dz1 + t.l2dx * t.dz2, t.l1dy * t.dz1 + t.l2dy * t.dz2);
+void rasterTriangle(const SetupTriangle& t, std::uint32_t record, const Shader& shader, int x0,
+                    int y0, int x1, int y1, Frame& frame, SurfaceIds* ids) {
     forEachSpan(t, x0, y0, x1, y1, [&](const Span& s) {
         const std::size_t row = std::size_t(s.y) * frame.width + s.x;
         std::uint8_t* rgba = &frame.rgba[row * 4];
@@ -39,10 +37,7 @@ void rasterTriangle(const SetupTriangle& t, const Shader& shader, int x0, int y0
             const float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;  // window z is linear on screen
             if (!(z < depth[i])) continue;                   // GL_LESS
             depth[i] = z;
-            if constexpr (kIds) {
-                ids->triangle[row + i] = t.source;
-                ids->depthSlope[row + i] = slope;
-            }
+            if constexpr (kIds) ids->pixels[row + i] = {t.source, record};
             if constexpr (!std::is_same_v<Shader, NoColor>) {
                 const glm::vec4 color = shader.shade(t, 1.0f - l1 - l2, l1, l2);
                 std::uint8_t* out = rgba + i * 4;
@@ -58,15 +53,17 @@ void rasterTriangle(const SetupTriangle& t, const Shader& shader, int x0, int y0
 template <class Shader>
 void rasterBins(const DrawData& draw, const std::vector<SetupChunk>& chunks, int tile, int x0,
                 int y0, int x1, int y1, Frame& frame, SurfaceIds* ids) {
-    for (const SetupChunk& chunk : chunks) {
+    for (std::size_t c = 0; c < chunks.size(); ++c) {
+        const SetupChunk& chunk = chunks[c];
         const Shader shader{draw, chunk};
         for (std::uint32_t index : chunk.bins[tile]) {
+            const std::uint32_t record = SurfaceIds::recordOf(c, index);
             if (ids)
-                rasterTriangle<Shader, true>(chunk.triangles[index], shader, x0, y0, x1, y1, frame,
-                                             ids);
+                rasterTriangle<Shader, true>(chunk.triangles[index], record, shader, x0, y0, x1,
+                                             y1, frame, ids);
             else
-                rasterTriangle<Shader, false>(chunk.triangles[index], shader, x0, y0, x1, y1,
-                                              frame, ids);
+                rasterTriangle<Shader, false>(chunk.triangles[index], record, shader, x0, y0, x1,
+                                              y1, frame, ids);
         }
     }
 }
@@ -87,8 +84,8 @@ void rasterTile(const DrawData& draw, const std::vector<SetupChunk>& chunks, con
         for (int x = 0; x <= x1 - x0; ++x) std::copy(clear, clear + 4, row + 4 * x);
         std::fill_n(&frame.depth[std::size_t(y) * frame.width + x0], x1 - x0 + 1, 1.0f);
         if (ids)
-            std::fill_n(&ids->triangle[std::size_t(y) * frame.width + x0], x1 - x0 + 1,
-                        SurfaceIds::kNoSurface);
+            std::fill_n(&ids->pixels[std::size_t(y) * frame.width + x0], x1 - x0 + 1,
+                        SurfaceIds::Pixel{SurfaceIds::kNoSurface, 0});
     }
 
     switch (draw.options.mode) {

@@ -15,12 +15,29 @@
 namespace facet::raster {
 
 // What line drawing needs to know about the nearest surface at each pixel center: which
-// triangle it is (a DrawData triangle index, kNoSurface where none) and how fast its window depth
-// changes per pixel, in x and in y (down), so that its depth can be carried to nearby points.
+// triangle it is (a DrawData triangle index, kNoSurface where none) and the setup record that
+// drew it there, whose planes give the surface's depth and extent anywhere near the pixel.
 struct SurfaceIds {
     static constexpr std::uint32_t kNoSurface = UINT32_MAX;
-    std::vector<std::uint32_t> triangle;
-    std::vector<glm::vec2> depthSlope;
+    // A record is named by its chunk and its place in the chunk: a clipped triangle is a fan of
+    // at most 7 records, so a chunk holds fewer than 2^17.
+    static constexpr int kRecordIndexBits = 17;
+    static_assert(kTrianglesPerChunk * 7 < (std::size_t(1) << kRecordIndexBits));
+    static constexpr std::size_t kMaxChunks = std::size_t(1) << (32 - kRecordIndexBits);
+
+    struct Pixel {
+        std::uint32_t triangle;
+        std::uint32_t record;
+    };
+    std::vector<Pixel> pixels;
+    const std::vector<SetupChunk>* chunks = nullptr;  // the frame's setup output
+
+    static std::uint32_t recordOf(std::size_t chunk, std::uint32_t index) {
+        return std::uint32_t(chunk << kRecordIndexBits) | index;
+    }
+    const SetupTriangle& record(std::uint32_t r) const {
+        return (*chunks)[r >> kRecordIndexBits].triangles[r & ((1u << kRecordIndexBits) - 1)];
+    }
 };
 
 // Clears the tile to the background, then draws into it what the chunks binned there. With

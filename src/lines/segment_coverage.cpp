@@ -1,0 +1,88 @@
+#include "lines/segment_coverage.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+// Compiled once per SIMD target; coverBand() dispatches to the best the CPU runs.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "lines/segment_coverage.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+HWY_BEFORE_NAMESPACE();
+namespace facet::lines::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+void CoverBand(const Segment* segments, const std::uint32_t* members, std::size_t count,
+               float radius, int width, std::size_t stride, int rowBegin, int rowEnd,
+               float* coverage) {
+    const hn::ScalableTag<float> d;
+    const int lanes = int(hn::Lanes(d));
+    const float limit = radius + 0.5f;  // farthest a covered pixel's center can be
+    const auto vRadius = hn::Set(d, radius);
+    const auto half = hn::Set(d, 0.5f), minusHalf = hn::Set(d, -0.5f);
+    const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+    const auto laneCenters = hn::Iota(d, 0.5f);
+    for (std::size_t k = 0; k < count; ++k) {
+        const Segment& s = segments[members[k]];
+        const glm::vec2 ab = s.b - s.a;
+        const float len2 = ab.x * ab.x + ab.y * ab.y;
+        const auto abX = hn::Set(d, ab.x), abY = hn::Set(d, ab.y);
+        const auto invLen2 = hn::Set(d, len2 > 0.0f ? 1.0f / len2 : 0.0f);
+        const auto aX = hn::Set(d, s.a.x);
+        // A segment this close to level reaches every row it is near along its whole length.
+        const bool level = std::abs(ab.y) < 1e-6f;
+        const float invAbY = level ? 0.0f : 1.0f / ab.y;
+        const int y0 = std::max(rowBegin, int(std::ceil(std::min(s.a.y, s.b.y) - limit - 0.5f)));
+        const int y1 =
+            std::min(rowEnd - 1, int(std::floor(std::max(s.a.y, s.b.y) + limit - 0.5f)));
+        for (int y = y0; y <= y1; ++y) {
+            const float cy = float(y) + 0.5f;
+            // Only the part of the segment within `limit` of the row's centers can reach them:
+            // its x extent, widened by `limit`, bounds the pixels to visit.
+            float t0 = 0.0f, t1 = 1.0f;
+            if (!level) {
+                t0 = (cy - limit - s.a.y) * invAbY, t1 = (cy + limit - s.a.y) * invAbY;
+                if (t0 > t1) std::swap(t0, t1);
+                t0 = std::max(t0, 0.0f), t1 = std::min(t1, 1.0f);
+            }
+            const float xa = s.a.x + t0 * ab.x, xb = s.a.x + t1 * ab.x;
+            const int x0 = std::max(0, int(std::ceil(std::min(xa, xb) - limit - 0.5f)));
+            const int x1 = std::min(width - 1, int(std::floor(std::max(xa, xb) + limit - 0.5f)));
+            const auto apY = hn::Set(d, cy - s.a.y);
+            float* row = coverage + std::size_t(y) * stride;
+            for (int x = x0; x <= x1; x += lanes) {
+                const auto apX = hn::Sub(hn::Add(hn::Set(d, float(x)), laneCenters), aX);
+                // The nearest point of the segment, then the distance to it.
+                const auto along = hn::Mul(hn::Add(hn::Mul(apX, abX), hn::Mul(apY, abY)), invLen2);
+                const auto t = hn::Min(hn::Max(along, zero), one);
+                const auto dX = hn::Sub(apX, hn::Mul(t, abX));
+                const auto dY = hn::Sub(apY, hn::Mul(t, abY));
+                const auto distance = hn::Sqrt(hn::Add(hn::Mul(dX, dX), hn::Mul(dY, dY)));
+                const auto covered = hn::Max(zero, hn::Sub(hn::Min(half, hn::Add(distance, vRadius)),
+                                                           hn::Max(minusHalf, hn::Sub(distance, vRadius))));
+                hn::StoreU(hn::Max(hn::LoadU(d, row + x), covered), d, row + x);
+            }
+        }
+    }
+}
+
+}  // namespace facet::lines::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace facet::lines {
+
+HWY_EXPORT(CoverBand);
+
+std::size_t coverageRowPadding() { return HWY_MAX_BYTES / sizeof(float); }
+
+void coverBand(const Segment* segments, const std::uint32_t* members, std::size_t count,
+               float radius, int width, std::size_t stride, int rowBegin, int rowEnd,
+               float* coverage) {
+    HWY_DYNAMIC_DISPATCH(CoverBand)
+    (segments, members, count, radius, width, stride, rowBegin, rowEnd, coverage);
+}
+
+}  // namespace facet::lines
+#endif

@@ -1,0 +1,27 @@
+// The inner loop of line drawing: the coverage of a band of rows by round-capped segments, in
+// SIMD over the pixels of each row (Highway, the widest vectors the CPU has, chosen at run time).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/vec2.hpp>
+
+namespace facet::lines {
+
+struct Segment {
+    glm::vec2 a, b;
+};
+
+// Floats a coverage row needs past the image's width: whole vectors are stored from the first
+// pixel a segment reaches in a row (lanes past the segment's reach add nothing).
+std::size_t coverageRowPadding();
+
+// For each segments[members[k]]: every pixel of rows [rowBegin, rowEnd) whose center lies within
+// radius + ½ of the segment takes coverage = max(coverage, overlap of the pixel's extent across
+// the line with the line's width). Rows are `stride` floats apart (≥ width + padding).
+void coverBand(const Segment* segments, const std::uint32_t* members, std::size_t count,
+               float radius, int width, std::size_t stride, int rowBegin, int rowEnd,
+               float* coverage);
+
+}  // namespace facet::lines
