@@ -42,6 +42,7 @@ add_library(facet
   src/io/png_writer.cpp
   src/io/svg_writer.cpp
   src/lines/chain.cpp
+  src/lines/closed_backs.cpp
   src/lines/draw_lines.cpp
   src/lines/edge_cache.cpp
   src/lines/intersections.cpp

@@ -5,6 +5,7 @@
 #include <facet/error.hpp>
 
 #include "lines/chain.hpp"
+#include "lines/closed_backs.hpp"
 #include "lines/intersections.hpp"
 #include "lines/line_raster.hpp"
 
@@ -37,8 +38,32 @@ bool decidesVisibility(const RenderOptions& options) {
     return drawsLines(options) && options.mode != RenderMode::wireframe;
 }
 
-void LineStage::draw(const Scene& scene, const raster::DrawData& draw,
-                     const raster::SurfaceIds* ids, Frame& frame) {
+void LineStage::prepare(const Scene& scene, raster::DrawData& draw) {
+    const RenderOptions& options = draw.options;
+    const bool visibility = decidesVisibility(options);
+    const bool surfacesUnseen =
+        options.mode == RenderMode::hiddenLine || options.mode == RenderMode::outline;
+    computeTriangleViews(draw, views_);
+    if (surfacesUnseen) draw.hiddenSurface.assign(draw.triangles.size(), 0);
+    instances_.resize(scene.instances.size());
+    for (std::size_t n = 0; n < scene.instances.size(); ++n) {
+        const Mesh& mesh = *scene.instances[n].mesh;
+        InstanceEdges& instance = instances_[n];
+        instance.cached = nullptr;
+        instance.seenWhole.clear();
+        if (mesh.triangles.empty()) continue;
+        instance.cached = &cache_.get(mesh, options.lines.creaseAngleDeg);
+        if (!visibility) continue;
+        const MeshEdges& edges = instance.cached->edges;
+        instance.seenWhole = closedPiecesSeenWhole(mesh, edges, draw, draw.firstVertex[n]);
+        if (surfacesUnseen)
+            markHiddenBackFaces(mesh, edges, instance.seenWhole, views_, draw,
+                                draw.firstTriangle[n], draw.hiddenSurface);
+    }
+    cache_.dropUnused();
+}
+
+void LineStage::draw(const raster::DrawData& draw, const raster::SurfaceIds* ids, Frame& frame) {
     const RenderOptions& options = draw.options;
     const LineOptions& style = options.lines;
     const bool visibility = ids != nullptr;
@@ -48,14 +73,11 @@ void LineStage::draw(const Scene& scene, const raster::DrawData& draw,
                           (!isLineMode(options.mode) && style.edges == EdgeSet::all);
 
     items_.clear();
-    computeTriangleViews(draw, views_);
-    collectEdges(scene, draw, cache_, allEdges ? EdgeSelection::all : EdgeSelection::feature,
-                 style.creaseAngleDeg,
+    collectEdges(draw, instances_, allEdges ? EdgeSelection::all : EdgeSelection::feature,
                  !visibility  ? ClosedBacks::seen
                  : keepHidden ? ClosedBacks::hidden
                               : ClosedBacks::dropped,
-                 views_, items_);
-    cache_.dropUnused();
+                 views_, choice_, items_);
     if (style.intersections && visibility) collectIntersections(draw, items_);
 
     // Lines just outside the image still reach in by half their width.
@@ -78,13 +100,10 @@ void LineStage::draw(const Scene& scene, const raster::DrawData& draw,
                 strokeSegments(frame.hiddenLines, hidden, segments_);
             else
                 segmentsOf(runs_, false, segments_);
-            lineCoverage(segments_, style.width, frame.width, frame.height, lineScratch_,
-                         coverage_);
-            compositeCoverage(coverage_, hidden.color, frame);
+            drawSegments(segments_, style.width, hidden.color, frame, lineScratch_);
         }
         segmentsOf(runs_, true, segments_);
-        lineCoverage(segments_, style.width, frame.width, frame.height, lineScratch_, coverage_);
-        compositeCoverage(coverage_, style.color, frame);
+        drawSegments(segments_, style.width, style.color, frame, lineScratch_);
     }
     if (!style.polylines) frame.hiddenLines.clear();  // chained for the dashes only
 }

@@ -28,19 +28,23 @@ bool decidesVisibility(const RenderOptions& options);
 // Keeps each mesh's edges and the frame's work areas from one frame to the next.
 class LineStage {
   public:
-    // `ids` holds the surfaces when visibility is decided (null for the wire frame).
-    void draw(const Scene& scene, const raster::DrawData& draw, const raster::SurfaceIds* ids,
-              Frame& frame);
+    // Before the surfaces are drawn: each mesh's edges and which way each triangle faces; for
+    // line drawings (whose surfaces are not seen), marks the back faces of closed pieces seen
+    // from outside in draw.hiddenSurface, so that setup skips them.
+    void prepare(const Scene& scene, raster::DrawData& draw);
+    // After: `ids` holds the surfaces when visibility is decided (null for the wire frame).
+    void draw(const raster::DrawData& draw, const raster::SurfaceIds* ids, Frame& frame);
 
   private:
     EdgeCache cache_;
+    std::vector<InstanceEdges> instances_;
+    std::vector<std::uint8_t> choice_;
     LineItems items_;
     TriangleViews views_;
     RunBlocks runs_;
     ChainScratch chain_;
     std::vector<Segment> segments_;
     LineScratch lineScratch_;
-    Coverage coverage_;
 };
 
 }  // namespace facet::lines

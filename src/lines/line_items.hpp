@@ -48,9 +48,16 @@ enum class ClosedBacks {
     dropped,  // not drawn
 };
 
-// Appends the chosen edges of every instance, in each mesh's edge order.
-void collectEdges(const Scene& scene, const raster::DrawData& draw, EdgeCache& cache,
-                  EdgeSelection selection, float creaseAngleDeg, ClosedBacks closedBacks,
-                  const TriangleViews& views, LineItems& out);
+// What collectEdges knows of each instance: its mesh's edges (null for an empty mesh) and, unless
+// closed backs are `seen`, which closed pieces the eye sees whole (closed_backs.hpp).
+struct InstanceEdges {
+    const CachedEdges* cached = nullptr;
+    std::vector<std::uint8_t> seenWhole;
+};
+
+// Appends the chosen edges of every instance, in each mesh's edge order. `choice` is a work area.
+void collectEdges(const raster::DrawData& draw, const std::vector<InstanceEdges>& instances,
+                  EdgeSelection selection, ClosedBacks closedBacks, const TriangleViews& views,
+                  std::vector<std::uint8_t>& choice, LineItems& out);
 
 }  // namespace facet::lines

@@ -10,6 +10,7 @@ namespace facet::lines {
 namespace {
 
 constexpr int kBandRows = 16;  // rows per band: many bands to share out, few repeated segments
+constexpr std::size_t kSegmentsPerSlice = 16384;  // segments binned by one task
 
 }  // namespace
 
@@ -52,56 +53,80 @@ Stroke faintStroke(const LineOptions& options) {
     return {options.width, color, 0.0f, 0.0f};
 }
 
-void lineCoverage(const std::vector<Segment>& segments, float lineWidth, int width, int height,
-                  LineScratch& scratch, Coverage& coverage) {
-    coverage.stride = std::size_t(width) + coverageRowPadding();
-    coverage.values.assign(coverage.stride * height, 0.0f);
+void drawSegments(const std::vector<Segment>& segments, float lineWidth, const glm::vec4& color,
+                  Frame& frame, LineScratch& scratch) {
+    const int width = frame.width, height = frame.height;
     const float radius = 0.5f * lineWidth, limit = radius + 0.5f;
-    // Segments binned into bands of rows (counting sort), each band drawn by one task: no pixel
-    // is shared between tasks, and the maximum makes the order within a band irrelevant.
-    const int bands = (height + kBandRows - 1) / kBandRows;
-    auto bandRange = [&](const Segment& s, int& first, int& last) {
+    // Segments binned into bands of rows, each band drawn by one task: no pixel is shared
+    // between tasks, and the maximum makes the order within a band irrelevant. The binning is a
+    // counting sort in parallel over slices of the segments, slice order kept within each band.
+    const std::size_t bands = std::size_t(height + kBandRows - 1) / kBandRows;
+    auto bandRange = [&](const Segment& s, std::size_t& first, std::size_t& last) {
         const float top = std::min(s.a.y, s.b.y) - limit, bottom = std::max(s.a.y, s.b.y) + limit;
-        first = std::clamp(int(std::floor(top)) / kBandRows, 0, bands - 1);
-        last = std::clamp(int(std::floor(bottom)) / kBandRows, 0, bands - 1);
+        first = std::size_t(std::clamp(int(std::floor(top)) / kBandRows, 0, int(bands) - 1));
+        last = std::size_t(std::clamp(int(std::floor(bottom)) / kBandRows, 0, int(bands) - 1));
         if (bottom < 0.0f || top >= float(height)) first = 1, last = 0;  // off the image
     };
-    std::vector<std::uint32_t>& start = scratch.bandStart;
-    std::vector<std::uint32_t>& members = scratch.bandMembers;
-    start.assign(std::size_t(bands) + 1, 0);
-    for (const Segment& s : segments) {
-        int first, last;
-        bandRange(s, first, last);
-        for (int b = first; b <= last; ++b) ++start[b + 1];
-    }
-    for (int b = 0; b < bands; ++b) start[b + 1] += start[b];
-    members.resize(start[bands]);
-    scratch.fill.assign(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < segments.size(); ++i) {
-        int first, last;
-        bandRange(segments[i], first, last);
-        for (int b = first; b <= last; ++b) members[scratch.fill[b]++] = std::uint32_t(i);
-    }
-    tbb::parallel_for(0, bands, [&](int band) {
-        const int rowBegin = band * kBandRows, rowEnd = std::min(height, rowBegin + kBandRows);
-        coverBand(segments.data(), members.data() + start[band], start[band + 1] - start[band],
-                  radius, width, coverage.stride, rowBegin, rowEnd, coverage.values.data());
+    const std::size_t slices = (segments.size() + kSegmentsPerSlice - 1) / kSegmentsPerSlice;
+    // Per slice, per band: how many, then where they go (a slice's row is its task's alone).
+    std::vector<std::uint32_t>& at = scratch.sliceBandAt;
+    at.assign(slices * bands, 0);
+    auto forEachInSlice = [&](std::size_t slice, auto&& visit) {
+        const std::size_t end = std::min(segments.size(), (slice + 1) * kSegmentsPerSlice);
+        for (std::size_t i = slice * kSegmentsPerSlice; i < end; ++i) {
+            std::size_t first, last;
+            bandRange(segments[i], first, last);
+            for (std::size_t b = first; b <= last; ++b) visit(i, slice * bands + b);
+        }
+    };
+    tbb::parallel_for(std::size_t(0), slices, [&](std::size_t slice) {
+        forEachInSlice(slice, [&](std::size_t, std::size_t cell) { ++at[cell]; });
     });
-}
+    std::vector<std::uint32_t>& bandStart = scratch.bandStart;
+    bandStart.assign(bands + 1, 0);
+    std::uint32_t total = 0;
+    for (std::size_t b = 0; b < bands; ++b) {
+        bandStart[b] = total;
+        for (std::size_t slice = 0; slice < slices; ++slice) {
+            const std::uint32_t count = at[slice * bands + b];
+            at[slice * bands + b] = total;
+            total += count;
+        }
+    }
+    bandStart[bands] = total;
+    std::vector<std::uint32_t>& members = scratch.bandMembers;
+    members.resize(total);
+    tbb::parallel_for(std::size_t(0), slices, [&](std::size_t slice) {
+        forEachInSlice(slice, [&](std::size_t i, std::size_t cell) {
+            members[at[cell]++] = std::uint32_t(i);
+        });
+    });
 
-void compositeCoverage(const Coverage& coverage, const glm::vec4& color, Frame& frame) {
-    const float src[4] = {std::clamp(color.r, 0.0f, 1.0f), std::clamp(color.g, 0.0f, 1.0f),
-                          std::clamp(color.b, 0.0f, 1.0f), 1.0f};
+    // Each band's coverage in a few rows of its thread's own, then blended over the frame.
+    const float src[3] = {std::clamp(color.r, 0.0f, 1.0f), std::clamp(color.g, 0.0f, 1.0f),
+                          std::clamp(color.b, 0.0f, 1.0f)};
     const float opacity = std::clamp(color.a, 0.0f, 1.0f);
-    tbb::parallel_for(0, frame.height, [&](int y) {
-        for (int x = 0; x < frame.width; ++x) {
-            const std::size_t pixel = std::size_t(y) * frame.width + x;
-            const float a = std::min(1.0f, coverage.values[y * coverage.stride + x]) * opacity;
-            if (a <= 0.0f) continue;
-            std::uint8_t* out = &frame.rgba[pixel * 4];
-            for (int k = 0; k < 4; ++k)
-                out[k] =
-                    std::uint8_t(std::lrint(255.0f * (src[k] * a) + float(out[k]) * (1.0f - a)));
+    const std::size_t stride = std::size_t(width) + coverageRowPadding();
+    tbb::parallel_for(std::size_t(0), bands, [&](std::size_t band) {
+        const int rowBegin = int(band) * kBandRows, rowEnd = std::min(height, rowBegin + kBandRows);
+        const std::uint32_t begin = bandStart[band], end = bandStart[band + 1];
+        if (begin == end) return;
+        std::vector<float>& coverage = scratch.bandRows.local();
+        coverage.assign(stride * std::size_t(rowEnd - rowBegin), 0.0f);
+        coverBand(segments.data(), members.data() + begin, end - begin, radius, width, stride,
+                  rowBegin, rowEnd, coverage.data());
+        for (int y = rowBegin; y < rowEnd; ++y) {
+            const float* row = &coverage[std::size_t(y - rowBegin) * stride];
+            std::uint8_t* out = &frame.rgba[std::size_t(y) * width * 4];
+            for (int x = 0; x < width; ++x) {
+                const float a = std::min(1.0f, row[x]) * opacity;
+                if (a <= 0.0f) continue;
+                for (int k = 0; k < 4; ++k) {
+                    const float c = k < 3 ? src[k] : 1.0f;
+                    out[4 * x + k] = std::uint8_t(
+                        std::lrint(255.0f * (c * a) + float(out[4 * x + k]) * (1.0f - a)));
+                }
+            }
         }
     });
 }

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
@@ -30,24 +32,17 @@ Stroke faintStroke(const LineOptions& options);
 
 // Work areas kept between frames.
 struct LineScratch {
-    std::vector<std::uint32_t> bandStart, bandMembers, fill;
+    std::vector<std::uint32_t> sliceBandAt, bandStart, bandMembers;
+    tbb::enumerable_thread_specific<std::vector<float>> bandRows;
 };
 
 // The segments to draw for polylines in a stroke: each segment, or with a dash pattern its
 // dashes, the pattern starting over at each polyline (as SVG's stroke-dasharray does).
 void strokeSegments(const Polylines& lines, const Stroke& stroke, std::vector<Segment>& out);
 
-// Coverage per pixel, rows `stride` floats apart (a few past the image's width).
-struct Coverage {
-    std::vector<float> values;
-    std::size_t stride = 0;
-};
-
-// The coverage in [0, 1] of each pixel by segments `lineWidth` pixels wide.
-void lineCoverage(const std::vector<Segment>& segments, float lineWidth, int width, int height,
-                  LineScratch& scratch, Coverage& coverage);
-
-// Blends the stroke color over the frame by coverage: C = Cs·a + Cd·(1 − a), a = coverage·As.
-void compositeCoverage(const Coverage& coverage, const glm::vec4& color, Frame& frame);
+// Draws the segments, `lineWidth` pixels wide, over the frame by coverage:
+// C = Cs·a + Cd·(1 − a), a = coverage·As.
+void drawSegments(const std::vector<Segment>& segments, float lineWidth, const glm::vec4& color,
+                  Frame& frame, LineScratch& scratch);
 
 }  // namespace facet::lines

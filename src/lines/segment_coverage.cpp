@@ -34,8 +34,7 @@ void CoverBand(const Segment* segments, const std::uint32_t* members, std::size_
         const bool level = std::abs(ab.y) < 1e-6f;
         const float invAbY = level ? 0.0f : 1.0f / ab.y;
         const int y0 = std::max(rowBegin, int(std::ceil(std::min(s.a.y, s.b.y) - limit - 0.5f)));
-        const int y1 =
-            std::min(rowEnd - 1, int(std::floor(std::max(s.a.y, s.b.y) + limit - 0.5f)));
+        const int y1 = std::min(rowEnd - 1, int(std::floor(std::max(s.a.y, s.b.y) + limit - 0.5f)));
         for (int y = y0; y <= y1; ++y) {
             const float cy = float(y) + 0.5f;
             // Only the part of the segment within `limit` of the row's centers can reach them:
@@ -50,7 +49,7 @@ void CoverBand(const Segment* segments, const std::uint32_t* members, std::size_
             const int x0 = std::max(0, int(std::ceil(std::min(xa, xb) - limit - 0.5f)));
             const int x1 = std::min(width - 1, int(std::floor(std::max(xa, xb) + limit - 0.5f)));
             const auto apY = hn::Set(d, cy - s.a.y);
-            float* row = coverage + std::size_t(y) * stride;
+            float* row = coverage + std::size_t(y - rowBegin) * stride;
             for (int x = x0; x <= x1; x += lanes) {
                 const auto apX = hn::Sub(hn::Add(hn::Set(d, float(x)), laneCenters), aX);
                 // The nearest point of the segment, then the distance to it.
@@ -59,8 +58,9 @@ void CoverBand(const Segment* segments, const std::uint32_t* members, std::size_
                 const auto dX = hn::Sub(apX, hn::Mul(t, abX));
                 const auto dY = hn::Sub(apY, hn::Mul(t, abY));
                 const auto distance = hn::Sqrt(hn::Add(hn::Mul(dX, dX), hn::Mul(dY, dY)));
-                const auto covered = hn::Max(zero, hn::Sub(hn::Min(half, hn::Add(distance, vRadius)),
-                                                           hn::Max(minusHalf, hn::Sub(distance, vRadius))));
+                const auto covered =
+                    hn::Max(zero, hn::Sub(hn::Min(half, hn::Add(distance, vRadius)),
+                                          hn::Max(minusHalf, hn::Sub(distance, vRadius))));
                 hn::StoreU(hn::Max(hn::LoadU(d, row + x), covered), d, row + x);
             }
         }
@@ -75,7 +75,9 @@ namespace facet::lines {
 
 HWY_EXPORT(CoverBand);
 
-std::size_t coverageRowPadding() { return HWY_MAX_BYTES / sizeof(float); }
+std::size_t coverageRowPadding() {
+    return HWY_MAX_BYTES / sizeof(float);
+}
 
 void coverBand(const Segment* segments, const std::uint32_t* members, std::size_t count,
                float radius, int width, std::size_t stride, int rowBegin, int rowEnd,

@@ -19,7 +19,8 @@ std::size_t coverageRowPadding();
 
 // For each segments[members[k]]: every pixel of rows [rowBegin, rowEnd) whose center lies within
 // radius + ½ of the segment takes coverage = max(coverage, overlap of the pixel's extent across
-// the line with the line's width). Rows are `stride` floats apart (≥ width + padding).
+// the line with the line's width). `coverage` holds those rows only, `stride` floats apart
+// (≥ width + padding).
 void coverBand(const Segment* segments, const std::uint32_t* members, std::size_t count,
                float radius, int width, std::size_t stride, int rowBegin, int rowEnd,
                float* coverage);

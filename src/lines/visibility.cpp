@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include <tbb/parallel_for.h>
@@ -15,7 +14,9 @@ namespace facet::lines {
 namespace {
 
 constexpr double kDepthEpsilon = 1.0 / (1 << 20);
-constexpr double kInsideSlack = 1e-3;  // pixels: a point on a shared side is inside both
+// Pixels: a point on a side two surfaces share is inside both, whatever the rounding of their
+// planes (stored in float: their sides are placed to ~1e-7 px).
+constexpr double kInsideSlack = 1e-5;
 constexpr std::size_t kItemsPerTask = 4096;
 
 // Liang–Barsky in homogeneous clip space: the part of a→b inside near, far and the sides
@@ -37,6 +38,12 @@ bool clipSegment(const glm::dvec4& a, const glm::dvec4& b, double guardX, double
     return t0 < t1;
 }
 
+// ⌊v⌋ for v well inside int's range (points within the clipping guard band).
+int floorToInt(double v) {
+    const int i = int(v);
+    return i - (v < double(i));
+}
+
 struct WindowPoint {
     double x, y, z;  // pixels, y down; window depth
 };
@@ -46,48 +53,67 @@ WindowPoint toWindow(const glm::dvec4& c, int width, int height) {
             (c.z / c.w + 1.0) * 0.5};
 }
 
+// The triangles a line lies on, the first two (all a manifold edge has) at hand.
+struct Owners {
+    const std::uint32_t* list;
+    std::uint32_t count, first, second;
+
+    Owners(const LineItems& lines, const LineItem& item)
+        : list(&lines.owners[item.ownerBegin]), count(item.ownerCount) {
+        first = count > 0 ? list[0] : raster::SurfaceIds::kNoSurface;
+        second = count > 1 ? list[1] : first;
+    }
+    // False for kNoSurface.
+    bool has(std::uint32_t triangle) const {
+        if (triangle == raster::SurfaceIds::kNoSurface) return false;
+        if (triangle == first || triangle == second) return true;
+        for (std::uint32_t k = 2; k < count; ++k)
+            if (list[k] == triangle) return true;
+        return false;
+    }
+};
+
 struct Judge {
-    const LineItems& lines;
-    const raster::DrawData& draw;
     const Frame& frame;
     const raster::SurfaceIds& ids;
 
-    bool owns(const LineItem& item, std::uint32_t triangle) const {
-        for (std::uint32_t k = 0; k < item.ownerCount; ++k)
-            if (lines.owners[item.ownerBegin + k] == triangle) return true;
-        return false;
-    }
-
     // −1: outside the image (no surface known); 0 hidden; 1 visible.
-    int visibleAt(const LineItem& item, double px, double py, double z, int cx, int cy) const {
+    int visibleAt(const Owners& owners, double px, double py, double z, int cx, int cy) const {
         const int width = frame.width, height = frame.height;
         if (cx < 0 || cy < 0 || cx >= width || cy >= height) return -1;
+        const raster::SurfaceIds::Pixel* pixels = ids.pixels.data();
         const std::size_t pixel = std::size_t(cy) * width + cx;
-        const std::uint32_t t = ids.pixels[pixel].triangle;
-        if (t == raster::SurfaceIds::kNoSurface || owns(item, t)) return 1;
-        const int x0 = int(std::floor(px - 0.5)), y0 = int(std::floor(py - 0.5));
-        for (int y = std::max(0, y0); y <= std::min(height - 1, y0 + 1); ++y)
-            for (int x = std::max(0, x0); x <= std::min(width - 1, x0 + 1); ++x) {
-                const std::uint32_t u = ids.pixels[std::size_t(y) * width + x].triangle;
-                if (u != raster::SurfaceIds::kNoSurface && owns(item, u)) return 1;
-            }
+        const std::uint32_t t = pixels[pixel].triangle;
+        if (t == raster::SurfaceIds::kNoSurface || owners.has(t)) return 1;
+        // The 2×2 centers around p (its own cell's among them).
+        const int x0 = std::max(0, floorToInt(px - 0.5)), y0 = std::max(0, floorToInt(py - 0.5));
+        const int x1 = std::min(width - 1, x0 + 1), y1 = std::min(height - 1, y0 + 1);
+        const std::size_t around[4] = {std::size_t(y0) * width + x0, std::size_t(y0) * width + x1,
+                                       std::size_t(y1) * width + x0, std::size_t(y1) * width + x1};
+        for (std::size_t n : around)
+            if (owners.has(pixels[n].triangle)) return 1;
 
-        // The surfaces nearest the eye at the four pixel centers around p (its own cell's first):
-        // one that is nearer at p than the line and whose projection holds p hides it. The
-        // setup record that drew the surface there gives both, from its depth and weight planes.
+        // No face of the line's own near p: hidden iff a surface seen there is nearer at p and
+        // holds it. The setup record that drew the surface there gives both, from its depth and
+        // weight planes.
         std::uint32_t seen[5];
         int seenCount = 0;
         auto hides = [&](std::size_t n, bool center) {
-            const raster::SurfaceIds::Pixel at = ids.pixels[n];
+            const raster::SurfaceIds::Pixel at = pixels[n];
             if (at.triangle == raster::SurfaceIds::kNoSurface) return false;
             if (std::find(seen, seen + seenCount, at.record) != seen + seenCount) return false;
             seen[seenCount++] = at.record;
-            if (owns(item, at.triangle)) return false;
             const raster::SetupTriangle& r = ids.record(at.record);
             const double dx = px - r.originX, dy = py - r.originY;
             const double l1 = r.l1dx * dx + r.l1dy * dy, l2 = r.l2dx * dx + r.l2dy * dy;
+            // Nearer than the line all over the kInsideSlack disk around p, so that the slack
+            // below cannot let a steep surface (one seen edge-on) hide a line running past it.
             const double zAt = r.z0 + l1 * r.dz1 + l2 * r.dz2;
-            if (!(zAt < z - kDepthEpsilon)) return false;
+            const double nearer = z - kDepthEpsilon - zAt;
+            if (!(nearer > 0.0)) return false;
+            const double gx = double(r.dz1) * r.l1dx + double(r.dz2) * r.l2dx;
+            const double gy = double(r.dz1) * r.l1dy + double(r.dz2) * r.l2dy;
+            if (nearer * nearer <= kInsideSlack * kInsideSlack * (gx * gx + gy * gy)) return false;
             // Inside each side to within kInsideSlack pixels: a weight is the distance from the
             // opposite side over the height, and its gradient is one over the height.
             auto inside = [](double l, double gx, double gy) {
@@ -101,9 +127,8 @@ struct Judge {
             return center && r.baryIndex >= 0;
         };
         if (hides(pixel, true)) return 0;
-        for (int y = std::max(0, y0); y <= std::min(height - 1, y0 + 1); ++y)
-            for (int x = std::max(0, x0); x <= std::min(width - 1, x0 + 1); ++x)
-                if (hides(std::size_t(y) * width + x, false)) return 0;
+        for (std::size_t n : around)
+            if (hides(n, false)) return 0;
         return 1;
     }
 };
@@ -113,49 +138,51 @@ void cutOne(const Judge* judge, const raster::DrawData& draw, const LineItems& l
             std::vector<Run>& out, std::vector<std::pair<double, int>>& pieces) {
     const LineItem& item = lines.items[index];
     if (item.knownHidden && !keepHidden) return;
-    const glm::dvec4 ca(lines.clipOf(draw, item.a)), cb(lines.clipOf(draw, item.b));
-    double t0, t1;
-    if (!clipSegment(ca, cb, guardX, guardY, t0, t1)) return;
-    const WindowPoint p0 = toWindow(ca + t0 * (cb - ca), width, height);
-    const WindowPoint p1 = toWindow(ca + t1 * (cb - ca), width, height);
-    const std::uint32_t keyA = t0 == 0.0 && !(item.a & kPointEnd) ? item.a : kUniqueEnd;
-    const std::uint32_t keyB = t1 == 1.0 && !(item.b & kPointEnd) ? item.b : kUniqueEnd;
-    if (!std::isfinite(p0.x + p0.y + p1.x + p1.y)) return;  // an end at the eye itself
+    WindowPoint p0, p1;
+    std::uint32_t keyA = kUniqueEnd, keyB = kUniqueEnd;
+    if (!((item.a | item.b) & kPointEnd) && (draw.outcode[item.a] | draw.outcode[item.b]) == 0) {
+        // Both ends in the viewport: their window positions are known, nothing is cut off.
+        const raster::WindowVertex &wa = draw.window[item.a], &wb = draw.window[item.b];
+        p0 = {wa.fx, wa.fy, wa.z}, p1 = {wb.fx, wb.fy, wb.z};
+        keyA = item.a, keyB = item.b;
+    } else {
+        const glm::dvec4 ca(lines.clipOf(draw, item.a)), cb(lines.clipOf(draw, item.b));
+        double t0, t1;
+        if (!clipSegment(ca, cb, guardX, guardY, t0, t1)) return;
+        p0 = toWindow(ca + t0 * (cb - ca), width, height);
+        p1 = toWindow(ca + t1 * (cb - ca), width, height);
+        if (t0 == 0.0 && !(item.a & kPointEnd)) keyA = item.a;
+        if (t1 == 1.0 && !(item.b & kPointEnd)) keyB = item.b;
+        if (!std::isfinite(p0.x + p0.y + p1.x + p1.y)) return;  // an end at the eye itself
+    }
     const glm::vec2 a(float(p0.x), float(p0.y)), b(float(p1.x), float(p1.y));
     if (!judge || item.knownHidden) {
         out.push_back({a, b, keyA, keyB, !item.knownHidden});
         return;
     }
+    const Owners owners(lines, item);
 
-    // Walk the pixel cells from p0 to p1 (Amanatides–Woo); pieces: (end parameter, state).
+    // Pieces of equal length, at most a pixel along the major axis (√2 px), each judged at its
+    // midpoint; pieces: (end parameter, state).
     pieces.clear();
-    const double dx = p1.x - p0.x, dy = p1.y - p0.y;
-    int cx = int(std::floor(p0.x)), cy = int(std::floor(p0.y));
-    const int endX = int(std::floor(p1.x)), endY = int(std::floor(p1.y));
-    const int stepX = dx > 0 ? 1 : -1, stepY = dy > 0 ? 1 : -1;
-    const double inf = std::numeric_limits<double>::infinity();
-    const double tDeltaX = dx != 0.0 ? std::abs(1.0 / dx) : inf;
-    const double tDeltaY = dy != 0.0 ? std::abs(1.0 / dy) : inf;
-    double tMaxX = dx > 0 ? (cx + 1 - p0.x) / dx : dx < 0 ? (cx - p0.x) / dx : inf;
-    double tMaxY = dy > 0 ? (cy + 1 - p0.y) / dy : dy < 0 ? (cy - p0.y) / dy : inf;
-    double t = 0.0;
-    const int maxCells = std::abs(endX - cx) + std::abs(endY - cy) + 3;  // + rounding
-    for (int n = 0; n < maxCells; ++n) {
-        const bool last = cx == endX && cy == endY;
-        const double tNext = last ? 1.0 : std::min({tMaxX, tMaxY, 1.0});
-        const double tm = 0.5 * (t + tNext);
-        const int state = judge->visibleAt(item, p0.x + tm * dx, p0.y + tm * dy,
-                                           p0.z + tm * (p1.z - p0.z), cx, cy);
+    const double dx = p1.x - p0.x, dy = p1.y - p0.y, dz = p1.z - p0.z;
+    const int count = std::max(1, int(std::ceil(std::max(std::abs(dx), std::abs(dy)))));
+    const double step = 1.0 / count;
+    for (int i = 0; i < count; ++i) {
+        const double tm = (i + 0.5) * step;
+        const double px = p0.x + tm * dx, py = p0.y + tm * dy;
+        const int state =
+            judge->visibleAt(owners, px, py, p0.z + tm * dz, floorToInt(px), floorToInt(py));
+        const double tEnd = i + 1 == count ? 1.0 : (i + 1) * step;
         if (!pieces.empty() && pieces.back().second == state)
-            pieces.back().first = tNext;
+            pieces.back().first = tEnd;
         else
-            pieces.emplace_back(tNext, state);
-        if (last || tNext >= 1.0) break;
-        if (tMaxX < tMaxY)
-            cx += stepX, tMaxX += tDeltaX;
-        else
-            cy += stepY, tMaxY += tDeltaY;
-        t = tNext;
+            pieces.emplace_back(tEnd, state);
+    }
+    if (pieces.size() == 1) {  // most lines: one state throughout
+        const int state = pieces[0].second;
+        if (state != 0 || keepHidden) out.push_back({a, b, keyA, keyB, state != 0});
+        return;
     }
     pieces.back().first = 1.0;
     // Pieces outside the image take the state of the piece before them (or after, at the start).
@@ -189,7 +216,7 @@ void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Fra
     const std::size_t tasks = (lines.items.size() + kItemsPerTask - 1) / kItemsPerTask;
     parts.resize(tasks);
     std::optional<Judge> judge;
-    if (ids) judge.emplace(Judge{lines, draw, frame, *ids});
+    if (ids) judge.emplace(Judge{frame, *ids});
     tbb::parallel_for(std::size_t(0), tasks, [&](std::size_t task) {
         std::vector<std::pair<double, int>> pieces;
         parts[task].clear();

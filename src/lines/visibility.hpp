@@ -1,23 +1,23 @@
 // Visibility of lines against the frame's surfaces, decided per pixel the line crosses.
 //
-// Each line is clipped, projected and walked cell by cell through the pixel grid; the piece in
-// each cell is judged at its midpoint p (window depth z_line(p), exact: depth is linear along a
-// projected line) against the nearest surfaces the rasterizer found at the pixel centers around
-// p — its own cell's and the 2×2 surrounding p:
+// Each line is clipped, projected and cut into pieces of equal length, at most a pixel along
+// its major axis (so at most √2 px); each piece is judged at its midpoint p (window depth
+// z_line(p), exact: depth is linear along a projected line) against the nearest surfaces the
+// rasterizer found at the pixel centers around p — its own cell's and the 2×2 surrounding p:
 //   - visible where its own cell shows no surface, or one of those centers shows a triangle the
 //     line lies on (an owner): the eye sees the line's own face right beside it (an item buffer);
 //   - otherwise hidden iff a surface T seen at one of them is nearer at p than the line, by its
-//     depth plane, z_T(p) < z_line(p) − 2⁻²⁰, and T's projection holds p. This keeps lines whose
-//     faces are too thin to cover any center (foreshortened at an outline, slivers) when nothing
-//     is in front of them.
+//     depth plane, z_T(p) < z_line(p) − 2⁻²⁰, and T's projection holds p (to 10⁻⁵ px, T being
+//     nearer all over that disk). This keeps lines whose faces are too thin to cover any center
+//     (foreshortened at an outline, slivers) when nothing is in front of them.
 // Owners are never asked about depth: a line cannot fight its own faces, so no depth offset is
 // needed and none can break a line up or let a hidden one through. The planes and extents come
 // from the setup record that drew each center (a triangle cut by the near plane is a fan of
 // records; the one seen at p's own cell is taken to reach p).
-// Precision: visibility changes are placed to within the pixel cell the line crosses them in (a
-// piece is at most √2 px long): where a nearer surface's outline passes between p and a center
-// that sees the line's face, the piece counts as visible. A surface no center sees (a sliver
-// thinner than a pixel) hides nothing.
+// Precision: visibility changes are placed to within the piece they happen in (at most √2 px):
+// where a nearer surface's outline passes between p and a center that sees the line's face, the
+// piece counts as visible. A surface no center sees (a sliver thinner than a pixel) hides
+// nothing.
 #pragma once
 
 #include <cstdint>

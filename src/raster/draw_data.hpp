@@ -32,6 +32,9 @@ struct DrawData {
     std::vector<glm::uvec3> triangles;      // indices into the vertex arrays above
     std::vector<std::uint32_t> materialOf;  // index into materials
     std::vector<std::uint8_t> mirrored;     // 1 where the instance's transform flips orientation
+    // Empty, or 1 for triangles no eye can see and no drawn pixel shows (a line drawing's back
+    // faces of closed pieces): setup skips them.
+    std::vector<std::uint8_t> hiddenSurface;
 
     // Per instance: where its vertices and its triangles start in the arrays above (mesh vertex
     // i is vertex firstVertex + i; copies for further materials come after the mesh's own).

@@ -80,16 +80,17 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
 
     s.arena->execute([&] {
         raster::runVertexStage(scene, options, s.draw);
+        if (drawsLines) s.lines.prepare(scene, s.draw);
         // The wire frame draws no surface: every edge shows.
         const std::size_t triangles =
             options.mode == RenderMode::wireframe ? 0 : s.draw.triangles.size();
         const std::size_t chunkCount =
             std::max<std::size_t>(1, (triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
         if (visibility && chunkCount > raster::SurfaceIds::kMaxChunks)
-            throw Error("lines", "too many triangles for a line drawing (at most " +
-                                     std::to_string(raster::SurfaceIds::kMaxChunks *
-                                                    kTrianglesPerChunk) +
-                                     ")");
+            throw Error("lines",
+                        "too many triangles for a line drawing (at most " +
+                            std::to_string(raster::SurfaceIds::kMaxChunks * kTrianglesPerChunk) +
+                            ")");
         s.chunks.resize(chunkCount);
         tbb::parallel_for(std::size_t(0), chunkCount, [&](std::size_t c) {
             s.chunks[c].reset(grid.count());
@@ -100,7 +101,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
         tbb::parallel_for(0, grid.count(), [&](int tile) {
             raster::rasterTile(s.draw, s.chunks, grid, tile, frame, ids);
         });
-        if (drawsLines) s.lines.draw(scene, s.draw, ids, frame);
+        if (drawsLines) s.lines.draw(s.draw, ids, frame);
     });
     if (!drawsLines) {
         frame.visibleLines.clear();

@@ -127,7 +127,9 @@ void SetupChunk::reset(std::size_t tileCount) {
 void setupTriangles(const DrawData& draw, const TileGrid& grid, std::size_t begin, std::size_t end,
                     SetupChunk& chunk) {
     ClipPolygon polygon;
+    const bool skips = !draw.hiddenSurface.empty();
     for (std::size_t t = begin; t < end; ++t) {
+        if (skips && draw.hiddenSurface[t]) continue;
         const glm::uvec3 tri = draw.triangles[t];
         glm::vec4 flatCache[2];
         bool flatDone[2] = {false, false};

@@ -59,8 +59,8 @@ void rasterBins(const DrawData& draw, const std::vector<SetupChunk>& chunks, int
         for (std::uint32_t index : chunk.bins[tile]) {
             const std::uint32_t record = SurfaceIds::recordOf(c, index);
             if (ids)
-                rasterTriangle<Shader, true>(chunk.triangles[index], record, shader, x0, y0, x1,
-                                             y1, frame, ids);
+                rasterTriangle<Shader, true>(chunk.triangles[index], record, shader, x0, y0, x1, y1,
+                                             frame, ids);
             else
                 rasterTriangle<Shader, false>(chunk.triangles[index], record, shader, x0, y0, x1,
                                               y1, frame, ids);

@@ -96,6 +96,7 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
     draw.triangles.clear();
     draw.materialOf.clear();
     draw.mirrored.clear();
+    draw.hiddenSurface.clear();
     draw.firstVertex.clear();
     draw.firstTriangle.clear();
 
@@ -106,7 +107,8 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
         if (!instance.mesh) throw Error("scene", "an instance has no mesh");
         const Mesh& mesh = *instance.mesh;
         validateMesh(mesh);
-        const bool smooth = options.mode == RenderMode::gouraud || options.mode == RenderMode::phong;
+        const bool smooth =
+            options.mode == RenderMode::gouraud || options.mode == RenderMode::phong;
         if (mesh.normals.size() != mesh.positions.size() && smooth && !mesh.triangles.empty())
             throw Error("mesh",
                         "has no normals for smooth shading (facet::prepareNormals computes them)");

@@ -1,0 +1,35 @@
+#include "lines/closed_backs.hpp"
+
+#include <tbb/parallel_for.h>
+
+namespace facet::lines {
+
+std::vector<std::uint8_t> closedPiecesSeenWhole(const Mesh& mesh, const MeshEdges& edges,
+                                                const raster::DrawData& draw,
+                                                std::uint32_t firstVertex) {
+    std::vector<std::uint8_t> whole(edges.closedPiece);
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+        std::uint8_t& w = whole[edges.piece[f]];
+        if (!w) continue;
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec4& c = draw.clip[firstVertex + mesh.triangles[f][k]];
+            if (!(c.z > -c.w && c.w > 0.0f)) w = 0;
+        }
+    }
+    return whole;
+}
+
+void markHiddenBackFaces(const Mesh& mesh, const MeshEdges& edges,
+                         const std::vector<std::uint8_t>& seenWhole, const TriangleViews& views,
+                         const raster::DrawData& draw, std::uint32_t firstTriangle,
+                         std::vector<std::uint8_t>& hidden) {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 16384), [&](const auto& range) {
+            for (std::size_t f = range.begin(); f != range.end(); ++f) {
+                const std::uint32_t t = firstTriangle + std::uint32_t(f);
+                hidden[t] = seenWhole[edges.piece[f]] && !towardViewer(views, draw, t);
+            }
+        });
+}
+
+}  // namespace facet::lines
