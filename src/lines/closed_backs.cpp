@@ -1,5 +1,7 @@
 #include "lines/closed_backs.hpp"
 
+#include <atomic>
+
 #include <tbb/parallel_for.h>
 
 namespace facet::lines {
@@ -8,14 +10,17 @@ std::vector<std::uint8_t> closedPiecesSeenWhole(const Mesh& mesh, const MeshEdge
                                                 const raster::DrawData& draw,
                                                 std::uint32_t firstVertex) {
     std::vector<std::uint8_t> whole(edges.closedPiece);
-    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-        std::uint8_t& w = whole[edges.piece[f]];
-        if (!w) continue;
-        for (int k = 0; k < 3; ++k) {
-            const glm::vec4& c = draw.clip[firstVertex + mesh.triangles[f][k]];
-            if (!(c.z > -c.w && c.w > 0.0f)) w = 0;
-        }
-    }
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 16384), [&](const auto& range) {
+            for (std::size_t f = range.begin(); f != range.end(); ++f) {
+                std::atomic_ref<std::uint8_t> w(whole[edges.piece[f]]);
+                if (!w.load(std::memory_order_relaxed)) continue;
+                for (int k = 0; k < 3; ++k) {
+                    const glm::vec4& c = draw.clip[firstVertex + mesh.triangles[f][k]];
+                    if (!(c.z > -c.w && c.w > 0.0f)) w.store(0, std::memory_order_relaxed);
+                }
+            }
+        });
     return whole;
 }
 

@@ -1,23 +1,40 @@
 #include "lines/edge_cache.hpp"
 
+#include <algorithm>
 #include <cstring>
+
+#include <tbb/parallel_for.h>
 
 namespace facet::lines {
 namespace {
 
+constexpr std::uint64_t kPrime = 0x100000001B3ull;
+
 // FNV-1a over 64-bit words: a fingerprint, not a defence against crafted collisions.
-template <class T>
-std::uint64_t hashWords(const std::vector<T>& values, std::uint64_t h) {
-    const std::size_t bytes = values.size() * sizeof(T);
-    const auto* data = reinterpret_cast<const unsigned char*>(values.data());
+std::uint64_t hashBytes(const unsigned char* data, std::size_t bytes) {
+    std::uint64_t h = 0xCBF29CE484222325ull;
     std::size_t i = 0;
     for (; i + 8 <= bytes; i += 8) {
         std::uint64_t word;
         std::memcpy(&word, data + i, 8);
-        h = (h ^ word) * 0x100000001B3ull;
+        h = (h ^ word) * kPrime;
     }
-    for (; i < bytes; ++i) h = (h ^ data[i]) * 0x100000001B3ull;
-    return (h ^ bytes) * 0x100000001B3ull;
+    for (; i < bytes; ++i) h = (h ^ data[i]) * kPrime;
+    return (h ^ bytes) * kPrime;
+}
+
+// The array's blocks hashed in parallel (a mesh is fingerprinted every frame), then combined.
+template <class T>
+std::uint64_t hashWords(const std::vector<T>& values, std::uint64_t h) {
+    constexpr std::size_t kBlock = std::size_t(1) << 20;
+    const std::size_t bytes = values.size() * sizeof(T);
+    const auto* data = reinterpret_cast<const unsigned char*>(values.data());
+    std::vector<std::uint64_t> blocks((bytes + kBlock - 1) / kBlock);
+    tbb::parallel_for(std::size_t(0), blocks.size(), [&](std::size_t b) {
+        blocks[b] = hashBytes(data + b * kBlock, std::min(kBlock, bytes - b * kBlock));
+    });
+    for (std::uint64_t block : blocks) h = (h ^ block) * kPrime;
+    return (h ^ bytes) * kPrime;
 }
 
 std::uint64_t fingerprintOf(const Mesh& mesh) {

@@ -54,14 +54,32 @@ InstanceVertices assemble(const Instance& instance, std::size_t firstVertex, boo
 
     InstanceVertices v;
     v.first = firstVertex;
+    const std::size_t firstTriangle = draw.triangles.size();
+    draw.triangles.resize(firstTriangle + mesh.triangles.size());
+    draw.materialOf.resize(firstTriangle + mesh.triangles.size());
+    draw.mirrored.resize(firstTriangle + mesh.triangles.size(), mirrored ? 1 : 0);
+    if (!gouraud || oneMaterial) {
+        // No vertex is lit with two materials: nothing to copy, every triangle on its own.
+        if (gouraud) v.material.assign(mesh.positions.size(), firstMaterial);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 16384),
+                          [&](const auto& range) {
+                              for (std::size_t t = range.begin(); t != range.end(); ++t) {
+                                  draw.triangles[firstTriangle + t] =
+                                      mesh.triangles[t] + glm::uvec3(std::uint32_t(firstVertex));
+                                  draw.materialOf[firstTriangle + t] =
+                                      oneMaterial ? firstMaterial
+                                                  : firstMaterial + mesh.triangleMaterials[t];
+                              }
+                          });
+        return v;
+    }
     constexpr std::uint32_t kUnset = UINT32_MAX;
-    if (gouraud) v.material.assign(mesh.positions.size(), kUnset);
+    v.material.assign(mesh.positions.size(), kUnset);
     std::unordered_map<std::uint64_t, std::uint32_t> copyOf;  // (vertex, material) → copy
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        const std::uint32_t material =
-            oneMaterial ? firstMaterial : firstMaterial + mesh.triangleMaterials[t];
+        const std::uint32_t material = firstMaterial + mesh.triangleMaterials[t];
         glm::uvec3 tri = mesh.triangles[t];
-        for (int k = 0; gouraud && k < 3; ++k) {
+        for (int k = 0; k < 3; ++k) {
             std::uint32_t& owner = v.material[tri[k]];
             if (owner == kUnset) owner = material;
             if (owner == material) continue;
@@ -71,9 +89,8 @@ InstanceVertices assemble(const Instance& instance, std::size_t firstVertex, boo
             if (added) v.copies.emplace_back(tri[k], material);
             tri[k] = it->second;
         }
-        draw.triangles.push_back(tri + glm::uvec3(std::uint32_t(firstVertex)));
-        draw.materialOf.push_back(material);
-        draw.mirrored.push_back(mirrored ? 1 : 0);
+        draw.triangles[firstTriangle + t] = tri + glm::uvec3(std::uint32_t(firstVertex));
+        draw.materialOf[firstTriangle + t] = material;
     }
     for (std::uint32_t& m : v.material)
         if (m == kUnset) m = firstMaterial;  // a vertex no triangle uses
@@ -87,6 +104,9 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
     const glm::mat4 view = scene.camera.viewMatrix();
     const glm::mat4 projection = scene.camera.projectionMatrix(aspect);
     const bool gouraud = options.mode == RenderMode::gouraud;
+    // Line drawings light nothing; only intersection lines look at eye-space positions.
+    const bool lit = !isLineMode(options.mode);
+    const bool eyePositions = lit || options.lines.intersections;
 
     draw.options = options;
     draw.projection = projection;
@@ -119,8 +139,8 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
         vertexCount += instances.back().count(mesh);
     }
     draw.clip.resize(vertexCount);
-    draw.eyePosition.resize(vertexCount);
-    draw.eyeNormal.resize(vertexCount);
+    draw.eyePosition.resize(eyePositions ? vertexCount : 0);
+    draw.eyeNormal.resize(lit ? vertexCount : 0);
     draw.outcode.resize(vertexCount);
     draw.window.resize(vertexCount);
     // The guard band in NDC units: window x within [−kGuardBand, width + kGuardBand].
@@ -152,8 +172,11 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
                         !toWindow(draw.clip[out], options.width, options.height, draw.window[out]))
                         code |= kNoProjection;
                     draw.outcode[out] = code;
-                    const glm::vec4 eye = modelView * p;
-                    draw.eyePosition[out] = glm::vec3(eye) / eye.w;
+                    if (eyePositions) {
+                        const glm::vec4 eye = modelView * p;
+                        draw.eyePosition[out] = glm::vec3(eye) / eye.w;
+                    }
+                    if (!lit) continue;
                     draw.eyeNormal[out] =
                         haveNormals ? normalizedOrZero(normalMatrix * mesh.normals[source])
                                     : glm::vec3(0);
