@@ -35,6 +35,31 @@ void CoverBand(const Segment* segments, const std::uint32_t* members, std::size_
         const float invAbY = level ? 0.0f : 1.0f / ab.y;
         const int y0 = std::max(rowBegin, int(std::ceil(std::min(s.a.y, s.b.y) - limit - 0.5f)));
         const int y1 = std::min(rowEnd - 1, int(std::floor(std::max(s.a.y, s.b.y) + limit - 0.5f)));
+        // Distances from a row of pixel centers (x, x + 1, …) to the segment, to coverage.
+        auto cover = [&](float* row, int x, decltype(hn::Zero(d)) apY) {
+            const auto apX = hn::Sub(hn::Add(hn::Set(d, float(x)), laneCenters), aX);
+            // The nearest point of the segment, then the distance to it.
+            const auto along = hn::Mul(hn::Add(hn::Mul(apX, abX), hn::Mul(apY, abY)), invLen2);
+            const auto t = hn::Min(hn::Max(along, zero), one);
+            const auto dX = hn::Sub(apX, hn::Mul(t, abX));
+            const auto dY = hn::Sub(apY, hn::Mul(t, abY));
+            const auto distance = hn::Sqrt(hn::Add(hn::Mul(dX, dX), hn::Mul(dY, dY)));
+            const auto covered =
+                hn::Max(zero, hn::Sub(hn::Min(half, hn::Add(distance, vRadius)),
+                                      hn::Max(minusHalf, hn::Sub(distance, vRadius))));
+            hn::StoreU(hn::Max(hn::LoadU(d, row + x), covered), d, row + x);
+        };
+        const int boxX0 = std::max(0, int(std::ceil(std::min(s.a.x, s.b.x) - limit - 0.5f)));
+        const int boxX1 =
+            std::min(width - 1, int(std::floor(std::max(s.a.x, s.b.x) + limit - 0.5f)));
+        if (boxX1 - boxX0 < lanes) {
+            // The segment's whole box is one vector wide (most lines of a dense mesh): a vector
+            // per row, no span to work out.
+            for (int y = y0; y <= y1; ++y)
+                cover(coverage + std::size_t(y - rowBegin) * stride, boxX0,
+                      hn::Set(d, float(y) + 0.5f - s.a.y));
+            continue;
+        }
         for (int y = y0; y <= y1; ++y) {
             const float cy = float(y) + 0.5f;
             // Only the part of the segment within `limit` of the row's centers can reach them:
@@ -50,19 +75,7 @@ void CoverBand(const Segment* segments, const std::uint32_t* members, std::size_
             const int x1 = std::min(width - 1, int(std::floor(std::max(xa, xb) + limit - 0.5f)));
             const auto apY = hn::Set(d, cy - s.a.y);
             float* row = coverage + std::size_t(y - rowBegin) * stride;
-            for (int x = x0; x <= x1; x += lanes) {
-                const auto apX = hn::Sub(hn::Add(hn::Set(d, float(x)), laneCenters), aX);
-                // The nearest point of the segment, then the distance to it.
-                const auto along = hn::Mul(hn::Add(hn::Mul(apX, abX), hn::Mul(apY, abY)), invLen2);
-                const auto t = hn::Min(hn::Max(along, zero), one);
-                const auto dX = hn::Sub(apX, hn::Mul(t, abX));
-                const auto dY = hn::Sub(apY, hn::Mul(t, abY));
-                const auto distance = hn::Sqrt(hn::Add(hn::Mul(dX, dX), hn::Mul(dY, dY)));
-                const auto covered =
-                    hn::Max(zero, hn::Sub(hn::Min(half, hn::Add(distance, vRadius)),
-                                          hn::Max(minusHalf, hn::Sub(distance, vRadius))));
-                hn::StoreU(hn::Max(hn::LoadU(d, row + x), covered), d, row + x);
-            }
+            for (int x = x0; x <= x1; x += lanes) cover(row, x, apY);
         }
     }
 }

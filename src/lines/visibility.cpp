@@ -44,6 +44,13 @@ int floorToInt(double v) {
     return i - (v < double(i));
 }
 
+// Field by field: a Run built whole and copied in stalls on the partial stores.
+void addRun(std::vector<Run>& out, glm::vec2 a, glm::vec2 b, std::uint32_t keyA, std::uint32_t keyB,
+            bool visible) {
+    Run& run = out.emplace_back();
+    run.a = a, run.b = b, run.keyA = keyA, run.keyB = keyB, run.visible = visible;
+}
+
 struct WindowPoint {
     double x, y, z;  // pixels, y down; window depth
 };
@@ -58,9 +65,10 @@ struct Owners {
     const std::uint32_t* list;
     std::uint32_t count, first, second;
 
+    // Every line lies on at least one triangle (never kNoSurface).
     Owners(const LineItems& lines, const LineItem& item)
         : list(&lines.owners[item.ownerBegin]), count(item.ownerCount) {
-        first = count > 0 ? list[0] : raster::SurfaceIds::kNoSurface;
+        first = list[0];
         second = count > 1 ? list[1] : first;
     }
     // False for kNoSurface.
@@ -81,17 +89,24 @@ struct Judge {
     int visibleAt(const Owners& owners, double px, double py, double z, int cx, int cy) const {
         const int width = frame.width, height = frame.height;
         if (cx < 0 || cy < 0 || cx >= width || cy >= height) return -1;
-        const raster::SurfaceIds::Pixel* pixels = ids.pixels.data();
+        const std::uint32_t* triangles = ids.triangle.data();
         const std::size_t pixel = std::size_t(cy) * width + cx;
-        const std::uint32_t t = pixels[pixel].triangle;
-        if (t == raster::SurfaceIds::kNoSurface || owners.has(t)) return 1;
-        // The 2×2 centers around p (its own cell's among them).
+        if (triangles[pixel] == raster::SurfaceIds::kNoSurface) return 1;
+        // The 2×2 centers around p (its own cell's among them), asked together, without a
+        // branch per center: most pieces end here.
         const int x0 = std::max(0, floorToInt(px - 0.5)), y0 = std::max(0, floorToInt(py - 0.5));
         const int x1 = std::min(width - 1, x0 + 1), y1 = std::min(height - 1, y0 + 1);
         const std::size_t around[4] = {std::size_t(y0) * width + x0, std::size_t(y0) * width + x1,
                                        std::size_t(y1) * width + x0, std::size_t(y1) * width + x1};
-        for (std::size_t n : around)
-            if (owners.has(pixels[n].triangle)) return 1;
+        bool ownerNear = false;
+        for (std::size_t n : around) {
+            const std::uint32_t t = triangles[n];
+            ownerNear |= (t == owners.first) | (t == owners.second);
+        }
+        if (ownerNear) return 1;
+        if (owners.count > 2)
+            for (std::size_t n : around)
+                if (owners.has(triangles[n])) return 1;
 
         // No face of the line's own near p: hidden iff a surface seen there is nearer at p and
         // holds it. The setup record that drew the surface there gives both, from its depth and
@@ -99,11 +114,11 @@ struct Judge {
         std::uint32_t seen[5];
         int seenCount = 0;
         auto hides = [&](std::size_t n, bool center) {
-            const raster::SurfaceIds::Pixel at = pixels[n];
-            if (at.triangle == raster::SurfaceIds::kNoSurface) return false;
-            if (std::find(seen, seen + seenCount, at.record) != seen + seenCount) return false;
-            seen[seenCount++] = at.record;
-            const raster::SetupTriangle& r = ids.record(at.record);
+            if (triangles[n] == raster::SurfaceIds::kNoSurface) return false;
+            const std::uint32_t record = ids.record[n];
+            if (std::find(seen, seen + seenCount, record) != seen + seenCount) return false;
+            seen[seenCount++] = record;
+            const raster::SetupTriangle& r = ids.recordAt(record);
             const double dx = px - r.originX, dy = py - r.originY;
             const double l1 = r.l1dx * dx + r.l1dy * dy, l2 = r.l2dx * dx + r.l2dy * dy;
             // Nearer than the line all over the kInsideSlack disk around p, so that the slack
@@ -157,32 +172,39 @@ void cutOne(const Judge* judge, const raster::DrawData& draw, const LineItems& l
     }
     const glm::vec2 a(float(p0.x), float(p0.y)), b(float(p1.x), float(p1.y));
     if (!judge || item.knownHidden) {
-        out.push_back({a, b, keyA, keyB, !item.knownHidden});
+        addRun(out, a, b, keyA, keyB, !item.knownHidden);
         return;
     }
     const Owners owners(lines, item);
 
     // Pieces of equal length, at most a pixel along the major axis (√2 px), each judged at its
-    // midpoint; pieces: (end parameter, state).
-    pieces.clear();
+    // midpoint.
     const double dx = p1.x - p0.x, dy = p1.y - p0.y, dz = p1.z - p0.z;
     const int count = std::max(1, int(std::ceil(std::max(std::abs(dx), std::abs(dy)))));
     const double step = 1.0 / count;
-    for (int i = 0; i < count; ++i) {
+    auto stateOf = [&](int i) {
         const double tm = (i + 0.5) * step;
         const double px = p0.x + tm * dx, py = p0.y + tm * dy;
-        const int state =
-            judge->visibleAt(owners, px, py, p0.z + tm * dz, floorToInt(px), floorToInt(py));
+        return judge->visibleAt(owners, px, py, p0.z + tm * dz, floorToInt(px), floorToInt(py));
+    };
+    // Most lines keep one state throughout: one run, nothing to merge.
+    const int first = stateOf(0);
+    int i = 1;
+    while (i < count && stateOf(i) == first) ++i;
+    if (i == count) {
+        if (first != 0 || keepHidden) addRun(out, a, b, keyA, keyB, first != 0);
+        return;
+    }
+    // pieces: (end parameter, state) of each stretch of one state.
+    pieces.clear();
+    pieces.emplace_back(i * step, first);
+    for (; i < count; ++i) {
+        const int state = stateOf(i);
         const double tEnd = i + 1 == count ? 1.0 : (i + 1) * step;
-        if (!pieces.empty() && pieces.back().second == state)
+        if (pieces.back().second == state)
             pieces.back().first = tEnd;
         else
             pieces.emplace_back(tEnd, state);
-    }
-    if (pieces.size() == 1) {  // most lines: one state throughout
-        const int state = pieces[0].second;
-        if (state != 0 || keepHidden) out.push_back({a, b, keyA, keyB, state != 0});
-        return;
     }
     pieces.back().first = 1.0;
     // Pieces outside the image take the state of the piece before them (or after, at the start).
@@ -201,8 +223,8 @@ void cutOne(const Judge* judge, const raster::DrawData& draw, const LineItems& l
         const glm::vec2 to = atEnd ? b : glm::vec2(float(p0.x + end * dx), float(p0.y + end * dy));
         const bool visible = pieces[i].second == 1;
         if (visible || keepHidden)
-            out.push_back(
-                {from, to, start == 0.0 ? keyA : kUniqueEnd, atEnd ? keyB : kUniqueEnd, visible});
+            addRun(out, from, to, start == 0.0 ? keyA : kUniqueEnd, atEnd ? keyB : kUniqueEnd,
+                   visible);
         start = end, from = to;
     }
 }

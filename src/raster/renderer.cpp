@@ -73,7 +73,8 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     if (drawsLines) lines::validateLineOptions(options.lines);
     const bool visibility = lines::decidesVisibility(options);
     if (visibility) {
-        s.ids.pixels.resize(frame.depth.size());
+        s.ids.triangle.resize(frame.depth.size());
+        s.ids.record.resize(frame.depth.size());
         s.ids.chunks = &s.chunks;
     }
     raster::SurfaceIds* ids = visibility ? &s.ids : nullptr;

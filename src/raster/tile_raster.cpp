@@ -37,7 +37,10 @@ void rasterTriangle(const SetupTriangle& t, std::uint32_t record, const Shader& 
             const float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;  // window z is linear on screen
             if (!(z < depth[i])) continue;                   // GL_LESS
             depth[i] = z;
-            if constexpr (kIds) ids->pixels[row + i] = {t.source, record};
+            if constexpr (kIds) {
+                ids->triangle[row + i] = t.source;
+                ids->record[row + i] = record;
+            }
             if constexpr (!std::is_same_v<Shader, NoColor>) {
                 const glm::vec4 color = shader.shade(t, 1.0f - l1 - l2, l1, l2);
                 std::uint8_t* out = rgba + i * 4;
@@ -84,8 +87,8 @@ void rasterTile(const DrawData& draw, const std::vector<SetupChunk>& chunks, con
         for (int x = 0; x <= x1 - x0; ++x) std::copy(clear, clear + 4, row + 4 * x);
         std::fill_n(&frame.depth[std::size_t(y) * frame.width + x0], x1 - x0 + 1, 1.0f);
         if (ids)
-            std::fill_n(&ids->pixels[std::size_t(y) * frame.width + x0], x1 - x0 + 1,
-                        SurfaceIds::Pixel{SurfaceIds::kNoSurface, 0});
+            std::fill_n(&ids->triangle[std::size_t(y) * frame.width + x0], x1 - x0 + 1,
+                        SurfaceIds::kNoSurface);
     }
 
     switch (draw.options.mode) {

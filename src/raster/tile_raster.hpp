@@ -25,17 +25,14 @@ struct SurfaceIds {
     static_assert(kTrianglesPerChunk * 7 < (std::size_t(1) << kRecordIndexBits));
     static constexpr std::size_t kMaxChunks = std::size_t(1) << (32 - kRecordIndexBits);
 
-    struct Pixel {
-        std::uint32_t triangle;
-        std::uint32_t record;
-    };
-    std::vector<Pixel> pixels;
+    // Apart, so that the common question (is it one of the line's faces?) reads half the bytes.
+    std::vector<std::uint32_t> triangle, record;
     const std::vector<SetupChunk>* chunks = nullptr;  // the frame's setup output
 
     static std::uint32_t recordOf(std::size_t chunk, std::uint32_t index) {
         return std::uint32_t(chunk << kRecordIndexBits) | index;
     }
-    const SetupTriangle& record(std::uint32_t r) const {
+    const SetupTriangle& recordAt(std::uint32_t r) const {
         return (*chunks)[r >> kRecordIndexBits].triangles[r & ((1u << kRecordIndexBits) - 1)];
     }
 };
