@@ -10,29 +10,18 @@
 #include <facet/mesh.hpp>
 
 #include "lines/triangle_views.hpp"
-#include "raster/draw_data.hpp"
 
 namespace facet::lines {
 
 // For each piece of the instance's mesh: 1 when it is closed and every vertex lies in front of
 // the near plane, so that the eye is outside it and nothing has cut it open.
-std::vector<std::uint8_t> closedPiecesSeenWhole(const Mesh& mesh, const MeshEdges& edges,
-                                                const raster::DrawData& draw,
-                                                std::uint32_t firstVertex);
+std::vector<std::uint8_t> closedPiecesSeenWhole(const MeshEdges& edges, const TriangleViews& views,
+                                                std::uint32_t firstTriangle);
 
-// Whether the triangle faces the viewer: counter-clockwise on screen, or clockwise under a
-// mirroring transform (the object's outside toward the eye).
-inline bool towardViewer(const TriangleViews& views, const raster::DrawData& draw,
-                         std::uint32_t triangle) {
-    const std::int8_t f = views.facing[triangle];
-    return !draw.mirrored.empty() && draw.mirrored[triangle] ? f < 0 : f > 0;
-}
-
-// Sets hidden[firstTriangle + f] for each face f of the instance that is not toward the viewer
-// and lies on a piece seen whole (`hidden` holds every DrawData triangle).
-void markHiddenBackFaces(const Mesh& mesh, const MeshEdges& edges,
-                         const std::vector<std::uint8_t>& seenWhole, const TriangleViews& views,
-                         const raster::DrawData& draw, std::uint32_t firstTriangle,
-                         std::vector<std::uint8_t>& hidden);
+// Sets kUnseenBack for each face of the instance that is not toward the viewer and lies on a
+// piece seen whole; with `hidden` (the frame's DrawData::hiddenSurface), marks it there too.
+void markUnseenBackFaces(const Mesh& mesh, const MeshEdges& edges,
+                         const std::vector<std::uint8_t>& seenWhole, std::uint32_t firstTriangle,
+                         TriangleViews& views, std::vector<std::uint8_t>* hidden);
 
 }  // namespace facet::lines

@@ -50,15 +50,14 @@ void LineStage::prepare(const Scene& scene, raster::DrawData& draw) {
         const Mesh& mesh = *scene.instances[n].mesh;
         InstanceEdges& instance = instances_[n];
         instance.cached = nullptr;
-        instance.seenWhole.clear();
         if (mesh.triangles.empty()) continue;
         instance.cached = &cache_.get(mesh, options.lines.creaseAngleDeg);
         if (!visibility) continue;
         const MeshEdges& edges = instance.cached->edges;
-        instance.seenWhole = closedPiecesSeenWhole(mesh, edges, draw, draw.firstVertex[n]);
-        if (surfacesUnseen)
-            markHiddenBackFaces(mesh, edges, instance.seenWhole, views_, draw,
-                                draw.firstTriangle[n], draw.hiddenSurface);
+        const std::vector<std::uint8_t> seenWhole =
+            closedPiecesSeenWhole(edges, views_, draw.firstTriangle[n]);
+        markUnseenBackFaces(mesh, edges, seenWhole, draw.firstTriangle[n], views_,
+                            surfacesUnseen ? &draw.hiddenSurface : nullptr);
     }
     cache_.dropUnused();
 }

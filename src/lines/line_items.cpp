@@ -4,8 +4,6 @@
 
 #include <tbb/parallel_for.h>
 
-#include "lines/closed_backs.hpp"
-
 namespace facet::lines {
 
 void collectEdges(const raster::DrawData& draw, const std::vector<InstanceEdges>& instances,
@@ -17,7 +15,6 @@ void collectEdges(const raster::DrawData& draw, const std::vector<InstanceEdges>
     for (std::size_t n = 0; n < instances.size(); ++n) {
         if (!instances[n].cached) continue;
         const CachedEdges& cached = *instances[n].cached;
-        const std::vector<std::uint8_t>& whole = instances[n].seenWhole;
         const MeshEdges& edges = cached.edges;
         const std::uint32_t firstVertex = draw.firstVertex[n];
         const std::uint32_t firstTriangle = draw.firstTriangle[n];
@@ -27,16 +24,17 @@ void collectEdges(const raster::DrawData& draw, const std::vector<InstanceEdges>
         auto choose = [&](std::size_t i) -> std::uint8_t {
             const MeshEdges::Edge& e = edges.edges[i];
             const std::uint32_t* faces = &edges.faces[e.firstFace];
-            bool toward = false, away = false, hiddenBacks = closedBacks != ClosedBacks::seen;
-            bool drawnFace = !cull;
+            // Or together what the faces are, and together what they all are.
+            std::uint8_t any = 0, all = 0xFF;
             for (std::uint32_t k = 0; k < e.faceCount; ++k) {
-                const std::uint32_t t = firstTriangle + faces[k];
-                drawnFace |= views.facing[t] > 0;  // GL culls by the winding on screen
-                const bool towardEye = towardViewer(views, draw, t);
-                toward |= towardEye, away |= !towardEye;
-                if (hiddenBacks && (towardEye || !whole[edges.piece[faces[k]]]))
-                    hiddenBacks = false;
+                const std::uint8_t f = views.flags[firstTriangle + faces[k]];
+                any |= f, all &= f;
             }
+            const bool toward = any & TriangleViews::kTowardViewer;
+            const bool away = !(all & TriangleViews::kTowardViewer);
+            const bool drawnFace = !cull || (any & TriangleViews::kWoundFront);
+            const bool hiddenBacks =
+                closedBacks != ClosedBacks::seen && (all & TriangleViews::kUnseenBack);
             // Where the faces toward the viewer end: next to a back face, or one seen edge-on
             // (a sphere seen along an axis has a ring of them on its outline).
             const bool silhouette = toward && away;

@@ -40,19 +40,17 @@ struct LineItems {
 
 enum class EdgeSelection { all, feature };
 
-// Edges whose faces are all back faces of closed pieces wholly in front of the near plane: no
-// eye outside can see them.
+// Edges whose faces are all back faces of closed pieces wholly in front of the near plane (the
+// views' kUnseenBack, set unless closed backs are `seen`): no eye outside can see them.
 enum class ClosedBacks {
     seen,     // drawn like any other (the wire frame)
     hidden,   // drawn as known hidden (a hidden style draws them)
     dropped,  // not drawn
 };
 
-// What collectEdges knows of each instance: its mesh's edges (null for an empty mesh) and, unless
-// closed backs are `seen`, which closed pieces the eye sees whole (closed_backs.hpp).
+// What collectEdges knows of each instance: its mesh's edges (null for an empty mesh).
 struct InstanceEdges {
     const CachedEdges* cached = nullptr;
-    std::vector<std::uint8_t> seenWhole;
 };
 
 // Appends the chosen edges of every instance, in each mesh's edge order. `choice` is a work area.

@@ -7,7 +7,7 @@ namespace facet::lines {
 
 void computeTriangleViews(const raster::DrawData& draw, TriangleViews& out) {
     const std::size_t count = draw.triangles.size();
-    out.facing.resize(count);
+    out.flags.resize(count);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 16384), [&](const auto& range) {
         for (std::size_t t = range.begin(); t != range.end(); ++t) {
             const glm::uvec3 v = draw.triangles[t];
@@ -15,7 +15,14 @@ void computeTriangleViews(const raster::DrawData& draw, TriangleViews& out) {
             // The determinant of the rows (x, y, w): w₀w₁w₂ times twice the signed NDC area.
             const double det = a.x * (b.y * c.w - b.w * c.y) - a.y * (b.x * c.w - b.w * c.x) +
                                a.w * (b.x * c.y - b.y * c.x);
-            out.facing[t] = det > 0.0 ? 1 : det < 0.0 ? -1 : 0;
+            const bool mirrored = draw.mirrored[t] != 0;
+            std::uint8_t flags = 0;
+            if (det > 0.0) flags |= TriangleViews::kWoundFront;
+            if (mirrored ? det < 0.0 : det > 0.0) flags |= TriangleViews::kTowardViewer;
+            auto beforeNear = [](const glm::dvec4& p) { return p.z > -p.w && p.w > 0.0; };
+            if (beforeNear(a) && beforeNear(b) && beforeNear(c))
+                flags |= TriangleViews::kBeforeNear;
+            out.flags[t] = flags;
         }
     });
 }
