@@ -63,9 +63,12 @@ void drawSegments(const std::vector<Segment>& segments, float lineWidth, const g
     const std::size_t bands = std::size_t(height + kBandRows - 1) / kBandRows;
     auto bandRange = [&](const Segment& s, std::size_t& first, std::size_t& last) {
         const float top = std::min(s.a.y, s.b.y) - limit, bottom = std::max(s.a.y, s.b.y) + limit;
-        first = std::size_t(std::clamp(int(std::floor(top)) / kBandRows, 0, int(bands) - 1));
-        last = std::size_t(std::clamp(int(std::floor(bottom)) / kBandRows, 0, int(bands) - 1));
-        if (bottom < 0.0f || top >= float(height)) first = 1, last = 0;  // off the image
+        if (!(bottom >= 0.0f && top < float(height))) {  // off the image
+            first = 1, last = 0;
+            return;
+        }
+        first = top > 0.0f ? std::size_t(top) / kBandRows : 0;
+        last = std::min(bands - 1, std::size_t(bottom) / kBandRows);
     };
     const std::size_t slices = (segments.size() + kSegmentsPerSlice - 1) / kSegmentsPerSlice;
     // Per slice, per band: how many, then where they go (a slice's row is its task's alone).
@@ -94,12 +97,12 @@ void drawSegments(const std::vector<Segment>& segments, float lineWidth, const g
         }
     }
     bandStart[bands] = total;
-    std::vector<std::uint32_t>& members = scratch.bandMembers;
-    members.resize(total);
+    // The segments themselves, band after band: each band then reads its own in order.
+    std::vector<Segment>& binned = scratch.binned;
+    binned.resize(total);
     tbb::parallel_for(std::size_t(0), slices, [&](std::size_t slice) {
-        forEachInSlice(slice, [&](std::size_t i, std::size_t cell) {
-            members[at[cell]++] = std::uint32_t(i);
-        });
+        forEachInSlice(slice,
+                       [&](std::size_t i, std::size_t cell) { binned[at[cell]++] = segments[i]; });
     });
 
     // Each band's coverage in a few rows of its thread's own, then blended over the frame.
@@ -111,14 +114,19 @@ void drawSegments(const std::vector<Segment>& segments, float lineWidth, const g
         const int rowBegin = int(band) * kBandRows, rowEnd = std::min(height, rowBegin + kBandRows);
         const std::uint32_t begin = bandStart[band], end = bandStart[band + 1];
         if (begin == end) return;
+        // Zero when made, and put back to zero where written: most of a band's rows are empty.
         std::vector<float>& coverage = scratch.bandRows.local();
-        coverage.assign(stride * std::size_t(rowEnd - rowBegin), 0.0f);
-        coverBand(segments.data(), members.data() + begin, end - begin, radius, width, stride,
-                  rowBegin, rowEnd, coverage.data());
+        if (coverage.size() != stride * kBandRows) coverage.assign(stride * kBandRows, 0.0f);
+        RowSpan touched[kBandRows];
+        std::fill(touched, touched + kBandRows, RowSpan{width, -1});
+        coverBand(binned.data() + begin, end - begin, radius, width, stride, rowBegin, rowEnd,
+                  coverage.data(), touched);
         for (int y = rowBegin; y < rowEnd; ++y) {
-            const float* row = &coverage[std::size_t(y - rowBegin) * stride];
+            const RowSpan span = touched[y - rowBegin];
+            if (span.first > span.last) continue;
+            float* row = &coverage[std::size_t(y - rowBegin) * stride];
             std::uint8_t* out = &frame.rgba[std::size_t(y) * width * 4];
-            for (int x = 0; x < width; ++x) {
+            for (int x = span.first; x <= std::min(span.last, width - 1); ++x) {
                 const float a = std::min(1.0f, row[x]) * opacity;
                 if (a <= 0.0f) continue;
                 for (int k = 0; k < 4; ++k) {
@@ -127,6 +135,7 @@ void drawSegments(const std::vector<Segment>& segments, float lineWidth, const g
                         std::lrint(255.0f * (c * a) + float(out[4 * x + k]) * (1.0f - a)));
                 }
             }
+            std::fill(row + span.first, row + span.last + 1, 0.0f);
         }
     });
 }

@@ -32,7 +32,8 @@ Stroke faintStroke(const LineOptions& options);
 
 // Work areas kept between frames.
 struct LineScratch {
-    std::vector<std::uint32_t> sliceBandAt, bandStart, bandMembers;
+    std::vector<std::uint32_t> sliceBandAt, bandStart;
+    std::vector<Segment> binned;
     tbb::enumerable_thread_specific<std::vector<float>> bandRows;
 };
 

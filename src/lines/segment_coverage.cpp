@@ -13,9 +13,8 @@ HWY_BEFORE_NAMESPACE();
 namespace facet::lines::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-void CoverBand(const Segment* segments, const std::uint32_t* members, std::size_t count,
-               float radius, int width, std::size_t stride, int rowBegin, int rowEnd,
-               float* coverage) {
+void CoverBand(const Segment* segments, std::size_t count, float radius, int width,
+               std::size_t stride, int rowBegin, int rowEnd, float* coverage, RowSpan* touched) {
     const hn::ScalableTag<float> d;
     const int lanes = int(hn::Lanes(d));
     const float limit = radius + 0.5f;  // farthest a covered pixel's center can be
@@ -24,7 +23,7 @@ void CoverBand(const Segment* segments, const std::uint32_t* members, std::size_
     const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f);
     const auto laneCenters = hn::Iota(d, 0.5f);
     for (std::size_t k = 0; k < count; ++k) {
-        const Segment& s = segments[members[k]];
+        const Segment& s = segments[k];
         const glm::vec2 ab = s.b - s.a;
         const float len2 = ab.x * ab.x + ab.y * ab.y;
         const auto abX = hn::Set(d, ab.x), abY = hn::Set(d, ab.y);
@@ -52,12 +51,17 @@ void CoverBand(const Segment* segments, const std::uint32_t* members, std::size_
         const int boxX0 = std::max(0, int(std::ceil(std::min(s.a.x, s.b.x) - limit - 0.5f)));
         const int boxX1 =
             std::min(width - 1, int(std::floor(std::max(s.a.x, s.b.x) + limit - 0.5f)));
+        if (boxX0 > boxX1) continue;  // beside the image (its width reaches in no further)
         if (boxX1 - boxX0 < lanes) {
             // The segment's whole box is one vector wide (most lines of a dense mesh): a vector
             // per row, no span to work out.
-            for (int y = y0; y <= y1; ++y)
+            for (int y = y0; y <= y1; ++y) {
                 cover(coverage + std::size_t(y - rowBegin) * stride, boxX0,
                       hn::Set(d, float(y) + 0.5f - s.a.y));
+                RowSpan& span = touched[y - rowBegin];
+                span.first = std::min(span.first, boxX0);
+                span.last = std::max(span.last, boxX0 + lanes - 1);
+            }
             continue;
         }
         for (int y = y0; y <= y1; ++y) {
@@ -75,9 +79,18 @@ void CoverBand(const Segment* segments, const std::uint32_t* members, std::size_
             const int x1 = std::min(width - 1, int(std::floor(std::max(xa, xb) + limit - 0.5f)));
             const auto apY = hn::Set(d, cy - s.a.y);
             float* row = coverage + std::size_t(y - rowBegin) * stride;
-            for (int x = x0; x <= x1; x += lanes) cover(row, x, apY);
+            int x = x0;
+            for (; x <= x1; x += lanes) cover(row, x, apY);
+            if (x0 > x1) continue;
+            RowSpan& span = touched[y - rowBegin];
+            span.first = std::min(span.first, x0);
+            span.last = std::max(span.last, x - 1);
         }
     }
+}
+
+std::size_t LanesOfFloat() {
+    return hn::Lanes(hn::ScalableTag<float>());
 }
 
 }  // namespace facet::lines::HWY_NAMESPACE
@@ -88,15 +101,18 @@ namespace facet::lines {
 
 HWY_EXPORT(CoverBand);
 
+// The lanes of the target CoverBand runs on (HWY_MAX_BYTES here would be the last target
+// compiled, not the one chosen).
+HWY_EXPORT(LanesOfFloat);
+
 std::size_t coverageRowPadding() {
-    return HWY_MAX_BYTES / sizeof(float);
+    return HWY_DYNAMIC_DISPATCH(LanesOfFloat)();
 }
 
-void coverBand(const Segment* segments, const std::uint32_t* members, std::size_t count,
-               float radius, int width, std::size_t stride, int rowBegin, int rowEnd,
-               float* coverage) {
+void coverBand(const Segment* segments, std::size_t count, float radius, int width,
+               std::size_t stride, int rowBegin, int rowEnd, float* coverage, RowSpan* touched) {
     HWY_DYNAMIC_DISPATCH(CoverBand)
-    (segments, members, count, radius, width, stride, rowBegin, rowEnd, coverage);
+    (segments, count, radius, width, stride, rowBegin, rowEnd, coverage, touched);
 }
 
 }  // namespace facet::lines

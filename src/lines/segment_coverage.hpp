@@ -17,12 +17,16 @@ struct Segment {
 // pixel a segment reaches in a row (lanes past the segment's reach add nothing).
 std::size_t coverageRowPadding();
 
-// For each segments[members[k]]: every pixel of rows [rowBegin, rowEnd) whose center lies within
+// The floats of a coverage row written so far: [first, last] (first > last: none).
+struct RowSpan {
+    int first, last;
+};
+
+// For each of the `count` segments: every pixel of rows [rowBegin, rowEnd) whose center lies within
 // radius + ½ of the segment takes coverage = max(coverage, overlap of the pixel's extent across
 // the line with the line's width). `coverage` holds those rows only, `stride` floats apart
-// (≥ width + padding).
-void coverBand(const Segment* segments, const std::uint32_t* members, std::size_t count,
-               float radius, int width, std::size_t stride, int rowBegin, int rowEnd,
-               float* coverage);
+// (≥ width + padding); `touched` (a span per row) grows to hold every float written.
+void coverBand(const Segment* segments, std::size_t count, float radius, int width,
+               std::size_t stride, int rowBegin, int rowEnd, float* coverage, RowSpan* touched);
 
 }  // namespace facet::lines

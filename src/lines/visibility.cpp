@@ -121,25 +121,26 @@ struct Judge {
             const raster::SetupTriangle& r = ids.recordAt(record);
             const double dx = px - r.originX, dy = py - r.originY;
             const double l1 = r.l1dx * dx + r.l1dy * dy, l2 = r.l2dx * dx + r.l2dy * dy;
+            // Inside each side to within kInsideSlack pixels: a weight is the distance from the
+            // opposite side over the height, and its gradient is one over the height. (Asked
+            // first: the neighbors seen around a line mostly do not reach it.)
+            auto inside = [](double l, double gx, double gy) {
+                return l >= 0.0 || l * l <= kInsideSlack * kInsideSlack * (gx * gx + gy * gy);
+            };
+            const bool holds =
+                inside(l1, r.l1dx, r.l1dy) && inside(l2, r.l2dx, r.l2dy) &&
+                inside(1.0 - l1 - l2, -(double(r.l1dx) + r.l2dx), -(double(r.l1dy) + r.l2dy));
+            // A triangle cut by the clipping planes is drawn as a fan of records: p may lie in
+            // a piece no center saw, and the one seen at p's own cell is taken to reach it.
+            if (!holds && !(center && r.baryIndex >= 0)) return false;
             // Nearer than the line all over the kInsideSlack disk around p, so that the slack
-            // below cannot let a steep surface (one seen edge-on) hide a line running past it.
+            // cannot let a steep surface (one seen edge-on) hide a line running past it.
             const double zAt = r.z0 + l1 * r.dz1 + l2 * r.dz2;
             const double nearer = z - kDepthEpsilon - zAt;
             if (!(nearer > 0.0)) return false;
             const double gx = double(r.dz1) * r.l1dx + double(r.dz2) * r.l2dx;
             const double gy = double(r.dz1) * r.l1dy + double(r.dz2) * r.l2dy;
-            if (nearer * nearer <= kInsideSlack * kInsideSlack * (gx * gx + gy * gy)) return false;
-            // Inside each side to within kInsideSlack pixels: a weight is the distance from the
-            // opposite side over the height, and its gradient is one over the height.
-            auto inside = [](double l, double gx, double gy) {
-                return l >= 0.0 || l * l <= kInsideSlack * kInsideSlack * (gx * gx + gy * gy);
-            };
-            if (inside(l1, r.l1dx, r.l1dy) && inside(l2, r.l2dx, r.l2dy) &&
-                inside(1.0 - l1 - l2, -(double(r.l1dx) + r.l2dx), -(double(r.l1dy) + r.l2dy)))
-                return true;
-            // A triangle cut by the clipping planes is drawn as a fan of records: p may lie in
-            // a piece no center saw, and the one seen at p's own cell is taken to reach it.
-            return center && r.baryIndex >= 0;
+            return nearer * nearer > kInsideSlack * kInsideSlack * (gx * gx + gy * gy);
         };
         if (hides(pixel, true)) return 0;
         for (std::size_t n : around)
@@ -243,9 +244,27 @@ void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Fra
         std::vector<std::pair<double, int>> pieces;
         parts[task].clear();
         const std::size_t end = std::min(lines.items.size(), (task + 1) * kItemsPerTask);
-        for (std::size_t i = task * kItemsPerTask; i < end; ++i)
+        for (std::size_t i = task * kItemsPerTask; i < end; ++i) {
+            // Ask for what lines a little ahead will read: their ends' window positions, and
+            // the surfaces' ids around their first end (whose position is in cache by then).
+            if (i + 16 < end) {
+                const LineItem& ahead = lines.items[i + 16];
+                if (!(ahead.a & kPointEnd)) __builtin_prefetch(&draw.window[ahead.a]);
+                if (!(ahead.b & kPointEnd)) __builtin_prefetch(&draw.window[ahead.b]);
+            }
+            if (judge && i + 8 < end) {
+                const LineItem& ahead = lines.items[i + 8];
+                if (!(ahead.a & kPointEnd) && draw.outcode[ahead.a] == 0) {
+                    const raster::WindowVertex& w = draw.window[ahead.a];
+                    const std::size_t at = std::size_t(w.fy) * width + std::size_t(w.fx);
+                    __builtin_prefetch(&ids->triangle[at]);
+                    if (at + width < ids->triangle.size())
+                        __builtin_prefetch(&ids->triangle[at + width]);
+                }
+            }
             cutOne(judge ? &*judge : nullptr, draw, lines, i, width, height, guardX, guardY,
                    keepHidden, parts[task], pieces);
+        }
     });
 }
 
