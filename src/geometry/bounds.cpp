@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <string>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <glm/geometric.hpp>
 
 namespace facet {
@@ -36,10 +39,20 @@ void validateMesh(const Mesh& mesh) {
         throw Error("mesh", std::to_string(mesh.triangleMaterials.size()) +
                                 " triangle materials for " + std::to_string(triangles) +
                                 " triangles");
-    for (const glm::uvec3& t : mesh.triangles)
-        if (t.x >= vertices || t.y >= vertices || t.z >= vertices)
-            throw Error("mesh", "a triangle refers to a vertex past the " +
-                                    std::to_string(vertices) + " there are");
+    // Checked in parallel: every frame validates every mesh it draws.
+    const bool inRange = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, triangles, 65536), true,
+        [&](const tbb::blocked_range<std::size_t>& range, bool ok) {
+            for (std::size_t i = range.begin(); ok && i != range.end(); ++i) {
+                const glm::uvec3 t = mesh.triangles[i];
+                ok = t.x < vertices && t.y < vertices && t.z < vertices;
+            }
+            return ok;
+        },
+        [](bool a, bool b) { return a && b; });
+    if (!inRange)
+        throw Error("mesh", "a triangle refers to a vertex past the " + std::to_string(vertices) +
+                                " there are");
     for (std::uint32_t m : mesh.triangleMaterials)
         if (m >= mesh.materials.size())
             throw Error("mesh", "a triangle refers to material " + std::to_string(m) + " of " +

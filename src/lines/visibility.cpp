@@ -38,12 +38,6 @@ bool clipSegment(const glm::dvec4& a, const glm::dvec4& b, double guardX, double
     return t0 < t1;
 }
 
-// ⌊v⌋ for v well inside int's range (points within the clipping guard band).
-int floorToInt(double v) {
-    const int i = int(v);
-    return i - (v < double(i));
-}
-
 // Field by field: a Run built whole and copied in stalls on the partial stores.
 void addRun(std::vector<Run>& out, glm::vec2 a, glm::vec2 b, std::uint32_t keyA, std::uint32_t keyB,
             bool visible) {
@@ -86,23 +80,26 @@ struct Judge {
     const raster::SurfaceIds& ids;
 
     // −1: outside the image (no surface known); 0 hidden; 1 visible.
-    int visibleAt(const Owners& owners, double px, double py, double z, int cx, int cy) const {
+    int visibleAt(const Owners& owners, double px, double py, double z) const {
         const int width = frame.width, height = frame.height;
+        // Cells from one conversion each: points lie within the clipping guard band, well above
+        // −kShift, where truncation is the floor.
+        constexpr int kShift = 1 << 16;
+        const int cx = int(px + kShift) - kShift, cy = int(py + kShift) - kShift;
         if (cx < 0 || cy < 0 || cx >= width || cy >= height) return -1;
-        const std::uint32_t* triangles = ids.triangle.data();
-        const std::size_t pixel = std::size_t(cy) * width + cx;
-        if (triangles[pixel] == raster::SurfaceIds::kNoSurface) return 1;
         // The 2×2 centers around p (its own cell's among them), asked together, without a
         // branch per center: most pieces end here.
-        const int x0 = std::max(0, floorToInt(px - 0.5)), y0 = std::max(0, floorToInt(py - 0.5));
+        const int x0 = std::max(0, int(px + (kShift - 0.5)) - kShift);
+        const int y0 = std::max(0, int(py + (kShift - 0.5)) - kShift);
         const int x1 = std::min(width - 1, x0 + 1), y1 = std::min(height - 1, y0 + 1);
+        const std::uint32_t* triangles = ids.triangle.data();
         const std::size_t around[4] = {std::size_t(y0) * width + x0, std::size_t(y0) * width + x1,
                                        std::size_t(y1) * width + x0, std::size_t(y1) * width + x1};
-        bool ownerNear = false;
-        for (std::size_t n : around) {
-            const std::uint32_t t = triangles[n];
-            ownerNear |= (t == owners.first) | (t == owners.second);
-        }
+        const std::uint32_t seenAt[4] = {triangles[around[0]], triangles[around[1]],
+                                         triangles[around[2]], triangles[around[3]]};
+        const std::size_t pixel = around[(cx - x0) + 2 * (cy - y0)];
+        bool ownerNear = seenAt[(cx - x0) + 2 * (cy - y0)] == raster::SurfaceIds::kNoSurface;
+        for (std::uint32_t t : seenAt) ownerNear |= (t == owners.first) | (t == owners.second);
         if (ownerNear) return 1;
         if (owners.count > 2)
             for (std::size_t n : around)
@@ -111,6 +108,10 @@ struct Judge {
         // No face of the line's own near p: hidden iff a surface seen there is nearer at p and
         // holds it. The setup record that drew the surface there gives both, from its depth and
         // weight planes.
+        // Their records are asked for at once, so that their fetches overlap.
+        for (std::size_t n : around)
+            if (triangles[n] != raster::SurfaceIds::kNoSurface)
+                __builtin_prefetch(&ids.recordAt(ids.record[n]).originX);
         std::uint32_t seen[5];
         int seenCount = 0;
         auto hides = [&](std::size_t n, bool center) {
@@ -186,7 +187,7 @@ void cutOne(const Judge* judge, const raster::DrawData& draw, const LineItems& l
     auto stateOf = [&](int i) {
         const double tm = (i + 0.5) * step;
         const double px = p0.x + tm * dx, py = p0.y + tm * dy;
-        return judge->visibleAt(owners, px, py, p0.z + tm * dz, floorToInt(px), floorToInt(py));
+        return judge->visibleAt(owners, px, py, p0.z + tm * dz);
     };
     // Most lines keep one state throughout: one run, nothing to merge.
     const int first = stateOf(0);

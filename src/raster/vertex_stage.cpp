@@ -35,10 +35,10 @@ struct InstanceVertices {
     std::size_t count(const Mesh& mesh) const { return mesh.positions.size() + copies.size(); }
 };
 
-// Appends the instance's materials and triangles to the frame; for gouraud, decides which
-// material each vertex is lit with.
-InstanceVertices assemble(const Instance& instance, std::size_t firstVertex, bool mirrored,
-                          bool gouraud, DrawData& draw) {
+// Appends the instance's materials to the frame and writes its triangles from firstTriangle on;
+// for gouraud, decides which material each vertex is lit with.
+InstanceVertices assemble(const Instance& instance, std::size_t firstVertex,
+                          std::size_t firstTriangle, bool mirrored, bool gouraud, DrawData& draw) {
     const Mesh& mesh = *instance.mesh;
     const std::uint32_t firstMaterial = std::uint32_t(draw.materials.size());
     if (instance.material) {
@@ -54,10 +54,7 @@ InstanceVertices assemble(const Instance& instance, std::size_t firstVertex, boo
 
     InstanceVertices v;
     v.first = firstVertex;
-    const std::size_t firstTriangle = draw.triangles.size();
-    draw.triangles.resize(firstTriangle + mesh.triangles.size());
-    draw.materialOf.resize(firstTriangle + mesh.triangles.size());
-    draw.mirrored.resize(firstTriangle + mesh.triangles.size(), mirrored ? 1 : 0);
+    std::fill_n(draw.mirrored.begin() + firstTriangle, mesh.triangles.size(), mirrored ? 1 : 0);
     if (!gouraud || oneMaterial) {
         // No vertex is lit with two materials: nothing to copy, every triangle on its own.
         if (gouraud) v.material.assign(mesh.positions.size(), firstMaterial);
@@ -113,16 +110,21 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
     draw.twoSided = scene.lightModel.twoSided;
     draw.lighting = shade::makeLighting(scene.lights, scene.lightModel, view);
     draw.materials.clear();
-    draw.triangles.clear();
-    draw.materialOf.clear();
-    draw.mirrored.clear();
+    // Sized once for every instance (the same size as last frame's touches nothing), then
+    // filled instance by instance.
+    std::size_t triangleCount = 0;
+    for (const Instance& instance : scene.instances)
+        if (instance.mesh) triangleCount += instance.mesh->triangles.size();
+    draw.triangles.resize(triangleCount);
+    draw.materialOf.resize(triangleCount);
+    draw.mirrored.resize(triangleCount);
     draw.hiddenSurface.clear();
     draw.firstVertex.clear();
     draw.firstTriangle.clear();
 
     // Assembly first, so that the vertex arrays can be sized once.
     std::vector<InstanceVertices> instances;
-    std::size_t vertexCount = 0;
+    std::size_t vertexCount = 0, trianglesBefore = 0;
     for (const Instance& instance : scene.instances) {
         if (!instance.mesh) throw Error("scene", "an instance has no mesh");
         const Mesh& mesh = *instance.mesh;
@@ -134,8 +136,10 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
                         "has no normals for smooth shading (facet::prepareNormals computes them)");
         const bool mirrored = glm::determinant(glm::mat3(view * instance.model)) < 0.0f;
         draw.firstVertex.push_back(std::uint32_t(vertexCount));
-        draw.firstTriangle.push_back(std::uint32_t(draw.triangles.size()));
-        instances.push_back(assemble(instance, vertexCount, mirrored, gouraud, draw));
+        draw.firstTriangle.push_back(std::uint32_t(trianglesBefore));
+        instances.push_back(
+            assemble(instance, vertexCount, trianglesBefore, mirrored, gouraud, draw));
+        trianglesBefore += mesh.triangles.size();
         vertexCount += instances.back().count(mesh);
     }
     draw.clip.resize(vertexCount);
