@@ -10,16 +10,7 @@
 #include "lines/line_raster.hpp"
 
 namespace facet::lines {
-namespace {
-
-void segmentsOf(const RunBlocks& runs, bool visible, std::vector<Segment>& out) {
-    out.clear();
-    for (const std::vector<Run>& block : runs)
-        for (const Run& run : block)
-            if (run.visible == visible) out.push_back({run.a, run.b});
-}
-
-}  // namespace
+namespace {}  // namespace
 
 void validateLineOptions(const LineOptions& o) {
     if (!(o.width > 0.0f && o.width <= 256.0f))
@@ -95,14 +86,14 @@ void LineStage::draw(const raster::DrawData& draw, const raster::SurfaceIds* ids
     if (style.drawInImage) {
         if (keepHidden) {
             const Stroke hidden = dashed ? dashedStroke(style) : faintStroke(style);
-            if (dashed)
+            if (dashed) {
                 strokeSegments(frame.hiddenLines, hidden, segments_);
-            else
-                segmentsOf(runs_, false, segments_);
-            drawSegments(segments_, style.width, hidden.color, frame, lineScratch_);
+                drawSegments(segments_, style.width, hidden.color, frame, lineScratch_);
+            } else {
+                drawRuns(runs_, false, style.width, hidden.color, frame, lineScratch_);
+            }
         }
-        segmentsOf(runs_, true, segments_);
-        drawSegments(segments_, style.width, style.color, frame, lineScratch_);
+        drawRuns(runs_, true, style.width, style.color, frame, lineScratch_);
     }
     if (!style.polylines) frame.hiddenLines.clear();  // chained for the dashes only
 }

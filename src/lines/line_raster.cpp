@@ -53,8 +53,12 @@ Stroke faintStroke(const LineOptions& options) {
     return {options.width, color, 0.0f, 0.0f};
 }
 
-void drawSegments(const std::vector<Segment>& segments, float lineWidth, const glm::vec4& color,
-                  Frame& frame, LineScratch& scratch) {
+namespace {
+
+// Draws the segments that forEachIn(slice, visit) visits, slice by slice (in parallel).
+template <class ForEachIn>
+void drawSliced(std::size_t slices, const ForEachIn& forEachIn, float lineWidth,
+                const glm::vec4& color, Frame& frame, LineScratch& scratch) {
     const int width = frame.width, height = frame.height;
     const float radius = 0.5f * lineWidth, limit = radius + 0.5f;
     // Segments binned into bands of rows, each band drawn by one task: no pixel is shared
@@ -70,20 +74,18 @@ void drawSegments(const std::vector<Segment>& segments, float lineWidth, const g
         first = top > 0.0f ? std::size_t(top) / kBandRows : 0;
         last = std::min(bands - 1, std::size_t(bottom) / kBandRows);
     };
-    const std::size_t slices = (segments.size() + kSegmentsPerSlice - 1) / kSegmentsPerSlice;
     // Per slice, per band: how many, then where they go (a slice's row is its task's alone).
     std::vector<std::uint32_t>& at = scratch.sliceBandAt;
     at.assign(slices * bands, 0);
     auto forEachInSlice = [&](std::size_t slice, auto&& visit) {
-        const std::size_t end = std::min(segments.size(), (slice + 1) * kSegmentsPerSlice);
-        for (std::size_t i = slice * kSegmentsPerSlice; i < end; ++i) {
+        forEachIn(slice, [&](const Segment& s) {
             std::size_t first, last;
-            bandRange(segments[i], first, last);
-            for (std::size_t b = first; b <= last; ++b) visit(i, slice * bands + b);
-        }
+            bandRange(s, first, last);
+            for (std::size_t b = first; b <= last; ++b) visit(s, slice * bands + b);
+        });
     };
     tbb::parallel_for(std::size_t(0), slices, [&](std::size_t slice) {
-        forEachInSlice(slice, [&](std::size_t, std::size_t cell) { ++at[cell]; });
+        forEachInSlice(slice, [&](const Segment&, std::size_t cell) { ++at[cell]; });
     });
     std::vector<std::uint32_t>& bandStart = scratch.bandStart;
     bandStart.assign(bands + 1, 0);
@@ -101,8 +103,7 @@ void drawSegments(const std::vector<Segment>& segments, float lineWidth, const g
     std::vector<Segment>& binned = scratch.binned;
     binned.resize(total);
     tbb::parallel_for(std::size_t(0), slices, [&](std::size_t slice) {
-        forEachInSlice(slice,
-                       [&](std::size_t i, std::size_t cell) { binned[at[cell]++] = segments[i]; });
+        forEachInSlice(slice, [&](const Segment& s, std::size_t cell) { binned[at[cell]++] = s; });
     });
 
     // Each band's coverage in a few rows of its thread's own, then blended over the frame.
@@ -138,6 +139,27 @@ void drawSegments(const std::vector<Segment>& segments, float lineWidth, const g
             std::fill(row + span.first, row + span.last + 1, 0.0f);
         }
     });
+}
+
+}  // namespace
+
+void drawSegments(const std::vector<Segment>& segments, float lineWidth, const glm::vec4& color,
+                  Frame& frame, LineScratch& scratch) {
+    const std::size_t slices = (segments.size() + kSegmentsPerSlice - 1) / kSegmentsPerSlice;
+    auto forEachIn = [&](std::size_t slice, auto&& visit) {
+        const std::size_t end = std::min(segments.size(), (slice + 1) * kSegmentsPerSlice);
+        for (std::size_t i = slice * kSegmentsPerSlice; i < end; ++i) visit(segments[i]);
+    };
+    drawSliced(slices, forEachIn, lineWidth, color, frame, scratch);
+}
+
+void drawRuns(const RunBlocks& runs, bool visible, float lineWidth, const glm::vec4& color,
+              Frame& frame, LineScratch& scratch) {
+    auto forEachIn = [&](std::size_t block, auto&& visit) {
+        for (const Run& run : runs[block])
+            if (run.visible == visible) visit(Segment{run.a, run.b});
+    };
+    drawSliced(runs.size(), forEachIn, lineWidth, color, frame, scratch);
 }
 
 }  // namespace facet::lines

@@ -16,6 +16,7 @@
 #include <facet/render.hpp>
 
 #include "lines/segment_coverage.hpp"
+#include "lines/visibility.hpp"
 
 namespace facet::lines {
 
@@ -45,5 +46,8 @@ void strokeSegments(const Polylines& lines, const Stroke& stroke, std::vector<Se
 // C = Cs·a + Cd·(1 − a), a = coverage·As.
 void drawSegments(const std::vector<Segment>& segments, float lineWidth, const glm::vec4& color,
                   Frame& frame, LineScratch& scratch);
+// The same for the runs whose `visible` equals `visible` (solid lines need no chaining).
+void drawRuns(const RunBlocks& runs, bool visible, float lineWidth, const glm::vec4& color,
+              Frame& frame, LineScratch& scratch);
 
 }  // namespace facet::lines
