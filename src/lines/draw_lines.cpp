@@ -10,7 +10,6 @@
 #include "lines/line_raster.hpp"
 
 namespace facet::lines {
-namespace {}  // namespace
 
 void validateLineOptions(const LineOptions& o) {
     if (!(o.width > 0.0f && o.width <= 256.0f))
