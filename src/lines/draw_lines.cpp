@@ -35,15 +35,17 @@ void LineStage::prepare(const Scene& scene, raster::DrawData& draw) {
         options.mode == RenderMode::hiddenLine || options.mode == RenderMode::outline;
     computeTriangleViews(draw, views_);
     if (surfacesUnseen) draw.hiddenSurface.assign(draw.triangles.size(), 0);
-    instances_.resize(scene.instances.size());
+    items_.meshes.resize(scene.instances.size());
     for (std::size_t n = 0; n < scene.instances.size(); ++n) {
         const Mesh& mesh = *scene.instances[n].mesh;
-        InstanceEdges& instance = instances_[n];
-        instance.cached = nullptr;
+        MeshLines& lines = items_.meshes[n];
+        lines.cached = nullptr;
+        lines.firstVertex = draw.firstVertex[n];
+        lines.firstTriangle = draw.firstTriangle[n];
         if (mesh.triangles.empty()) continue;
-        instance.cached = &cache_.get(mesh, options.lines.creaseAngleDeg);
+        lines.cached = &cache_.get(mesh, options.lines.creaseAngleDeg);
         if (!visibility) continue;
-        const MeshEdges& edges = instance.cached->edges;
+        const MeshEdges& edges = lines.cached->edges;
         const std::vector<std::uint8_t> seenWhole =
             closedPiecesSeenWhole(edges, views_, draw.firstTriangle[n]);
         markUnseenBackFaces(mesh, edges, seenWhole, draw.firstTriangle[n], views_,
@@ -61,12 +63,12 @@ void LineStage::draw(const raster::DrawData& draw, const raster::SurfaceIds* ids
                           options.mode == RenderMode::hiddenLine ||
                           (!isLineMode(options.mode) && style.edges == EdgeSet::all);
 
-    items_.clear();
-    collectEdges(draw, instances_, allEdges ? EdgeSelection::all : EdgeSelection::feature,
-                 !visibility  ? ClosedBacks::seen
-                 : keepHidden ? ClosedBacks::hidden
-                              : ClosedBacks::dropped,
-                 views_, choice_, items_);
+    items_.clearItems();
+    chooseEdges(draw, allEdges ? EdgeSelection::all : EdgeSelection::feature,
+                !visibility  ? ClosedBacks::seen
+                : keepHidden ? ClosedBacks::hidden
+                             : ClosedBacks::dropped,
+                views_, items_);
     if (style.intersections && visibility) collectIntersections(draw, items_);
 
     // Lines just outside the image still reach in by half their width.

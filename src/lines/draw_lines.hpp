@@ -37,8 +37,6 @@ class LineStage {
 
   private:
     EdgeCache cache_;
-    std::vector<InstanceEdges> instances_;
-    std::vector<std::uint8_t> choice_;
     LineItems items_;
     TriangleViews views_;
     RunBlocks runs_;

@@ -1,4 +1,5 @@
-// The lines of one frame before visibility: mesh edges chosen by class (and intersection lines),
+// The lines of one frame before visibility: each instance's mesh edges, each marked drawn or not
+// (by class, facing and culling), and the lines that are not mesh edges (intersection lines),
 // each with its clip-space ends and the triangles it lies on.
 #pragma once
 
@@ -20,18 +21,36 @@ namespace facet::lines {
 // no other line shares.
 inline constexpr std::uint32_t kPointEnd = 1u << 31;
 
+// What becomes of a mesh edge this frame.
+enum EdgeChoice : std::uint8_t {
+    kNotDrawn = 0,
+    kDrawn = 1,
+    kKnownHidden = 2,  // lies only on back faces of closed pieces: hidden without a test
+};
+
+// One instance's edges: its mesh's (null for an empty mesh), where its vertices and triangles
+// start in DrawData, and the choice for each edge.
+struct MeshLines {
+    const CachedEdges* cached = nullptr;
+    std::uint32_t firstVertex = 0, firstTriangle = 0;
+    std::vector<std::uint8_t> choice;
+};
+
+// A line that is not a mesh edge.
 struct LineItem {
     std::uint32_t a, b;
     std::uint32_t ownerBegin;  // into LineItems::owners: the DrawData triangles it lies on
     std::uint16_t ownerCount;
-    bool knownHidden;  // lies only on back faces of closed pieces, so is hidden without a test
+    bool knownHidden;
 };
 
 struct LineItems {
+    std::vector<MeshLines> meshes;  // per instance
     std::vector<LineItem> items;
     std::vector<std::uint32_t> owners;
     std::vector<glm::vec4> points;  // clip-space ends of lines that do not end at a vertex
-    void clear() { items.clear(), owners.clear(), points.clear(); }
+    // Forgets this frame's items (the meshes' choices are made anew by chooseEdges).
+    void clearItems() { items.clear(), owners.clear(), points.clear(); }
 
     const glm::vec4& clipOf(const raster::DrawData& draw, std::uint32_t end) const {
         return end & kPointEnd ? points[end & ~kPointEnd] : draw.clip[end];
@@ -48,14 +67,8 @@ enum class ClosedBacks {
     dropped,  // not drawn
 };
 
-// What collectEdges knows of each instance: its mesh's edges (null for an empty mesh).
-struct InstanceEdges {
-    const CachedEdges* cached = nullptr;
-};
-
-// Appends the chosen edges of every instance, in each mesh's edge order. `choice` is a work area.
-void collectEdges(const raster::DrawData& draw, const std::vector<InstanceEdges>& instances,
-                  EdgeSelection selection, ClosedBacks closedBacks, const TriangleViews& views,
-                  std::vector<std::uint8_t>& choice, LineItems& out);
+// Makes the choice for every edge of every mesh in `lines.meshes`.
+void chooseEdges(const raster::DrawData& draw, EdgeSelection selection, ClosedBacks closedBacks,
+                 const TriangleViews& views, LineItems& lines);
 
 }  // namespace facet::lines

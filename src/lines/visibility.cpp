@@ -54,23 +54,32 @@ WindowPoint toWindow(const glm::dvec4& c, int width, int height) {
             (c.z / c.w + 1.0) * 0.5};
 }
 
+// One line to judge: its ends, and the triangles it lies on (DrawData triangle
+// ownerBase + owners[k]).
+struct Line {
+    std::uint32_t a, b;
+    const std::uint32_t* owners;
+    std::uint32_t ownerCount, ownerBase;
+    bool knownHidden;
+};
+
 // The triangles a line lies on, the first two (all a manifold edge has) at hand.
 struct Owners {
-    const std::uint32_t* list;
-    std::uint32_t count, first, second;
+    const Line& line;
+    std::uint32_t first, second;
 
     // Every line lies on at least one triangle (never kNoSurface).
-    Owners(const LineItems& lines, const LineItem& item)
-        : list(&lines.owners[item.ownerBegin]), count(item.ownerCount) {
-        first = list[0];
-        second = count > 1 ? list[1] : first;
+    explicit Owners(const Line& l) : line(l) {
+        first = l.ownerBase + l.owners[0];
+        second = l.ownerBase + l.owners[l.ownerCount > 1 ? 1 : 0];
     }
+    bool many() const { return line.ownerCount > 2; }
     // False for kNoSurface.
     bool has(std::uint32_t triangle) const {
         if (triangle == raster::SurfaceIds::kNoSurface) return false;
         if (triangle == first || triangle == second) return true;
-        for (std::uint32_t k = 2; k < count; ++k)
-            if (list[k] == triangle) return true;
+        for (std::uint32_t k = 2; k < line.ownerCount; ++k)
+            if (line.ownerBase + line.owners[k] == triangle) return true;
         return false;
     }
 };
@@ -101,7 +110,7 @@ struct Judge {
         bool ownerNear = seenAt[(cx - x0) + 2 * (cy - y0)] == raster::SurfaceIds::kNoSurface;
         for (std::uint32_t t : seenAt) ownerNear |= (t == owners.first) | (t == owners.second);
         if (ownerNear) return 1;
-        if (owners.count > 2)
+        if (owners.many())
             for (std::size_t n : around)
                 if (owners.has(triangles[n])) return 1;
 
@@ -151,9 +160,8 @@ struct Judge {
 };
 
 void cutOne(const Judge* judge, const raster::DrawData& draw, const LineItems& lines,
-            std::size_t index, int width, int height, double guardX, double guardY, bool keepHidden,
+            const Line& item, int width, int height, double guardX, double guardY, bool keepHidden,
             std::vector<Run>& out, std::vector<std::pair<double, int>>& pieces) {
-    const LineItem& item = lines.items[index];
     if (item.knownHidden && !keepHidden) return;
     WindowPoint p0, p1;
     std::uint32_t keyA = kUniqueEnd, keyB = kUniqueEnd;
@@ -177,7 +185,7 @@ void cutOne(const Judge* judge, const raster::DrawData& draw, const LineItems& l
         addRun(out, a, b, keyA, keyB, !item.knownHidden);
         return;
     }
-    const Owners owners(lines, item);
+    const Owners owners(item);
 
     // Pieces of equal length, at most a pixel along the major axis (√2 px), each judged at its
     // midpoint.
@@ -237,34 +245,50 @@ void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Fra
                  const raster::SurfaceIds* ids, bool keepHidden, float margin, RunBlocks& parts) {
     const int width = frame.width, height = frame.height;
     const double guardX = 1.0 + 2.0 * margin / width, guardY = 1.0 + 2.0 * margin / height;
-    const std::size_t tasks = (lines.items.size() + kItemsPerTask - 1) / kItemsPerTask;
-    parts.resize(tasks);
+    // Tasks of consecutive lines: each mesh's edges, then the items; their runs in that order.
+    struct Task {
+        const MeshLines* mesh;  // null: items
+        std::size_t begin, end;
+    };
+    std::vector<Task> tasks;
+    auto split = [&](const MeshLines* mesh, std::size_t count) {
+        for (std::size_t begin = 0; begin < count; begin += kItemsPerTask)
+            tasks.push_back({mesh, begin, std::min(count, begin + kItemsPerTask)});
+    };
+    for (const MeshLines& mesh : lines.meshes)
+        if (mesh.cached) split(&mesh, mesh.cached->edges.edges.size());
+    split(nullptr, lines.items.size());
+    parts.resize(tasks.size());
     std::optional<Judge> judge;
     if (ids) judge.emplace(Judge{frame, *ids});
-    tbb::parallel_for(std::size_t(0), tasks, [&](std::size_t task) {
+    tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t t) {
+        const Task& task = tasks[t];
         std::vector<std::pair<double, int>> pieces;
-        parts[task].clear();
-        const std::size_t end = std::min(lines.items.size(), (task + 1) * kItemsPerTask);
-        for (std::size_t i = task * kItemsPerTask; i < end; ++i) {
-            // Ask for what lines a little ahead will read: their ends' window positions, and
-            // the surfaces' ids around their first end (whose position is in cache by then).
-            if (i + 16 < end) {
-                const LineItem& ahead = lines.items[i + 16];
-                if (!(ahead.a & kPointEnd)) __builtin_prefetch(&draw.window[ahead.a]);
-                if (!(ahead.b & kPointEnd)) __builtin_prefetch(&draw.window[ahead.b]);
-            }
-            if (judge && i + 8 < end) {
-                const LineItem& ahead = lines.items[i + 8];
-                if (!(ahead.a & kPointEnd) && draw.outcode[ahead.a] == 0) {
-                    const raster::WindowVertex& w = draw.window[ahead.a];
-                    const std::size_t at = std::size_t(w.fy) * width + std::size_t(w.fx);
-                    __builtin_prefetch(&ids->triangle[at]);
-                    if (at + width < ids->triangle.size())
-                        __builtin_prefetch(&ids->triangle[at + width]);
+        std::vector<Run>& out = parts[t];
+        out.clear();
+        for (std::size_t i = task.begin; i < task.end; ++i) {
+            Line line;
+            if (task.mesh) {
+                // Ask for the window positions of the ends of a line a little ahead.
+                if (i + 16 < task.end) {
+                    const MeshEdges::Edge& ahead = task.mesh->cached->edges.edges[i + 16];
+                    __builtin_prefetch(&draw.window[task.mesh->firstVertex + ahead.v0]);
+                    __builtin_prefetch(&draw.window[task.mesh->firstVertex + ahead.v1]);
                 }
+                const std::uint8_t choice = task.mesh->choice[i];
+                if (choice == kNotDrawn) continue;
+                const MeshEdges& edges = task.mesh->cached->edges;
+                const MeshEdges::Edge& e = edges.edges[i];
+                line = {task.mesh->firstVertex + e.v0, task.mesh->firstVertex + e.v1,
+                        &edges.faces[e.firstFace],     e.faceCount,
+                        task.mesh->firstTriangle,      choice == kKnownHidden};
+            } else {
+                const LineItem& item = lines.items[i];
+                line = {item.a,          item.b, &lines.owners[item.ownerBegin],
+                        item.ownerCount, 0,      item.knownHidden};
             }
-            cutOne(judge ? &*judge : nullptr, draw, lines, i, width, height, guardX, guardY,
-                   keepHidden, parts[task], pieces);
+            cutOne(judge ? &*judge : nullptr, draw, lines, line, width, height, guardX, guardY,
+                   keepHidden, out, pieces);
         }
     });
 }
