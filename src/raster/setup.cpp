@@ -102,9 +102,7 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
         const int side = backFacing ? 1 : 0;
         if (!flatDone[side])
             flatCache[side] = flatColor(draw, source, backFacing), flatDone[side] = true;
-        t.flatColor = flatCache[side];
-    } else {
-        t.flatColor = glm::vec4(0.0f);
+        chunk.flatColors.push_back(flatCache[side]);
     }
 
     const std::uint32_t index = std::uint32_t(chunk.triangles.size());
@@ -120,6 +118,7 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
 void SetupChunk::reset(std::size_t tileCount) {
     triangles.clear();
     barycentrics.clear();
+    flatColors.clear();
     bins.resize(tileCount);
     for (auto& bin : bins) bin.clear();
 }

@@ -31,7 +31,6 @@ struct SetupTriangle {
     std::uint32_t source;    // the triangle in DrawData
     std::int32_t baryIndex;  // −1, or where the clipped corners' barycentrics are
     bool backFacing;
-    glm::vec4 flatColor;
 };
 
 // Consecutive triangles set up together; enough chunks to keep every thread busy, few enough that
@@ -42,7 +41,9 @@ inline constexpr std::size_t kTrianglesPerChunk = 16384;
 struct SetupChunk {
     std::vector<SetupTriangle> triangles;
     std::vector<std::array<glm::vec3, 3>> barycentrics;  // for triangles cut by clipping
-    std::vector<std::vector<std::uint32_t>> bins;        // per tile: indices into triangles
+    std::vector<glm::vec4> flatColors;  // flat shading: each record's color (kept apart: no
+                                        // other mode reads it)
+    std::vector<std::vector<std::uint32_t>> bins;  // per tile: indices into triangles
 
     void reset(std::size_t tileCount);
 };

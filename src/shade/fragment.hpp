@@ -27,7 +27,7 @@ struct FlatShader {
     const raster::DrawData& draw;
     const raster::SetupChunk& chunk;
     glm::vec4 shade(const raster::SetupTriangle& t, float, float, float) const {
-        return t.flatColor;
+        return chunk.flatColors[std::size_t(&t - chunk.triangles.data())];  // t is in chunk
     }
 };
 
