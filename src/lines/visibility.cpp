@@ -106,8 +106,8 @@ struct Judge {
                                        std::size_t(y1) * width + x0, std::size_t(y1) * width + x1};
         const std::uint32_t seenAt[4] = {triangles[around[0]], triangles[around[1]],
                                          triangles[around[2]], triangles[around[3]]};
-        const std::size_t pixel = around[(cx - x0) + 2 * (cy - y0)];
-        bool ownerNear = seenAt[(cx - x0) + 2 * (cy - y0)] == raster::SurfaceIds::kNoSurface;
+        const std::size_t own = (cx - x0) + 2 * (cy - y0);  // p's own cell among the four
+        bool ownerNear = seenAt[own] == raster::SurfaceIds::kNoSurface;
         for (std::uint32_t t : seenAt) ownerNear |= (t == owners.first) | (t == owners.second);
         if (ownerNear) return 1;
         if (owners.many())
@@ -116,46 +116,36 @@ struct Judge {
 
         // No face of the line's own near p: hidden iff a surface seen there is nearer at p and
         // holds it. The setup record that drew the surface there gives both, from its depth and
-        // weight planes.
-        // Their records are asked for at once, so that their fetches overlap.
-        for (std::size_t n : around)
-            if (triangles[n] != raster::SurfaceIds::kNoSurface)
-                __builtin_prefetch(&ids.recordAt(ids.record[n]).originX);
-        std::uint32_t seen[5];
-        int seenCount = 0;
-        auto hides = [&](std::size_t n, bool center) {
-            if (triangles[n] == raster::SurfaceIds::kNoSurface) return false;
-            const std::uint32_t record = ids.record[n];
-            if (std::find(seen, seen + seenCount, record) != seen + seenCount) return false;
-            seen[seenCount++] = record;
-            const raster::SetupTriangle& r = ids.recordAt(record);
+        // weight planes. The four are judged alike and without branches (a center showing no
+        // surface, or the same record again, is judged as the own cell's: the answer does not
+        // change); only the own cell's may stand for a clipped triangle's other fan pieces.
+        bool hidden = false;
+        for (std::size_t k = 0; k < 4; ++k) {
+            const std::size_t n =
+                seenAt[k] == raster::SurfaceIds::kNoSurface ? around[own] : around[k];
+            const raster::SetupTriangle& r = ids.recordAt(ids.record[n]);
             const double dx = px - r.originX, dy = py - r.originY;
             const double l1 = r.l1dx * dx + r.l1dy * dy, l2 = r.l2dx * dx + r.l2dy * dy;
             // Inside each side to within kInsideSlack pixels: a weight is the distance from the
-            // opposite side over the height, and its gradient is one over the height. (Asked
-            // first: the neighbors seen around a line mostly do not reach it.)
+            // opposite side over the height, and its gradient is one over the height.
             auto inside = [](double l, double gx, double gy) {
-                return l >= 0.0 || l * l <= kInsideSlack * kInsideSlack * (gx * gx + gy * gy);
+                return (l >= 0.0) | (l * l <= kInsideSlack * kInsideSlack * (gx * gx + gy * gy));
             };
             const bool holds =
-                inside(l1, r.l1dx, r.l1dy) && inside(l2, r.l2dx, r.l2dy) &&
+                inside(l1, r.l1dx, r.l1dy) & inside(l2, r.l2dx, r.l2dy) &
                 inside(1.0 - l1 - l2, -(double(r.l1dx) + r.l2dx), -(double(r.l1dy) + r.l2dy));
             // A triangle cut by the clipping planes is drawn as a fan of records: p may lie in
             // a piece no center saw, and the one seen at p's own cell is taken to reach it.
-            if (!holds && !(center && r.baryIndex >= 0)) return false;
+            const bool reaches = holds | ((n == around[own]) & (r.baryIndex >= 0));
             // Nearer than the line all over the kInsideSlack disk around p, so that the slack
             // cannot let a steep surface (one seen edge-on) hide a line running past it.
-            const double zAt = r.z0 + l1 * r.dz1 + l2 * r.dz2;
-            const double nearer = z - kDepthEpsilon - zAt;
-            if (!(nearer > 0.0)) return false;
+            const double nearer = z - kDepthEpsilon - (r.z0 + l1 * r.dz1 + l2 * r.dz2);
             const double gx = double(r.dz1) * r.l1dx + double(r.dz2) * r.l2dx;
             const double gy = double(r.dz1) * r.l1dy + double(r.dz2) * r.l2dy;
-            return nearer * nearer > kInsideSlack * kInsideSlack * (gx * gx + gy * gy);
-        };
-        if (hides(pixel, true)) return 0;
-        for (std::size_t n : around)
-            if (hides(n, false)) return 0;
-        return 1;
+            hidden |= reaches & (nearer > 0.0) &
+                      (nearer * nearer > kInsideSlack * kInsideSlack * (gx * gx + gy * gy));
+        }
+        return hidden ? 0 : 1;
     }
 };
 
