@@ -35,30 +35,30 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
               glm::vec4 (&flatCache)[2], bool (&flatDone)[2], SetupChunk& chunk) {
     // Twice the signed area in fixed point, y down: negative means counter-clockwise in GL's
     // y-up window, which is GL's front face.
-    const std::int64_t area =
-        (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+    // The snapped corners, widened: their products need 64 bits.
+    const std::int64_t x[3] = {v[0].x, v[1].x, v[2].x}, y[3] = {v[0].y, v[1].y, v[2].y};
+    const std::int64_t area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
     if (area == 0) return;
     const bool backFacing = area > 0;
     if (backFacing && draw.options.cullBackFaces) return;
 
     SetupTriangle t;
     const std::int64_t sign = area > 0 ? 1 : -1;  // make every edge ≥ 0 inside
-    std::int64_t minFx = v[0].x, maxFx = v[0].x, minFy = v[0].y, maxFy = v[0].y;
+    std::int64_t minFx = x[0], maxFx = x[0], minFy = y[0], maxFy = y[0];
     for (int k = 0; k < 3; ++k) {
-        const WindowVertex& from = v[(k + 1) % 3];
-        const WindowVertex& to = v[(k + 2) % 3];
+        const int from = (k + 1) % 3, to = (k + 2) % 3;
         // E(p) = (to − from) × (p − from) = a·px + b·py + c
-        t.a[k] = std::int32_t(-sign * (to.y - from.y));
-        t.b[k] = std::int32_t(sign * (to.x - from.x));
-        t.c[k] = -(std::int64_t(t.a[k]) * from.x + std::int64_t(t.b[k]) * from.y);
+        t.a[k] = std::int32_t(-sign * (y[to] - y[from]));
+        t.b[k] = std::int32_t(sign * (x[to] - x[from]));
+        t.c[k] = -(std::int64_t(t.a[k]) * x[from] + std::int64_t(t.b[k]) * y[from]);
         // The top-left rule in GL's window coordinates (y up), as llvmpipe applies it to GL
         // framebuffers: a center on a left edge (inside toward +x) or on a horizontal edge with
         // the inside toward window +y — up the image, which is −y here — belongs to the triangle.
         // In the image that is a bottom-left rule; the parity tests check ties against llvmpipe.
         const bool topLeft = t.a[k] > 0 || (t.a[k] == 0 && t.b[k] < 0);
         if (!topLeft) t.c[k] -= 1;
-        minFx = std::min(minFx, v[k].x), maxFx = std::max(maxFx, v[k].x);
-        minFy = std::min(minFy, v[k].y), maxFy = std::max(maxFy, v[k].y);
+        minFx = std::min(minFx, x[k]), maxFx = std::max(maxFx, x[k]);
+        minFy = std::min(minFy, y[k]), maxFy = std::max(maxFy, y[k]);
     }
     // Pixels whose centers (i + ½) lie in the fixed-point bounding box, clamped to the viewport.
     t.minX = std::int32_t(
@@ -76,8 +76,8 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
     double ex2 = double(v[2].fx) - v[0].fx, ey2 = double(v[2].fy) - v[0].fy;
     double det = ex1 * ey2 - ex2 * ey1;
     if (det == 0.0) {  // flat before snapping only: fall back on the snapped corners
-        ex1 = double(v[1].x - v[0].x) / kSubpixelOne, ey1 = double(v[1].y - v[0].y) / kSubpixelOne;
-        ex2 = double(v[2].x - v[0].x) / kSubpixelOne, ey2 = double(v[2].y - v[0].y) / kSubpixelOne;
+        ex1 = double(x[1] - x[0]) / kSubpixelOne, ey1 = double(y[1] - y[0]) / kSubpixelOne;
+        ex2 = double(x[2] - x[0]) / kSubpixelOne, ey2 = double(y[2] - y[0]) / kSubpixelOne;
         det = ex1 * ey2 - ex2 * ey1;
     }
     t.originX = v[0].fx;

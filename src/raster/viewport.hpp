@@ -13,7 +13,7 @@
 namespace facet::raster {
 
 struct WindowVertex {
-    std::int64_t x, y;  // snapped to fixed point, y down (row 0 at the top)
+    std::int32_t x, y;  // snapped to fixed point, y down (row 0 at the top): below 2^23
     float fx, fy;       // the same, unsnapped, in pixels
     float z;            // window depth in [0, 1]
     float invW;
@@ -29,8 +29,9 @@ inline bool toWindow(const glm::vec4& clip, int width, int height, WindowVertex&
     const float halfWidth = 0.5f * float(width), halfHeight = 0.5f * float(height);
     const float x = ndc.x * halfWidth + halfWidth;
     const float yUp = ndc.y * halfHeight + halfHeight;
-    out.x = std::llrint(x * float(kSubpixelOne));
-    out.y = std::int64_t(height) * kSubpixelOne - std::llrint(yUp * float(kSubpixelOne));
+    out.x = std::int32_t(std::llrint(x * float(kSubpixelOne)));
+    out.y =
+        std::int32_t(std::int64_t(height) * kSubpixelOne - std::llrint(yUp * float(kSubpixelOne)));
     out.fx = x;
     out.fy = float(height) - yUp;
     out.z = std::fmin(std::fmax((ndc.z + 1.0f) * 0.5f, 0.0f), 1.0f);
