@@ -84,12 +84,42 @@ struct Owners {
     }
 };
 
+// Whether surface r is nearer at p than the line (depth z there) and its projection holds p.
+// `standsForFan`: r was seen at p's own cell, and may stand for the other fan pieces of a
+// triangle cut by the clipping planes. Branch-free: it is asked of four surfaces at a time.
+bool hides(const raster::SetupTriangle& r, double px, double py, double z, bool standsForFan) {
+    const double dx = px - r.originX, dy = py - r.originY;
+    const double l1 = r.l1dx * dx + r.l1dy * dy, l2 = r.l2dx * dx + r.l2dy * dy;
+    // Inside each side to within kInsideSlack pixels: a weight is the distance from the
+    // opposite side over the height, and its gradient is one over the height.
+    auto inside = [](double l, double gx, double gy) {
+        return (l >= 0.0) | (l * l <= kInsideSlack * kInsideSlack * (gx * gx + gy * gy));
+    };
+    const bool holds =
+        inside(l1, r.l1dx, r.l1dy) & inside(l2, r.l2dx, r.l2dy) &
+        inside(1.0 - l1 - l2, -(double(r.l1dx) + r.l2dx), -(double(r.l1dy) + r.l2dy));
+    // A triangle cut by the clipping planes is drawn as a fan of records: p may lie in a piece
+    // no center saw, and the one seen at p's own cell is taken to reach it.
+    const bool reaches = holds | (standsForFan & (r.baryIndex >= 0));
+    // Nearer than the line all over the kInsideSlack disk around p, so that the slack cannot
+    // let a steep surface (one seen edge-on) hide a line running past it.
+    const double nearer = z - kDepthEpsilon - (r.z0 + l1 * r.dz1 + l2 * r.dz2);
+    const double gx = double(r.dz1) * r.l1dx + double(r.dz2) * r.l2dx;
+    const double gy = double(r.dz1) * r.l1dy + double(r.dz2) * r.l2dy;
+    return reaches & (nearer > 0.0) &
+           (nearer * nearer > kInsideSlack * kInsideSlack * (gx * gx + gy * gy));
+}
+
+inline constexpr std::uint32_t kNoRecord = UINT32_MAX;
+
 struct Judge {
     const Frame& frame;
     const raster::SurfaceIds& ids;
 
-    // −1: outside the image (no surface known); 0 hidden; 1 visible.
-    int visibleAt(const Owners& owners, double px, double py, double z) const {
+    // −1: outside the image (no surface known); 0 hidden; 1 visible. `lastHider` is the record
+    // that hid the line's previous piece (kNoRecord: none), asked first.
+    int visibleAt(const Owners& owners, double px, double py, double z,
+                  std::uint32_t& lastHider) const {
         const int width = frame.width, height = frame.height;
         // Cells from one conversion each: points lie within the clipping guard band, well above
         // −kShift, where truncation is the floor.
@@ -115,37 +145,22 @@ struct Judge {
                 if (owners.has(triangles[n])) return 1;
 
         // No face of the line's own near p: hidden iff a surface seen there is nearer at p and
-        // holds it. The setup record that drew the surface there gives both, from its depth and
-        // weight planes. The four are judged alike and without branches (a center showing no
-        // surface, or the same record again, is judged as the own cell's: the answer does not
-        // change); only the own cell's may stand for a clipped triangle's other fan pieces.
-        bool hidden = false;
-        for (std::size_t k = 0; k < 4; ++k) {
+        // holds it, as the setup record that drew it there tells. Along a line behind a wall
+        // the surface that hid the last piece mostly hides this one: asked first (any surface
+        // that is nearer and holds p hides it, seen at these centers or not).
+        if (lastHider != kNoRecord && hides(ids.recordAt(lastHider), px, py, z, false)) return 0;
+        // The four alike (a center showing no surface is judged as the own cell's, which
+        // changes nothing).
+        std::uint32_t hider = kNoRecord;
+        for (std::size_t k = 4; k-- > 0;) {
             const std::size_t n =
                 seenAt[k] == raster::SurfaceIds::kNoSurface ? around[own] : around[k];
-            const raster::SetupTriangle& r = ids.recordAt(ids.record[n]);
-            const double dx = px - r.originX, dy = py - r.originY;
-            const double l1 = r.l1dx * dx + r.l1dy * dy, l2 = r.l2dx * dx + r.l2dy * dy;
-            // Inside each side to within kInsideSlack pixels: a weight is the distance from the
-            // opposite side over the height, and its gradient is one over the height.
-            auto inside = [](double l, double gx, double gy) {
-                return (l >= 0.0) | (l * l <= kInsideSlack * kInsideSlack * (gx * gx + gy * gy));
-            };
-            const bool holds =
-                inside(l1, r.l1dx, r.l1dy) & inside(l2, r.l2dx, r.l2dy) &
-                inside(1.0 - l1 - l2, -(double(r.l1dx) + r.l2dx), -(double(r.l1dy) + r.l2dy));
-            // A triangle cut by the clipping planes is drawn as a fan of records: p may lie in
-            // a piece no center saw, and the one seen at p's own cell is taken to reach it.
-            const bool reaches = holds | ((n == around[own]) & (r.baryIndex >= 0));
-            // Nearer than the line all over the kInsideSlack disk around p, so that the slack
-            // cannot let a steep surface (one seen edge-on) hide a line running past it.
-            const double nearer = z - kDepthEpsilon - (r.z0 + l1 * r.dz1 + l2 * r.dz2);
-            const double gx = double(r.dz1) * r.l1dx + double(r.dz2) * r.l2dx;
-            const double gy = double(r.dz1) * r.l1dy + double(r.dz2) * r.l2dy;
-            hidden |= reaches & (nearer > 0.0) &
-                      (nearer * nearer > kInsideSlack * kInsideSlack * (gx * gx + gy * gy));
+            const std::uint32_t record = ids.record[n];
+            if (hides(ids.recordAt(record), px, py, z, n == around[own])) hider = record;
         }
-        return hidden ? 0 : 1;
+        if (hider == kNoRecord) return 1;
+        lastHider = hider;
+        return 0;
     }
 };
 
@@ -182,10 +197,11 @@ void cutOne(const Judge* judge, const raster::DrawData& draw, const LineItems& l
     const double dx = p1.x - p0.x, dy = p1.y - p0.y, dz = p1.z - p0.z;
     const int count = std::max(1, int(std::ceil(std::max(std::abs(dx), std::abs(dy)))));
     const double step = 1.0 / count;
+    std::uint32_t lastHider = kNoRecord;
     auto stateOf = [&](int i) {
         const double tm = (i + 0.5) * step;
         const double px = p0.x + tm * dx, py = p0.y + tm * dy;
-        return judge->visibleAt(owners, px, py, p0.z + tm * dz);
+        return judge->visibleAt(owners, px, py, p0.z + tm * dz, lastHider);
     };
     // Most lines keep one state throughout: one run, nothing to merge.
     const int first = stateOf(0);

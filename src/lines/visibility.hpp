@@ -9,7 +9,9 @@
 //   - otherwise hidden iff a surface T seen at one of them is nearer at p than the line, by its
 //     depth plane, z_T(p) < z_line(p) − 2⁻²⁰, and T's projection holds p (to 10⁻⁵ px, T being
 //     nearer all over that disk). This keeps lines whose faces are too thin to cover any center
-//     (foreshortened at an outline, slivers) when nothing is in front of them.
+//     (foreshortened at an outline, slivers) when nothing is in front of them. The surface that
+//     hid the line's previous piece is asked first (behind a wall it mostly hides the next one
+//     too); any surface nearer at p whose projection holds p truly hides it.
 // Owners are never asked about depth: a line cannot fight its own faces, so no depth offset is
 // needed and none can break a line up or let a hidden one through. The planes and extents come
 // from the setup record that drew each center (a triangle cut by the near plane is a fan of
