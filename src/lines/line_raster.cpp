@@ -9,7 +9,7 @@
 namespace facet::lines {
 namespace {
 
-constexpr int kBandRows = 16;  // rows per band: many bands to share out, few repeated segments
+constexpr int kBandRows = 32;  // rows per band: many bands to share out, few repeated segments
 constexpr std::size_t kSegmentsPerSlice = 16384;  // segments binned by one task
 
 }  // namespace
