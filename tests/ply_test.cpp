@@ -22,10 +22,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Every file the tests write, removed when the test program ends.
+struct TempFiles {
+    std::vector<fs::path> paths;
+    ~TempFiles() {
+        for (const fs::path& p : paths) {
+            std::error_code ignored;
+            fs::remove(p, ignored);
+        }
+    }
+} tempFiles;
+
 std::string writeTemp(const std::string& name, const std::string& bytes) {
     const fs::path p =
         fs::temp_directory_path() / ("facet_ply_" + std::to_string(::getpid()) + "_" + name);
     std::ofstream(p, std::ios::binary) << bytes;
+    if (std::find(tempFiles.paths.begin(), tempFiles.paths.end(), p) == tempFiles.paths.end())
+        tempFiles.paths.push_back(p);
     return p.string();
 }
 
