@@ -72,7 +72,7 @@ void drawSliced(std::size_t slices, const ForEachIn& forEachIn, float lineWidth,
             return;
         }
         first = top > 0.0f ? std::size_t(top) / kBandRows : 0;
-        last = std::min(bands - 1, std::size_t(bottom) / kBandRows);
+        last = std::min(bands - 1, std::size_t(std::min(bottom, float(height))) / kBandRows);
     };
     // Per slice, per band: how many, then where they go (a slice's row is its task's alone).
     std::vector<std::uint32_t>& at = scratch.sliceBandAt;
