@@ -10,6 +10,10 @@ void computeTriangleViews(const raster::DrawData& draw, TriangleViews& out) {
     out.flags.resize(count);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 16384), [&](const auto& range) {
         for (std::size_t t = range.begin(); t != range.end(); ++t) {
+            if (t + 16 < range.end()) {  // corners a little ahead, wherever the mesh put them
+                const glm::uvec3 ahead = draw.triangles[t + 16];
+                for (int k = 0; k < 3; ++k) __builtin_prefetch(&draw.clip[ahead[k]]);
+            }
             const glm::uvec3 v = draw.triangles[t];
             const glm::dvec4 a(draw.clip[v.x]), b(draw.clip[v.y]), c(draw.clip[v.z]);
             // The determinant of the rows (x, y, w): w₀w₁w₂ times twice the signed NDC area.

@@ -128,6 +128,14 @@ void setupTriangles(const DrawData& draw, const TileGrid& grid, std::size_t begi
     ClipPolygon polygon;
     const bool skips = !draw.hiddenSurface.empty();
     for (std::size_t t = begin; t < end; ++t) {
+        if (t + 16 < end) {
+            // The corners of a triangle a little ahead: a mesh's vertex order may scatter them.
+            const glm::uvec3 ahead = draw.triangles[t + 16];
+            for (int k = 0; k < 3; ++k) {
+                __builtin_prefetch(&draw.window[ahead[k]]);
+                __builtin_prefetch(&draw.outcode[ahead[k]]);
+            }
+        }
         if (skips && draw.hiddenSurface[t]) continue;
         const glm::uvec3 tri = draw.triangles[t];
         glm::vec4 flatCache[2];
