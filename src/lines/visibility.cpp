@@ -278,8 +278,10 @@ void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Fra
                 // Ask for the window positions of the ends of a line a little ahead.
                 if (i + 16 < task.end) {
                     const MeshEdges::Edge& ahead = task.mesh->cached->edges.edges[i + 16];
-                    __builtin_prefetch(&draw.window[task.mesh->firstVertex + ahead.v0]);
-                    __builtin_prefetch(&draw.window[task.mesh->firstVertex + ahead.v1]);
+                    for (std::uint32_t v : {ahead.v0, ahead.v1}) {
+                        __builtin_prefetch(&draw.window[task.mesh->firstVertex + v]);
+                        __builtin_prefetch(&draw.outcode[task.mesh->firstVertex + v]);
+                    }
                 }
                 const std::uint8_t choice = task.mesh->choice[i];
                 if (choice == kNotDrawn) continue;
