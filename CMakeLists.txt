@@ -73,6 +73,7 @@ add_executable(facet_cli
   apps/facet/command_info.cpp
   apps/facet/command_materials.cpp
   apps/facet/command_render.cpp
+  apps/facet/huge_pages.cpp
   apps/facet/line_flags.cpp
   apps/facet/scene_flags.cpp
 )

@@ -117,6 +117,7 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
 
 void SetupChunk::reset(std::size_t tileCount) {
     triangles.clear();
+    triangles.reserve(kTrianglesPerChunk);  // once: growing there would copy it 14 times
     barycentrics.clear();
     flatColors.clear();
     bins.resize(tileCount);
