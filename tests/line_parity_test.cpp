@@ -15,6 +15,7 @@
 
 #include "gl_reference.hpp"
 #include "line_metrics.hpp"
+#include "test_scenes.hpp"
 
 namespace facet {
 namespace {
@@ -31,14 +32,8 @@ std::string models(const char* relative) {
 
 Scene framed(std::shared_ptr<const Mesh> mesh, float azimuth, float elevation,
              Projection projection = Projection::perspective) {
-    Scene scene;
-    Instance instance;
-    instance.mesh = std::move(mesh);
-    scene.instances.push_back(instance);
-    scene.camera.projection = projection;
-    frameSphere(scene.camera, scene.boundingSphere(), orbitDirection(azimuth, elevation),
-                float(kWidth) / kHeight);
-    return scene;
+    return testing::framedScene(std::move(mesh), azimuth, elevation, float(kWidth) / kHeight,
+                                projection);
 }
 
 struct LineCase {
@@ -79,13 +74,7 @@ struct Agreement {
 };
 
 Agreement compare(const Scene& scene, RenderMode mode, RenderMode glMode) {
-    RenderOptions options;
-    options.width = kWidth;
-    options.height = kHeight;
-    options.mode = mode;
-    options.background = {1, 1, 1, 1};
-    options.lines.color = {0, 0, 0, 1};
-    options.lines.width = 1.0f;
+    const RenderOptions options = testing::lineDrawingOptions(mode, kWidth, kHeight);
     const Frame mine = render(scene, options);
     const Frame theirs = gl().renderLines(scene, options, glMode != RenderMode::wireframe);
     const auto a = testing::inkMask(mine, options.background, options.lines.color, 0.5);

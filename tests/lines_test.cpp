@@ -26,6 +26,7 @@
 #include <facet/facet.hpp>
 
 #include "line_metrics.hpp"
+#include "test_scenes.hpp"
 
 namespace facet {
 namespace {
@@ -152,23 +153,12 @@ TEST(Edges, InconsistentWindingLeavesThePieceOpen) {
 // Convex solids: ground truth from facing alone
 
 Scene sceneOf(const Mesh& mesh, float azimuth, float elevation, Projection projection) {
-    Scene scene;
-    Instance instance;
-    instance.mesh = std::make_shared<const Mesh>(mesh);
-    scene.instances.push_back(instance);
-    scene.camera.projection = projection;
-    frameSphere(scene.camera, scene.boundingSphere(), orbitDirection(azimuth, elevation),
-                float(kWidth) / kHeight);
-    return scene;
+    return testing::framedScene(std::make_shared<const Mesh>(mesh), azimuth, elevation,
+                                float(kWidth) / kHeight, projection);
 }
 
 RenderOptions lineOptions(RenderMode mode) {
-    RenderOptions o;
-    o.width = kWidth;
-    o.height = kHeight;
-    o.mode = mode;
-    o.background = {1, 1, 1, 1};
-    o.lines.color = {0, 0, 0, 1};
+    RenderOptions o = testing::lineDrawingOptions(mode, kWidth, kHeight);
     o.lines.polylines = true;
     return o;
 }

@@ -14,6 +14,7 @@
 #include <facet/facet.hpp>
 
 #include "gl_reference.hpp"
+#include "test_scenes.hpp"
 
 namespace facet {
 namespace {
@@ -51,15 +52,8 @@ Light point(glm::vec3 at, glm::vec3 attenuation = {1, 0, 0}) {
 
 Scene framedScene(std::shared_ptr<const Mesh> mesh, std::optional<Material> material, float azimuth,
                   float elevation, Projection projection = Projection::perspective) {
-    Scene scene;
-    Instance instance;
-    instance.mesh = std::move(mesh);
-    instance.material = std::move(material);
-    scene.instances.push_back(instance);
-    scene.camera.projection = projection;
-    frameSphere(scene.camera, scene.boundingSphere(), orbitDirection(azimuth, elevation),
-                float(kWidth) / kHeight);
-    return scene;
+    return testing::framedScene(std::move(mesh), azimuth, elevation, float(kWidth) / kHeight,
+                                projection, std::move(material));
 }
 
 struct ParityCase {
