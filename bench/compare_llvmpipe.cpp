@@ -5,7 +5,10 @@
 // Line modes: GL draws GL_LINES of every unique edge (wireframe), after the polygon-offset depth
 // fill (hidden-line; also the yardstick for outline, which GL has no way to draw).
 //
-//   compare_llvmpipe [--frames N] [--size WxH] [--modes shaded|lines|all]
+//   compare_llvmpipe [--frames N] [--size WxH] [--modes shaded|lines|all|MODE] [--scene NAME]
+//                    [--facet-only]
+// MODE is one of flat, gouraud, phong, wire, hidden, outline; --scene keeps the scenes whose
+// name contains NAME; --facet-only skips GL (to profile facet).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -67,18 +70,23 @@ std::shared_ptr<const Mesh> loaded(const std::string& path) {
 
 int main(int argc, char** argv) {
     int frames = 9, width = 1920, height = 1080;
-    std::string modes = "all";
+    std::string modes = "all", only;
+    bool facetOnly = false;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) {
             frames = std::max(1, std::atoi(argv[++i]));
         } else if (!std::strcmp(argv[i], "--modes") && i + 1 < argc) {
             modes = argv[++i];
+        } else if (!std::strcmp(argv[i], "--scene") && i + 1 < argc) {
+            only = argv[++i];
+        } else if (!std::strcmp(argv[i], "--facet-only")) {
+            facetOnly = true;
         } else if (!std::strcmp(argv[i], "--size") && i + 1 < argc &&
                    std::sscanf(argv[++i], "%dx%d", &width, &height) == 2) {
         } else {
             std::fprintf(stderr,
                          "usage: compare_llvmpipe [--frames N] [--size WxH] "
-                         "[--modes shaded|lines|all]\n");
+                         "[--modes shaded|lines|all|MODE] [--scene NAME] [--facet-only]\n");
             return 2;
         }
     }
@@ -88,27 +96,42 @@ int main(int argc, char** argv) {
         Scene scene;
     };
     std::vector<Case> cases;
-    cases.push_back(
-        {"sphere_1.3M", sceneOf(std::make_shared<const Mesh>(makeSphere(8)), "gold", aspect)});
-    cases.push_back(
-        {"engine_121k", sceneOf(loaded(std::string(ASSIMP_MODELS) +
-                                       "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"),
-                                nullptr, aspect)});
-    cases.push_back(
-        {"bunny_3.7k", sceneOf(loaded(FACET_SOURCE_DIR "/data/bunny.ply"), "brass", aspect)});
-    {
+    auto wanted = [&](const char* name) { return std::strstr(name, only.c_str()) != nullptr; };
+    if (wanted("sphere_1.3M"))
+        cases.push_back(
+            {"sphere_1.3M", sceneOf(std::make_shared<const Mesh>(makeSphere(8)), "gold", aspect)});
+    if (wanted("engine_121k"))
+        cases.push_back({"engine_121k",
+                         sceneOf(loaded(std::string(ASSIMP_MODELS) +
+                                        "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"),
+                                 nullptr, aspect)});
+    if (wanted("bunny_3.7k"))
+        cases.push_back(
+            {"bunny_3.7k", sceneOf(loaded(FACET_SOURCE_DIR "/data/bunny.ply"), "brass", aspect)});
+    if (wanted("bunny_940k")) {
         Mesh bunny = loadMesh(FACET_SOURCE_DIR "/data/bunny.ply");
         for (int pass = 0; pass < 4; ++pass) bunny = bench::loopSubdivide(bunny);
         prepareNormals(bunny, {});
         cases.push_back({"bunny_940k",
                          sceneOf(std::make_shared<const Mesh>(std::move(bunny)), "brass", aspect)});
     }
-    std::vector<RenderMode> chosen;
-    if (modes == "shaded" || modes == "all")
-        chosen.insert(chosen.end(), {RenderMode::flat, RenderMode::gouraud, RenderMode::phong});
-    if (modes == "lines" || modes == "all")
-        chosen.insert(chosen.end(),
-                      {RenderMode::wireframe, RenderMode::hiddenLine, RenderMode::outline});
+    struct NamedMode {
+        RenderMode mode;
+        const char* name;
+        bool lines;
+    };
+    const NamedMode allModes[] = {
+        {RenderMode::flat, "flat", false},        {RenderMode::gouraud, "gouraud", false},
+        {RenderMode::phong, "phong", false},      {RenderMode::wireframe, "wire", true},
+        {RenderMode::hiddenLine, "hidden", true}, {RenderMode::outline, "outline", true}};
+    std::vector<NamedMode> chosen;
+    for (const NamedMode& m : allModes)
+        if (modes == "all" || modes == m.name || modes == (m.lines ? "lines" : "shaded"))
+            chosen.push_back(m);
+    if (chosen.empty() || cases.empty()) {
+        std::fprintf(stderr, "compare_llvmpipe: no scene or mode matches\n");
+        return 2;
+    }
 
     testing::GlReference gl;
     const char* lpThreads = std::getenv("LP_NUM_THREADS");
@@ -122,13 +145,13 @@ int main(int argc, char** argv) {
                 "facet_min", "facet_max", "gl_med", "gl_min", "gl_max", "speedup");
     Renderer renderer;
     for (const Case& c : cases) {
-        for (RenderMode mode : chosen) {
+        for (const auto& [mode, modeName, lines] : chosen) {
             RenderOptions options;
             options.width = width;
             options.height = height;
             options.mode = mode;
-            const bool lines = isLineMode(mode);
             auto glFrame = [&] {
+                if (facetOnly) return;
                 if (lines)
                     gl.renderLines(c.scene, options, mode != RenderMode::wireframe);
                 else
@@ -148,12 +171,6 @@ int main(int argc, char** argv) {
                     std::chrono::duration<double, std::milli>(Clock::now() - start).count());
             }
             const Stats a = statsOf(ours), b = statsOf(theirs);
-            const char* modeName = mode == RenderMode::flat         ? "flat"
-                                   : mode == RenderMode::gouraud    ? "gouraud"
-                                   : mode == RenderMode::phong      ? "phong"
-                                   : mode == RenderMode::wireframe  ? "wire"
-                                   : mode == RenderMode::hiddenLine ? "hidden"
-                                                                    : "outline";
             std::printf("%-14s %-8s %10.2f %10.2f %10.2f %10.2f %10.2f %10.2f %7.2fx\n",
                         c.name.c_str(), modeName, a.median, a.min, a.max, b.median, b.min, b.max,
                         b.median / a.median);
