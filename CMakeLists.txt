@@ -53,6 +53,7 @@ add_library(facet
   src/lines/visibility.cpp
   src/overlay/text.cpp
   src/raster/clip.cpp
+  src/raster/huge_pages.cpp
   src/raster/renderer.cpp
   src/raster/setup.cpp
   src/raster/tile_raster.cpp

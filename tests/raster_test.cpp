@@ -40,7 +40,7 @@ glm::vec4 clipOfFixed(std::int64_t x, std::int64_t y, int width, int height) {
 DrawData drawDataFor(const std::vector<glm::vec4>& clip, const std::vector<glm::uvec3>& triangles,
                      bool cull, int width, int height) {
     DrawData d;
-    d.clip = clip;
+    d.clip.assign(clip.begin(), clip.end());
     d.eyePosition.assign(clip.size(), glm::vec3(0));
     d.eyeNormal.assign(clip.size(), glm::vec3(0, 0, 1));
     d.triangles = triangles;

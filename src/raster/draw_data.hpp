@@ -12,6 +12,7 @@
 
 #include <facet/render.hpp>
 
+#include "raster/huge_pages.hpp"
 #include "raster/viewport.hpp"
 #include "shade/lighting.hpp"
 
@@ -19,14 +20,15 @@ namespace facet::raster {
 
 struct DrawData {
     // One entry per vertex of every instance, instances one after another (for gouraud, with
-    // a copy of each vertex for every further material that uses it).
-    std::vector<glm::vec4> clip;         // clip-space position
-    std::vector<glm::vec3> eyePosition;  // eye-space position
-    std::vector<glm::vec3> eyeNormal;    // unit eye-space normal
-    std::vector<std::uint32_t> outcode;  // the clip planes it lies beyond (raster/clip.hpp)
-    std::vector<WindowVertex> window;    // its window position, where no clip plane cuts it
-    std::vector<glm::vec4> frontColor;   // gouraud: lit color
-    std::vector<glm::vec4> backColor;    // gouraud with two-sided lighting: lit with −normal
+    // a copy of each vertex for every further material that uses it). Read at random, by a
+    // triangle's or a line's corners.
+    HugePageVector<glm::vec4> clip;         // clip-space position
+    HugePageVector<glm::vec3> eyePosition;  // eye-space position
+    HugePageVector<glm::vec3> eyeNormal;    // unit eye-space normal
+    HugePageVector<std::uint32_t> outcode;  // the clip planes it lies beyond (raster/clip.hpp)
+    HugePageVector<WindowVertex> window;    // its window position, where no clip plane cuts it
+    HugePageVector<glm::vec4> frontColor;   // gouraud: lit color
+    HugePageVector<glm::vec4> backColor;    // gouraud with two-sided lighting: lit with −normal
 
     // One entry per triangle of every instance, in submission order.
     std::vector<glm::uvec3> triangles;      // indices into the vertex arrays above

@@ -11,6 +11,7 @@
 #include <glm/vec4.hpp>
 
 #include "raster/draw_data.hpp"
+#include "raster/huge_pages.hpp"
 
 namespace facet::raster {
 
@@ -39,7 +40,7 @@ inline constexpr std::size_t kTrianglesPerChunk = 16384;
 
 // The setup output of one run of consecutive triangles, binned by screen tile.
 struct SetupChunk {
-    std::vector<SetupTriangle> triangles;
+    HugePageVector<SetupTriangle> triangles;
     std::vector<std::array<glm::vec3, 3>> barycentrics;  // for triangles cut by clipping
     std::vector<glm::vec4> flatColors;  // flat shading: each record's color (kept apart: no
                                         // other mode reads it)

@@ -10,6 +10,7 @@
 #include <facet/render.hpp>
 
 #include "raster/draw_data.hpp"
+#include "raster/huge_pages.hpp"
 #include "raster/setup.hpp"
 
 namespace facet::raster {
@@ -26,7 +27,7 @@ struct SurfaceIds {
     static constexpr std::size_t kMaxChunks = std::size_t(1) << (32 - kRecordIndexBits);
 
     // Apart, so that the common question (is it one of the line's faces?) reads half the bytes.
-    std::vector<std::uint32_t> triangle, record;
+    HugePageVector<std::uint32_t> triangle, record;
     const std::vector<SetupChunk>* chunks = nullptr;  // the frame's setup output
 
     static std::uint32_t recordOf(std::size_t chunk, std::uint32_t index) {

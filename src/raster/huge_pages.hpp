@@ -1,0 +1,36 @@
+// The renderer's large per-frame arrays on transparent huge pages. Visibility and setup read the
+// item buffer, the setup records and the window positions at random (a line or a triangle's
+// corners land anywhere on screen), and with 4 KiB pages every such read also misses the TLB:
+// a 940k-triangle hidden-line frame at 1920x1080 spends ~5 ms on it (72 -> 67 ms). The arrays
+// are kept between frames, so the huge pages are faulted in once.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace facet::raster {
+
+// Blocks of a huge page or more are aligned to one and advised (MADV_HUGEPAGE; where the kernel
+// has none to give, nothing changes); smaller ones come from malloc. Freed with std::free.
+void* allocateLarge(std::size_t bytes);
+void freeLarge(void* block) noexcept;
+
+template <class T>
+struct HugePageAllocator {
+    using value_type = T;
+    HugePageAllocator() = default;
+    template <class U>
+    HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+    static_assert(alignof(T) <= alignof(std::max_align_t));
+    T* allocate(std::size_t n) { return static_cast<T*>(allocateLarge(n * sizeof(T))); }
+    void deallocate(T* p, std::size_t) noexcept { freeLarge(p); }
+    template <class U>
+    bool operator==(const HugePageAllocator<U>&) const noexcept {
+        return true;
+    }
+};
+
+template <class T>
+using HugePageVector = std::vector<T, HugePageAllocator<T>>;
+
+}  // namespace facet::raster
