@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 #include <tbb/parallel_for.h>
 
@@ -112,138 +111,254 @@ bool hides(const raster::SetupTriangle& r, double px, double py, double z, bool 
 
 inline constexpr std::uint32_t kNoRecord = UINT32_MAX;
 
-struct Judge {
-    const Frame& frame;
-    const raster::SurfaceIds& ids;
+// A line of the batch being judged, clipped and projected.
+struct CutLine {
+    Line line;
+    WindowPoint p0, p1;
+    glm::vec2 a, b;
+    std::uint32_t keyA, keyB;
+    std::uint32_t firstPiece, pieceCount;  // its pieces' states; no pieces: drawn whole
+    bool visible;                          // (no pieces) whether it is drawn visible
+};
 
-    // −1: outside the image (no surface known); 0 hidden; 1 visible. `lastHider` is the record
-    // that hid the line's previous piece (kNoRecord: none), asked first.
-    int visibleAt(const Owners& owners, double px, double py, double z,
-                  std::uint32_t& lastHider) const {
-        const int width = frame.width, height = frame.height;
+// A piece none of whose 2×2 centers shows one of its line's faces: it is asked of the surfaces
+// seen there, by their setup records, once the records are on their way to the cache.
+struct Query {
+    double px, py, z;
+    std::uint32_t piece, line;  // its state's place, and its line's, in the batch
+    std::uint32_t cell[4];      // centers whose records are asked (p's own where one shows none)
+    std::uint32_t ownCells;     // bit k: cell[k] is p's own cell (stands for a clipped fan)
+};
+
+enum : std::int8_t { kOutside = -1, kHidden = 0, kVisible = 1, kAsked = 2 };
+
+// Lines are judged in batches, in three passes, so that the memory each one reads is asked for
+// before it is needed: (1) clip and project each line, cut it into pieces, and settle the
+// pieces its own faces show (reading the item buffer); queue the rest and ask for their centers'
+// record names; (2) answer the queue, asking a few queries ahead for the records themselves;
+// (3) merge each line's piece states into runs, in line order.
+class Cutter {
+  public:
+    Cutter(const raster::DrawData& draw, const LineItems& lines, const Frame& frame,
+           const raster::SurfaceIds* ids, bool keepHidden, double guardX, double guardY,
+           std::vector<Run>& out)
+        : draw_(draw),
+          lines_(lines),
+          ids_(ids),
+          width_(frame.width),
+          height_(frame.height),
+          guardX_(guardX),
+          guardY_(guardY),
+          keepHidden_(keepHidden),
+          out_(out) {}
+
+    void add(const Line& item) {
+        if (item.knownHidden && !keepHidden_) return;
+        CutLine cut{};
+        cut.line = item;
+        if (!project(cut)) return;
+        cut.firstPiece = std::uint32_t(states_.size());
+        cut.pieceCount = 0;
+        cut.visible = !item.knownHidden;
+        if (ids_ && !item.knownHidden) settleOwnPieces(cut, std::uint32_t(cuts_.size()));
+        cuts_.push_back(cut);
+        if (states_.size() >= kBatchPieces) flush();
+    }
+
+    void flush() {
+        answerQueries();
+        for (const CutLine& cut : cuts_) emitRuns(cut);
+        cuts_.clear(), states_.clear(), queries_.clear();
+    }
+
+  private:
+    static constexpr std::size_t kBatchPieces = 4096;
+    static constexpr std::size_t kRecordsAhead = 8;  // queries
+
+    // The line's ends in the window, clipped. False when nothing of it is left.
+    bool project(CutLine& cut) const {
+        const Line& item = cut.line;
+        cut.keyA = cut.keyB = kUniqueEnd;
+        if (!((item.a | item.b) & kPointEnd) &&
+            (draw_.outcode[item.a] | draw_.outcode[item.b]) == 0) {
+            // Both ends in the viewport: their window positions are known, nothing is cut off.
+            const raster::WindowVertex &wa = draw_.window[item.a], &wb = draw_.window[item.b];
+            cut.p0 = {wa.fx, wa.fy, wa.z}, cut.p1 = {wb.fx, wb.fy, wb.z};
+            cut.keyA = item.a, cut.keyB = item.b;
+        } else {
+            const glm::dvec4 ca(lines_.clipOf(draw_, item.a)), cb(lines_.clipOf(draw_, item.b));
+            double t0, t1;
+            if (!clipSegment(ca, cb, guardX_, guardY_, t0, t1)) return false;
+            cut.p0 = toWindow(ca + t0 * (cb - ca), width_, height_);
+            cut.p1 = toWindow(ca + t1 * (cb - ca), width_, height_);
+            if (t0 == 0.0 && !(item.a & kPointEnd)) cut.keyA = item.a;
+            if (t1 == 1.0 && !(item.b & kPointEnd)) cut.keyB = item.b;
+            // An end at the eye itself.
+            if (!std::isfinite(cut.p0.x + cut.p0.y + cut.p1.x + cut.p1.y)) return false;
+        }
+        cut.a = glm::vec2(float(cut.p0.x), float(cut.p0.y));
+        cut.b = glm::vec2(float(cut.p1.x), float(cut.p1.y));
+        return true;
+    }
+
+    // Pieces of equal length, at most a pixel along the major axis (√2 px), each judged at its
+    // midpoint: those beside one of the line's own faces now, the others queued.
+    void settleOwnPieces(CutLine& cut, std::uint32_t lineIndex) {
+        const Owners owners(cut.line);
+        const double dx = cut.p1.x - cut.p0.x, dy = cut.p1.y - cut.p0.y, dz = cut.p1.z - cut.p0.z;
+        const int count = std::max(1, int(std::ceil(std::max(std::abs(dx), std::abs(dy)))));
+        const double step = 1.0 / count;
+        cut.pieceCount = std::uint32_t(count);
+        for (int i = 0; i < count; ++i) {
+            const double tm = (i + 0.5) * step;
+            Query q;
+            q.px = cut.p0.x + tm * dx, q.py = cut.p0.y + tm * dy, q.z = cut.p0.z + tm * dz;
+            const std::int8_t state = ownState(owners, q);
+            if (state == kAsked) {
+                q.piece = std::uint32_t(states_.size()), q.line = lineIndex;
+                for (std::uint32_t cell : q.cell) __builtin_prefetch(&ids_->record[cell]);
+                queries_.push_back(q);
+            }
+            states_.push_back(state);
+        }
+    }
+
+    // kOutside (no surface known), kVisible when p's own cell shows no surface or one of the
+    // 2×2 centers around p shows one of the line's faces, else kAsked with q's cells filled.
+    std::int8_t ownState(const Owners& owners, Query& q) const {
+        const int width = width_, height = height_;
         // Cells from one conversion each: points lie within the clipping guard band, well above
         // −kShift, where truncation is the floor.
         constexpr int kShift = 1 << 16;
-        const int cx = int(px + kShift) - kShift, cy = int(py + kShift) - kShift;
-        if (cx < 0 || cy < 0 || cx >= width || cy >= height) return -1;
+        const int cx = int(q.px + kShift) - kShift, cy = int(q.py + kShift) - kShift;
+        if (cx < 0 || cy < 0 || cx >= width || cy >= height) return kOutside;
         // The 2×2 centers around p (its own cell's among them), asked together, without a
         // branch per center: most pieces end here.
-        const int x0 = std::max(0, int(px + (kShift - 0.5)) - kShift);
-        const int y0 = std::max(0, int(py + (kShift - 0.5)) - kShift);
+        const int x0 = std::max(0, int(q.px + (kShift - 0.5)) - kShift);
+        const int y0 = std::max(0, int(q.py + (kShift - 0.5)) - kShift);
         const int x1 = std::min(width - 1, x0 + 1), y1 = std::min(height - 1, y0 + 1);
-        const std::uint32_t* triangles = ids.triangle.data();
-        const std::size_t around[4] = {std::size_t(y0) * width + x0, std::size_t(y0) * width + x1,
-                                       std::size_t(y1) * width + x0, std::size_t(y1) * width + x1};
+        const std::uint32_t* triangles = ids_->triangle.data();
+        const std::uint32_t around[4] = {
+            std::uint32_t(y0 * width + x0), std::uint32_t(y0 * width + x1),
+            std::uint32_t(y1 * width + x0), std::uint32_t(y1 * width + x1)};
         const std::uint32_t seenAt[4] = {triangles[around[0]], triangles[around[1]],
                                          triangles[around[2]], triangles[around[3]]};
         const std::size_t own = (cx - x0) + 2 * (cy - y0);  // p's own cell among the four
         bool ownerNear = seenAt[own] == raster::SurfaceIds::kNoSurface;
         for (std::uint32_t t : seenAt) ownerNear |= (t == owners.first) | (t == owners.second);
-        if (ownerNear) return 1;
+        if (ownerNear) return kVisible;
         if (owners.many())
-            for (std::size_t n : around)
-                if (owners.has(triangles[n])) return 1;
-
-        // No face of the line's own near p: hidden iff a surface seen there is nearer at p and
-        // holds it, as the setup record that drew it there tells. Along a line behind a wall
-        // the surface that hid the last piece mostly hides this one: asked first (any surface
-        // that is nearer and holds p hides it, seen at these centers or not).
-        if (lastHider != kNoRecord && hides(ids.recordAt(lastHider), px, py, z, false)) return 0;
-        // The four alike (a center showing no surface is judged as the own cell's, which
-        // changes nothing).
-        std::uint32_t hider = kNoRecord;
-        for (std::size_t k = 4; k-- > 0;) {
-            const std::size_t n =
-                seenAt[k] == raster::SurfaceIds::kNoSurface ? around[own] : around[k];
-            const std::uint32_t record = ids.record[n];
-            if (hides(ids.recordAt(record), px, py, z, n == around[own])) hider = record;
+            for (std::uint32_t t : seenAt)
+                if (owners.has(t)) return kVisible;
+        // A center showing no surface is asked as the own cell (which changes nothing).
+        q.ownCells = 0;
+        for (std::size_t k = 0; k < 4; ++k) {
+            q.cell[k] = seenAt[k] == raster::SurfaceIds::kNoSurface ? around[own] : around[k];
+            q.ownCells |= std::uint32_t(q.cell[k] == around[own]) << k;
         }
-        if (hider == kNoRecord) return 1;
-        lastHider = hider;
-        return 0;
+        return kAsked;
     }
+
+    // No face of the line's own near p: hidden iff a surface seen there is nearer at p and
+    // holds it, as the setup record that drew it there tells. Along a line behind a wall the
+    // surface that hid the last piece mostly hides this one: asked first (any surface that is
+    // nearer and holds p hides it, seen at these centers or not).
+    void answerQueries() {
+        const raster::SurfaceIds& ids = *ids_;
+        std::uint32_t lastHider = kNoRecord, lastLine = UINT32_MAX;
+        for (std::size_t n = 0; n < queries_.size(); ++n) {
+            if (n + kRecordsAhead < queries_.size())
+                for (std::uint32_t cell : queries_[n + kRecordsAhead].cell)
+                    __builtin_prefetch(&ids.recordAt(ids.record[cell]).originX);
+            const Query& q = queries_[n];
+            if (q.line != lastLine) lastHider = kNoRecord, lastLine = q.line;
+            std::int8_t& state = states_[q.piece];
+            if (lastHider != kNoRecord && hides(ids.recordAt(lastHider), q.px, q.py, q.z, false)) {
+                state = kHidden;
+                continue;
+            }
+            // The four alike, without a branch each.
+            std::uint32_t hider = kNoRecord;
+            for (std::size_t k = 4; k-- > 0;) {
+                const std::uint32_t record = ids.record[q.cell[k]];
+                if (hides(ids.recordAt(record), q.px, q.py, q.z, (q.ownCells >> k) & 1))
+                    hider = record;
+            }
+            if (hider == kNoRecord) {
+                state = kVisible;
+            } else {
+                state = kHidden;
+                lastHider = hider;
+            }
+        }
+    }
+
+    // The line's runs: its stretches of one state, merged.
+    void emitRuns(const CutLine& cut) {
+        if (cut.pieceCount == 0) {
+            addRun(out_, cut.a, cut.b, cut.keyA, cut.keyB, cut.visible);
+            return;
+        }
+        const std::int8_t* state = &states_[cut.firstPiece];
+        const std::uint32_t count = cut.pieceCount;
+        // Most lines keep one state throughout: one run, nothing to merge.
+        const std::int8_t first = state[0];
+        std::uint32_t i = 1;
+        while (i < count && state[i] == first) ++i;
+        if (i == count) {
+            if (first != kHidden || keepHidden_)
+                addRun(out_, cut.a, cut.b, cut.keyA, cut.keyB, first != kHidden);
+            return;
+        }
+        // pieces: (end parameter, state) of each stretch of one state.
+        const double step = 1.0 / count;
+        pieces_.clear();
+        pieces_.emplace_back(i * step, first);
+        for (; i < count; ++i) {
+            const double tEnd = i + 1 == count ? 1.0 : (i + 1) * step;
+            if (pieces_.back().second == state[i])
+                pieces_.back().first = tEnd;
+            else
+                pieces_.emplace_back(tEnd, state[i]);
+        }
+        pieces_.back().first = 1.0;
+        // Pieces outside the image take the state of the piece before them (or after, at the
+        // start).
+        for (std::size_t k = 0; k < pieces_.size(); ++k)
+            if (pieces_[k].second < 0) pieces_[k].second = k > 0 ? pieces_[k - 1].second : -1;
+        for (std::size_t k = pieces_.size(); k-- > 0;)
+            if (pieces_[k].second < 0)
+                pieces_[k].second = k + 1 < pieces_.size() ? pieces_[k + 1].second : 1;
+
+        const double dx = cut.p1.x - cut.p0.x, dy = cut.p1.y - cut.p0.y;
+        double start = 0.0;
+        glm::vec2 from = cut.a;
+        for (std::size_t k = 0; k < pieces_.size(); ++k) {
+            if (k + 1 < pieces_.size() && pieces_[k + 1].second == pieces_[k].second) continue;
+            const double end = pieces_[k].first;
+            const bool atEnd = end >= 1.0;
+            const glm::vec2 to =
+                atEnd ? cut.b : glm::vec2(float(cut.p0.x + end * dx), float(cut.p0.y + end * dy));
+            const bool visible = pieces_[k].second == kVisible;
+            if (visible || keepHidden_)
+                addRun(out_, from, to, start == 0.0 ? cut.keyA : kUniqueEnd,
+                       atEnd ? cut.keyB : kUniqueEnd, visible);
+            start = end, from = to;
+        }
+    }
+
+    const raster::DrawData& draw_;
+    const LineItems& lines_;
+    const raster::SurfaceIds* ids_;
+    int width_, height_;
+    double guardX_, guardY_;
+    bool keepHidden_;
+    std::vector<Run>& out_;
+    std::vector<CutLine> cuts_;
+    std::vector<std::int8_t> states_;
+    std::vector<Query> queries_;
+    std::vector<std::pair<double, int>> pieces_;
 };
-
-void cutOne(const Judge* judge, const raster::DrawData& draw, const LineItems& lines,
-            const Line& item, int width, int height, double guardX, double guardY, bool keepHidden,
-            std::vector<Run>& out, std::vector<std::pair<double, int>>& pieces) {
-    if (item.knownHidden && !keepHidden) return;
-    WindowPoint p0, p1;
-    std::uint32_t keyA = kUniqueEnd, keyB = kUniqueEnd;
-    if (!((item.a | item.b) & kPointEnd) && (draw.outcode[item.a] | draw.outcode[item.b]) == 0) {
-        // Both ends in the viewport: their window positions are known, nothing is cut off.
-        const raster::WindowVertex &wa = draw.window[item.a], &wb = draw.window[item.b];
-        p0 = {wa.fx, wa.fy, wa.z}, p1 = {wb.fx, wb.fy, wb.z};
-        keyA = item.a, keyB = item.b;
-    } else {
-        const glm::dvec4 ca(lines.clipOf(draw, item.a)), cb(lines.clipOf(draw, item.b));
-        double t0, t1;
-        if (!clipSegment(ca, cb, guardX, guardY, t0, t1)) return;
-        p0 = toWindow(ca + t0 * (cb - ca), width, height);
-        p1 = toWindow(ca + t1 * (cb - ca), width, height);
-        if (t0 == 0.0 && !(item.a & kPointEnd)) keyA = item.a;
-        if (t1 == 1.0 && !(item.b & kPointEnd)) keyB = item.b;
-        if (!std::isfinite(p0.x + p0.y + p1.x + p1.y)) return;  // an end at the eye itself
-    }
-    const glm::vec2 a(float(p0.x), float(p0.y)), b(float(p1.x), float(p1.y));
-    if (!judge || item.knownHidden) {
-        addRun(out, a, b, keyA, keyB, !item.knownHidden);
-        return;
-    }
-    const Owners owners(item);
-
-    // Pieces of equal length, at most a pixel along the major axis (√2 px), each judged at its
-    // midpoint.
-    const double dx = p1.x - p0.x, dy = p1.y - p0.y, dz = p1.z - p0.z;
-    const int count = std::max(1, int(std::ceil(std::max(std::abs(dx), std::abs(dy)))));
-    const double step = 1.0 / count;
-    std::uint32_t lastHider = kNoRecord;
-    auto stateOf = [&](int i) {
-        const double tm = (i + 0.5) * step;
-        const double px = p0.x + tm * dx, py = p0.y + tm * dy;
-        return judge->visibleAt(owners, px, py, p0.z + tm * dz, lastHider);
-    };
-    // Most lines keep one state throughout: one run, nothing to merge.
-    const int first = stateOf(0);
-    int i = 1;
-    while (i < count && stateOf(i) == first) ++i;
-    if (i == count) {
-        if (first != 0 || keepHidden) addRun(out, a, b, keyA, keyB, first != 0);
-        return;
-    }
-    // pieces: (end parameter, state) of each stretch of one state.
-    pieces.clear();
-    pieces.emplace_back(i * step, first);
-    for (; i < count; ++i) {
-        const int state = stateOf(i);
-        const double tEnd = i + 1 == count ? 1.0 : (i + 1) * step;
-        if (pieces.back().second == state)
-            pieces.back().first = tEnd;
-        else
-            pieces.emplace_back(tEnd, state);
-    }
-    pieces.back().first = 1.0;
-    // Pieces outside the image take the state of the piece before them (or after, at the start).
-    for (std::size_t i = 0; i < pieces.size(); ++i)
-        if (pieces[i].second < 0) pieces[i].second = i > 0 ? pieces[i - 1].second : -1;
-    for (std::size_t i = pieces.size(); i-- > 0;)
-        if (pieces[i].second < 0)
-            pieces[i].second = i + 1 < pieces.size() ? pieces[i + 1].second : 1;
-
-    double start = 0.0;
-    glm::vec2 from = a;
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-        if (i + 1 < pieces.size() && pieces[i + 1].second == pieces[i].second) continue;
-        const double end = pieces[i].first;
-        const bool atEnd = end >= 1.0;
-        const glm::vec2 to = atEnd ? b : glm::vec2(float(p0.x + end * dx), float(p0.y + end * dy));
-        const bool visible = pieces[i].second == 1;
-        if (visible || keepHidden)
-            addRun(out, from, to, start == 0.0 ? keyA : kUniqueEnd, atEnd ? keyB : kUniqueEnd,
-                   visible);
-        start = end, from = to;
-    }
-}
 
 }  // namespace
 
@@ -265,15 +380,12 @@ void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Fra
         if (mesh.cached) split(&mesh, mesh.cached->edges.edges.size());
     split(nullptr, lines.items.size());
     parts.resize(tasks.size());
-    std::optional<Judge> judge;
-    if (ids) judge.emplace(Judge{frame, *ids});
     tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t t) {
         const Task& task = tasks[t];
-        std::vector<std::pair<double, int>> pieces;
         std::vector<Run>& out = parts[t];
         out.clear();
+        Cutter cutter(draw, lines, frame, ids, keepHidden, guardX, guardY, out);
         for (std::size_t i = task.begin; i < task.end; ++i) {
-            Line line;
             if (task.mesh) {
                 // Ask for the window positions of the ends of a line a little ahead.
                 if (i + 16 < task.end) {
@@ -287,17 +399,16 @@ void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Fra
                 if (choice == kNotDrawn) continue;
                 const MeshEdges& edges = task.mesh->cached->edges;
                 const MeshEdges::Edge& e = edges.edges[i];
-                line = {task.mesh->firstVertex + e.v0, task.mesh->firstVertex + e.v1,
-                        &edges.faces[e.firstFace],     e.faceCount,
-                        task.mesh->firstTriangle,      choice == kKnownHidden};
+                cutter.add({task.mesh->firstVertex + e.v0, task.mesh->firstVertex + e.v1,
+                            &edges.faces[e.firstFace], e.faceCount, task.mesh->firstTriangle,
+                            choice == kKnownHidden});
             } else {
                 const LineItem& item = lines.items[i];
-                line = {item.a,          item.b, &lines.owners[item.ownerBegin],
-                        item.ownerCount, 0,      item.knownHidden};
+                cutter.add({item.a, item.b, &lines.owners[item.ownerBegin], item.ownerCount, 0,
+                            item.knownHidden});
             }
-            cutOne(judge ? &*judge : nullptr, draw, lines, line, width, height, guardX, guardY,
-                   keepHidden, out, pieces);
         }
+        cutter.flush();
     });
 }
 
