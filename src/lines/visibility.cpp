@@ -112,7 +112,9 @@ bool hides(const raster::SetupTriangle& r, double px, double py, double z, bool 
 inline constexpr std::uint32_t kNoRecord = UINT32_MAX;
 
 // A line of the batch being judged, clipped and projected.
+// Built in place, field by field: one built whole and copied in stalls on the partial stores.
 struct CutLine {
+    CutLine() {}  // (nothing to clear)
     Line line;
     WindowPoint p0, p1;
     glm::vec2 a, b;
@@ -124,6 +126,7 @@ struct CutLine {
 // A piece none of whose 2×2 centers shows one of its line's faces: it is asked of the surfaces
 // seen there, by their setup records, once the records are on their way to the cache.
 struct Query {
+    Query() {}
     double px, py, z;
     std::uint32_t piece, line;  // its state's place, and its line's, in the batch
     std::uint32_t cell[4];      // centers whose records are asked (p's own where one shows none)
@@ -152,16 +155,22 @@ class Cutter {
           keepHidden_(keepHidden),
           out_(out) {}
 
-    void add(const Line& item) {
-        if (item.knownHidden && !keepHidden_) return;
-        CutLine cut{};
-        cut.line = item;
-        if (!project(cut)) return;
+    // The line from end a to end b, lying on triangles ownerBase + owners[k].
+    void add(std::uint32_t a, std::uint32_t b, const std::uint32_t* owners,
+             std::uint32_t ownerCount, std::uint32_t ownerBase, bool knownHidden) {
+        if (knownHidden && !keepHidden_) return;
+        CutLine& cut = cuts_.emplace_back();
+        cut.line.a = a, cut.line.b = b, cut.line.owners = owners;
+        cut.line.ownerCount = ownerCount, cut.line.ownerBase = ownerBase;
+        cut.line.knownHidden = knownHidden;
+        if (!project(cut)) {
+            cuts_.pop_back();
+            return;
+        }
         cut.firstPiece = std::uint32_t(states_.size());
         cut.pieceCount = 0;
-        cut.visible = !item.knownHidden;
-        if (ids_ && !item.knownHidden) settleOwnPieces(cut, std::uint32_t(cuts_.size()));
-        cuts_.push_back(cut);
+        cut.visible = !knownHidden;
+        if (ids_ && !knownHidden) settleOwnPieces(cut, std::uint32_t(cuts_.size() - 1));
         if (states_.size() >= kBatchPieces) flush();
     }
 
@@ -211,13 +220,14 @@ class Cutter {
         cut.pieceCount = std::uint32_t(count);
         for (int i = 0; i < count; ++i) {
             const double tm = (i + 0.5) * step;
-            Query q;
+            Query& q = queries_.emplace_back();
             q.px = cut.p0.x + tm * dx, q.py = cut.p0.y + tm * dy, q.z = cut.p0.z + tm * dz;
             const std::int8_t state = ownState(owners, q);
             if (state == kAsked) {
                 q.piece = std::uint32_t(states_.size()), q.line = lineIndex;
                 for (std::uint32_t cell : q.cell) __builtin_prefetch(&ids_->record[cell]);
-                queries_.push_back(q);
+            } else {
+                queries_.pop_back();
             }
             states_.push_back(state);
         }
@@ -399,13 +409,13 @@ void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Fra
                 if (choice == kNotDrawn) continue;
                 const MeshEdges& edges = task.mesh->cached->edges;
                 const MeshEdges::Edge& e = edges.edges[i];
-                cutter.add({task.mesh->firstVertex + e.v0, task.mesh->firstVertex + e.v1,
-                            &edges.faces[e.firstFace], e.faceCount, task.mesh->firstTriangle,
-                            choice == kKnownHidden});
+                cutter.add(task.mesh->firstVertex + e.v0, task.mesh->firstVertex + e.v1,
+                           &edges.faces[e.firstFace], e.faceCount, task.mesh->firstTriangle,
+                           choice == kKnownHidden);
             } else {
                 const LineItem& item = lines.items[i];
-                cutter.add({item.a, item.b, &lines.owners[item.ownerBegin], item.ownerCount, 0,
-                            item.knownHidden});
+                cutter.add(item.a, item.b, &lines.owners[item.ownerBegin], item.ownerCount, 0,
+                           item.knownHidden);
             }
         }
         cutter.flush();
