@@ -45,6 +45,7 @@ add_library(facet
   src/lines/closed_backs.cpp
   src/lines/draw_lines.cpp
   src/lines/edge_cache.cpp
+  src/lines/edge_order.cpp
   src/lines/intersections.cpp
   src/lines/line_items.cpp
   src/lines/line_raster.cpp

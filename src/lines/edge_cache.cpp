@@ -5,6 +5,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "lines/edge_order.hpp"
+
 namespace facet::lines {
 namespace {
 
@@ -56,6 +58,7 @@ const CachedEdges& EdgeCache::get(const Mesh& mesh, float creaseAngleDeg) {
     const std::uint64_t fingerprint = fingerprintOf(mesh);
     if (entry.fingerprint != fingerprint || entry.edges.welded.size() != mesh.positions.size()) {
         entry.edges = buildEdges(mesh);
+        orderEdgesByPlace(mesh, entry.edges);
         entry.fingerprint = fingerprint;
         entry.creaseAngleDeg = -1.0f;
     }

@@ -1,0 +1,73 @@
+#include "lines/edge_order.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include <glm/common.hpp>
+
+namespace facet::lines {
+namespace {
+
+// 32 cells a side: a cell of a mesh that fills the screen is a few dozen pixels across, and
+// its item-buffer rows fit in the first-level cache.
+constexpr int kCellBits = 5;
+constexpr std::uint32_t kCells = 1u << (3 * kCellBits);
+
+// The kCellBits low bits of v, two zero bits after each.
+std::uint32_t spreadBits(std::uint32_t v) {
+    v &= (1u << kCellBits) - 1;
+    v = (v | v << 8) & 0x0300F00F;
+    v = (v | v << 4) & 0x030C30C3;
+    v = (v | v << 2) & 0x09249249;
+    return v;
+}
+
+}  // namespace
+
+void orderEdgesByPlace(const Mesh& mesh, MeshEdges& edges) {
+    if (edges.edges.empty()) return;
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    const glm::vec3 extent = hi - lo;
+    constexpr float kTop = float((1 << kCellBits) - 1);
+    const glm::vec3 scale(extent.x > 0 ? kTop / extent.x : 0.0f,
+                          extent.y > 0 ? kTop / extent.y : 0.0f,
+                          extent.z > 0 ? kTop / extent.z : 0.0f);
+    auto cellOf = [&](const glm::vec3& p) {
+        const glm::vec3 u = glm::clamp((p - lo) * scale, 0.0f, kTop);  // (NaN: cell 0)
+        return spreadBits(std::uint32_t(u.x)) | spreadBits(std::uint32_t(u.y)) << 1 |
+               spreadBits(std::uint32_t(u.z)) << 2;
+    };
+
+    // A counting sort by cell, of the edges and of their faces alike. Edges come by first
+    // vertex (buildEdges), so positions are read in order.
+    std::vector<std::uint16_t> cell(edges.edges.size());
+    std::vector<std::uint32_t> edgeAt(kCells + 1, 0), faceAt(kCells + 1, 0);
+    for (std::size_t i = 0; i < edges.edges.size(); ++i) {
+        const MeshEdges::Edge& e = edges.edges[i];
+        cell[i] = std::uint16_t(cellOf(mesh.positions[e.v0]));
+        ++edgeAt[cell[i] + 1];
+        faceAt[cell[i] + 1] += e.faceCount;
+    }
+    for (std::uint32_t c = 0; c < kCells; ++c) {
+        edgeAt[c + 1] += edgeAt[c];
+        faceAt[c + 1] += faceAt[c];
+    }
+    std::vector<MeshEdges::Edge> ordered(edges.edges.size());
+    std::vector<std::uint32_t> faces(edges.faces.size());
+    for (std::size_t i = 0; i < edges.edges.size(); ++i) {
+        MeshEdges::Edge e = edges.edges[i];
+        std::uint32_t& face = faceAt[cell[i]];
+        std::copy_n(edges.faces.begin() + e.firstFace, e.faceCount, faces.begin() + face);
+        e.firstFace = face;
+        face += e.faceCount;
+        ordered[edgeAt[cell[i]]++] = e;
+    }
+    edges.edges = std::move(ordered);
+    edges.faces = std::move(faces);
+}
+
+}  // namespace facet::lines
