@@ -66,7 +66,9 @@ add_library(facet
   src/shade/lighting.cpp
 )
 target_include_directories(facet PUBLIC include PRIVATE src)
-target_compile_options(facet PRIVATE -Wall -Wextra)
+# No errno from math functions: lrint, llrint and sqrt then compile to single instructions (the
+# same results) instead of calls into libm, once per pixel channel and vertex.
+target_compile_options(facet PRIVATE -Wall -Wextra -fno-math-errno)
 target_compile_definitions(facet PRIVATE FACET_FONT_PATH="${FACET_FONT_PATH}")
 target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb hwy::hwy PkgConfig::SPNG Freetype::Freetype)
 

@@ -49,14 +49,6 @@ std::array<glm::vec4, 10> planesOf(float guardX, float guardY) {
 
 }  // namespace
 
-std::uint32_t outcodeOf(const glm::vec4& v, float guardX, float guardY) {
-    const std::array<glm::vec4, 10> planes = planesOf(guardX, guardY);
-    std::uint32_t code = 0;
-    for (int i = 0; i < 10; ++i)
-        if (!(glm::dot(planes[i], v) >= 0.0f)) code |= 1u << i;  // NaN counts as outside
-    return code;
-}
-
 ClipResult clipTriangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, float guardX,
                         float guardY, ClipPolygon& polygon) {
     const std::uint32_t oa = outcodeOf(a, guardX, guardY), ob = outcodeOf(b, guardX, guardY),

@@ -32,7 +32,15 @@ inline constexpr std::uint32_t kClipPlanes = 0x3F;
 inline constexpr std::uint32_t kOutsideMask = 0x3FF;
 inline constexpr std::uint32_t kNoProjection = 0x400;
 
-std::uint32_t outcodeOf(const glm::vec4& v, float guardX, float guardY);
+// Inline, and the planes written out: it is asked of every vertex of every frame.
+inline std::uint32_t outcodeOf(const glm::vec4& v, float guardX, float guardY) {
+    auto beyond = [](float d, int bit) { return std::uint32_t(!(d >= 0.0f)) << bit; };  // NaN too
+    return beyond(v.z + v.w, 0) | beyond(v.w - v.z, 1) |                                // near, far
+           beyond(v.x + guardX * v.w, 2) | beyond(guardX * v.w - v.x, 3) |  // the guard band
+           beyond(v.y + guardY * v.w, 4) | beyond(guardY * v.w - v.y, 5) | beyond(v.x + v.w, 6) |
+           beyond(v.w - v.x, 7) |  // the viewport
+           beyond(v.y + v.w, 8) | beyond(v.w - v.y, 9);
+}
 
 // guardX, guardY: the guard band's half-extent in NDC units (|x/w| ≤ guardX stays in range).
 // Writes `polygon` only when the result is `clipped`.
