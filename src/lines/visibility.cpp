@@ -216,7 +216,11 @@ class Cutter {
         const Owners owners(cut.line);
         const double dx = cut.p1.x - cut.p0.x, dy = cut.p1.y - cut.p0.y, dz = cut.p1.z - cut.p0.z;
         const int count = std::max(1, int(std::ceil(std::max(std::abs(dx), std::abs(dy)))));
-        const double step = 1.0 / count;
+        // Most lines of a dense mesh are a piece or two: their step without a division (the
+        // same value), which everything after waits on.
+        static constexpr double kSteps[] = {1.0,     1.0,     1.0 / 2, 1.0 / 3, 1.0 / 4,
+                                            1.0 / 5, 1.0 / 6, 1.0 / 7, 1.0 / 8};
+        const double step = count <= 8 ? kSteps[count] : 1.0 / count;
         cut.pieceCount = std::uint32_t(count);
         for (int i = 0; i < count; ++i) {
             const double tm = (i + 0.5) * step;
