@@ -111,8 +111,8 @@ bool hides(const raster::SetupTriangle& r, double px, double py, double z, bool 
 
 inline constexpr std::uint32_t kNoRecord = UINT32_MAX;
 
-// A line of the batch being judged, clipped and projected.
-// Built in place, field by field: one built whole and copied in stalls on the partial stores.
+// A line of the batch being judged, clipped and projected. Built in place, field by field (one
+// built whole and copied in stalls on the partial stores), as are queries.
 struct CutLine {
     CutLine() {}  // (nothing to clear)
     Line line;
@@ -130,8 +130,10 @@ struct Query {
     double px, py, z;
     std::uint32_t piece, line;  // its state's place, and its line's, in the batch
     std::uint32_t cell[4];      // centers whose records are asked (p's own where one shows none)
-    std::uint32_t ownCells;     // bit k: cell[k] is p's own cell (stands for a clipped fan)
+    std::uint32_t ownCells;     // bit k: cell[k] is p's own cell (stands for a clipped fan);
+                                // kFirstOfLine: no piece of its line was queued before it
 };
+inline constexpr std::uint32_t kFirstOfLine = 1u << 4;
 
 enum : std::int8_t { kOutside = -1, kHidden = 0, kVisible = 1, kAsked = 2 };
 
@@ -183,6 +185,7 @@ class Cutter {
   private:
     static constexpr std::size_t kBatchPieces = 4096;
     static constexpr std::size_t kRecordsAhead = 8;  // queries
+    static constexpr int kQueuedUpTo = 8;            // pieces
 
     // The line's ends in the window, clipped. False when nothing of it is left.
     bool project(CutLine& cut) const {
@@ -221,15 +224,32 @@ class Cutter {
         static constexpr double kSteps[] = {1.0,     1.0,     1.0 / 2, 1.0 / 3, 1.0 / 4,
                                             1.0 / 5, 1.0 / 6, 1.0 / 7, 1.0 / 8};
         const double step = count <= 8 ? kSteps[count] : 1.0 / count;
+        // A long line's pieces lie side by side and read the same surfaces: answered at once,
+        // while those are at hand. A short line's (most of a dense mesh) are queued.
+        const bool queued = count <= kQueuedUpTo;
+        std::uint32_t lastHider = kNoRecord;
+        bool firstQuery = true;
+        Query local;
         cut.pieceCount = std::uint32_t(count);
         for (int i = 0; i < count; ++i) {
             const double tm = (i + 0.5) * step;
-            Query& q = queries_.emplace_back();
+            Query& q = queued ? queries_.emplace_back() : local;
             q.px = cut.p0.x + tm * dx, q.py = cut.p0.y + tm * dy, q.z = cut.p0.z + tm * dz;
             const std::int8_t state = ownState(owners, q);
+            if (!queued) {
+                states_.push_back(state == kAsked ? answer(q, lastHider) : state);
+                continue;
+            }
             if (state == kAsked) {
                 q.piece = std::uint32_t(states_.size()), q.line = lineIndex;
-                for (std::uint32_t cell : q.cell) __builtin_prefetch(&ids_->record[cell]);
+                // Only a line's first query is fetched for ahead: the surface that hides it
+                // mostly hides the line's next pieces too, and is at hand by then (behind a
+                // wall, fetching every query's four records cost more than it saved).
+                if (firstQuery) {
+                    q.ownCells |= kFirstOfLine;
+                    for (std::uint32_t cell : q.cell) __builtin_prefetch(&ids_->record[cell]);
+                    firstQuery = false;
+                }
             } else {
                 queries_.pop_back();
             }
@@ -258,7 +278,8 @@ class Cutter {
         const std::uint32_t seenAt[4] = {triangles[around[0]], triangles[around[1]],
                                          triangles[around[2]], triangles[around[3]]};
         const std::size_t own = (cx - x0) + 2 * (cy - y0);  // p's own cell among the four
-        bool ownerNear = seenAt[own] == raster::SurfaceIds::kNoSurface;
+        // (p's own center read again, not picked from seenAt: that stalls on its stores)
+        bool ownerNear = triangles[around[own]] == raster::SurfaceIds::kNoSurface;
         for (std::uint32_t t : seenAt) ownerNear |= (t == owners.first) | (t == owners.second);
         if (ownerNear) return kVisible;
         if (owners.many())
@@ -277,33 +298,33 @@ class Cutter {
     // holds it, as the setup record that drew it there tells. Along a line behind a wall the
     // surface that hid the last piece mostly hides this one: asked first (any surface that is
     // nearer and holds p hides it, seen at these centers or not).
+    std::int8_t answer(const Query& q, std::uint32_t& lastHider) const {
+        const raster::SurfaceIds& ids = *ids_;
+        if (lastHider != kNoRecord && hides(ids.recordAt(lastHider), q.px, q.py, q.z, false))
+            return kHidden;
+        // The four alike, without a branch each.
+        std::uint32_t hider = kNoRecord;
+        for (std::size_t k = 4; k-- > 0;) {
+            const std::uint32_t record = ids.record[q.cell[k]];
+            if (hides(ids.recordAt(record), q.px, q.py, q.z, (q.ownCells >> k) & 1)) hider = record;
+        }
+        if (hider == kNoRecord) return kVisible;
+        lastHider = hider;
+        return kHidden;
+    }
+
+    // The queued queries of short lines, each line's first fetched for a few queries ahead.
     void answerQueries() {
         const raster::SurfaceIds& ids = *ids_;
         std::uint32_t lastHider = kNoRecord, lastLine = UINT32_MAX;
         for (std::size_t n = 0; n < queries_.size(); ++n) {
-            if (n + kRecordsAhead < queries_.size())
+            if (n + kRecordsAhead < queries_.size() &&
+                (queries_[n + kRecordsAhead].ownCells & kFirstOfLine))
                 for (std::uint32_t cell : queries_[n + kRecordsAhead].cell)
                     __builtin_prefetch(&ids.recordAt(ids.record[cell]).originX);
             const Query& q = queries_[n];
             if (q.line != lastLine) lastHider = kNoRecord, lastLine = q.line;
-            std::int8_t& state = states_[q.piece];
-            if (lastHider != kNoRecord && hides(ids.recordAt(lastHider), q.px, q.py, q.z, false)) {
-                state = kHidden;
-                continue;
-            }
-            // The four alike, without a branch each.
-            std::uint32_t hider = kNoRecord;
-            for (std::size_t k = 4; k-- > 0;) {
-                const std::uint32_t record = ids.record[q.cell[k]];
-                if (hides(ids.recordAt(record), q.px, q.py, q.z, (q.ownCells >> k) & 1))
-                    hider = record;
-            }
-            if (hider == kNoRecord) {
-                state = kVisible;
-            } else {
-                state = kHidden;
-                lastHider = hider;
-            }
+            states_[q.piece] = answer(q, lastHider);
         }
     }
 
@@ -368,10 +389,19 @@ class Cutter {
     double guardX_, guardY_;
     bool keepHidden_;
     std::vector<Run>& out_;
-    std::vector<CutLine> cuts_;
-    std::vector<std::int8_t> states_;
-    std::vector<Query> queries_;
-    std::vector<std::pair<double, int>> pieces_;
+    // The batch, in memory each thread keeps: a task is as small as a mesh, and growing these
+    // afresh for each of a CAD model's hundreds of parts cost more than judging them.
+    struct Batch {
+        std::vector<CutLine> cuts;
+        std::vector<std::int8_t> states;
+        std::vector<Query> queries;
+        std::vector<std::pair<double, int>> pieces;
+    };
+    static inline thread_local Batch batch_;
+    std::vector<CutLine>& cuts_ = batch_.cuts;
+    std::vector<std::int8_t>& states_ = batch_.states;
+    std::vector<Query>& queries_ = batch_.queries;
+    std::vector<std::pair<double, int>>& pieces_ = batch_.pieces;
 };
 
 }  // namespace
