@@ -177,7 +177,7 @@ class Cutter {
     }
 
     void flush() {
-        answerQueries();
+        if (!queries_.empty()) answerQueries();  // (none without an item buffer)
         for (const CutLine& cut : cuts_) emitRuns(cut);
         cuts_.clear(), states_.clear(), queries_.clear();
     }
