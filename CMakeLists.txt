@@ -82,6 +82,8 @@ add_executable(facet_cli
   apps/facet/scene_flags.cpp
 )
 set_target_properties(facet_cli PROPERTIES OUTPUT_NAME facet RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# (The CLI's huge_pages.cpp uses the library's allocator, raster/huge_pages.hpp.)
+target_include_directories(facet_cli PRIVATE src)
 target_compile_options(facet_cli PRIVATE -Wall -Wextra)
 target_compile_definitions(facet_cli PRIVATE FACET_VERSION="${PROJECT_VERSION}")
 target_link_libraries(facet_cli PRIVATE facet CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,7 +1,6 @@
 #include "lines/edge_order.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -29,9 +28,8 @@ std::uint32_t spreadBits(std::uint32_t v) {
 
 void orderEdgesByPlace(const Mesh& mesh, MeshEdges& edges) {
     if (edges.edges.empty()) return;
-    glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-    const glm::vec3 extent = hi - lo;
+    const Bounds bounds = computeBounds(mesh);
+    const glm::vec3 lo = bounds.min, extent = bounds.max - bounds.min;
     constexpr float kTop = float((1 << kCellBits) - 1);
     const glm::vec3 scale(extent.x > 0 ? kTop / extent.x : 0.0f,
                           extent.y > 0 ? kTop / extent.y : 0.0f,
