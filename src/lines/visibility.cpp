@@ -120,7 +120,18 @@ struct CutLine {
     glm::vec2 a, b;
     std::uint32_t keyA, keyB;
     std::uint32_t firstPiece, pieceCount;  // its pieces' states; no pieces: drawn whole
-    bool visible;                          // (no pieces) whether it is drawn visible
+    std::uint32_t firstStretch, stretchCount;  // a long line's stretches (its states unstored)
+    bool visible;                              // (no pieces) whether it is drawn visible
+};
+
+// A line's stretch of one state: where it ends (line parameter) and the state.
+using Stretch = std::pair<double, int>;
+
+// The pixel centers around a point: its own cell's and the 2×2 surrounding it.
+struct Neighbours {
+    std::uint32_t around[4];  // cells of the 2×2 centers
+    std::uint32_t seenAt[4];  // the triangle each shows (kNoSurface: none)
+    std::uint32_t own;        // p's own cell among the four
 };
 
 // A piece none of whose 2×2 centers shows one of its line's faces: it is asked of the surfaces
@@ -171,6 +182,8 @@ class Cutter {
         }
         cut.firstPiece = std::uint32_t(states_.size());
         cut.pieceCount = 0;
+        cut.firstStretch = std::uint32_t(stretches_.size());
+        cut.stretchCount = 0;
         cut.visible = !knownHidden;
         if (ids_ && !knownHidden) settleOwnPieces(cut, std::uint32_t(cuts_.size() - 1));
         if (states_.size() >= kBatchPieces) flush();
@@ -179,7 +192,7 @@ class Cutter {
     void flush() {
         if (!queries_.empty()) answerQueries();  // (none without an item buffer)
         for (const CutLine& cut : cuts_) emitRuns(cut);
-        cuts_.clear(), states_.clear(), queries_.clear();
+        cuts_.clear(), states_.clear(), queries_.clear(), stretches_.clear();
     }
 
   private:
@@ -214,32 +227,29 @@ class Cutter {
     }
 
     // Pieces of equal length, at most a pixel along the major axis (√2 px), each judged at its
-    // midpoint: those beside one of the line's own faces now, the others queued.
+    // midpoint. A short line's (most of a dense mesh) are settled by its own faces now where
+    // they can be, the others queued; a long line's lie side by side and read the same
+    // surfaces, so they are judged at once, while those are at hand.
     void settleOwnPieces(CutLine& cut, std::uint32_t lineIndex) {
         const Owners owners(cut.line);
         const double dx = cut.p1.x - cut.p0.x, dy = cut.p1.y - cut.p0.y, dz = cut.p1.z - cut.p0.z;
         const int count = std::max(1, int(std::ceil(std::max(std::abs(dx), std::abs(dy)))));
+        cut.pieceCount = std::uint32_t(count);
+        if (count > kQueuedUpTo) {
+            judgeLongLine(cut, owners, count, dx, dy, dz);
+            return;
+        }
         // Most lines of a dense mesh are a piece or two: their step without a division (the
         // same value), which everything after waits on.
         static constexpr double kSteps[] = {1.0,     1.0,     1.0 / 2, 1.0 / 3, 1.0 / 4,
                                             1.0 / 5, 1.0 / 6, 1.0 / 7, 1.0 / 8};
-        const double step = count <= 8 ? kSteps[count] : 1.0 / count;
-        // A long line's pieces lie side by side and read the same surfaces: answered at once,
-        // while those are at hand. A short line's (most of a dense mesh) are queued.
-        const bool queued = count <= kQueuedUpTo;
-        std::uint32_t lastHider = kNoRecord;
+        const double step = kSteps[count];
         bool firstQuery = true;
-        Query local;
-        cut.pieceCount = std::uint32_t(count);
         for (int i = 0; i < count; ++i) {
             const double tm = (i + 0.5) * step;
-            Query& q = queued ? queries_.emplace_back() : local;
+            Query& q = queries_.emplace_back();
             q.px = cut.p0.x + tm * dx, q.py = cut.p0.y + tm * dy, q.z = cut.p0.z + tm * dz;
             const std::int8_t state = ownState(owners, q);
-            if (!queued) {
-                states_.push_back(state == kAsked ? answer(q, lastHider) : state);
-                continue;
-            }
             if (state == kAsked) {
                 q.piece = std::uint32_t(states_.size()), q.line = lineIndex;
                 // Only a line's first query is fetched for ahead: the surface that hides it
@@ -257,41 +267,100 @@ class Cutter {
         }
     }
 
-    // kOutside (no surface known), kVisible when p's own cell shows no surface or one of the
-    // 2×2 centers around p shows one of the line's faces, else kAsked with q's cells filled.
-    std::int8_t ownState(const Owners& owners, Query& q) const {
+    // A long line's pieces judged one after another, their states kept in registers and
+    // stored as the line's stretches (lines behind a wall are thousands of pieces).
+    void judgeLongLine(CutLine& cut, const Owners& owners, int count, double dx, double dy,
+                       double dz) {
+        const double step = 1.0 / count;
+        std::uint32_t lastHider = kNoRecord;
+        auto stateOf = [&](int i) {
+            const double tm = (i + 0.5) * step;
+            return judgeNow(owners, cut.p0.x + tm * dx, cut.p0.y + tm * dy, cut.p0.z + tm * dz,
+                            lastHider);
+        };
+        int state = stateOf(0);
+        for (int i = 1; i < count; ++i) {
+            const int next = stateOf(i);
+            if (next == state) continue;
+            stretches_.emplace_back(i * step, state);
+            state = next;
+        }
+        stretches_.emplace_back(1.0, state);
+        cut.stretchCount = std::uint32_t(stretches_.size() - cut.firstStretch);
+    }
+
+    // False outside the image (no surface known there).
+    bool neighbours(double px, double py, Neighbours& n) const {
         const int width = width_, height = height_;
         // Cells from one conversion each: points lie within the clipping guard band, well above
         // −kShift, where truncation is the floor.
         constexpr int kShift = 1 << 16;
-        const int cx = int(q.px + kShift) - kShift, cy = int(q.py + kShift) - kShift;
-        if (cx < 0 || cy < 0 || cx >= width || cy >= height) return kOutside;
-        // The 2×2 centers around p (its own cell's among them), asked together, without a
-        // branch per center: most pieces end here.
-        const int x0 = std::max(0, int(q.px + (kShift - 0.5)) - kShift);
-        const int y0 = std::max(0, int(q.py + (kShift - 0.5)) - kShift);
+        const int cx = int(px + kShift) - kShift, cy = int(py + kShift) - kShift;
+        if (cx < 0 || cy < 0 || cx >= width || cy >= height) return false;
+        const int x0 = std::max(0, int(px + (kShift - 0.5)) - kShift);
+        const int y0 = std::max(0, int(py + (kShift - 0.5)) - kShift);
         const int x1 = std::min(width - 1, x0 + 1), y1 = std::min(height - 1, y0 + 1);
         const std::uint32_t* triangles = ids_->triangle.data();
-        const std::uint32_t around[4] = {
-            std::uint32_t(y0 * width + x0), std::uint32_t(y0 * width + x1),
-            std::uint32_t(y1 * width + x0), std::uint32_t(y1 * width + x1)};
-        const std::uint32_t seenAt[4] = {triangles[around[0]], triangles[around[1]],
-                                         triangles[around[2]], triangles[around[3]]};
-        const std::size_t own = (cx - x0) + 2 * (cy - y0);  // p's own cell among the four
+        n.around[0] = std::uint32_t(y0 * width + x0), n.around[1] = std::uint32_t(y0 * width + x1);
+        n.around[2] = std::uint32_t(y1 * width + x0), n.around[3] = std::uint32_t(y1 * width + x1);
+        for (int k = 0; k < 4; ++k) n.seenAt[k] = triangles[n.around[k]];
+        n.own = (cx - x0) + 2 * (cy - y0);
+        return true;
+    }
+
+    // Whether p's own cell shows no surface or one of the 2×2 centers shows one of the line's
+    // faces, all asked together, without a branch per center: most pieces end here.
+    bool ownerNear(const Owners& owners, const Neighbours& n) const {
         // (p's own center read again, not picked from seenAt: that stalls on its stores)
-        bool ownerNear = triangles[around[own]] == raster::SurfaceIds::kNoSurface;
-        for (std::uint32_t t : seenAt) ownerNear |= (t == owners.first) | (t == owners.second);
-        if (ownerNear) return kVisible;
+        bool near = ids_->triangle[n.around[n.own]] == raster::SurfaceIds::kNoSurface;
+        for (std::uint32_t t : n.seenAt) near |= (t == owners.first) | (t == owners.second);
+        if (near) return true;
         if (owners.many())
-            for (std::uint32_t t : seenAt)
-                if (owners.has(t)) return kVisible;
-        // A center showing no surface is asked as the own cell (which changes nothing).
+            for (std::uint32_t t : n.seenAt)
+                if (owners.has(t)) return true;
+        return false;
+    }
+
+    // kOutside, kVisible by the line's own faces, else kAsked with q's cells filled: a center
+    // showing no surface is asked as the own cell (which changes nothing).
+    std::int8_t ownState(const Owners& owners, Query& q) const {
+        Neighbours n;
+        if (!neighbours(q.px, q.py, n)) return kOutside;
+        if (ownerNear(owners, n)) return kVisible;
         q.ownCells = 0;
         for (std::size_t k = 0; k < 4; ++k) {
-            q.cell[k] = seenAt[k] == raster::SurfaceIds::kNoSurface ? around[own] : around[k];
-            q.ownCells |= std::uint32_t(q.cell[k] == around[own]) << k;
+            q.cell[k] = n.seenAt[k] == raster::SurfaceIds::kNoSurface ? n.around[n.own]
+                                                                       : n.around[k];
+            q.ownCells |= std::uint32_t(q.cell[k] == n.around[n.own]) << k;
         }
         return kAsked;
+    }
+
+    // A long line's piece: its own faces, then the surfaces seen around it.
+    std::int8_t judgeNow(const Owners& owners, double px, double py, double z,
+                         std::uint32_t& lastHider) const {
+        Neighbours n;
+        if (!neighbours(px, py, n)) return kOutside;
+        if (ownerNear(owners, n)) return kVisible;
+        if (lastHider != kNoRecord && hides(ids_->recordAt(lastHider), px, py, z, false))
+            return kHidden;
+        std::uint32_t hider = kNoRecord;
+        for (std::size_t k = 4; k-- > 0;) {
+            const std::uint32_t cell =
+                n.seenAt[k] == raster::SurfaceIds::kNoSurface ? n.around[n.own] : n.around[k];
+            hider = hiderAt(cell, px, py, z, cell == n.around[n.own], hider);
+        }
+        if (hider == kNoRecord) return kVisible;
+        lastHider = hider;
+        return kHidden;
+    }
+
+    // The record drawn at `cell` if it hides p, else `hider`. Without a branch: four are asked
+    // alike.
+    std::uint32_t hiderAt(std::uint32_t cell, double px, double py, double z, bool ownCell,
+                          std::uint32_t hider) const {
+        const std::uint32_t record = ids_->record[cell];
+        return hides(ids_->recordAt(record), px, py, z, ownCell) ? record : hider;
     }
 
     // No face of the line's own near p: hidden iff a surface seen there is nearer at p and
@@ -299,15 +368,11 @@ class Cutter {
     // surface that hid the last piece mostly hides this one: asked first (any surface that is
     // nearer and holds p hides it, seen at these centers or not).
     std::int8_t answer(const Query& q, std::uint32_t& lastHider) const {
-        const raster::SurfaceIds& ids = *ids_;
-        if (lastHider != kNoRecord && hides(ids.recordAt(lastHider), q.px, q.py, q.z, false))
+        if (lastHider != kNoRecord && hides(ids_->recordAt(lastHider), q.px, q.py, q.z, false))
             return kHidden;
-        // The four alike, without a branch each.
         std::uint32_t hider = kNoRecord;
-        for (std::size_t k = 4; k-- > 0;) {
-            const std::uint32_t record = ids.record[q.cell[k]];
-            if (hides(ids.recordAt(record), q.px, q.py, q.z, (q.ownCells >> k) & 1)) hider = record;
-        }
+        for (std::size_t k = 4; k-- > 0;)
+            hider = hiderAt(q.cell[k], q.px, q.py, q.z, (q.ownCells >> k) & 1, hider);
         if (hider == kNoRecord) return kVisible;
         lastHider = hider;
         return kHidden;
@@ -334,47 +399,51 @@ class Cutter {
             addRun(out_, cut.a, cut.b, cut.keyA, cut.keyB, cut.visible);
             return;
         }
-        const std::int8_t* state = &states_[cut.firstPiece];
-        const std::uint32_t count = cut.pieceCount;
         // Most lines keep one state throughout: one run, nothing to merge.
-        const std::int8_t first = state[0];
-        std::uint32_t i = 1;
-        while (i < count && state[i] == first) ++i;
-        if (i == count) {
-            if (first != kHidden || keepHidden_)
-                addRun(out_, cut.a, cut.b, cut.keyA, cut.keyB, first != kHidden);
-            return;
+        auto whole = [&](int state) {
+            if (state != kHidden || keepHidden_)
+                addRun(out_, cut.a, cut.b, cut.keyA, cut.keyB, state != kHidden);
+        };
+        Stretch* stretches = stretches_.data() + cut.firstStretch;
+        std::size_t stretchCount = cut.stretchCount;
+        if (stretchCount == 0) {
+            // A short line: its stretches from its pieces' states.
+            const std::int8_t* state = &states_[cut.firstPiece];
+            const std::uint32_t count = cut.pieceCount;
+            std::uint32_t i = 1;
+            while (i < count && state[i] == state[0]) ++i;
+            if (i == count) return whole(state[0]);
+            const double step = 1.0 / count;
+            pieces_.clear();
+            pieces_.emplace_back(i * step, state[0]);
+            for (; i < count; ++i) {
+                if (state[i] == pieces_.back().second) continue;
+                pieces_.back().first = i * step;
+                pieces_.emplace_back(1.0, state[i]);
+            }
+            pieces_.back().first = 1.0;
+            stretches = pieces_.data(), stretchCount = pieces_.size();
+        } else if (stretchCount == 1) {
+            return whole(stretches[0].second);
         }
-        // pieces: (end parameter, state) of each stretch of one state.
-        const double step = 1.0 / count;
-        pieces_.clear();
-        pieces_.emplace_back(i * step, first);
-        for (; i < count; ++i) {
-            const double tEnd = i + 1 == count ? 1.0 : (i + 1) * step;
-            if (pieces_.back().second == state[i])
-                pieces_.back().first = tEnd;
-            else
-                pieces_.emplace_back(tEnd, state[i]);
-        }
-        pieces_.back().first = 1.0;
-        // Pieces outside the image take the state of the piece before them (or after, at the
+        // Stretches outside the image take the state of the one before them (or after, at the
         // start).
-        for (std::size_t k = 0; k < pieces_.size(); ++k)
-            if (pieces_[k].second < 0) pieces_[k].second = k > 0 ? pieces_[k - 1].second : -1;
-        for (std::size_t k = pieces_.size(); k-- > 0;)
-            if (pieces_[k].second < 0)
-                pieces_[k].second = k + 1 < pieces_.size() ? pieces_[k + 1].second : 1;
+        for (std::size_t k = 0; k < stretchCount; ++k)
+            if (stretches[k].second < 0) stretches[k].second = k > 0 ? stretches[k - 1].second : -1;
+        for (std::size_t k = stretchCount; k-- > 0;)
+            if (stretches[k].second < 0)
+                stretches[k].second = k + 1 < stretchCount ? stretches[k + 1].second : 1;
 
         const double dx = cut.p1.x - cut.p0.x, dy = cut.p1.y - cut.p0.y;
         double start = 0.0;
         glm::vec2 from = cut.a;
-        for (std::size_t k = 0; k < pieces_.size(); ++k) {
-            if (k + 1 < pieces_.size() && pieces_[k + 1].second == pieces_[k].second) continue;
-            const double end = pieces_[k].first;
+        for (std::size_t k = 0; k < stretchCount; ++k) {
+            if (k + 1 < stretchCount && stretches[k + 1].second == stretches[k].second) continue;
+            const double end = stretches[k].first;
             const bool atEnd = end >= 1.0;
             const glm::vec2 to =
                 atEnd ? cut.b : glm::vec2(float(cut.p0.x + end * dx), float(cut.p0.y + end * dy));
-            const bool visible = pieces_[k].second == kVisible;
+            const bool visible = stretches[k].second == kVisible;
             if (visible || keepHidden_)
                 addRun(out_, from, to, start == 0.0 ? cut.keyA : kUniqueEnd,
                        atEnd ? cut.keyB : kUniqueEnd, visible);
@@ -395,13 +464,15 @@ class Cutter {
         std::vector<CutLine> cuts;
         std::vector<std::int8_t> states;
         std::vector<Query> queries;
-        std::vector<std::pair<double, int>> pieces;
+        std::vector<Stretch> stretches;  // long lines'
+        std::vector<Stretch> pieces;     // the short line being emitted
     };
     static inline thread_local Batch batch_;
     std::vector<CutLine>& cuts_ = batch_.cuts;
     std::vector<std::int8_t>& states_ = batch_.states;
     std::vector<Query>& queries_ = batch_.queries;
-    std::vector<std::pair<double, int>>& pieces_ = batch_.pieces;
+    std::vector<Stretch>& stretches_ = batch_.stretches;
+    std::vector<Stretch>& pieces_ = batch_.pieces;
 };
 
 }  // namespace
