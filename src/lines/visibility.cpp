@@ -244,27 +244,31 @@ class Cutter {
         static constexpr double kSteps[] = {1.0,     1.0,     1.0 / 2, 1.0 / 3, 1.0 / 4,
                                             1.0 / 5, 1.0 / 6, 1.0 / 7, 1.0 / 8};
         const double step = kSteps[count];
-        bool firstQuery = true;
+        // The line's room in the batch taken at once, and filled through plain pointers: a
+        // vector grown piece by piece reloads its ends after every byte stored.
+        const std::size_t firstState = states_.size(), firstQuery = queries_.size();
+        states_.resize(firstState + count);
+        queries_.resize(firstQuery + count);
+        std::int8_t* states = states_.data() + firstState;
+        Query* const queue = queries_.data() + firstQuery;
+        std::size_t queued = 0;
         for (int i = 0; i < count; ++i) {
             const double tm = (i + 0.5) * step;
-            Query& q = queries_.emplace_back();
+            Query& q = queue[queued];
             q.px = cut.p0.x + tm * dx, q.py = cut.p0.y + tm * dy, q.z = cut.p0.z + tm * dz;
             const std::int8_t state = ownState(owners, q);
-            if (state == kAsked) {
-                q.piece = std::uint32_t(states_.size()), q.line = lineIndex;
-                // Only a line's first query is fetched for ahead: the surface that hides it
-                // mostly hides the line's next pieces too, and is at hand by then (behind a
-                // wall, fetching every query's four records cost more than it saved).
-                if (firstQuery) {
-                    q.ownCells |= kFirstOfLine;
-                    for (std::uint32_t cell : q.cell) __builtin_prefetch(&ids_->record[cell]);
-                    firstQuery = false;
-                }
-            } else {
-                queries_.pop_back();
+            states[i] = state;
+            if (state != kAsked) continue;
+            q.piece = std::uint32_t(firstState + i), q.line = lineIndex;
+            // Only a line's first query is fetched for ahead: the surface that hides it mostly
+            // hides the line's next pieces too, and is at hand by then (behind a wall,
+            // fetching every query's four records cost more than it saved).
+            if (queued++ == 0) {
+                q.ownCells |= kFirstOfLine;
+                for (std::uint32_t cell : q.cell) __builtin_prefetch(&ids_->record[cell]);
             }
-            states_.push_back(state);
         }
+        queries_.resize(firstQuery + queued);
     }
 
     // A long line's pieces judged one after another, their states kept in registers and
