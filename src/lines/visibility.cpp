@@ -7,6 +7,7 @@
 
 #include <glm/vec4.hpp>
 
+#include "lines/owner_test.hpp"
 #include "raster/clip.hpp"
 
 namespace facet::lines {
@@ -146,8 +147,6 @@ struct Query {
 };
 inline constexpr std::uint32_t kFirstOfLine = 1u << 4;
 
-enum : std::int8_t { kOutside = -1, kHidden = 0, kVisible = 1, kAsked = 2 };
-
 // Lines are judged in batches, in three passes, so that the memory each one reads is asked for
 // before it is needed: (1) clip and project each line, cut it into pieces, and settle the
 // pieces its own faces show (reading the item buffer); queue the rest and ask for their centers'
@@ -166,7 +165,14 @@ class Cutter {
           guardX_(guardX),
           guardY_(guardY),
           keepHidden_(keepHidden),
-          out_(out) {}
+          out_(out) {
+        Pending& pending = batch_.pending;
+        if (pending.px.size() < kPendingRoom) {
+            pending.px.resize(kPendingRoom), pending.py.resize(kPendingRoom);
+            pending.first.resize(kPendingRoom), pending.second.resize(kPendingRoom);
+            pending.state.resize(kPendingRoom);
+        }
+    }
 
     // The line from end a to end b, lying on triangles ownerBase + owners[k].
     void add(std::uint32_t a, std::uint32_t b, const std::uint32_t* owners,
@@ -185,20 +191,28 @@ class Cutter {
         cut.firstStretch = std::uint32_t(stretches_.size());
         cut.stretchCount = 0;
         cut.visible = !knownHidden;
-        if (ids_ && !knownHidden) settleOwnPieces(cut, std::uint32_t(cuts_.size() - 1));
+        if (ids_ && !knownHidden) settleOwnPieces(cut);
         if (states_.size() >= kBatchPieces) flush();
     }
 
     void flush() {
+        settlePending();
         if (!queries_.empty()) answerQueries();  // (none without an item buffer)
         for (const CutLine& cut : cuts_) emitRuns(cut);
         cuts_.clear(), states_.clear(), queries_.clear(), stretches_.clear();
+        firstPendingCut_ = 0;
     }
 
   private:
     static constexpr std::size_t kBatchPieces = 4096;
     static constexpr std::size_t kRecordsAhead = 8;  // queries
     static constexpr int kQueuedUpTo = 8;            // pieces
+    static constexpr std::size_t kPendingPieces = 512;
+    static constexpr std::size_t kPendingRoom = kPendingPieces + kQueuedUpTo + kOwnerTestPadding;
+    // Most lines of a dense mesh are a piece or two: their step without a division (the same
+    // value), which everything after waits on.
+    static constexpr double kSteps[] = {1.0,     1.0,     1.0 / 2, 1.0 / 3, 1.0 / 4,
+                                        1.0 / 5, 1.0 / 6, 1.0 / 7, 1.0 / 8};
 
     // The line's ends in the window, clipped. False when nothing of it is left.
     bool project(CutLine& cut) const {
@@ -230,7 +244,7 @@ class Cutter {
     // midpoint. A short line's (most of a dense mesh) are settled by its own faces now where
     // they can be, the others queued; a long line's lie side by side and read the same
     // surfaces, so they are judged at once, while those are at hand.
-    void settleOwnPieces(CutLine& cut, std::uint32_t lineIndex) {
+    void settleOwnPieces(CutLine& cut) {
         const Owners owners(cut.line);
         const double dx = cut.p1.x - cut.p0.x, dy = cut.p1.y - cut.p0.y, dz = cut.p1.z - cut.p0.z;
         const int count = std::max(1, int(std::ceil(std::max(std::abs(dx), std::abs(dy)))));
@@ -239,36 +253,64 @@ class Cutter {
             judgeLongLine(cut, owners, count, dx, dy, dz);
             return;
         }
-        // Most lines of a dense mesh are a piece or two: their step without a division (the
-        // same value), which everything after waits on.
-        static constexpr double kSteps[] = {1.0,     1.0,     1.0 / 2, 1.0 / 3, 1.0 / 4,
-                                            1.0 / 5, 1.0 / 6, 1.0 / 7, 1.0 / 8};
         const double step = kSteps[count];
-        // The line's room in the batch taken at once, and filled through plain pointers: a
-        // vector grown piece by piece reloads its ends after every byte stored.
-        const std::size_t firstState = states_.size(), firstQuery = queries_.size();
-        states_.resize(firstState + count);
-        queries_.resize(firstQuery + count);
-        std::int8_t* states = states_.data() + firstState;
-        Query* const queue = queries_.data() + firstQuery;
-        std::size_t queued = 0;
-        for (int i = 0; i < count; ++i) {
+        // The pieces wait for the owner test of many at once (settlePending), 8 lanes a line
+        // whatever its count: no loop of a length the branch predictor cannot foresee.
+        Pending& pending = batch_.pending;
+        const std::size_t at = pendingCount_;
+        for (int i = 0; i < kQueuedUpTo; ++i) {
             const double tm = (i + 0.5) * step;
-            Query& q = queue[queued];
-            q.px = cut.p0.x + tm * dx, q.py = cut.p0.y + tm * dy, q.z = cut.p0.z + tm * dz;
-            const std::int8_t state = ownState(owners, q);
-            states[i] = state;
-            if (state != kAsked) continue;
-            q.piece = std::uint32_t(firstState + i), q.line = lineIndex;
-            // Only a line's first query is fetched for ahead: the surface that hides it mostly
-            // hides the line's next pieces too, and is at hand by then (behind a wall,
-            // fetching every query's four records cost more than it saved).
-            if (queued++ == 0) {
-                q.ownCells |= kFirstOfLine;
-                for (std::uint32_t cell : q.cell) __builtin_prefetch(&ids_->record[cell]);
-            }
+            pending.px[at + i] = cut.p0.x + tm * dx, pending.py[at + i] = cut.p0.y + tm * dy;
+            pending.first[at + i] = owners.first, pending.second[at + i] = owners.second;
         }
-        queries_.resize(firstQuery + queued);
+        pendingCount_ += std::size_t(count);
+        states_.resize(states_.size() + std::size_t(count));  // (set by settlePending)
+        if (pendingCount_ >= kPendingPieces) settlePending();
+    }
+
+    // The pending pieces' owner test, then, for those it leaves asked, the one-by-one test
+    // (other owners of a line on many faces) and their queries, each line's first query's
+    // record names asked for.
+    void settlePending() {
+        if (pendingCount_ == 0) return;
+        Pending& pending = batch_.pending;
+        testOwners(pending.px.data(), pending.py.data(), pending.first.data(),
+                   pending.second.data(), pendingCount_, ids_->triangle.data(), width_, height_,
+                   pending.state.data());
+        const std::int32_t* tested = pending.state.data();
+        for (std::size_t c = firstPendingCut_; c < cuts_.size(); ++c) {
+            const CutLine& cut = cuts_[c];
+            const std::uint32_t count = cut.pieceCount;
+            if (count == 0 || count > std::uint32_t(kQueuedUpTo)) continue;  // none pending
+            std::int8_t* states = states_.data() + cut.firstPiece;
+            bool firstQuery = true;
+            for (std::uint32_t i = 0; i < count; ++i) {
+                states[i] = std::int8_t(tested[i]);
+                if (tested[i] != kAsked) continue;
+                const double tm = (i + 0.5) * kSteps[count];
+                Query& q = queries_.emplace_back();
+                q.px = cut.p0.x + tm * (cut.p1.x - cut.p0.x);
+                q.py = cut.p0.y + tm * (cut.p1.y - cut.p0.y);
+                q.z = cut.p0.z + tm * (cut.p1.z - cut.p0.z);
+                states[i] = ownState(Owners(cut.line), q);
+                if (states[i] != kAsked) {
+                    queries_.pop_back();
+                    continue;
+                }
+                q.piece = cut.firstPiece + i, q.line = std::uint32_t(c);
+                // Only a line's first query is fetched for ahead: the surface that hides it
+                // mostly hides the line's next pieces too, and is at hand by then (behind a
+                // wall, fetching every query's four records cost more than it saved).
+                if (firstQuery) {
+                    q.ownCells |= kFirstOfLine;
+                    for (std::uint32_t cell : q.cell) __builtin_prefetch(&ids_->record[cell]);
+                    firstQuery = false;
+                }
+            }
+            tested += count;
+        }
+        firstPendingCut_ = cuts_.size();
+        pendingCount_ = 0;
     }
 
     // A long line's pieces judged one after another, their states kept in registers and
@@ -464,7 +506,14 @@ class Cutter {
     std::vector<Run>& out_;
     // The batch, in memory each thread keeps: a task is as small as a mesh, and growing these
     // afresh for each of a CAD model's hundreds of parts cost more than judging them.
+    // Short lines' pieces waiting for the owner test, by lane (kPendingRoom each).
+    struct Pending {
+        std::vector<double> px, py;
+        std::vector<std::uint32_t> first, second;  // the line's first two faces
+        std::vector<std::int32_t> state;
+    };
     struct Batch {
+        Pending pending;
         std::vector<CutLine> cuts;
         std::vector<std::int8_t> states;
         std::vector<Query> queries;
@@ -473,6 +522,8 @@ class Cutter {
     };
     static inline thread_local Batch batch_;
     std::vector<CutLine>& cuts_ = batch_.cuts;
+    std::size_t pendingCount_ = 0;     // pieces pending
+    std::size_t firstPendingCut_ = 0;  // the first line whose pieces are pending
     std::vector<std::int8_t>& states_ = batch_.states;
     std::vector<Query>& queries_ = batch_.queries;
     std::vector<Stretch>& stretches_ = batch_.stretches;
