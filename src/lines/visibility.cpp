@@ -170,7 +170,7 @@ class Cutter {
         if (pending.px.size() < kPendingRoom) {
             pending.px.resize(kPendingRoom), pending.py.resize(kPendingRoom);
             pending.first.resize(kPendingRoom), pending.second.resize(kPendingRoom);
-            pending.state.resize(kPendingRoom);
+            pending.line.resize(kPendingRoom), pending.state.resize(kPendingRoom);
         }
     }
 
@@ -200,7 +200,6 @@ class Cutter {
         if (!queries_.empty()) answerQueries();  // (none without an item buffer)
         for (const CutLine& cut : cuts_) emitRuns(cut);
         cuts_.clear(), states_.clear(), queries_.clear(), stretches_.clear();
-        firstPendingCut_ = 0;
     }
 
   private:
@@ -262,6 +261,7 @@ class Cutter {
             const double tm = (i + 0.5) * step;
             pending.px[at + i] = cut.p0.x + tm * dx, pending.py[at + i] = cut.p0.y + tm * dy;
             pending.first[at + i] = owners.first, pending.second[at + i] = owners.second;
+            pending.line[at + i] = std::uint32_t(cuts_.size() - 1);
         }
         pendingCount_ += std::size_t(count);
         states_.resize(states_.size() + std::size_t(count));  // (set by settlePending)
@@ -277,39 +277,35 @@ class Cutter {
         testOwners(pending.px.data(), pending.py.data(), pending.first.data(),
                    pending.second.data(), pendingCount_, ids_->triangle.data(), width_, height_,
                    pending.state.data());
-        const std::int32_t* tested = pending.state.data();
-        for (std::size_t c = firstPendingCut_; c < cuts_.size(); ++c) {
-            const CutLine& cut = cuts_[c];
-            const std::uint32_t count = cut.pieceCount;
-            if (count == 0 || count > std::uint32_t(kQueuedUpTo)) continue;  // none pending
-            std::int8_t* states = states_.data() + cut.firstPiece;
-            bool firstQuery = true;
-            for (std::uint32_t i = 0; i < count; ++i) {
-                states[i] = std::int8_t(tested[i]);
-                if (tested[i] != kAsked) continue;
-                const double tm = (i + 0.5) * kSteps[count];
-                Query& q = queries_.emplace_back();
-                q.px = cut.p0.x + tm * (cut.p1.x - cut.p0.x);
-                q.py = cut.p0.y + tm * (cut.p1.y - cut.p0.y);
-                q.z = cut.p0.z + tm * (cut.p1.z - cut.p0.z);
-                states[i] = ownState(Owners(cut.line), q);
-                if (states[i] != kAsked) {
-                    queries_.pop_back();
-                    continue;
-                }
-                q.piece = cut.firstPiece + i, q.line = std::uint32_t(c);
-                // Only a line's first query is fetched for ahead: the surface that hides it
-                // mostly hides the line's next pieces too, and is at hand by then (behind a
-                // wall, fetching every query's four records cost more than it saved).
-                if (firstQuery) {
-                    q.ownCells |= kFirstOfLine;
-                    for (std::uint32_t cell : q.cell) __builtin_prefetch(&ids_->record[cell]);
-                    firstQuery = false;
-                }
+        // The pending pieces are the batch's last states, in order.
+        std::int8_t* const states = states_.data() + (states_.size() - pendingCount_);
+        for (std::size_t j = 0; j < pendingCount_; ++j) states[j] = std::int8_t(pending.state[j]);
+        std::uint32_t lastLine = UINT32_MAX;
+        for (std::size_t j = 0; j < pendingCount_; ++j) {
+            if (states[j] != kAsked) continue;
+            const std::uint32_t line = pending.line[j];
+            const CutLine& cut = cuts_[line];
+            const std::uint32_t piece = std::uint32_t(&states[j] - states_.data());
+            const double tm = (piece - cut.firstPiece + 0.5) * kSteps[cut.pieceCount];
+            Query& q = queries_.emplace_back();
+            q.px = cut.p0.x + tm * (cut.p1.x - cut.p0.x);
+            q.py = cut.p0.y + tm * (cut.p1.y - cut.p0.y);
+            q.z = cut.p0.z + tm * (cut.p1.z - cut.p0.z);
+            states[j] = ownState(Owners(cut.line), q);
+            if (states[j] != kAsked) {
+                queries_.pop_back();
+                continue;
             }
-            tested += count;
+            q.piece = piece, q.line = line;
+            // Only a line's first query is fetched for ahead: the surface that hides it mostly
+            // hides the line's next pieces too, and is at hand by then (behind a wall,
+            // fetching every query's four records cost more than it saved).
+            if (line != lastLine) {
+                q.ownCells |= kFirstOfLine;
+                for (std::uint32_t cell : q.cell) __builtin_prefetch(&ids_->record[cell]);
+                lastLine = line;
+            }
         }
-        firstPendingCut_ = cuts_.size();
         pendingCount_ = 0;
     }
 
@@ -510,6 +506,7 @@ class Cutter {
     struct Pending {
         std::vector<double> px, py;
         std::vector<std::uint32_t> first, second;  // the line's first two faces
+        std::vector<std::uint32_t> line;           // the line, in the batch
         std::vector<std::int32_t> state;
     };
     struct Batch {
@@ -523,7 +520,6 @@ class Cutter {
     static inline thread_local Batch batch_;
     std::vector<CutLine>& cuts_ = batch_.cuts;
     std::size_t pendingCount_ = 0;     // pieces pending
-    std::size_t firstPendingCut_ = 0;  // the first line whose pieces are pending
     std::vector<std::int8_t>& states_ = batch_.states;
     std::vector<Query>& queries_ = batch_.queries;
     std::vector<Stretch>& stretches_ = batch_.stretches;
