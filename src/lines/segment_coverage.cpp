@@ -13,47 +13,63 @@ HWY_BEFORE_NAMESPACE();
 namespace facet::lines::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-#if HWY_TARGET <= HWY_AVX3
-// A box of at most 4×4 pixels from (x0, y0), nearly every segment of a dense mesh's lines, as
-// one vector of 16 lanes, four rows of four: the arithmetic of a vector per row (the same
-// results), a quarter as often. Rows past the box gain nothing and are only marked touched.
-void Cover4x4(const Segment& s, float radius, int x0, int y0, float* rows, std::size_t stride,
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
+// A box of at most 4×4 pixels from (x0, y0), nearly every segment of a dense mesh's lines, in
+// rows of four lanes: four rows to a vector of 16 lanes, two to one of 8. The arithmetic of a
+// vector per row (the same results), a quarter or half as often. Rows past the box gain
+// nothing and are only marked touched.
+template <class D>
+void Cover4x4(D d, const Segment& s, float radius, int x0, int y0, float* rows, std::size_t stride,
               RowSpan* touched) {
-    const hn::Full512<float> d;
-    const hn::Full256<float> d8;
+    const hn::Half<D> dHalf;
     const hn::Full128<float> d4;
+    constexpr std::size_t kLanes = hn::MaxLanes(d);
+    static_assert(kLanes == 8 || kLanes == 16);
+    constexpr int kRowsPerVector = int(kLanes / 4);
     alignas(64) static constexpr float kColumn[16] = {0.5f, 1.5f, 2.5f, 3.5f, 0.5f, 1.5f,
                                                       2.5f, 3.5f, 0.5f, 1.5f, 2.5f, 3.5f,
                                                       0.5f, 1.5f, 2.5f, 3.5f};
-    alignas(64) static constexpr float kRow[16] = {0.5f, 0.5f, 0.5f, 0.5f, 1.5f, 1.5f,
-                                                   1.5f, 1.5f, 2.5f, 2.5f, 2.5f, 2.5f,
-                                                   3.5f, 3.5f, 3.5f, 3.5f};
+    alignas(64) static constexpr float kRow[16] = {0.5f, 0.5f, 0.5f, 0.5f, 1.5f, 1.5f, 1.5f, 1.5f,
+                                                   2.5f, 2.5f, 2.5f, 2.5f, 3.5f, 3.5f, 3.5f, 3.5f};
     const glm::vec2 ab = s.b - s.a;
     const float len2 = ab.x * ab.x + ab.y * ab.y;
     const auto abX = hn::Set(d, ab.x), abY = hn::Set(d, ab.y);
     const auto invLen2 = hn::Set(d, len2 > 0.0f ? 1.0f / len2 : 0.0f);
     const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-    const auto apX = hn::Sub(hn::Add(hn::Set(d, float(x0)), hn::Load(d, kColumn)), hn::Set(d, s.a.x));
-    const auto apY = hn::Sub(hn::Add(hn::Set(d, float(y0)), hn::Load(d, kRow)), hn::Set(d, s.a.y));
-    const auto along = hn::Mul(hn::Add(hn::Mul(apX, abX), hn::Mul(apY, abY)), invLen2);
-    const auto t = hn::Min(hn::Max(along, zero), one);
-    const auto dX = hn::Sub(apX, hn::Mul(t, abX));
-    const auto dY = hn::Sub(apY, hn::Mul(t, abY));
-    const auto distance = hn::Sqrt(hn::Add(hn::Mul(dX, dX), hn::Mul(dY, dY)));
     const auto vRadius = hn::Set(d, radius);
-    const auto covered =
-        hn::Max(zero, hn::Sub(hn::Min(hn::Set(d, 0.5f), hn::Add(distance, vRadius)),
-                              hn::Max(hn::Set(d, -0.5f), hn::Sub(distance, vRadius))));
-    float* const row[4] = {rows + x0, rows + stride + x0, rows + 2 * stride + x0,
-                           rows + 3 * stride + x0};
-    const auto held = hn::Combine(d, hn::Combine(d8, hn::LoadU(d4, row[3]), hn::LoadU(d4, row[2])),
-                                  hn::Combine(d8, hn::LoadU(d4, row[1]), hn::LoadU(d4, row[0])));
-    const auto kept = hn::Max(held, covered);
-    const auto low = hn::LowerHalf(d8, kept), high = hn::UpperHalf(d8, kept);
-    hn::StoreU(hn::LowerHalf(d4, low), d4, row[0]);
-    hn::StoreU(hn::UpperHalf(d4, low), d4, row[1]);
-    hn::StoreU(hn::LowerHalf(d4, high), d4, row[2]);
-    hn::StoreU(hn::UpperHalf(d4, high), d4, row[3]);
+    const auto apX =
+        hn::Sub(hn::Add(hn::Set(d, float(x0)), hn::Load(d, kColumn)), hn::Set(d, s.a.x));
+    for (int first = 0; first < 4; first += kRowsPerVector) {
+        const auto apY = hn::Sub(hn::Add(hn::Set(d, float(y0)), hn::Load(d, kRow + 4 * first)),
+                                 hn::Set(d, s.a.y));
+        const auto along = hn::Mul(hn::Add(hn::Mul(apX, abX), hn::Mul(apY, abY)), invLen2);
+        const auto t = hn::Min(hn::Max(along, zero), one);
+        const auto dX = hn::Sub(apX, hn::Mul(t, abX));
+        const auto dY = hn::Sub(apY, hn::Mul(t, abY));
+        const auto distance = hn::Sqrt(hn::Add(hn::Mul(dX, dX), hn::Mul(dY, dY)));
+        const auto covered =
+            hn::Max(zero, hn::Sub(hn::Min(hn::Set(d, 0.5f), hn::Add(distance, vRadius)),
+                                  hn::Max(hn::Set(d, -0.5f), hn::Sub(distance, vRadius))));
+        float* row[4];
+        for (int r = 0; r < kRowsPerVector; ++r) row[r] = rows + (first + r) * stride + x0;
+        if constexpr (kLanes == 16) {
+            const hn::Full256<float> d8;
+            const auto held =
+                hn::Combine(d, hn::Combine(d8, hn::LoadU(d4, row[3]), hn::LoadU(d4, row[2])),
+                            hn::Combine(d8, hn::LoadU(d4, row[1]), hn::LoadU(d4, row[0])));
+            const auto kept = hn::Max(held, covered);
+            const auto low = hn::LowerHalf(dHalf, kept), high = hn::UpperHalf(dHalf, kept);
+            hn::StoreU(hn::LowerHalf(d4, low), d4, row[0]);
+            hn::StoreU(hn::UpperHalf(d4, low), d4, row[1]);
+            hn::StoreU(hn::LowerHalf(d4, high), d4, row[2]);
+            hn::StoreU(hn::UpperHalf(d4, high), d4, row[3]);
+        } else {
+            const auto held = hn::Combine(d, hn::LoadU(d4, row[1]), hn::LoadU(d4, row[0]));
+            const auto kept = hn::Max(held, covered);
+            hn::StoreU(hn::LowerHalf(d4, kept), d4, row[0]);
+            hn::StoreU(hn::UpperHalf(d4, kept), d4, row[1]);
+        }
+    }
     for (int r = 0; r < 4; ++r) {
         touched[r].first = std::min(touched[r].first, x0);
         touched[r].last = std::max(touched[r].last, x0 + 3);
@@ -100,9 +116,10 @@ void CoverBand(const Segment* segments, std::size_t count, float radius, int wid
         const int boxX1 =
             std::min(width - 1, int(std::floor(std::max(s.a.x, s.b.x) + limit - 0.5f)));
         if (boxX0 > boxX1) continue;  // beside the image (its width reaches in no further)
-#if HWY_TARGET <= HWY_AVX3
+#if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
         if (boxX1 - boxX0 < 4 && y0 <= y1 && y1 - y0 < 4 && y0 + 4 <= rowEnd) {
-            Cover4x4(s, radius, boxX0, y0, coverage + std::size_t(y0 - rowBegin) * stride, stride,
+            Cover4x4(hn::ScalableTag<float>(), s, radius, boxX0, y0,
+                     coverage + std::size_t(y0 - rowBegin) * stride, stride,
                      touched + (y0 - rowBegin));
             continue;
         }
