@@ -47,8 +47,8 @@ void TestOwners(const double* px, const double* py, const std::uint32_t* first,
         auto shows = [&](decltype(own) t) { return hn::Or(hn::Eq(t, f), hn::Eq(t, s)); };
         const auto near = hn::Or(hn::Or(hn::Eq(own, noSurface), shows(s00)),
                                  hn::Or(hn::Or(shows(s01), shows(s10)), shows(s11)));
-        const auto answer = hn::IfThenElse(hn::RebindMask(di, near), hn::Set(di, kVisible),
-                                           hn::Set(di, kAsked));
+        const auto answer =
+            hn::IfThenElse(hn::RebindMask(di, near), hn::Set(di, kVisible), hn::Set(di, kAsked));
         hn::StoreU(hn::IfThenElse(outside, hn::Set(di, kOutside), answer), di, state + j);
     }
 }

@@ -120,7 +120,7 @@ struct CutLine {
     WindowPoint p0, p1;
     glm::vec2 a, b;
     std::uint32_t keyA, keyB;
-    std::uint32_t firstPiece, pieceCount;  // its pieces' states; no pieces: drawn whole
+    std::uint32_t firstPiece, pieceCount;      // its pieces' states; no pieces: drawn whole
     std::uint32_t firstStretch, stretchCount;  // a long line's stretches (its states unstored)
     bool visible;                              // (no pieces) whether it is drawn visible
 };
@@ -148,10 +148,12 @@ struct Query {
 inline constexpr std::uint32_t kFirstOfLine = 1u << 4;
 
 // Lines are judged in batches, in three passes, so that the memory each one reads is asked for
-// before it is needed: (1) clip and project each line, cut it into pieces, and settle the
-// pieces its own faces show (reading the item buffer); queue the rest and ask for their centers'
-// record names; (2) answer the queue, asking a few queries ahead for the records themselves;
-// (3) merge each line's piece states into runs, in line order.
+// before it is needed: (1) clip and project each line and cut it into pieces; a short line's
+// pieces wait in a block that the owner test settles many at once (owner_test.hpp: the pieces
+// its own faces show, reading the item buffer), the rest are queued and their centers' record
+// names asked for; a long line's pieces are judged at once; (2) answer the queue, asking a few
+// queries ahead for the records themselves; (3) merge each line's piece states into runs, in
+// line order.
 class Cutter {
   public:
     Cutter(const raster::DrawData& draw, const LineItems& lines, const Frame& frame,
@@ -240,9 +242,9 @@ class Cutter {
     }
 
     // Pieces of equal length, at most a pixel along the major axis (√2 px), each judged at its
-    // midpoint. A short line's (most of a dense mesh) are settled by its own faces now where
-    // they can be, the others queued; a long line's lie side by side and read the same
-    // surfaces, so they are judged at once, while those are at hand.
+    // midpoint. A short line's (most of a dense mesh) wait for the owner test; a long line's
+    // lie side by side and read the same surfaces, so they are judged at once, while those
+    // are at hand.
     void settleOwnPieces(CutLine& cut) {
         const Owners owners(cut.line);
         const double dx = cut.p1.x - cut.p0.x, dy = cut.p1.y - cut.p0.y, dz = cut.p1.z - cut.p0.z;
@@ -371,8 +373,8 @@ class Cutter {
         if (ownerNear(owners, n)) return kVisible;
         q.ownCells = 0;
         for (std::size_t k = 0; k < 4; ++k) {
-            q.cell[k] = n.seenAt[k] == raster::SurfaceIds::kNoSurface ? n.around[n.own]
-                                                                       : n.around[k];
+            q.cell[k] =
+                n.seenAt[k] == raster::SurfaceIds::kNoSurface ? n.around[n.own] : n.around[k];
             q.ownCells |= std::uint32_t(q.cell[k] == n.around[n.own]) << k;
         }
         return kAsked;
@@ -519,7 +521,7 @@ class Cutter {
     };
     static inline thread_local Batch batch_;
     std::vector<CutLine>& cuts_ = batch_.cuts;
-    std::size_t pendingCount_ = 0;     // pieces pending
+    std::size_t pendingCount_ = 0;  // pieces pending
     std::vector<std::int8_t>& states_ = batch_.states;
     std::vector<Query>& queries_ = batch_.queries;
     std::vector<Stretch>& stretches_ = batch_.stretches;
