@@ -6,12 +6,15 @@
 namespace facet::lines {
 
 void computeTriangleViews(const raster::DrawData& draw, TriangleViews& out) {
+    constexpr std::size_t kAhead = 48;
     const std::size_t count = draw.triangles.size();
     out.flags.resize(count);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 16384), [&](const auto& range) {
         for (std::size_t t = range.begin(); t != range.end(); ++t) {
-            if (t + 16 < range.end()) {  // corners a little ahead, wherever the mesh put them
-                const glm::uvec3 ahead = draw.triangles[t + 16];
+            // Corners asked for a few dozen triangles ahead, wherever the mesh put them (16
+            // ahead was too close: 0.8 ms more for the 940k bunny).
+            if (t + kAhead < range.end()) {
+                const glm::uvec3 ahead = draw.triangles[t + kAhead];
                 for (int k = 0; k < 3; ++k) __builtin_prefetch(&draw.clip[ahead[k]]);
             }
             const glm::uvec3 v = draw.triangles[t];
