@@ -62,48 +62,26 @@ void drawSliced(std::size_t slices, const ForEachIn& forEachIn, float lineWidth,
     const int width = frame.width, height = frame.height;
     const float radius = 0.5f * lineWidth, limit = radius + 0.5f;
     // Segments binned into bands of rows, each band drawn by one task: no pixel is shared
-    // between tasks, and the maximum makes the order within a band irrelevant. The binning is a
-    // counting sort in parallel over slices of the segments, slice order kept within each band.
+    // between tasks, and the maximum makes the order within a band irrelevant. Each thread
+    // bins the slices it takes into buckets of its own, in one pass (their room kept between
+    // frames).
     const std::size_t bands = std::size_t(height + kBandRows - 1) / kBandRows;
-    auto bandRange = [&](const Segment& s, std::size_t& first, std::size_t& last) {
-        const float top = std::min(s.a.y, s.b.y) - limit, bottom = std::max(s.a.y, s.b.y) + limit;
-        if (!(bottom >= 0.0f && top < float(height))) {  // off the image
-            first = 1, last = 0;
-            return;
-        }
-        first = top > 0.0f ? std::size_t(top) / kBandRows : 0;
-        last = std::min(bands - 1, std::size_t(std::min(bottom, float(height))) / kBandRows);
-    };
-    // Per slice, per band: how many, then where they go (a slice's row is its task's alone).
-    std::vector<std::uint32_t>& at = scratch.sliceBandAt;
-    at.assign(slices * bands, 0);
-    auto forEachInSlice = [&](std::size_t slice, auto&& visit) {
-        forEachIn(slice, [&](const Segment& s) {
-            std::size_t first, last;
-            bandRange(s, first, last);
-            for (std::size_t b = first; b <= last; ++b) visit(s, slice * bands + b);
-        });
-    };
-    tbb::parallel_for(std::size_t(0), slices, [&](std::size_t slice) {
-        forEachInSlice(slice, [&](const Segment&, std::size_t cell) { ++at[cell]; });
-    });
-    std::vector<std::uint32_t>& bandStart = scratch.bandStart;
-    bandStart.assign(bands + 1, 0);
-    std::uint32_t total = 0;
-    for (std::size_t b = 0; b < bands; ++b) {
-        bandStart[b] = total;
-        for (std::size_t slice = 0; slice < slices; ++slice) {
-            const std::uint32_t count = at[slice * bands + b];
-            at[slice * bands + b] = total;
-            total += count;
-        }
+    for (std::vector<std::vector<Segment>>& buckets : scratch.bandBuckets) {
+        buckets.resize(bands);
+        for (std::vector<Segment>& bucket : buckets) bucket.clear();
     }
-    bandStart[bands] = total;
-    // The segments themselves, band after band: each band then reads its own in order.
-    std::vector<Segment>& binned = scratch.binned;
-    binned.resize(total);
     tbb::parallel_for(std::size_t(0), slices, [&](std::size_t slice) {
-        forEachInSlice(slice, [&](const Segment& s, std::size_t cell) { binned[at[cell]++] = s; });
+        std::vector<std::vector<Segment>>& buckets = scratch.bandBuckets.local();
+        buckets.resize(bands);
+        forEachIn(slice, [&](const Segment& s) {
+            const float top = std::min(s.a.y, s.b.y) - limit;
+            const float bottom = std::max(s.a.y, s.b.y) + limit;
+            if (!(bottom >= 0.0f && top < float(height))) return;  // off the image
+            const std::size_t first = top > 0.0f ? std::size_t(top) / kBandRows : 0;
+            const std::size_t last =
+                std::min(bands - 1, std::size_t(std::min(bottom, float(height))) / kBandRows);
+            for (std::size_t band = first; band <= last; ++band) buckets[band].push_back(s);
+        });
     });
 
     // Each band's coverage in a few rows of its thread's own, then blended over the frame.
@@ -113,15 +91,21 @@ void drawSliced(std::size_t slices, const ForEachIn& forEachIn, float lineWidth,
     const std::size_t stride = std::size_t(width) + coverageRowPadding();
     tbb::parallel_for(std::size_t(0), bands, [&](std::size_t band) {
         const int rowBegin = int(band) * kBandRows, rowEnd = std::min(height, rowBegin + kBandRows);
-        const std::uint32_t begin = bandStart[band], end = bandStart[band + 1];
-        if (begin == end) return;
+        bool any = false;
+        for (const std::vector<std::vector<Segment>>& buckets : scratch.bandBuckets)
+            any |= !buckets[band].empty();
+        if (!any) return;
         // Zero when made, and put back to zero where written: most of a band's rows are empty.
         std::vector<float>& coverage = scratch.bandRows.local();
         if (coverage.size() != stride * kBandRows) coverage.assign(stride * kBandRows, 0.0f);
         RowSpan touched[kBandRows];
         std::fill(touched, touched + kBandRows, RowSpan{width, -1});
-        coverBand(binned.data() + begin, end - begin, radius, width, stride, rowBegin, rowEnd,
-                  coverage.data(), touched);
+        for (const std::vector<std::vector<Segment>>& buckets : scratch.bandBuckets) {
+            const std::vector<Segment>& bucket = buckets[band];
+            if (!bucket.empty())
+                coverBand(bucket.data(), bucket.size(), radius, width, stride, rowBegin, rowEnd,
+                          coverage.data(), touched);
+        }
         for (int y = rowBegin; y < rowEnd; ++y) {
             const RowSpan span = touched[y - rowBegin];
             if (span.first > span.last) continue;

@@ -33,8 +33,7 @@ Stroke faintStroke(const LineOptions& options);
 
 // Work areas kept between frames.
 struct LineScratch {
-    std::vector<std::uint32_t> sliceBandAt, bandStart;
-    std::vector<Segment> binned;
+    tbb::enumerable_thread_specific<std::vector<std::vector<Segment>>> bandBuckets;  // per band
     tbb::enumerable_thread_specific<std::vector<float>> bandRows;
 };
 
