@@ -12,9 +12,10 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 // The same arithmetic as the one-piece test in visibility.cpp (Cutter::neighbours), lane by
 // lane: the same cells, so the same answers.
-void TestOwners(const double* px, const double* py, const std::uint32_t* first,
-                const std::uint32_t* second, std::size_t count, const std::uint32_t* triangle,
-                int width, int height, std::int32_t* state) {
+std::size_t TestOwners(const double* px, const double* py, const std::uint32_t* first,
+                       const std::uint32_t* second, std::size_t count,
+                       const std::uint32_t* triangle, int width, int height, std::int32_t* state,
+                       std::int32_t* asked) {
     const hn::ScalableTag<double> dd;
     const hn::Rebind<std::int32_t, decltype(dd)> di;
     const hn::Rebind<std::uint32_t, decltype(dd)> du;
@@ -26,6 +27,7 @@ void TestOwners(const double* px, const double* py, const std::uint32_t* first,
     const auto lastX = hn::Set(di, width - 1), lastY = hn::Set(di, height - 1);
     const auto rowLength = hn::Set(di, width);
     const auto noSurface = hn::Set(du, UINT32_MAX);
+    std::size_t askedCount = 0;
     for (std::size_t j = 0; j < count; j += lanes) {
         const auto x = hn::LoadU(dd, px + j), y = hn::LoadU(dd, py + j);
         const auto cx = hn::Sub(hn::DemoteTo(di, hn::Add(x, shift)), iShift);
@@ -47,10 +49,15 @@ void TestOwners(const double* px, const double* py, const std::uint32_t* first,
         auto shows = [&](decltype(own) t) { return hn::Or(hn::Eq(t, f), hn::Eq(t, s)); };
         const auto near = hn::Or(hn::Or(hn::Eq(own, noSurface), shows(s00)),
                                  hn::Or(hn::Or(shows(s01), shows(s10)), shows(s11)));
-        const auto answer =
-            hn::IfThenElse(hn::RebindMask(di, near), hn::Set(di, kVisible), hn::Set(di, kAsked));
+        const auto isAsked = hn::AndNot(outside, hn::Not(hn::RebindMask(di, near)));
+        const auto answer = hn::IfThenElse(isAsked, hn::Set(di, kAsked), hn::Set(di, kVisible));
         hn::StoreU(hn::IfThenElse(outside, hn::Set(di, kOutside), answer), di, state + j);
+        // (lanes past `count` are not asked for)
+        const auto inRange = hn::FirstN(di, count - j);
+        askedCount += hn::CompressStore(hn::Iota(di, std::int32_t(j)), hn::And(isAsked, inRange),
+                                        di, asked + askedCount);
     }
+    return askedCount;
 }
 
 }  // namespace facet::lines::HWY_NAMESPACE
@@ -61,10 +68,12 @@ namespace facet::lines {
 
 HWY_EXPORT(TestOwners);
 
-void testOwners(const double* px, const double* py, const std::uint32_t* first,
-                const std::uint32_t* second, std::size_t count, const std::uint32_t* triangle,
-                int width, int height, std::int32_t* state) {
-    HWY_DYNAMIC_DISPATCH(TestOwners)(px, py, first, second, count, triangle, width, height, state);
+std::size_t testOwners(const double* px, const double* py, const std::uint32_t* first,
+                       const std::uint32_t* second, std::size_t count,
+                       const std::uint32_t* triangle, int width, int height, std::int32_t* state,
+                       std::int32_t* asked) {
+    return HWY_DYNAMIC_DISPATCH(TestOwners)(px, py, first, second, count, triangle, width, height,
+                                            state, asked);
 }
 
 }  // namespace facet::lines

@@ -18,9 +18,10 @@ inline constexpr std::size_t kOwnerTestPadding = 8;
 // second[j]: kOutside when its cell is outside the width × height image; kVisible when its own
 // cell shows no surface or one of the 2×2 pixel centers around it shows first[j] or second[j]
 // (`triangle`: the item buffer, row by row); else kAsked. Points lie within the clipping guard
-// band (above −2¹⁶).
-void testOwners(const double* px, const double* py, const std::uint32_t* first,
-                const std::uint32_t* second, std::size_t count, const std::uint32_t* triangle,
-                int width, int height, std::int32_t* state);
+// band (above −2¹⁶). Returns how many are kAsked, their j in order in `asked`.
+std::size_t testOwners(const double* px, const double* py, const std::uint32_t* first,
+                       const std::uint32_t* second, std::size_t count,
+                       const std::uint32_t* triangle, int width, int height, std::int32_t* state,
+                       std::int32_t* asked);
 
 }  // namespace facet::lines

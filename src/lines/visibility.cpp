@@ -173,6 +173,7 @@ class Cutter {
             pending.px.resize(kPendingRoom), pending.py.resize(kPendingRoom);
             pending.first.resize(kPendingRoom), pending.second.resize(kPendingRoom);
             pending.line.resize(kPendingRoom), pending.state.resize(kPendingRoom);
+            pending.asked.resize(kPendingRoom);
         }
     }
 
@@ -276,15 +277,16 @@ class Cutter {
     void settlePending() {
         if (pendingCount_ == 0) return;
         Pending& pending = batch_.pending;
-        testOwners(pending.px.data(), pending.py.data(), pending.first.data(),
-                   pending.second.data(), pendingCount_, ids_->triangle.data(), width_, height_,
-                   pending.state.data());
+        const std::size_t askedCount =
+            testOwners(pending.px.data(), pending.py.data(), pending.first.data(),
+                       pending.second.data(), pendingCount_, ids_->triangle.data(), width_, height_,
+                       pending.state.data(), pending.asked.data());
         // The pending pieces are the batch's last states, in order.
         std::int8_t* const states = states_.data() + (states_.size() - pendingCount_);
         for (std::size_t j = 0; j < pendingCount_; ++j) states[j] = std::int8_t(pending.state[j]);
         std::uint32_t lastLine = UINT32_MAX;
-        for (std::size_t j = 0; j < pendingCount_; ++j) {
-            if (states[j] != kAsked) continue;
+        for (std::size_t k = 0; k < askedCount; ++k) {
+            const std::size_t j = std::size_t(pending.asked[k]);
             const std::uint32_t line = pending.line[j];
             const CutLine& cut = cuts_[line];
             const std::uint32_t piece = std::uint32_t(&states[j] - states_.data());
@@ -510,6 +512,7 @@ class Cutter {
         std::vector<std::uint32_t> first, second;  // the line's first two faces
         std::vector<std::uint32_t> line;           // the line, in the batch
         std::vector<std::int32_t> state;
+        std::vector<std::int32_t> asked;  // the pieces the owner test leaves asked
     };
     struct Batch {
         Pending pending;
