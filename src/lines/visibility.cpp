@@ -168,7 +168,7 @@ class Cutter {
           guardY_(guardY),
           keepHidden_(keepHidden),
           out_(out) {
-        Pending& pending = batch_.pending;
+        Pending& pending = pending_;
         if (pending.px.size() < kPendingRoom) {
             pending.px.resize(kPendingRoom), pending.py.resize(kPendingRoom);
             pending.first.resize(kPendingRoom), pending.second.resize(kPendingRoom);
@@ -258,7 +258,7 @@ class Cutter {
         const double step = kSteps[count];
         // The pieces wait for the owner test of many at once (settlePending), 8 lanes a line
         // whatever its count: no loop of a length the branch predictor cannot foresee.
-        Pending& pending = batch_.pending;
+        Pending& pending = pending_;
         const std::size_t at = pendingCount_;
         for (int i = 0; i < kQueuedUpTo; ++i) {
             const double tm = (i + 0.5) * step;
@@ -276,7 +276,7 @@ class Cutter {
     // record names asked for.
     void settlePending() {
         if (pendingCount_ == 0) return;
-        Pending& pending = batch_.pending;
+        Pending& pending = pending_;
         const std::size_t askedCount =
             testOwners(pending.px.data(), pending.py.data(), pending.first.data(),
                        pending.second.data(), pendingCount_, ids_->triangle.data(), width_, height_,
@@ -523,6 +523,8 @@ class Cutter {
         std::vector<Stretch> pieces;     // the short line being emitted
     };
     static inline thread_local Batch batch_;
+    // (the thread_local once, here: each use checks it is made)
+    Pending& pending_ = batch_.pending;
     std::vector<CutLine>& cuts_ = batch_.cuts;
     std::size_t pendingCount_ = 0;  // pieces pending
     std::vector<std::int8_t>& states_ = batch_.states;
