@@ -13,6 +13,21 @@ HWY_BEFORE_NAMESPACE();
 namespace facet::lines::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+// Coverage of the pixels whose centers lie at (apX, apY) from the segment's start, a to a + ab,
+// by a line `radius` wide on either side: the overlap of each pixel's unit extent across the
+// line with the line, from the distance to the segment's nearest point.
+template <class D, class V>
+V CoverageAt(D d, V apX, V apY, V abX, V abY, V invLen2, V radius) {
+    const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+    const V along = hn::Mul(hn::Add(hn::Mul(apX, abX), hn::Mul(apY, abY)), invLen2);
+    const V t = hn::Min(hn::Max(along, zero), one);
+    const V dX = hn::Sub(apX, hn::Mul(t, abX));
+    const V dY = hn::Sub(apY, hn::Mul(t, abY));
+    const V distance = hn::Sqrt(hn::Add(hn::Mul(dX, dX), hn::Mul(dY, dY)));
+    return hn::Max(zero, hn::Sub(hn::Min(hn::Set(d, 0.5f), hn::Add(distance, radius)),
+                                 hn::Max(hn::Set(d, -0.5f), hn::Sub(distance, radius))));
+}
+
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
 // A box of at most 4×4 pixels from (x0, y0), nearly every segment of a dense mesh's lines, in
 // rows of four lanes: four rows to a vector of 16 lanes, two to one of 8. The arithmetic of a
@@ -35,21 +50,13 @@ void Cover4x4(D d, const Segment& s, float radius, int x0, int y0, float* rows, 
     const float len2 = ab.x * ab.x + ab.y * ab.y;
     const auto abX = hn::Set(d, ab.x), abY = hn::Set(d, ab.y);
     const auto invLen2 = hn::Set(d, len2 > 0.0f ? 1.0f / len2 : 0.0f);
-    const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f);
     const auto vRadius = hn::Set(d, radius);
     const auto apX =
         hn::Sub(hn::Add(hn::Set(d, float(x0)), hn::Load(d, kColumn)), hn::Set(d, s.a.x));
     for (int first = 0; first < 4; first += kRowsPerVector) {
         const auto apY = hn::Sub(hn::Add(hn::Set(d, float(y0)), hn::Load(d, kRow + 4 * first)),
                                  hn::Set(d, s.a.y));
-        const auto along = hn::Mul(hn::Add(hn::Mul(apX, abX), hn::Mul(apY, abY)), invLen2);
-        const auto t = hn::Min(hn::Max(along, zero), one);
-        const auto dX = hn::Sub(apX, hn::Mul(t, abX));
-        const auto dY = hn::Sub(apY, hn::Mul(t, abY));
-        const auto distance = hn::Sqrt(hn::Add(hn::Mul(dX, dX), hn::Mul(dY, dY)));
-        const auto covered =
-            hn::Max(zero, hn::Sub(hn::Min(hn::Set(d, 0.5f), hn::Add(distance, vRadius)),
-                                  hn::Max(hn::Set(d, -0.5f), hn::Sub(distance, vRadius))));
+        const auto covered = CoverageAt(d, apX, apY, abX, abY, invLen2, vRadius);
         float* row[4];
         for (int r = 0; r < kRowsPerVector; ++r) row[r] = rows + (first + r) * stride + x0;
         if constexpr (kLanes == 16) {
@@ -83,8 +90,6 @@ void CoverBand(const Segment* segments, std::size_t count, float radius, int wid
     const int lanes = int(hn::Lanes(d));
     const float limit = radius + 0.5f;  // farthest a covered pixel's center can be
     const auto vRadius = hn::Set(d, radius);
-    const auto half = hn::Set(d, 0.5f), minusHalf = hn::Set(d, -0.5f);
-    const auto zero = hn::Zero(d), one = hn::Set(d, 1.0f);
     const auto laneCenters = hn::Iota(d, 0.5f);
     for (std::size_t k = 0; k < count; ++k) {
         const Segment& s = segments[k];
@@ -101,15 +106,7 @@ void CoverBand(const Segment* segments, std::size_t count, float radius, int wid
         // Distances from a row of pixel centers (x, x + 1, …) to the segment, to coverage.
         auto cover = [&](float* row, int x, decltype(hn::Zero(d)) apY) {
             const auto apX = hn::Sub(hn::Add(hn::Set(d, float(x)), laneCenters), aX);
-            // The nearest point of the segment, then the distance to it.
-            const auto along = hn::Mul(hn::Add(hn::Mul(apX, abX), hn::Mul(apY, abY)), invLen2);
-            const auto t = hn::Min(hn::Max(along, zero), one);
-            const auto dX = hn::Sub(apX, hn::Mul(t, abX));
-            const auto dY = hn::Sub(apY, hn::Mul(t, abY));
-            const auto distance = hn::Sqrt(hn::Add(hn::Mul(dX, dX), hn::Mul(dY, dY)));
-            const auto covered =
-                hn::Max(zero, hn::Sub(hn::Min(half, hn::Add(distance, vRadius)),
-                                      hn::Max(minusHalf, hn::Sub(distance, vRadius))));
+            const auto covered = CoverageAt(d, apX, apY, abX, abY, invLen2, vRadius);
             hn::StoreU(hn::Max(hn::LoadU(d, row + x), covered), d, row + x);
         };
         const int boxX0 = std::max(0, int(std::ceil(std::min(s.a.x, s.b.x) - limit - 0.5f)));
