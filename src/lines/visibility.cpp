@@ -118,12 +118,17 @@ struct CutLine {
     CutLine() {}  // (nothing to clear)
     Line line;
     WindowPoint p0, p1;
-    glm::vec2 a, b;
     std::uint32_t keyA, keyB;
     std::uint32_t firstPiece, pieceCount;      // its pieces' states; no pieces: drawn whole
     std::uint32_t firstStretch, stretchCount;  // a long line's stretches (its states unstored)
     bool visible;                              // (no pieces) whether it is drawn visible
 };
+
+// The point at parameter t along the cut line (t = 0 at p0, 1 at p1).
+WindowPoint pointOf(const CutLine& cut, double t) {
+    return {cut.p0.x + t * (cut.p1.x - cut.p0.x), cut.p0.y + t * (cut.p1.y - cut.p0.y),
+            cut.p0.z + t * (cut.p1.z - cut.p0.z)};
+}
 
 // A line's stretch of one state: where it ends (line parameter) and the state.
 using Stretch = std::pair<double, int>;
@@ -168,12 +173,11 @@ class Cutter {
           guardY_(guardY),
           keepHidden_(keepHidden),
           out_(out) {
-        Pending& pending = pending_;
-        if (pending.px.size() < kPendingRoom) {
-            pending.px.resize(kPendingRoom), pending.py.resize(kPendingRoom);
-            pending.first.resize(kPendingRoom), pending.second.resize(kPendingRoom);
-            pending.line.resize(kPendingRoom), pending.state.resize(kPendingRoom);
-            pending.asked.resize(kPendingRoom);
+        if (pending_.px.size() < kPendingRoom) {
+            pending_.px.resize(kPendingRoom), pending_.py.resize(kPendingRoom);
+            pending_.first.resize(kPendingRoom), pending_.second.resize(kPendingRoom);
+            pending_.line.resize(kPendingRoom), pending_.state.resize(kPendingRoom);
+            pending_.asked.resize(kPendingRoom);
         }
     }
 
@@ -237,8 +241,6 @@ class Cutter {
             // An end at the eye itself.
             if (!std::isfinite(cut.p0.x + cut.p0.y + cut.p1.x + cut.p1.y)) return false;
         }
-        cut.a = glm::vec2(float(cut.p0.x), float(cut.p0.y));
-        cut.b = glm::vec2(float(cut.p1.x), float(cut.p1.y));
         return true;
     }
 
@@ -248,23 +250,24 @@ class Cutter {
     // are at hand.
     void settleOwnPieces(CutLine& cut) {
         const Owners owners(cut.line);
-        const double dx = cut.p1.x - cut.p0.x, dy = cut.p1.y - cut.p0.y, dz = cut.p1.z - cut.p0.z;
+        const double dx = cut.p1.x - cut.p0.x, dy = cut.p1.y - cut.p0.y;
         const int count = std::max(1, int(std::ceil(std::max(std::abs(dx), std::abs(dy)))));
         cut.pieceCount = std::uint32_t(count);
         if (count > kQueuedUpTo) {
-            judgeLongLine(cut, owners, count, dx, dy, dz);
+            judgeLongLine(cut, owners, count);
             return;
         }
-        const double step = kSteps[count];
         // The pieces wait for the owner test of many at once (settlePending), 8 lanes a line
         // whatever its count: no loop of a length the branch predictor cannot foresee.
-        Pending& pending = pending_;
         const std::size_t at = pendingCount_;
+        // (pointOf's arithmetic, on copies: the stores into the block could alias `cut`, whose
+        // ends would be read again for every lane)
+        const double x0 = cut.p0.x, y0 = cut.p0.y, step = kSteps[count];
         for (int i = 0; i < kQueuedUpTo; ++i) {
-            const double tm = (i + 0.5) * step;
-            pending.px[at + i] = cut.p0.x + tm * dx, pending.py[at + i] = cut.p0.y + tm * dy;
-            pending.first[at + i] = owners.first, pending.second[at + i] = owners.second;
-            pending.line[at + i] = std::uint32_t(cuts_.size() - 1);
+            const double t = (i + 0.5) * step;
+            pending_.px[at + i] = x0 + t * dx, pending_.py[at + i] = y0 + t * dy;
+            pending_.first[at + i] = owners.first, pending_.second[at + i] = owners.second;
+            pending_.line[at + i] = std::uint32_t(cuts_.size() - 1);
         }
         pendingCount_ += std::size_t(count);
         states_.resize(states_.size() + std::size_t(count));  // (set by settlePending)
@@ -276,25 +279,23 @@ class Cutter {
     // record names asked for.
     void settlePending() {
         if (pendingCount_ == 0) return;
-        Pending& pending = pending_;
         const std::size_t askedCount =
-            testOwners(pending.px.data(), pending.py.data(), pending.first.data(),
-                       pending.second.data(), pendingCount_, ids_->triangle.data(), width_, height_,
-                       pending.state.data(), pending.asked.data());
+            testOwners(pending_.px.data(), pending_.py.data(), pending_.first.data(),
+                       pending_.second.data(), pendingCount_, ids_->triangle.data(), width_,
+                       height_, pending_.state.data(), pending_.asked.data());
         // The pending pieces are the batch's last states, in order.
         std::int8_t* const states = states_.data() + (states_.size() - pendingCount_);
-        for (std::size_t j = 0; j < pendingCount_; ++j) states[j] = std::int8_t(pending.state[j]);
+        for (std::size_t j = 0; j < pendingCount_; ++j) states[j] = std::int8_t(pending_.state[j]);
         std::uint32_t lastLine = UINT32_MAX;
         for (std::size_t k = 0; k < askedCount; ++k) {
-            const std::size_t j = std::size_t(pending.asked[k]);
-            const std::uint32_t line = pending.line[j];
+            const std::size_t j = std::size_t(pending_.asked[k]);
+            const std::uint32_t line = pending_.line[j];
             const CutLine& cut = cuts_[line];
             const std::uint32_t piece = std::uint32_t(&states[j] - states_.data());
-            const double tm = (piece - cut.firstPiece + 0.5) * kSteps[cut.pieceCount];
+            const WindowPoint p =
+                pointOf(cut, (piece - cut.firstPiece + 0.5) * kSteps[cut.pieceCount]);
             Query& q = queries_.emplace_back();
-            q.px = cut.p0.x + tm * (cut.p1.x - cut.p0.x);
-            q.py = cut.p0.y + tm * (cut.p1.y - cut.p0.y);
-            q.z = cut.p0.z + tm * (cut.p1.z - cut.p0.z);
+            q.px = p.x, q.py = p.y, q.z = p.z;
             states[j] = ownState(Owners(cut.line), q);
             if (states[j] != kAsked) {
                 queries_.pop_back();
@@ -315,14 +316,12 @@ class Cutter {
 
     // A long line's pieces judged one after another, their states kept in registers and
     // stored as the line's stretches (lines behind a wall are thousands of pieces).
-    void judgeLongLine(CutLine& cut, const Owners& owners, int count, double dx, double dy,
-                       double dz) {
+    void judgeLongLine(CutLine& cut, const Owners& owners, int count) {
         const double step = 1.0 / count;
         std::uint32_t lastHider = kNoRecord;
         auto stateOf = [&](int i) {
-            const double tm = (i + 0.5) * step;
-            return judgeNow(owners, cut.p0.x + tm * dx, cut.p0.y + tm * dy, cut.p0.z + tm * dz,
-                            lastHider);
+            const WindowPoint p = pointOf(cut, (i + 0.5) * step);
+            return judgeNow(owners, p.x, p.y, p.z, lastHider);
         };
         int state = stateOf(0);
         for (int i = 1; i < count; ++i) {
@@ -441,14 +440,15 @@ class Cutter {
 
     // The line's runs: its stretches of one state, merged.
     void emitRuns(const CutLine& cut) {
+        const glm::vec2 a(float(cut.p0.x), float(cut.p0.y)), b(float(cut.p1.x), float(cut.p1.y));
         if (cut.pieceCount == 0) {
-            addRun(out_, cut.a, cut.b, cut.keyA, cut.keyB, cut.visible);
+            addRun(out_, a, b, cut.keyA, cut.keyB, cut.visible);
             return;
         }
         // Most lines keep one state throughout: one run, nothing to merge.
         auto whole = [&](int state) {
             if (state != kHidden || keepHidden_)
-                addRun(out_, cut.a, cut.b, cut.keyA, cut.keyB, state != kHidden);
+                addRun(out_, a, b, cut.keyA, cut.keyB, state != kHidden);
         };
         Stretch* stretches = stretches_.data() + cut.firstStretch;
         std::size_t stretchCount = cut.stretchCount;
@@ -480,15 +480,14 @@ class Cutter {
             if (stretches[k].second < 0)
                 stretches[k].second = k + 1 < stretchCount ? stretches[k + 1].second : 1;
 
-        const double dx = cut.p1.x - cut.p0.x, dy = cut.p1.y - cut.p0.y;
         double start = 0.0;
-        glm::vec2 from = cut.a;
+        glm::vec2 from = a;
         for (std::size_t k = 0; k < stretchCount; ++k) {
             if (k + 1 < stretchCount && stretches[k + 1].second == stretches[k].second) continue;
             const double end = stretches[k].first;
             const bool atEnd = end >= 1.0;
-            const glm::vec2 to =
-                atEnd ? cut.b : glm::vec2(float(cut.p0.x + end * dx), float(cut.p0.y + end * dy));
+            const WindowPoint p = pointOf(cut, end);
+            const glm::vec2 to = atEnd ? b : glm::vec2(float(p.x), float(p.y));
             const bool visible = stretches[k].second == kVisible;
             if (visible || keepHidden_)
                 addRun(out_, from, to, start == 0.0 ? cut.keyA : kUniqueEnd,
@@ -504,8 +503,6 @@ class Cutter {
     double guardX_, guardY_;
     bool keepHidden_;
     std::vector<Run>& out_;
-    // The batch, in memory each thread keeps: a task is as small as a mesh, and growing these
-    // afresh for each of a CAD model's hundreds of parts cost more than judging them.
     // Short lines' pieces waiting for the owner test, by lane (kPendingRoom each).
     struct Pending {
         std::vector<double> px, py;
@@ -514,6 +511,8 @@ class Cutter {
         std::vector<std::int32_t> state;
         std::vector<std::int32_t> asked;  // the pieces the owner test leaves asked
     };
+    // The batch, in memory each thread keeps: a task is as small as a mesh, and growing these
+    // afresh for each of a CAD model's hundreds of parts cost more than judging them.
     struct Batch {
         Pending pending;
         std::vector<CutLine> cuts;
