@@ -381,7 +381,9 @@ class Cutter {
         return kAsked;
     }
 
-    // A long line's piece: its own faces, then the surfaces seen around it.
+    // A long line's piece: its own faces, then the surfaces seen around it, as ownState and
+    // answer ask them, but without a Query in memory between the two (through one, the engine's
+    // hidden-line frame took 48.5 ms instead of 47.4).
     std::int8_t judgeNow(const Owners& owners, double px, double py, double z,
                          std::uint32_t& lastHider) const {
         Neighbours n;
