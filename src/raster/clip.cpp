@@ -29,9 +29,9 @@ int clipAgainst(const glm::vec4& plane, const ClipVertex* in, int count, ClipVer
     return n;
 }
 
-// Planes in clip space, the inside being dot(plane, v) ≥ 0: the six clipped against (a vertex
-// past a side plane is past the guard band, so sides are only cut where fixed point would
-// overflow), then the viewport's four sides.
+// Planes in clip space, the inside being dot(plane, v) ≥ 0 (outcodeOf in clip.hpp has them
+// written out): the six clipped against (a vertex past a side plane is past the guard band, so
+// sides are only cut where fixed point would overflow), then the viewport's four sides.
 std::array<glm::vec4, 10> planesOf(float guardX, float guardY) {
     return {{
         {0, 0, 1, 1},        // near:  z ≥ −w

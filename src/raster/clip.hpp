@@ -32,13 +32,15 @@ inline constexpr std::uint32_t kClipPlanes = 0x3F;
 inline constexpr std::uint32_t kOutsideMask = 0x3FF;
 inline constexpr std::uint32_t kNoProjection = 0x400;
 
-// Inline, and the planes written out: it is asked of every vertex of every frame.
+// The planes of clip.cpp's planesOf, written out here and inline: this is asked of every vertex
+// of every frame, and a dot product with a plane's zeros is work the compiler may not drop.
+// Bits: 0 near, 1 far, 2–5 the guard band (left, right, bottom, top), 6–9 the viewport's sides.
+// NaN counts as beyond.
 inline std::uint32_t outcodeOf(const glm::vec4& v, float guardX, float guardY) {
-    auto beyond = [](float d, int bit) { return std::uint32_t(!(d >= 0.0f)) << bit; };  // NaN too
-    return beyond(v.z + v.w, 0) | beyond(v.w - v.z, 1) |                                // near, far
-           beyond(v.x + guardX * v.w, 2) | beyond(guardX * v.w - v.x, 3) |  // the guard band
-           beyond(v.y + guardY * v.w, 4) | beyond(guardY * v.w - v.y, 5) | beyond(v.x + v.w, 6) |
-           beyond(v.w - v.x, 7) |  // the viewport
+    auto beyond = [](float d, int bit) { return std::uint32_t(!(d >= 0.0f)) << bit; };
+    return beyond(v.z + v.w, 0) | beyond(v.w - v.z, 1) | beyond(v.x + guardX * v.w, 2) |
+           beyond(guardX * v.w - v.x, 3) | beyond(v.y + guardY * v.w, 4) |
+           beyond(guardY * v.w - v.y, 5) | beyond(v.x + v.w, 6) | beyond(v.w - v.x, 7) |
            beyond(v.y + v.w, 8) | beyond(v.w - v.y, 9);
 }
 
