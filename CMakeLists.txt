@@ -53,20 +53,27 @@ add_library(facet
   src/lines/segment_coverage.cpp
   src/lines/triangle_views.cpp
   src/lines/visibility.cpp
+  src/memory/huge_pages.cpp
+  src/overlay/materials_chart.cpp
   src/overlay/text.cpp
+  src/pipeline/passes.cpp
+  src/pipeline/renderer.cpp
+  src/pipeline/surface_pass.cpp
   src/raster/clip.cpp
-  src/raster/huge_pages.cpp
-  src/raster/renderer.cpp
   src/raster/setup.cpp
   src/raster/tile_raster.cpp
   src/raster/vertex_stage.cpp
   src/scene/camera.cpp
   src/scene/material_library.cpp
-  src/scene/materials_chart.cpp
+  src/scene/names.cpp
+  src/scene/render_modes.cpp
   src/scene/scene.cpp
+  src/shade/gl_shading.cpp
   src/shade/lighting.cpp
 )
-target_include_directories(facet PUBLIC include PRIVATE src)
+# The version header, made from project()'s VERSION: the one place the version is written.
+configure_file(include/facet/version.hpp.in ${CMAKE_BINARY_DIR}/include/facet/version.hpp @ONLY)
+target_include_directories(facet PUBLIC include ${CMAKE_BINARY_DIR}/include PRIVATE src)
 # No errno from math functions: lrint, llrint and sqrt then compile to single instructions (the
 # same results) instead of calls into libm, once per pixel channel and vertex.
 target_compile_options(facet PRIVATE -Wall -Wextra -fno-math-errno)
@@ -78,15 +85,13 @@ add_executable(facet_cli
   apps/facet/command_info.cpp
   apps/facet/command_materials.cpp
   apps/facet/command_render.cpp
+  apps/facet/errors.cpp
   apps/facet/huge_pages.cpp
   apps/facet/line_flags.cpp
   apps/facet/scene_flags.cpp
 )
 set_target_properties(facet_cli PROPERTIES OUTPUT_NAME facet RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-# (The CLI's huge_pages.cpp uses the library's allocator, raster/huge_pages.hpp.)
-target_include_directories(facet_cli PRIVATE src)
 target_compile_options(facet_cli PRIVATE -Wall -Wextra)
-target_compile_definitions(facet_cli PRIVATE FACET_VERSION="${PROJECT_VERSION}")
 target_link_libraries(facet_cli PRIVATE facet CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The README's library example, compiled so that it stays true.
@@ -95,7 +100,8 @@ target_link_libraries(render_sphere_example PRIVATE facet)
 
 include(GNUInstallDirs)
 install(TARGETS facet_cli facet)
-install(DIRECTORY include/facet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/facet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "*.in" EXCLUDE)
+install(FILES ${CMAKE_BINARY_DIR}/include/facet/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/facet)
 
 if(FACET_BUILD_TESTS)
   enable_testing()

@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
             RenderOptions options;
             options.width = width;
             options.height = height;
-            options.mode = mode;
+            applyMode(options, mode);
             auto glFrame = [&] {
                 if (facetOnly) return;
                 if (lines)

@@ -17,7 +17,7 @@ int main() {
     facet::RenderOptions options;
     options.width = 640;
     options.height = 480;
-    options.mode = facet::RenderMode::phong;
+    options.shading = facet::Shading::phong;
     const facet::Frame frame = facet::render(scene, options);
     facet::writeFileAtomically("sphere.png", facet::encodePng(frame, false));
 }

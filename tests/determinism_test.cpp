@@ -27,7 +27,7 @@ TEST(Determinism, OneTwoAndSevenThreadsGiveIdenticalBytes) {
         RenderOptions options;
         options.width = 1024;
         options.height = 768;
-        options.mode = mode;
+        applyMode(options, mode);
         options.lines.polylines = true;
         // Lines: hidden parts dashed and intersections too, so every line path runs.
         if (mode == RenderMode::hiddenLine || mode == RenderMode::outline) {

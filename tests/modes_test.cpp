@@ -32,7 +32,7 @@ RenderOptions smallImage(RenderMode mode) {
     RenderOptions o;
     o.width = 200;
     o.height = 200;
-    o.mode = mode;
+    applyMode(o, mode);
     o.threads = 2;
     return o;
 }

@@ -210,7 +210,7 @@ TEST_P(Parity, MatchesOpenGL) {
     RenderOptions options;
     options.width = kWidth;
     options.height = kHeight;
-    options.mode = c.mode;
+    applyMode(options, c.mode);
     options.cullBackFaces = c.cull;
     options.background = {0.1f, 0.2f, 0.3f, 1};
     const Frame ours = render(scene, options);
@@ -308,7 +308,7 @@ TEST(FillRule, TiesOnPixelCentersMatchLlvmpipeExactly) {
         s.camera.far = 10;
         RenderOptions o;
         o.width = o.height = 64;
-        o.mode = RenderMode::flat;
+        applyMode(o, RenderMode::flat);
         const Frame ours = render(s, o), theirs = gl.render(s, o);
         int differing = 0;
         for (int y = 0; y < 64; ++y)

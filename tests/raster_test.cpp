@@ -50,7 +50,7 @@ DrawData drawDataFor(const std::vector<glm::vec4>& clip, const std::vector<glm::
     d.options.width = width;
     d.options.height = height;
     d.options.cullBackFaces = cull;
-    d.options.mode = RenderMode::gouraud;
+    d.options.shading = Shading::gouraud;
     // What the vertex stage does for each vertex: classify it, project it if nothing cuts it.
     d.guardX = 1.0f + 2.0f * raster::kGuardBand / float(width);
     d.guardY = 1.0f + 2.0f * raster::kGuardBand / float(height);
@@ -69,7 +69,9 @@ std::vector<int> coverageCounts(const DrawData& draw) {
     const TileGrid grid = gridOf(draw.options.width, draw.options.height);
     SetupChunk chunk;
     chunk.reset(grid.count());
-    raster::setupTriangles(draw, grid, 0, draw.triangles.size(), chunk);
+    raster::RasterState state;
+    state.cullBackFaces = draw.options.cullBackFaces;
+    raster::setupTriangles(draw, state, grid, 0, draw.triangles.size(), chunk);
     std::vector<int> counts(std::size_t(grid.width) * grid.height, 0);
     for (const raster::SetupTriangle& t : chunk.triangles)
         raster::forEachSpan(t, 0, 0, grid.width - 1, grid.height - 1, [&](const raster::Span& s) {

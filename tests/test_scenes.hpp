@@ -29,7 +29,7 @@ inline RenderOptions lineDrawingOptions(RenderMode mode, int width, int height) 
     RenderOptions options;
     options.width = width;
     options.height = height;
-    options.mode = mode;
+    applyMode(options, mode);
     options.background = {1, 1, 1, 1};
     options.lines.color = {0, 0, 0, 1};
     options.lines.width = 1.0f;

@@ -37,7 +37,7 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     const OutputFormat format = outputFormat(f.output);
     RenderOptions options = makeRenderOptions(f.image);  // refuses absurd sizes before any work
     applyLineFlags(command, f.lines, options);
-    if (format == OutputFormat::svg && !isLineMode(options.mode))
+    if (format == OutputFormat::svg && options.shading != Shading::none)
         throw UsageError("-o", "'" + f.output +
                                    "': SVG holds line drawings; use --mode wireframe, "
                                    "hidden-line or outline");
@@ -58,7 +58,7 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     NormalOptions normalOptions;
     if (f.smoothAngle) normalOptions = {true, *f.smoothAngle};
     // Line drawings light nothing, so they need no normals.
-    if (!isLineMode(options.mode)) prepareNormals(mesh, normalOptions);
+    if (options.shading != Shading::none) prepareNormals(mesh, normalOptions);
     Scene scene;
     Instance instance;
     instance.material = makeMaterial(f.material, mesh.materials);

@@ -6,10 +6,10 @@
 // command line does it for everything, with the library's allocator.
 #include <new>
 
-#include "raster/huge_pages.hpp"
+#include <facet/huge_pages.hpp>
 
-using facet::raster::allocateLarge;
-using facet::raster::freeLarge;
+using facet::allocateLarge;
+using facet::freeLarge;
 
 void* operator new(std::size_t size) {
     return allocateLarge(size);

@@ -8,11 +8,11 @@ void addLineFlags(CLI::App& app, LineFlags& f) {
     app.add_option("--edges", f.edges,
                    "Edges over a shaded mode: all, feature (silhouettes, creases, borders, "
                    "material boundaries) or none")
-        ->check(CLI::IsMember({"all", "feature", "none"}))
+        ->check(CLI::IsMember(allNames<EdgeSet>()))
         ->default_val("none");
     app.add_option("--hidden", f.hidden,
                    "Hidden parts of edges: off, dashed or faint (hidden-line, outline, --edges)")
-        ->check(CLI::IsMember({"off", "dashed", "faint"}))
+        ->check(CLI::IsMember(allNames<HiddenStyle>()))
         ->default_val("off");
     app.add_option("--line-width", f.width, "Line width in pixels (fractional, antialiased)")
         ->check(CLI::Range(0.05f, 64.0f))
@@ -28,20 +28,16 @@ void addLineFlags(CLI::App& app, LineFlags& f) {
 
 void applyLineFlags(const CLI::App& app, const LineFlags& f, RenderOptions& options) {
     LineOptions& lines = options.lines;
-    const bool lineMode = isLineMode(options.mode);
+    const bool lineMode = options.shading == Shading::none;  // a line mode chose its edges
     if (lineMode && app.count("--edges"))
-        throw UsageError("--edges", "line modes choose their own edges; use it with flat, "
-                                    "gouraud or phong");
-    lines.edges = f.edges == "all"       ? EdgeSet::all
-                  : f.edges == "feature" ? EdgeSet::feature
-                                         : EdgeSet::none;
-    lines.hidden = f.hidden == "dashed"  ? HiddenStyle::dashed
-                   : f.hidden == "faint" ? HiddenStyle::faint
-                                         : HiddenStyle::off;
-    const bool decided = (lineMode && options.mode != RenderMode::wireframe) ||
-                         (!lineMode && lines.edges != EdgeSet::none);
+        throw UsageError("--edges",
+                         "line modes choose their own edges; use it with flat, "
+                         "gouraud or phong");
+    if (!lineMode) lines.edges = nameValue<EdgeSet>(f.edges, "--edges");
+    lines.hidden = nameValue<HiddenStyle>(f.hidden, "--hidden");
+    const bool decided = options.decidesVisibility();
     if (lines.hidden != HiddenStyle::off && !decided)
-        throw UsageError("--hidden", options.mode == RenderMode::wireframe
+        throw UsageError("--hidden", lineMode
                                          ? "a wire frame hides nothing; use hidden-line or outline"
                                          : "needs --edges all or feature");
     if (f.intersections && !decided)

@@ -7,11 +7,12 @@
 #include <facet/facet.hpp>
 
 #include "commands.hpp"
+#include "errors.hpp"
 #include "scene_flags.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"facet: a fast CPU renderer for triangle meshes"};
-    app.set_version_flag("--version", std::string("facet ") + FACET_VERSION);
+    app.set_version_flag("--version", std::string("facet ") + facet::kVersion);
     app.require_subcommand(1);
     const facet::cli::Run render = facet::cli::addRenderCommand(app);
     const facet::cli::Run info = facet::cli::addInfoCommand(app);
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
         std::cerr << "facet: error: " << e.what() << "\n";
         return 2;
     } catch (const facet::Error& e) {
-        std::cerr << "facet: error: " << e.what() << "\n";
+        std::cerr << "facet: error: " << facet::cli::describe(e) << "\n";
         return 1;
     } catch (const std::bad_alloc&) {
         std::cerr << "facet: error: out of memory\n";

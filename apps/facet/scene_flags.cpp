@@ -90,11 +90,11 @@ void addImageFlags(CLI::App& app, ImageFlags& f, const std::string& defaultSize,
     app.add_option("--mode", f.mode,
                    "Lines: wireframe, hidden-line, outline; shading: flat, gouraud (GL_SMOOTH), "
                    "phong (per pixel)")
-        ->check(CLI::IsMember({"wireframe", "hidden-line", "outline", "flat", "gouraud", "phong"}))
+        ->check(CLI::IsMember(allNames<RenderMode>()))
         ->default_val("gouraud");
     app.add_option("--flat-at", f.flatAt,
                    "Where flat mode lights a face: vertex (GL_FLAT's provoking vertex) or centroid")
-        ->check(CLI::IsMember({"vertex", "centroid"}))
+        ->check(CLI::IsMember(allNames<FlatLighting>()))
         ->default_val("vertex");
     app.add_flag("--cull", f.cull, "Cull back faces (counter-clockwise is front, as in GL)");
     app.add_option("--background", f.background,
@@ -129,7 +129,7 @@ void addLightingFlags(CLI::App& app, LightingFlags& f) {
                    "The scene's ambient light R,G,B (GL default 0.2,0.2,0.2)");
     app.add_option("--specular", f.specular,
                    "Highlight model: blinn (OpenGL's N·H, default) or phong (the lecture's V·R)")
-        ->check(CLI::IsMember({"blinn", "phong"}))
+        ->check(CLI::IsMember(allNames<SpecularModel>()))
         ->default_val("blinn");
     app.add_flag("--local-viewer", f.localViewer,
                  "Local viewer (GL_LIGHT_MODEL_LOCAL_VIEWER) instead of V = (0,0,1)");
@@ -174,20 +174,14 @@ RenderOptions makeRenderOptions(const ImageFlags& f) {
     if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra))
         throw UsageError("--size", "expects WxH, e.g. 800x600, got '" + f.size + "'");
     try {
-        validateImageSize(w, h, "--size");
+        validateImageSize(w, h);
     } catch (const Error& e) {
-        throw UsageError("", e.what());
+        throw UsageError("--size", e.problem());
     }
     o.width = w;
     o.height = h;
-    o.mode = f.mode == "wireframe"     ? RenderMode::wireframe
-             : f.mode == "hidden-line" ? RenderMode::hiddenLine
-             : f.mode == "outline"     ? RenderMode::outline
-             : f.mode == "flat"        ? RenderMode::flat
-             : f.mode == "phong"       ? RenderMode::phong
-                                       : RenderMode::gouraud;
-    o.flatLighting =
-        f.flatAt == "centroid" ? FlatLighting::centroid : FlatLighting::provokingVertex;
+    applyMode(o, nameValue<RenderMode>(f.mode, "--mode"));
+    o.flatLighting = nameValue<FlatLighting>(f.flatAt, "--flat-at");
     o.cullBackFaces = f.cull;
     o.background = parseColor(f.background, "--background");
     o.threads = f.threads;
@@ -267,7 +261,7 @@ LightModel makeLightModel(const LightingFlags& f) {
     }
     model.localViewer = f.localViewer;
     model.twoSided = f.twoSided;
-    model.specular = f.specular == "phong" ? SpecularModel::phong : SpecularModel::blinn;
+    model.specular = nameValue<SpecularModel>(f.specular, "--specular");
     return model;
 }
 

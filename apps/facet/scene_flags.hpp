@@ -68,6 +68,22 @@ std::optional<Material> makeMaterial(const MaterialFlags& flags,
 // The camera for the scene's instances: given by the flags, or framed automatically.
 Camera makeCamera(const CameraFlags& flags, const Scene& scene, float aspect);
 
+// The names of a kind of choice (facet/names.hpp), for CLI::IsMember.
+template <class Enum>
+std::vector<std::string> allNames() {
+    std::vector<std::string> names;
+    for (const NamedValue<Enum>& v : namedValues<Enum>()) names.emplace_back(v.name);
+    return names;
+}
+
+// The value a flag names, or a UsageError listing the names it takes.
+template <class Enum>
+Enum nameValue(const std::string& name, const std::string& flag) {
+    const std::optional<Enum> value = parseName<Enum>(name);
+    if (!value) throw UsageError(flag, "'" + name + "' is not one of " + nameList<Enum>());
+    return *value;
+}
+
 // Refuses an -o that is neither "-" nor a .png file.
 void requirePngOutput(const std::string& output);
 // What an -o asks for by its extension: .svg, else .png or "-" (anything else is refused).

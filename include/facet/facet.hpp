@@ -7,9 +7,7 @@
 #include <facet/light.hpp>
 #include <facet/material.hpp>
 #include <facet/mesh.hpp>
+#include <facet/names.hpp>
 #include <facet/render.hpp>
 #include <facet/scene.hpp>
-
-namespace facet {
-inline constexpr const char* kVersion = "0.1.0";
-}
+#include <facet/version.hpp>

@@ -12,13 +12,12 @@
 
 namespace facet {
 
-enum class RenderMode {
-    wireframe,   // every edge, hidden ones too
-    hiddenLine,  // every edge, only its visible parts
-    outline,     // silhouettes, creases, borders and material boundaries, only visible parts
-    flat,        // one color per face, lit with the face normal
-    gouraud,     // GL_SMOOTH: lit at the vertices, colors interpolated
-    phong,       // normals interpolated and renormalized, lit at every pixel
+// How surfaces are shaded. With none they are not drawn, but lines are still judged against them.
+enum class Shading {
+    none,
+    flat,     // one color per face, lit with the face normal
+    gouraud,  // GL_SMOOTH: lit at the vertices, colors interpolated
+    phong,    // normals interpolated and renormalized, lit at every pixel
 };
 
 enum class FlatLighting {
@@ -26,16 +25,11 @@ enum class FlatLighting {
     centroid,         // the lighting at the triangle's centroid
 };
 
-inline bool isLineMode(RenderMode mode) {
-    return mode == RenderMode::wireframe || mode == RenderMode::hiddenLine ||
-           mode == RenderMode::outline;
-}
-
-// Which edges are drawn over a shaded mode (line modes choose their own).
+// Which edges are drawn.
 enum class EdgeSet {
     none,
     feature,  // silhouettes, creases, borders, material boundaries (as outline)
-    all,      // every edge (as hidden-line)
+    all,      // every edge (as hidden-line and wireframe)
 };
 
 // How the hidden parts of edges are drawn where visibility is decided.
@@ -43,8 +37,10 @@ enum class HiddenStyle { off, dashed, faint };
 
 struct LineOptions {
     EdgeSet edges = EdgeSet::none;
-    HiddenStyle hidden = HiddenStyle::off;
-    float width = 1.0f;  // pixels, fractional; antialiased by coverage
+    // Decide which parts of the edges the surfaces hide (false: a wire frame, every part drawn).
+    bool removeHidden = true;
+    HiddenStyle hidden = HiddenStyle::off;  // with removeHidden
+    float width = 1.0f;                     // pixels, fractional; antialiased by coverage
     glm::vec4 color{0.0f, 0.0f, 0.0f, 1.0f};
     float creaseAngleDeg = 30.0f;  // an edge sharper than this is a crease
     bool intersections = false;    // also draw where surfaces pass through each other
@@ -58,13 +54,38 @@ inline constexpr int kMaxImageSide = 16384;
 struct RenderOptions {
     int width = 800;
     int height = 600;
-    RenderMode mode = RenderMode::gouraud;
+    Shading shading = Shading::gouraud;
     FlatLighting flatLighting = FlatLighting::provokingVertex;
     bool cullBackFaces = false;  // GL_CULL_FACE with GL_BACK, counter-clockwise front
     glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
     LineOptions lines;
     int threads = 0;  // 0: every core
+
+    bool drawsLines() const { return lines.edges != EdgeSet::none; }
+    // Whether lines are judged against the surfaces (which are then rasterized, seen or not).
+    bool decidesVisibility() const { return drawsLines() && lines.removeHidden; }
+    // A line drawing: lines and no shaded surface (what SVG can hold).
+    bool isLineDrawing() const { return shading == Shading::none && drawsLines(); }
 };
+
+// The classic ways of drawing a mesh, each a choice of shading and of lines.
+enum class RenderMode {
+    wireframe,   // every edge, hidden ones too
+    hiddenLine,  // every edge, only its visible parts
+    outline,     // silhouettes, creases, borders and material boundaries, only visible parts
+    flat,
+    gouraud,
+    phong,
+};
+
+inline bool isLineMode(RenderMode mode) {
+    return mode == RenderMode::wireframe || mode == RenderMode::hiddenLine ||
+           mode == RenderMode::outline;
+}
+
+// Sets options.shading and which edges options.lines draws (and whether it removes hidden
+// parts) as `mode` draws them; the line style is left as it is.
+void applyMode(RenderOptions& options, RenderMode mode);
 
 // Polylines in image coordinates (pixels, origin at the top-left corner, y down): polyline i
 // runs through points[offsets[i]] … points[offsets[i + 1] − 1].
@@ -91,8 +112,8 @@ struct Frame {
     }
 };
 
-// Checks a requested size and throws facet::Error naming `flag` when it is absurd.
-void validateImageSize(int width, int height, const char* flag);
+// Throws facet::Error (subject "image size") for a size facet does not render.
+void validateImageSize(int width, int height);
 
 // Keeps the buffers and per-frame work areas between frames, so rendering N frames of a scene
 // allocates once.

@@ -10,7 +10,7 @@ namespace facet {
 
 std::vector<std::uint8_t> encodePng(const Frame& frame, bool withAlpha, int compressionLevel) {
     if (compressionLevel < 0 || compressionLevel > 9)
-        throw Error("--png-level", "the compression level must lie in 0 to 9");
+        throw Error("PNG compression level", "the compression level must lie in 0 to 9");
     std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER),
                                                             spng_ctx_free);
     if (!ctx) throw Error("PNG", "cannot create an encoder");

@@ -13,26 +13,17 @@ namespace facet::lines {
 
 void validateLineOptions(const LineOptions& o) {
     if (!(o.width > 0.0f && o.width <= 256.0f))
-        throw Error("lines", "the line width must lie in (0, 256] pixels");
+        throw Error("lines.width", "the line width must lie in (0, 256] pixels");
     if (!(o.creaseAngleDeg >= 0.0f && o.creaseAngleDeg <= 180.0f))
-        throw Error("lines", "the crease angle must lie in [0, 180] degrees");
+        throw Error("lines.creaseAngleDeg", "the crease angle must lie in [0, 180] degrees");
     for (int k = 0; k < 4; ++k)
-        if (!std::isfinite(o.color[k])) throw Error("lines", "the line color must be finite");
-}
-
-bool drawsLines(const RenderOptions& options) {
-    return isLineMode(options.mode) || options.lines.edges != EdgeSet::none;
-}
-
-bool decidesVisibility(const RenderOptions& options) {
-    return drawsLines(options) && options.mode != RenderMode::wireframe;
+        if (!std::isfinite(o.color[k])) throw Error("lines.color", "the line color must be finite");
 }
 
 void LineStage::prepare(const Scene& scene, raster::DrawData& draw) {
     const RenderOptions& options = draw.options;
-    const bool visibility = decidesVisibility(options);
-    const bool surfacesUnseen =
-        options.mode == RenderMode::hiddenLine || options.mode == RenderMode::outline;
+    const bool visibility = options.decidesVisibility();
+    const bool surfacesUnseen = visibility && options.shading == Shading::none;
     computeTriangleViews(draw, views_);
     if (surfacesUnseen) draw.hiddenSurface.assign(draw.triangles.size(), 0);
     items_.meshes.resize(scene.instances.size());
@@ -59,9 +50,7 @@ void LineStage::draw(const raster::DrawData& draw, const raster::SurfaceIds* ids
     const LineOptions& style = options.lines;
     const bool visibility = ids != nullptr;
     const bool keepHidden = visibility && style.hidden != HiddenStyle::off;
-    const bool allEdges = options.mode == RenderMode::wireframe ||
-                          options.mode == RenderMode::hiddenLine ||
-                          (!isLineMode(options.mode) && style.edges == EdgeSet::all);
+    const bool allEdges = style.edges == EdgeSet::all;
 
     items_.clearItems();
     chooseEdges(draw, allEdges ? EdgeSelection::all : EdgeSelection::feature,

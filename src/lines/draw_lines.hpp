@@ -13,17 +13,13 @@
 #include "lines/triangle_views.hpp"
 #include "lines/visibility.hpp"
 #include "raster/draw_data.hpp"
-#include "raster/tile_raster.hpp"
+#include "raster/surface_ids.hpp"
 
 namespace facet::lines {
 
 // Throws facet::Error for line options no drawing can honor (a width that is not a number or
 // outside (0, 256] pixels, a crease angle outside [0, 180], a color that is not finite).
 void validateLineOptions(const LineOptions& options);
-
-// Whether the options draw any line, and whether visibility is decided for them.
-bool drawsLines(const RenderOptions& options);
-bool decidesVisibility(const RenderOptions& options);
 
 // Keeps each mesh's edges and the frame's work areas from one frame to the next.
 class LineStage {

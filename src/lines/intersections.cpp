@@ -161,7 +161,7 @@ void collectIntersections(const raster::DrawData& draw, LineItems& out) {
         pairs += 0.5 * m * (m - 1.0);
     }
     if (pairs > kPairBudget)
-        throw Error("--intersections",
+        throw Error("lines.intersections",
                     "this mesh needs " + std::to_string(std::llround(pairs / 1e6)) +
                         " million triangle pairs tested (long slivers, or many triangles around "
                         "one vertex), more than the " +

@@ -31,7 +31,7 @@
 
 #include "lines/line_items.hpp"
 #include "raster/draw_data.hpp"
-#include "raster/tile_raster.hpp"
+#include "raster/surface_ids.hpp"
 
 namespace facet::lines {
 

@@ -10,9 +10,9 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <facet/huge_pages.hpp>
 #include <facet/render.hpp>
 
-#include "raster/huge_pages.hpp"
 #include "raster/viewport.hpp"
 #include "shade/lighting.hpp"
 

@@ -3,36 +3,28 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glm/geometric.hpp>
-
 #include "raster/clip.hpp"
 #include "raster/fixed_point.hpp"
 #include "raster/viewport.hpp"
+#include "shade/gl_shading.hpp"
 
 namespace facet::raster {
 namespace {
 
-// Lighting for flat shading, once per triangle (and once more for its back, if two-sided).
-glm::vec4 flatColor(const DrawData& draw, std::uint32_t t, bool backFacing) {
+// Flat shading's color for a record, lit once per triangle (and once more for its back, if
+// two-sided).
+glm::vec4 flatColor(const DrawData& draw, FlatLighting at, std::uint32_t t, bool backFacing) {
     const glm::uvec3 tri = draw.triangles[t];
-    const glm::vec3& p0 = draw.eyePosition[tri.x];
-    const glm::vec3& p1 = draw.eyePosition[tri.y];
-    const glm::vec3& p2 = draw.eyePosition[tri.z];
-    glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
-    const float len = glm::length(n);
-    n = len > 0.0f ? n / len : glm::vec3(0.0f);
-    // A mirroring transform turns the eye-space winding around; the object's normal does not.
-    if (draw.mirrored[t]) n = -n;
-    if (backFacing && draw.twoSided) n = -n;
-    // GL_FLAT takes the color of the last vertex (the provoking one).
-    const glm::vec3 at =
-        draw.options.flatLighting == FlatLighting::centroid ? (p0 + p1 + p2) / 3.0f : p2;
-    return shade::evaluateLighting(draw.lighting, draw.materials[draw.materialOf[t]], at, n);
+    return shade::lightFace(draw.lighting, draw.materials[draw.materialOf[t]],
+                            draw.eyePosition[tri.x], draw.eyePosition[tri.y],
+                            draw.eyePosition[tri.z], draw.mirrored[t] != 0,
+                            backFacing && draw.twoSided, at);
 }
 
-void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
-              const WindowVertex (&v)[3], const std::array<glm::vec3, 3>* bary,
-              glm::vec4 (&flatCache)[2], bool (&flatDone)[2], SetupChunk& chunk) {
+void setupOne(const DrawData& draw, const RasterState& state, const TileGrid& grid,
+              std::uint32_t source, const WindowVertex (&v)[3],
+              const std::array<glm::vec3, 3>* bary, glm::vec4 (&flatCache)[2], bool (&flatDone)[2],
+              SetupChunk& chunk) {
     // Twice the signed area in fixed point, y down: negative means counter-clockwise in GL's
     // y-up window, which is GL's front face.
     // The snapped corners, widened: their products need 64 bits.
@@ -40,7 +32,7 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
     const std::int64_t area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
     if (area == 0) return;
     const bool backFacing = area > 0;
-    if (backFacing && draw.options.cullBackFaces) return;
+    if (backFacing && state.cullBackFaces) return;
 
     SetupTriangle t;
     const std::int64_t sign = area > 0 ? 1 : -1;  // make every edge ≥ 0 inside
@@ -98,10 +90,11 @@ void setupOne(const DrawData& draw, const TileGrid& grid, std::uint32_t source,
         t.baryIndex = std::int32_t(chunk.barycentrics.size());
         chunk.barycentrics.push_back(*bary);
     }
-    if (draw.options.mode == RenderMode::flat) {
+    if (state.shading == Shading::flat) {
         const int side = backFacing ? 1 : 0;
         if (!flatDone[side])
-            flatCache[side] = flatColor(draw, source, backFacing), flatDone[side] = true;
+            flatCache[side] = flatColor(draw, state.flatLighting, source, backFacing),
+            flatDone[side] = true;
         chunk.flatColors.push_back(flatCache[side]);
     }
 
@@ -124,8 +117,8 @@ void SetupChunk::reset(std::size_t tileCount) {
     for (auto& bin : bins) bin.clear();
 }
 
-void setupTriangles(const DrawData& draw, const TileGrid& grid, std::size_t begin, std::size_t end,
-                    SetupChunk& chunk) {
+void setupTriangles(const DrawData& draw, const RasterState& state, const TileGrid& grid,
+                    std::size_t begin, std::size_t end, SetupChunk& chunk) {
     ClipPolygon polygon;
     const bool skips = !draw.hiddenSurface.empty();
     for (std::size_t t = begin; t < end; ++t) {
@@ -149,7 +142,7 @@ void setupTriangles(const DrawData& draw, const TileGrid& grid, std::size_t begi
         if (!(any & kClipPlanes)) {
             if (any & kNoProjection) continue;
             const WindowVertex v[3] = {draw.window[tri.x], draw.window[tri.y], draw.window[tri.z]};
-            setupOne(draw, grid, std::uint32_t(t), v, nullptr, flatCache, flatDone, chunk);
+            setupOne(draw, state, grid, std::uint32_t(t), v, nullptr, flatCache, flatDone, chunk);
             continue;
         }
         const ClipResult result = clipTriangle(draw.clip[tri.x], draw.clip[tri.y], draw.clip[tri.z],
@@ -166,7 +159,7 @@ void setupTriangles(const DrawData& draw, const TileGrid& grid, std::size_t begi
             const WindowVertex v[3] = {window[0], window[i], window[i + 1]};
             const std::array<glm::vec3, 3> bary = {
                 polygon.vertices[0].bary, polygon.vertices[i].bary, polygon.vertices[i + 1].bary};
-            setupOne(draw, grid, std::uint32_t(t), v, &bary, flatCache, flatDone, chunk);
+            setupOne(draw, state, grid, std::uint32_t(t), v, &bary, flatCache, flatDone, chunk);
         }
     }
 }

@@ -10,8 +10,10 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <facet/huge_pages.hpp>
+
 #include "raster/draw_data.hpp"
-#include "raster/huge_pages.hpp"
+#include "raster/raster_state.hpp"
 
 namespace facet::raster {
 
@@ -56,8 +58,9 @@ struct TileGrid {
     int count() const { return columns * rows; }
 };
 
-// Sets up triangles [begin, end) of `draw` into `chunk`, in order.
-void setupTriangles(const DrawData& draw, const TileGrid& grid, std::size_t begin, std::size_t end,
-                    SetupChunk& chunk);
+// Sets up triangles [begin, end) of `draw` into `chunk`, in order, culled as `state` says (and
+// for flat shading, lit).
+void setupTriangles(const DrawData& draw, const RasterState& state, const TileGrid& grid,
+                    std::size_t begin, std::size_t end, SetupChunk& chunk);
 
 }  // namespace facet::raster

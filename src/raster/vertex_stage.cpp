@@ -14,6 +14,7 @@
 
 #include "raster/clip.hpp"
 #include "raster/fixed_point.hpp"
+#include "shade/gl_shading.hpp"
 
 namespace facet::raster {
 namespace {
@@ -96,13 +97,13 @@ InstanceVertices assemble(const Instance& instance, std::size_t firstVertex,
 
 }  // namespace
 
-void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& draw) {
-    const float aspect = float(options.width) / float(options.height);
-    const glm::mat4 view = scene.camera.viewMatrix();
-    const glm::mat4 projection = scene.camera.projectionMatrix(aspect);
-    const bool gouraud = options.mode == RenderMode::gouraud;
+void runVertexStage(const Scene& scene, const View& from, const RenderOptions& options,
+                    DrawData& draw) {
+    const glm::mat4& view = from.view;
+    const glm::mat4& projection = from.projection;
+    const bool gouraud = options.shading == Shading::gouraud;
     // Line drawings light nothing; only intersection lines look at eye-space positions.
-    const bool lit = !isLineMode(options.mode);
+    const bool lit = options.shading != Shading::none;
     const bool eyePositions = lit || options.lines.intersections;
 
     draw.options = options;
@@ -130,7 +131,7 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
         const Mesh& mesh = *instance.mesh;
         validateMesh(mesh);
         const bool smooth =
-            options.mode == RenderMode::gouraud || options.mode == RenderMode::phong;
+            options.shading == Shading::gouraud || options.shading == Shading::phong;
         if (mesh.normals.size() != mesh.positions.size() && smooth && !mesh.triangles.empty())
             throw Error("mesh",
                         "has no normals for smooth shading (facet::prepareNormals computes them)");
@@ -148,8 +149,8 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
     draw.outcode.resize(vertexCount);
     draw.window.resize(vertexCount);
     // The guard band in NDC units: window x within [−kGuardBand, width + kGuardBand].
-    draw.guardX = 1.0f + 2.0f * kGuardBand / float(options.width);
-    draw.guardY = 1.0f + 2.0f * kGuardBand / float(options.height);
+    draw.guardX = 1.0f + 2.0f * kGuardBand / float(from.width);
+    draw.guardY = 1.0f + 2.0f * kGuardBand / float(from.height);
     draw.frontColor.resize(gouraud ? vertexCount : 0);
     draw.backColor.resize(gouraud && draw.twoSided ? vertexCount : 0);
 
@@ -173,7 +174,7 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
                     draw.clip[out] = mvp * p;
                     std::uint32_t code = outcodeOf(draw.clip[out], draw.guardX, draw.guardY);
                     if (!(code & kClipPlanes) &&
-                        !toWindow(draw.clip[out], options.width, options.height, draw.window[out]))
+                        !toWindow(draw.clip[out], from.width, from.height, draw.window[out]))
                         code |= kNoProjection;
                     draw.outcode[out] = code;
                     if (eyePositions) {
@@ -187,11 +188,9 @@ void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& 
                     if (!gouraud) continue;
                     const shade::SurfaceMaterial& m =
                         draw.materials[copy ? iv.copies[i - meshVertices].second : iv.material[i]];
-                    draw.frontColor[out] = shade::evaluateLighting(
-                        draw.lighting, m, draw.eyePosition[out], draw.eyeNormal[out]);
-                    if (draw.twoSided)
-                        draw.backColor[out] = shade::evaluateLighting(
-                            draw.lighting, m, draw.eyePosition[out], -draw.eyeNormal[out]);
+                    shade::lightVertex(draw.lighting, m, draw.eyePosition[out], draw.eyeNormal[out],
+                                       draw.frontColor[out],
+                                       draw.twoSided ? &draw.backColor[out] : nullptr);
                 }
             });
     }

@@ -6,9 +6,12 @@
 #include <facet/scene.hpp>
 
 #include "raster/draw_data.hpp"
+#include "raster/raster_state.hpp"
 
 namespace facet::raster {
 
-void runVertexStage(const Scene& scene, const RenderOptions& options, DrawData& draw);
+// Transforms every instance of `scene` as seen from `view` (lights too: into its eye space).
+void runVertexStage(const Scene& scene, const View& view, const RenderOptions& options,
+                    DrawData& draw);
 
 }  // namespace facet::raster

@@ -398,7 +398,7 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
         glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadraticAttenuation);
     }
 
-    const bool phong = options.mode == RenderMode::phong;
+    const bool phong = options.shading == Shading::phong;
     if (phong) {
         glUseProgram(s.program);
         glUniform1i(glGetUniformLocation(s.program, "lightCount"), lightCount);
@@ -410,14 +410,14 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
         if (scene.lightModel.specular != SpecularModel::blinn)
             fail("fixed-function GL has only Blinn specular");
         glUseProgram(0);
-        glShadeModel(options.mode == RenderMode::flat ? GL_FLAT : GL_SMOOTH);
+        glShadeModel(options.shading == Shading::flat ? GL_FLAT : GL_SMOOTH);
     }
 
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     for (const Instance& instance : scene.instances) {
         loadModelView(cam, instance);
-        const Uploaded& geometry = s.upload(instance.mesh, options.mode == RenderMode::flat);
+        const Uploaded& geometry = s.upload(instance.mesh, options.shading == Shading::flat);
         glBindBuffer(GL_ARRAY_BUFFER, geometry.positions);
         glVertexPointer(3, GL_FLOAT, 0, nullptr);
         glBindBuffer(GL_ARRAY_BUFFER, geometry.normals);

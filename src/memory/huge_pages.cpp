@@ -1,11 +1,11 @@
-#include "raster/huge_pages.hpp"
+#include <facet/huge_pages.hpp>
 
 #include <sys/mman.h>
 
 #include <cstdlib>
 #include <new>
 
-namespace facet::raster {
+namespace facet {
 
 namespace {
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
@@ -27,4 +27,4 @@ void freeLarge(void* block) noexcept {
     std::free(block);
 }
 
-}  // namespace facet::raster
+}  // namespace facet

@@ -1,4 +1,5 @@
-// The renderer's large per-frame arrays on transparent huge pages. Visibility and setup read the
+// Large arrays on transparent huge pages: the renderer's per-frame arrays, and any program's
+// large blocks (the command line routes its operator new here). Visibility and setup read the
 // item buffer, the setup records and the window positions at random (a line or a triangle's
 // corners land anywhere on screen), and with 4 KiB pages every such read also misses the TLB:
 // a 940k-triangle hidden-line frame at 1920x1080 spends ~5 ms on it (72 -> 67 ms). The arrays
@@ -8,7 +9,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace facet::raster {
+namespace facet {
 
 // Blocks of a huge page or more are aligned to one and advised (MADV_HUGEPAGE; where the kernel
 // has none to give, nothing changes); smaller ones come from malloc. Freed with std::free.
@@ -33,4 +34,4 @@ struct HugePageAllocator {
 template <class T>
 using HugePageVector = std::vector<T, HugePageAllocator<T>>;
 
-}  // namespace facet::raster
+}  // namespace facet

@@ -36,7 +36,7 @@ std::vector<LibraryMaterial> demoMaterials() {
 
 Frame renderMaterialsChart(const ChartOptions& options) {
     const RenderOptions& ro = options.render;
-    validateImageSize(ro.width, ro.height, "--size");
+    validateImageSize(ro.width, ro.height);
     const float aspect = float(ro.width) / float(ro.height);
     const float gridWidth = kColumns * kCellWidth, gridHeight = kRows * kCellHeight;
     const float viewHeight = std::max(gridHeight, gridWidth / aspect);

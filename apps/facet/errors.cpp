@@ -1,0 +1,30 @@
+#include "errors.hpp"
+
+#include <string_view>
+
+namespace facet::cli {
+namespace {
+
+struct FieldFlag {
+    std::string_view field, flag;
+};
+
+// The option fields the library may name in an error, and the flags that set them.
+constexpr FieldFlag kFieldFlags[] = {
+    {"image size", "--size"},
+    {"lines.width", "--line-width"},
+    {"lines.color", "--line-color"},
+    {"lines.creaseAngleDeg", "--crease-angle"},
+    {"lines.intersections", "--intersections"},
+    {"PNG compression level", "--png-level"},
+};
+
+}  // namespace
+
+std::string describe(const Error& error) {
+    for (const FieldFlag& f : kFieldFlags)
+        if (error.subject() == f.field) return std::string(f.flag) + ": " + error.problem();
+    return error.what();
+}
+
+}  // namespace facet::cli

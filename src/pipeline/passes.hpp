@@ -1,0 +1,46 @@
+// A frame as a list of passes, each a view, a target and a state (llvmpipe's SET_STATE as data,
+// pbrt's one place that sequences the work). planFrame says which passes a frame has;
+// Renderer::render (pipeline/renderer.cpp) runs them in order. A frame today is
+//
+//     surfaces → lines
+//
+// and the passes to come slot in as kinds of their own: shadow maps (surfaces seen from a light
+// into a depth target) before the surfaces, translucent surfaces (blending) after them. None of
+// them needs the rasterizer changed: a pass hands it a raster::View, RasterState and
+// RenderTarget.
+#pragma once
+
+#include <vector>
+
+#include <facet/render.hpp>
+
+#include "raster/raster_state.hpp"
+
+namespace facet::pipeline {
+
+enum class PassKind {
+    surfaces,  // rasterize the triangles into depth, and color and/or ids as the target says
+    lines,     // choose edges, judge them against the ids, draw them or hand them back as vectors
+};
+
+// Where a pass looks from. (A shadow map will look from a light.)
+enum class ViewFrom { camera };
+
+// Which of the frame's buffers a pass writes (every surface pass writes depth).
+struct Buffers {
+    bool color = false;
+    bool ids = false;  // the item buffer line visibility reads
+};
+
+struct Pass {
+    PassKind kind = PassKind::surfaces;
+    ViewFrom view = ViewFrom::camera;
+    Buffers target;
+    raster::RasterState state;   // surfaces: shading, culling, depth, clearing
+    bool drawsTriangles = true;  // surfaces: false clears the target only (a wire frame)
+};
+
+// The passes that draw what `options` ask for, in order.
+std::vector<Pass> planFrame(const RenderOptions& options);
+
+}  // namespace facet::pipeline

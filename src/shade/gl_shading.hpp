@@ -1,0 +1,30 @@
+// Where GL's fixed function evaluates the lighting equation (shade/lighting.hpp): at each vertex
+// for GL_SMOOTH (gouraud), once per face for GL_FLAT. (Phong evaluates it per fragment:
+// shade/fragment.hpp.)
+#pragma once
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <facet/render.hpp>
+
+#include "shade/lighting.hpp"
+
+namespace facet::shade {
+
+// A vertex at p with unit normal n (eye space), lit with its material: its front, and with
+// two-sided lighting (`back` not null) its back, with the normal reversed.
+inline void lightVertex(const Lighting& lighting, const SurfaceMaterial& material, glm::vec3 p,
+                        glm::vec3 n, glm::vec4& front, glm::vec4* back) {
+    front = evaluateLighting(lighting, material, p, n);
+    if (back) *back = evaluateLighting(lighting, material, p, -n);
+}
+
+// The lit color of the triangle p0 p1 p2 (eye space, wound counter-clockwise toward its outside
+// unless `mirrored`: a mirroring transform turns the eye-space winding around, the object's
+// normal does not). `litFromBehind` lights its back (two-sided lighting of a back face). As GL_FLAT
+// does, at the last (provoking) vertex, or at the centroid.
+glm::vec4 lightFace(const Lighting& lighting, const SurfaceMaterial& material, glm::vec3 p0,
+                    glm::vec3 p1, glm::vec3 p2, bool mirrored, bool litFromBehind, FlatLighting at);
+
+}  // namespace facet::shade
