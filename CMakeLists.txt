@@ -105,6 +105,8 @@ install(FILES ${CMAKE_BINARY_DIR}/include/facet/version.hpp DESTINATION ${CMAKE_
 
 if(FACET_BUILD_TESTS)
   enable_testing()
+  # The one-way order of src/'s folders, and front ends on the public API only.
+  add_test(NAME layers COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
   add_subdirectory(tests)
   add_subdirectory(bench)  # needs the tests' OpenGL reference
 endif()
