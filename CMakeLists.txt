@@ -68,7 +68,6 @@ add_library(facet
   src/scene/names.cpp
   src/scene/render_modes.cpp
   src/scene/scene.cpp
-  src/shade/gl_shading.cpp
   src/shade/lighting.cpp
 )
 # The version header, made from project()'s VERSION: the one place the version is written.

@@ -9,6 +9,7 @@
 #include <glm/trigonometric.hpp>
 
 #include <facet/camera.hpp>
+#include <facet/error.hpp>
 #include <facet/material.hpp>
 #include <facet/mesh.hpp>
 
@@ -100,6 +101,48 @@ TEST(Camera, MatricesAreGluPerspectiveAndLookAt) {
     // gluLookAt from (0,0,5) at the origin: a translation by −5 in z.
     const glm::mat4 v = c.viewMatrix();
     EXPECT_NEAR(v[3][2], -5, 1e-6f);
+}
+
+TEST(Camera, AimFromAnEyeHugsTheSphere) {
+    // A sphere of radius 2 at (1, 0, 0) seen from 10 units in front: near and far at its front
+    // and back with the 5% margin, 10 − 2.1 and 10 + 2.1.
+    Camera c;
+    ViewRequest r;
+    r.eye = glm::vec3(1, 0, 10);
+    aimCamera(c, BoundingSphere{{1, 0, 0}, 2}, r, 1.0f);
+    EXPECT_NEAR(c.near, 7.9f, 1e-5f);
+    EXPECT_NEAR(c.far, 12.1f, 1e-5f);
+    EXPECT_NEAR(glm::length(c.target - glm::vec3(1, 0, 0)), 0, 1e-6f);
+    // From inside the sphere, near stays in front of the eye: 1/10000 of the far distance.
+    r.eye = glm::vec3(1, 0, 1);
+    aimCamera(c, BoundingSphere{{1, 0, 0}, 2}, r, 1.0f);
+    EXPECT_NEAR(c.near, 3.1e-4f, 1e-7f);
+    // Orbited a quarter turn about +Y and raised 90°: from +X, then from straight above… which
+    // no view can look down along +Y to: refused, naming the up vector.
+    r.eye = glm::vec3(1, 0, 10);
+    r.azimuthDeg = 90;
+    aimCamera(c, BoundingSphere{{1, 0, 0}, 2}, r, 1.0f);
+    EXPECT_NEAR(c.eye.x, 11, 1e-5f);
+    EXPECT_NEAR(c.eye.z, 0, 1e-5f);
+    r.elevationDeg = 90;
+    try {
+        aimCamera(c, BoundingSphere{{1, 0, 0}, 2}, r, 1.0f);
+        ADD_FAILURE() << "a view along the up axis was aimed";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.subject(), "camera.up");
+    }
+}
+
+TEST(Camera, FramingFitsAndDollyMovesAlongTheLineOfSight) {
+    // Framed at fovY 90 in a square image: the distance is r / sin(45°) with r = 1.05.
+    Camera c;
+    c.fovY = 90;
+    aimCamera(c, BoundingSphere{{0, 0, 0}, 1}, ViewRequest{}, 1.0f);
+    EXPECT_NEAR(c.eye.z, 1.05f * std::sqrt(2.0f), 1e-5f);
+    EXPECT_NEAR(c.far - c.near, 2.1f, 1e-5f);
+    dolly(c, 0.5f);
+    EXPECT_NEAR(c.eye.z, 0.525f * std::sqrt(2.0f), 1e-5f);
+    EXPECT_NEAR(c.eye.x, 0, 1e-6f);
 }
 
 }  // namespace

@@ -17,6 +17,9 @@ constexpr FieldFlag kFieldFlags[] = {
     {"lines.creaseAngleDeg", "--crease-angle"},
     {"lines.intersections", "--intersections"},
     {"PNG compression level", "--png-level"},
+    {"camera.up", "--up"},
+    {"camera.eye", "--eye"},
+    {"camera.elevation", "--elevation"},
 };
 
 }  // namespace

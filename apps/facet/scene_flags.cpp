@@ -1,5 +1,7 @@
 #include "scene_flags.hpp"
 
+#include "errors.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -295,48 +297,18 @@ Camera makeCamera(const CameraFlags& f, const Scene& scene, float aspect) {
     Camera camera;
     camera.projection = f.ortho ? Projection::orthographic : Projection::perspective;
     camera.fovY = f.fov;
-    camera.up = vec3Of(parseNumbers(f.up, 3, 3, "--up"));
-    if (glm::length(camera.up) == 0.0f) throw UsageError("--up", "must not be the zero vector");
-    camera.up = glm::normalize(camera.up);
-    // The direction from the target to the eye: given, or the front (+Z) turned about the up axis.
-    glm::vec3 front = glm::vec3(0, 0, 1) - camera.up * glm::dot(glm::vec3(0, 0, 1), camera.up);
-    if (glm::length(front) < 1e-3f)
-        front = glm::vec3(0, -1, 0) - camera.up * glm::dot(glm::vec3(0, -1, 0), camera.up);
-    front = glm::normalize(front);
-    glm::vec3 target = f.target.empty() ? scene.bounds().center()
-                                        : vec3Of(parseNumbers(f.target, 3, 3, "--target"));
-    glm::vec3 offset = front;
-    float distance = 0.0f;
-    if (!f.eye.empty()) {
-        offset = vec3Of(parseNumbers(f.eye, 3, 3, "--eye")) - target;
-        distance = glm::length(offset);
-        if (distance == 0.0f) throw UsageError("--eye", "must differ from the target");
-        offset /= distance;
-    }
-    // Orbit: azimuth about up, then elevation toward up.
-    offset = glm::vec3(glm::rotate(glm::mat4(1.0f), glm::radians(f.azimuth), camera.up) *
-                       glm::vec4(offset, 0));
-    const glm::vec3 side = glm::cross(camera.up, offset);
-    if (f.elevation != 0.0f) {
-        if (glm::length(side) < 1e-6f)
-            throw UsageError("--elevation", "the view already looks along the up axis");
-        offset = glm::vec3(
-            glm::rotate(glm::mat4(1.0f), glm::radians(-f.elevation), glm::normalize(side)) *
-            glm::vec4(offset, 0));
-    }
-    if (glm::length(glm::cross(camera.up, offset)) < 1e-6f)
-        throw UsageError("--up", "is parallel to the direction of view");
+    ViewRequest request;
+    request.up = vec3Of(parseNumbers(f.up, 3, 3, "--up"));
+    if (!f.eye.empty()) request.eye = vec3Of(parseNumbers(f.eye, 3, 3, "--eye"));
+    request.azimuthDeg = f.azimuth;
+    request.elevationDeg = f.elevation;
+    const glm::vec3 target = f.target.empty() ? scene.bounds().center()
+                                              : vec3Of(parseNumbers(f.target, 3, 3, "--target"));
     // The sphere around the target that holds the model: framed whole, or hugged by near and far.
-    const BoundingSphere sphere = scene.boundingSphere(target);
-    if (f.eye.empty()) {
-        frameSphere(camera, sphere, offset, aspect);
-    } else {
-        camera.target = target;
-        camera.eye = target + offset * distance;
-        const float radius = std::max(sphere.radius, 1e-6f) * 1.05f;
-        camera.near = std::max(distance - radius, (distance + radius) * 1e-4f);
-        camera.far = distance + radius;
-        camera.orthoHeight = 2.0f * radius * std::max(1.0f, 1.0f / aspect);
+    try {
+        aimCamera(camera, scene.boundingSphere(target), request, aspect);
+    } catch (const Error& e) {
+        throw UsageError("", describe(e));  // a view the flags ask for that cannot be aimed
     }
     if (f.near) camera.near = *f.near;
     if (f.far) camera.far = *f.far;

@@ -1,6 +1,8 @@
 // The camera, in gluLookAt / gluPerspective (or glOrtho) terms.
 #pragma once
 
+#include <optional>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -24,14 +26,43 @@ struct Camera {
     glm::mat4 projectionMatrix(float aspect) const;  // gluPerspective or glOrtho
 };
 
-// Where the camera looks from when the user gives no eye: the direction from the target to the
-// eye, for an azimuth about the up axis (0 = from +Z, 90 = from +X) and an elevation above the
-// horizon, both in degrees.
+// A unit direction (from the target to the eye) turned about the unit `up` axis by an azimuth,
+// then toward `up` by an elevation, both in degrees: a turntable's orbit. Throws facet::Error
+// (subject "camera.elevation") for an elevation of a direction along the up axis.
+glm::vec3 orbit(glm::vec3 direction, glm::vec3 up, float azimuthDeg, float elevationDeg);
+
+// The direction a viewer looks from before any orbit: the front (+Z) made perpendicular to the
+// unit `up` (from −Y where up is ±Z).
+glm::vec3 frontFor(glm::vec3 up);
+
+// The direction from the target to the eye for an azimuth about +Y (0 = from +Z, 90 = from +X)
+// and an elevation above the horizon: orbit(+Z, +Y, azimuthDeg, elevationDeg).
 glm::vec3 orbitDirection(float azimuthDeg, float elevationDeg);
 
+// Near and far planes that hug the sphere (enlarged by 5%) as seen from camera.eye: near at its
+// front (from inside it, at 1/10000 of the far distance), far at its back; an orthographic
+// camera's view height fits the sphere in the narrower side of the image.
+void fitDepthRange(Camera& camera, const BoundingSphere& sphere, float aspect);
+
 // Frames a bounding sphere: aims at its center and backs off along `direction` until the
-// sphere (enlarged by 5%) fits the narrower of the two fields of view; near and far hug it. For
-// orthographic cameras the view height is set to fit the sphere the same way.
+// sphere (enlarged by 5%) fits the narrower of the two fields of view, then fitDepthRange.
 void frameSphere(Camera& camera, const BoundingSphere& sphere, glm::vec3 direction, float aspect);
+
+// Moves the eye along its line to the target, to `factor` times its distance (a dolly).
+void dolly(Camera& camera, float factor);
+
+// A view as a front end asks for it: from where, which way is up, orbited how.
+struct ViewRequest {
+    std::optional<glm::vec3> eye;  // none: from frontFor(up), backed off until the sphere fits
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float azimuthDeg = 0.0f, elevationDeg = 0.0f;  // the orbit (see orbit) of the eye's direction
+};
+
+// Aims the camera (its projection and fovY as they are) at the sphere's center as asked: up
+// normalized, the eye's direction orbited, then framed (frameSphere) or, from a given eye,
+// fitDepthRange. Throws facet::Error naming the field ("camera.up": zero, or along the view;
+// "camera.eye": at the target; "camera.elevation": see orbit) for a view that cannot be aimed.
+void aimCamera(Camera& camera, const BoundingSphere& sphere, const ViewRequest& request,
+               float aspect);
 
 }  // namespace facet

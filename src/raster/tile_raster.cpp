@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <type_traits>
 
 #include "raster/coverage.hpp"
@@ -28,9 +29,17 @@ struct Pixels {
     static void draw(const DrawData& draw, const SetupChunk& chunk, const SetupTriangle& t,
                      std::uint32_t record, const Shader& shader, int x0, int y0, int x1, int y1,
                      const RenderTarget& target) {
+        // The target's pointers in locals: a byte stored through one may alias anything, and
+        // the compiler would fetch them again after every pixel.
+        std::uint8_t* const rgbaBuffer = target.rgba;
+        float* const depthBuffer = target.depth;
+        std::uint32_t* const triangleIds = kIds ? target.ids->triangle.data() : nullptr;
+        std::uint32_t* const recordIds = kIds ? target.ids->record.data() : nullptr;
+        const std::size_t width = std::size_t(target.width);
         forEachSpan(t, x0, y0, x1, y1, [&](const Span& s) {
-            const std::size_t row = std::size_t(s.y) * target.width + s.x;
-            float* depth = &target.depth[row];
+            const std::size_t row = std::size_t(s.y) * width + s.x;
+            std::uint8_t* rgba = &rgbaBuffer[row * 4];
+            float* depth = &depthBuffer[row];
             const float dy = float(s.y) + 0.5f - t.originY;
             for (std::int64_t i = s.first; i <= s.last; ++i) {
                 const float dx = float(s.x + i) + 0.5f - t.originX;  // from vertex 0 to the center
@@ -41,8 +50,8 @@ struct Pixels {
                     if (!(z < depth[i])) continue;  // GL_LESS
                 if constexpr (kDepthWrite) depth[i] = z;
                 if constexpr (kIds) {
-                    target.ids->triangle[row + i] = t.source;
-                    target.ids->record[row + i] = record;
+                    triangleIds[row + i] = t.source;
+                    recordIds[row + i] = record;
                 }
                 if constexpr (!std::is_same_v<Shader, DepthOnly>) {
                     glm::vec4 color;
@@ -50,7 +59,7 @@ struct Pixels {
                         color = chunk.flatColors[std::size_t(&t - chunk.triangles.data())];
                     else
                         color = shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
-                    std::uint8_t* out = &target.rgba[(row + i) * 4];
+                    std::uint8_t* out = rgba + i * 4;
                     out[0] = toUnorm8(color.r);
                     out[1] = toUnorm8(color.g);
                     out[2] = toUnorm8(color.b);
@@ -102,14 +111,15 @@ void clearTile(const RasterState& state, const RenderTarget& target, int x0, int
                int y1) {
     const glm::vec4& bg = state.clearColor;
     const std::uint8_t clear[4] = {toUnorm8(bg.r), toUnorm8(bg.g), toUnorm8(bg.b), toUnorm8(bg.a)};
+    // One row of the tile's clear color, copied onto each row (a vector store at a time).
+    std::uint8_t pattern[TileGrid::kTileSize * 4];
+    for (int x = 0; x < TileGrid::kTileSize; ++x) std::memcpy(pattern + 4 * x, clear, 4);
+    const std::size_t count = std::size_t(x1 - x0 + 1);
     for (int y = y0; y <= y1; ++y) {
         const std::size_t row = std::size_t(y) * target.width + x0;
-        if (target.rgba)
-            for (int x = 0; x <= x1 - x0; ++x)
-                std::copy(clear, clear + 4, &target.rgba[(row + x) * 4]);
-        std::fill_n(&target.depth[row], x1 - x0 + 1, 1.0f);
-        if (target.ids)
-            std::fill_n(&target.ids->triangle[row], x1 - x0 + 1, SurfaceIds::kNoSurface);
+        if (target.rgba) std::memcpy(&target.rgba[row * 4], pattern, count * 4);
+        std::fill_n(&target.depth[row], count, 1.0f);
+        if (target.ids) std::fill_n(&target.ids->triangle[row], count, SurfaceIds::kNoSurface);
     }
 }
 
