@@ -32,6 +32,10 @@ struct Mesh {
     std::vector<std::uint32_t> triangleMaterials;  // index into materials, one per triangle
     std::vector<Material> materials;               // at least one once loaded
     bool materialsFromFile = false;                // false when the file named no material
+    // Bump after changing the mesh in place (positions, triangles or their materials): what a
+    // Renderer keeps per mesh (its edges) is kept by the mesh's identity and this version, and
+    // is built again only when either changes.
+    std::uint64_t version = 0;
 
     std::size_t triangleCount() const { return triangles.size(); }
 };

@@ -124,7 +124,16 @@ class Renderer {
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
+    // Draws a frame into the renderer's buffers and returns it; it stays valid until the next
+    // call, unless kept.
     const Frame& render(const Scene& scene, const RenderOptions& options);
+
+    // The frame the last render drew, to keep as long as you like: while anyone holds it the
+    // next render draws into buffers of its own, and once every holder lets go the renderer's
+    // buffers are reused again. (No copy: what Python hands out as numpy views.)
+    std::shared_ptr<const Frame> keepFrame() const;
+    // The frame the last render drew, moved out (copied only when someone keeps it).
+    Frame takeFrame();
 
   private:
     struct State;

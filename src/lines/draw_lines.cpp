@@ -34,7 +34,7 @@ void LineStage::prepare(const Scene& scene, raster::DrawData& draw) {
         lines.firstVertex = draw.firstVertex[n];
         lines.firstTriangle = draw.firstTriangle[n];
         if (mesh.triangles.empty()) continue;
-        lines.cached = &cache_.get(mesh, options.lines.creaseAngleDeg);
+        lines.cached = &cache_.get(scene.instances[n].mesh, options.lines.creaseAngleDeg);
         if (!visibility) continue;
         const MeshEdges& edges = lines.cached->edges;
         const std::vector<std::uint8_t> seenWhole =

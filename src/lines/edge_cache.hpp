@@ -1,9 +1,11 @@
 // Edges are a property of a mesh, not of a frame: built once and kept while the mesh is drawn.
-// A mesh is known by its address and a hash of its contents, so a mesh changed in place (or a
-// new one at a freed address) is never served stale edges.
+// A mesh is known by its identity (the shared object, watched so that a new mesh at a freed
+// address is never taken for it) and its version (Mesh::version, bumped by whoever changes it
+// in place), so a frame of a mesh already seen costs nothing here.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -12,7 +14,9 @@
 namespace facet::lines {
 
 struct CachedEdges {
-    std::uint64_t fingerprint = 0;
+    std::weak_ptr<const Mesh> mesh;  // expired once the mesh is gone
+    std::uint64_t version = 0;
+    std::size_t vertexCount = 0, triangleCount = 0;  // as built
     MeshEdges edges;
     float creaseAngleDeg = -1.0f;
     std::vector<std::uint8_t> classes;  // classifyEdges at creaseAngleDeg
@@ -22,7 +26,7 @@ struct CachedEdges {
 class EdgeCache {
   public:
     // The edges and classes of `mesh`, building them when the mesh is new or has changed.
-    const CachedEdges& get(const Mesh& mesh, float creaseAngleDeg);
+    const CachedEdges& get(const std::shared_ptr<const Mesh>& mesh, float creaseAngleDeg);
     // Forgets meshes not asked for since the last call.
     void dropUnused();
 

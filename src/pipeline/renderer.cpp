@@ -32,7 +32,7 @@ void validateImageSize(int width, int height) {
 struct Renderer::State {
     raster::DrawData draw;
     std::vector<raster::SetupChunk> chunks;
-    Frame frame;
+    std::shared_ptr<Frame> frame;  // shared with whoever keeps it (keepFrame)
     raster::SurfaceIds ids;
     lines::LineStage lines;
     std::unique_ptr<tbb::task_arena> arena;
@@ -71,7 +71,9 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
         s.arena = std::make_unique<tbb::task_arena>(threads);
         s.arenaThreads = threads;
     }
-    Frame& frame = s.frame;
+    // A frame someone keeps is theirs: draw into new buffers.
+    if (!s.frame || s.frame.use_count() > 1) s.frame = std::make_shared<Frame>();
+    Frame& frame = *s.frame;
     frame.width = options.width;
     frame.height = options.height;
     const std::size_t pixels = std::size_t(options.width) * options.height;
@@ -118,9 +120,23 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     return frame;
 }
 
+std::shared_ptr<const Frame> Renderer::keepFrame() const {
+    return state_->frame;
+}
+
+Frame Renderer::takeFrame() {
+    std::shared_ptr<Frame>& frame = state_->frame;
+    if (!frame) return {};
+    if (frame.use_count() > 1) return *frame;  // kept elsewhere: theirs stays as it is
+    Frame taken = std::move(*frame);
+    frame.reset();
+    return taken;
+}
+
 Frame render(const Scene& scene, const RenderOptions& options) {
     Renderer renderer;
-    return renderer.render(scene, options);
+    renderer.render(scene, options);
+    return renderer.takeFrame();
 }
 
 }  // namespace facet

@@ -1,0 +1,112 @@
+// A Renderer across many frames: frames a caller keeps stay as they were drawn, buffers are
+// reused when nobody keeps them, and what it keeps per mesh (the edges) follows the mesh's
+// identity and version. Truth: a fresh renderer drawing the same scene once.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include <facet/facet.hpp>
+
+#include "test_scenes.hpp"
+
+namespace facet {
+namespace {
+
+constexpr int kWidth = 160, kHeight = 120;
+
+std::shared_ptr<Mesh> sphereMesh(int subdivisions) {
+    auto mesh = std::make_shared<Mesh>(makeSphere(subdivisions));
+    return mesh;
+}
+
+Scene sceneOf(std::shared_ptr<const Mesh> mesh, float azimuth) {
+    return testing::framedScene(std::move(mesh), azimuth, 20, float(kWidth) / kHeight);
+}
+
+RenderOptions shaded() {
+    RenderOptions o;
+    o.width = kWidth, o.height = kHeight;
+    o.shading = Shading::phong;
+    return o;
+}
+
+RenderOptions outline() {
+    return testing::lineDrawingOptions(RenderMode::outline, kWidth, kHeight);
+}
+
+bool sameImage(const Frame& a, const Frame& b) {
+    return a.width == b.width && a.height == b.height && a.rgba == b.rgba && a.depth == b.depth;
+}
+
+TEST(Renderer, ManyFramesEachAsAFreshRendererDrawsIt) {
+    // One renderer over 24 frames of changing views, modes and sizes: each the same bytes as a
+    // renderer that draws only that frame.
+    const std::shared_ptr<const Mesh> mesh = sphereMesh(3);
+    Renderer renderer;
+    for (int i = 0; i < 24; ++i) {
+        const Scene scene = sceneOf(mesh, 15.0f * i);
+        RenderOptions options = i % 3 == 0 ? outline() : shaded();
+        if (i % 3 == 2) options.shading = Shading::flat, options.lines.edges = EdgeSet::feature;
+        if (i % 4 == 1) options.width = 97, options.height = 61;
+        const Frame& drawn = renderer.render(scene, options);
+        EXPECT_TRUE(sameImage(drawn, render(scene, options))) << "frame " << i;
+    }
+}
+
+TEST(Renderer, AKeptFrameOutlivesTheNextRender) {
+    const std::shared_ptr<const Mesh> mesh = sphereMesh(2);
+    Renderer renderer;
+    renderer.render(sceneOf(mesh, 0), shaded());
+    const std::shared_ptr<const Frame> kept = renderer.keepFrame();
+    const Frame before = *kept;  // a copy to compare with
+    const Frame& next = renderer.render(sceneOf(mesh, 90), outline());
+    EXPECT_NE(&next, kept.get());
+    EXPECT_TRUE(sameImage(*kept, before));
+    EXPECT_FALSE(sameImage(next, before));  // a line drawing on white, not the shaded sphere
+    // Nobody keeps the second frame: the third is drawn into its buffers.
+    const std::uint8_t* buffer = next.rgba.data();
+    const Frame& third = renderer.render(sceneOf(mesh, 45), outline());
+    EXPECT_EQ(third.rgba.data(), buffer);
+    EXPECT_TRUE(sameImage(*kept, before));
+}
+
+TEST(Renderer, TakeFrameMovesTheFrameOut) {
+    const std::shared_ptr<const Mesh> mesh = sphereMesh(2);
+    Renderer renderer;
+    const std::uint8_t* buffer = renderer.render(sceneOf(mesh, 0), shaded()).rgba.data();
+    const Frame taken = renderer.takeFrame();
+    EXPECT_EQ(taken.rgba.data(), buffer);  // moved, not copied
+    EXPECT_TRUE(sameImage(taken, render(sceneOf(mesh, 0), shaded())));
+}
+
+TEST(Renderer, AMeshChangedInPlaceIsDrawnAnewWhenItsVersionSaysSo) {
+    // The renderer keeps a mesh's edges by its identity and version: squash the sphere in place
+    // and bump the version, and the outline follows the squashed shape.
+    const std::shared_ptr<Mesh> mesh = sphereMesh(3);
+    Renderer renderer;
+    const Scene scene = sceneOf(mesh, 30);
+    renderer.render(scene, outline());
+    const Frame first = renderer.takeFrame();
+    for (glm::vec3& p : mesh->positions) p.y *= 0.4f, p.x += 0.3f * p.y * p.y;
+    ++mesh->version;
+    const Frame& squashed = renderer.render(scene, outline());
+    EXPECT_FALSE(sameImage(squashed, first));
+    EXPECT_TRUE(sameImage(squashed, render(scene, outline())));
+}
+
+TEST(Renderer, ANewMeshWhereAFreedOneWasIsNotTakenForIt) {
+    // Free a mesh and make another of the same counts (it may well land at the same address):
+    // its edges are its own.
+    Renderer renderer;
+    {
+        const std::shared_ptr<const Mesh> a = sphereMesh(2);
+        renderer.render(sceneOf(a, 0), outline());
+    }
+    const std::shared_ptr<Mesh> b = sphereMesh(2);
+    for (glm::vec3& p : b->positions) p.z *= 0.3f;  // same counts, other shape
+    const Scene scene = sceneOf(b, 0);
+    EXPECT_TRUE(sameImage(renderer.render(scene, outline()), render(scene, outline())));
+}
+
+}  // namespace
+}  // namespace facet
