@@ -1,6 +1,7 @@
 // OpenGL parity: facet's images against Mesa's llvmpipe drawing the same scene — fixed-function
-// lighting for flat and gouraud, the equation in a GLSL fragment shader for phong. The bar:
-// per-channel mean |Δ| ≤ 0.5/255 and at least 99.5% of pixels within 2/255.
+// lighting for flat and gouraud, the equation in a GLSL fragment shader for phong. The bars, on
+// the drawn surface: per-channel mean |Δ| ≤ 0.02/255, ≥ 99.9% of pixels within 1/255, at most 4
+// pixels over 2/255, and for the smooth modes no pixel over 2/255.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -216,10 +217,14 @@ TEST_P(Parity, MatchesOpenGL) {
     const Frame ours = render(scene, options);
     const Frame theirs = gl().render(scene, options);
     const testing::ImageDifference d = testing::compareRgb(ours, theirs);
-    // How much of the image is the scene (not background), so a blank pair cannot pass unseen.
+    // The drawn surface, by either renderer (theirs: not the background color), so that the
+    // bars below are not diluted by background pixels that match trivially.
+    const std::uint8_t background[3] = {26, 51, 76};  // 0.1, 0.2, 0.3 as unorm8
     std::vector<bool> surface(ours.depth.size());
     std::size_t drawn = 0;
-    for (std::size_t i = 0; i < surface.size(); ++i) drawn += surface[i] = ours.depth[i] < 1.0f;
+    for (std::size_t i = 0; i < surface.size(); ++i)
+        drawn += surface[i] = ours.depth[i] < 1.0f ||
+                              std::memcmp(&theirs.rgba[4 * i], background, 3) != 0;
     const testing::ImageDifference onSurface = testing::compareRgb(ours, theirs, &surface);
     if (const char* dump = std::getenv("FACET_PARITY_DUMP")) {  // to look at a failure
         writeFileAtomically(std::string(dump) + "/" + c.name + "_facet.png",
@@ -227,14 +232,19 @@ TEST_P(Parity, MatchesOpenGL) {
         writeFileAtomically(std::string(dump) + "/" + c.name + "_gl.png", encodePng(theirs, false));
     }
     std::printf(
-        "parity %-28s image: mean |d| %.4f/255, within 2/255 %.3f%%, max %d | surface (%4.1f%% of "
-        "it): "
-        "mean %.4f, within 2 %.3f%% [%s]\n",
-        c.name, d.meanAbs, 100.0 * d.fractionWithin2, d.maxAbs, 100.0 * drawn / (kWidth * kHeight),
-        onSurface.meanAbs, 100.0 * onSurface.fractionWithin2, gl().renderer().c_str());
+        "parity %-34s surface %4.1f%% of the image: mean |d| %.4f/255, within 1/255 %.4f%%, "
+        "over 2/255 %zu px, max %d (image mean %.4f) [%s]\n",
+        c.name, 100.0 * drawn / (kWidth * kHeight), onSurface.meanAbs,
+        100.0 * onSurface.fractionWithin1, onSurface.over2, onSurface.maxAbs, d.meanAbs,
+        gl().renderer().c_str());
+    // Bars near what is measured (surface mean ≤ 0.0008/255, ≥ 99.998% within 1/255, at most
+    // 1 pixel over 2/255 in a scene: a flat face's edge pixel given to its neighbour differs by
+    // the faces' color step, 45/255 once on the bunny, hence no max for flat).
     EXPECT_GT(drawn, std::size_t(kWidth * kHeight / 50));
-    EXPECT_LE(d.meanAbs, 0.5);
-    EXPECT_GE(d.fractionWithin2, 0.995);
+    EXPECT_LE(onSurface.meanAbs, 0.02);
+    EXPECT_GE(onSurface.fractionWithin1, 0.999);
+    EXPECT_LE(onSurface.over2, 4u);
+    if (c.mode != RenderMode::flat) EXPECT_LE(onSurface.maxAbs, 2);
 }
 
 const ParityCase kCases[] = {

@@ -496,7 +496,7 @@ ImageDifference compareRgb(const Frame& a, const Frame& b, const std::vector<boo
     ImageDifference d;
     std::size_t pixels = 0;
     double sum = 0;
-    std::size_t within = 0;
+    std::size_t within = 0, within1 = 0;
     for (std::size_t i = 0, n = std::size_t(a.width) * a.height; i < n; ++i) {
         if (mask && !(*mask)[i]) continue;
         ++pixels;
@@ -507,10 +507,13 @@ ImageDifference compareRgb(const Frame& a, const Frame& b, const std::vector<boo
             worst = std::max(worst, delta);
         }
         within += worst <= 2;
+        within1 += worst <= 1;
         d.maxAbs = std::max(d.maxAbs, worst);
     }
     d.meanAbs = pixels ? sum / double(pixels * 3) : 0.0;
     d.fractionWithin2 = pixels ? double(within) / double(pixels) : 1.0;
+    d.fractionWithin1 = pixels ? double(within1) / double(pixels) : 1.0;
+    d.over2 = pixels - within;
     return d;
 }
 

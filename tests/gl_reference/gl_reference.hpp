@@ -42,7 +42,9 @@ class GlReference {
 // Per-channel comparison of two frames' RGB, over every pixel or only where `mask` is set.
 struct ImageDifference {
     double meanAbs = 0;          // mean |Δ| over every channel of every pixel, in 1/255 units
-    double fractionWithin2 = 0;  // pixels whose every channel differs by at most 2/255
+    double fractionWithin1 = 0;  // pixels whose every channel differs by at most 1/255
+    double fractionWithin2 = 0;  // … by at most 2/255
+    std::size_t over2 = 0;       // pixels with a channel off by more than 2/255
     int maxAbs = 0;
 };
 ImageDifference compareRgb(const Frame& a, const Frame& b, const std::vector<bool>* mask = nullptr);
