@@ -10,9 +10,10 @@ set(FACET_TEST_DEFINITIONS
   FACET_CLI="$<TARGET_FILE:facet_cli>"
   ASSIMP_MODELS="/usr/share/assimp/models")
 
-add_library(gl_reference STATIC gl_reference/gl_reference.cpp)
+add_library(gl_reference STATIC gl_reference/gl_reference.cpp gl_reference/reference_mesh.cpp)
 target_include_directories(gl_reference PUBLIC gl_reference)
-target_link_libraries(gl_reference PUBLIC facet PRIVATE OpenGL::EGL OpenGL::GL PkgConfig::GLU)
+target_link_libraries(gl_reference PUBLIC facet PRIVATE OpenGL::EGL OpenGL::GL PkgConfig::GLU
+                      assimp::assimp)
 
 function(facet_test name)
   add_executable(${name} ${ARGN})

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <map>
 #include <memory>
 
 #include <glm/ext/matrix_transform.hpp>
@@ -15,6 +16,7 @@
 #include <facet/facet.hpp>
 
 #include "gl_reference.hpp"
+#include "reference_mesh.hpp"
 #include "test_scenes.hpp"
 
 namespace facet {
@@ -22,15 +24,42 @@ namespace {
 
 constexpr int kWidth = 640, kHeight = 480;
 
-std::shared_ptr<const Mesh> loadPrepared(const std::string& path, NormalOptions normals = {}) {
-    Mesh mesh = loadMesh(path);
-    prepareNormals(mesh, normals);
-    return std::make_shared<const Mesh>(std::move(mesh));
+// What OpenGL draws in place of each mesh facet loads or makes: the same file read by the
+// reference's own loader with its own normals (reference_mesh.hpp), so that facet's loader and
+// normals are under test too.
+std::map<const Mesh*, std::shared_ptr<const Mesh>>& referenceMeshes() {
+    static std::map<const Mesh*, std::shared_ptr<const Mesh>> meshes;
+    return meshes;
+}
+
+std::shared_ptr<const Mesh> loadPrepared(const std::string& path) {
+    static std::map<std::string, std::shared_ptr<const Mesh>> loaded;  // each file once
+    std::shared_ptr<const Mesh>& mesh = loaded[path];
+    if (!mesh) {
+        Mesh m = loadMesh(path);
+        prepareNormals(m, {});
+        mesh = std::make_shared<const Mesh>(std::move(m));
+        referenceMeshes()[mesh.get()] = testing::loadReferenceMesh(path);
+    }
+    return mesh;
 }
 
 std::shared_ptr<const Mesh> sphere() {
-    static auto mesh = std::make_shared<const Mesh>(makeSphere(4));
+    static const auto mesh = [] {
+        auto m = std::make_shared<const Mesh>(makeSphere(4));
+        referenceMeshes()[m.get()] = testing::withSphereNormals(*m);
+        return m;
+    }();
     return mesh;
+}
+
+// The scene as the reference draws it: each mesh facet loaded or made replaced by its own.
+Scene referenceScene(Scene scene) {
+    for (Instance& instance : scene.instances) {
+        const auto it = referenceMeshes().find(instance.mesh.get());
+        if (it != referenceMeshes().end()) instance.mesh = it->second;
+    }
+    return scene;
 }
 
 Light directional(glm::vec3 toward, glm::vec3 diffuse = glm::vec3(1),
@@ -215,7 +244,7 @@ TEST_P(Parity, MatchesOpenGL) {
     options.cullBackFaces = c.cull;
     options.background = {0.1f, 0.2f, 0.3f, 1};
     const Frame ours = render(scene, options);
-    const Frame theirs = gl().render(scene, options);
+    const Frame theirs = gl().render(referenceScene(scene), options);
     const testing::ImageDifference d = testing::compareRgb(ours, theirs);
     // The drawn surface, by either renderer (theirs: not the background color), so that the
     // bars below are not diluted by background pixels that match trivially.

@@ -2,26 +2,55 @@
 // the options of a line drawing (black lines, one pixel wide, on white).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <utility>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include <facet/facet.hpp>
 
 namespace facet::testing {
 
 // One instance of the mesh (with `material` over all of its own, when set), the camera framing
-// its bounding sphere from (azimuth, elevation) for an image of the given aspect.
+// it from (azimuth about +Y from +Z, elevation) for an image of the given aspect. The framing is
+// the tests' own arithmetic, not facet's (scene_test checks facet's against geometry): the sphere
+// about the bounding box's center through the farthest vertex, enlarged by 5%, fitted to the
+// narrower field of view; near and far at its front and back.
 inline Scene framedScene(std::shared_ptr<const Mesh> mesh, float azimuth, float elevation,
                          float aspect, Projection projection = Projection::perspective,
                          std::optional<Material> material = std::nullopt) {
+    glm::dvec3 lo(mesh->positions.front()), hi(lo);
+    for (const glm::vec3& p : mesh->positions)
+        lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+    const glm::dvec3 center = 0.5 * (lo + hi);
+    double radius = 1e-6;
+    for (const glm::vec3& p : mesh->positions)
+        radius = std::max(radius, glm::length(glm::dvec3(p) - center));
+    radius *= 1.05;
+    const double az = azimuth * M_PI / 180.0, el = elevation * M_PI / 180.0;
+    const glm::dvec3 toEye(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
     Scene scene;
     Instance instance;
     instance.mesh = std::move(mesh);
     instance.material = std::move(material);
     scene.instances.push_back(instance);
-    scene.camera.projection = projection;
-    frameSphere(scene.camera, scene.boundingSphere(), orbitDirection(azimuth, elevation), aspect);
+    Camera& camera = scene.camera;
+    camera.projection = projection;
+    double distance = 3.0 * radius;
+    if (projection == Projection::perspective) {
+        const double halfY = 0.5 * camera.fovY * M_PI / 180.0;
+        const double halfX = std::atan(std::tan(halfY) * aspect);
+        distance = radius / std::sin(std::min(halfX, halfY));
+    }
+    camera.orthoHeight = float(2.0 * radius * std::max(1.0, 1.0 / aspect));
+    camera.target = glm::vec3(center);
+    camera.eye = glm::vec3(center + toEye * distance);
+    camera.near = float(distance - radius);
+    camera.far = float(distance + radius);
     return scene;
 }
 
