@@ -84,9 +84,15 @@ TEST_F(BadInput, EmptyFile) {
 }
 
 TEST_F(BadInput, UnreadableFile) {
-    if (::geteuid() == 0) GTEST_SKIP() << "root reads every file";
-    const std::string path = file("secret.obj", "v 0 0 0\n");
-    fs::permissions(path, fs::perms::none);
+    // A file without read permission; root reads those, so as root a path through a regular
+    // file, which nobody can open.
+    std::string path;
+    if (::geteuid() == 0) {
+        path = file("plain.txt", "v 0 0 0\n") + "/secret.obj";
+    } else {
+        path = file("secret.obj", "v 0 0 0\n");
+        fs::permissions(path, fs::perms::none);
+    }
     expectRenderFails(path, "secret.obj");
 }
 

@@ -6,8 +6,7 @@
 
 #include <spng.h>
 
-#include <facet/error.hpp>
-#include <facet/io.hpp>
+#include <facet/facet.hpp>
 
 namespace facet {
 namespace {
@@ -48,6 +47,28 @@ TEST(Png, DecodesToTheSamePixelsAtEveryLevel) {
                 ASSERT_EQ(rgb[3 * p + k], frame.rgba[4 * p + k]) << "level " << level;
     }
     EXPECT_THROW(encodePng(frame, false, 10), Error);
+}
+
+TEST(Png, ARenderedFramesAlphaSurvivesEncoding) {
+    // A sphere over a background of alpha 0.5: decoded, the background's alpha is 0.5·255 =
+    // 127.5 → 128 (half to even, as GL converts), the sphere's 255; with no alpha asked for,
+    // three channels.
+    Scene scene;
+    scene.instances.push_back(
+        {std::make_shared<const Mesh>(makeSphere(2)), glm::mat4(1.0f), std::nullopt});
+    scene.camera.eye = {0, 0, 4};
+    RenderOptions options;
+    options.width = 64, options.height = 48;
+    options.background = {0.2f, 0.4f, 0.6f, 0.5f};
+    const Frame frame = render(scene, options);
+    spng_ihdr header{};
+    const std::vector<std::uint8_t> rgba = decode(encodePng(frame, true), SPNG_FMT_RGBA8, header);
+    EXPECT_EQ(header.color_type, SPNG_COLOR_TYPE_TRUECOLOR_ALPHA);
+    EXPECT_EQ(rgba[3], 128);                                    // a corner: background
+    EXPECT_EQ(rgba[(std::size_t(24) * 64 + 32) * 4 + 3], 255);  // the middle: the sphere
+    EXPECT_EQ(rgba[0], 51);                                     // 0.2·255
+    decode(encodePng(frame, false), SPNG_FMT_RGB8, header);
+    EXPECT_EQ(header.color_type, SPNG_COLOR_TYPE_TRUECOLOR);
 }
 
 }  // namespace
