@@ -48,6 +48,18 @@ RenderOptions options(Shading shading, int width = kSize, int height = kSize) {
     return o;
 }
 
+// The mesh seen by a perspective camera at the origin looking down −Z, 90° high.
+Scene fromTheOrigin(std::shared_ptr<const Mesh> mesh, float near, float far) {
+    Scene s;
+    s.instances = {{std::move(mesh), glm::mat4(1.0f), std::nullopt}};
+    s.camera.eye = {0, 0, 0};
+    s.camera.target = {0, 0, -1};
+    s.camera.fovY = 90;
+    s.camera.near = near;
+    s.camera.far = far;
+    return s;
+}
+
 // The red channel at a pixel.
 int red(const Frame& f, int x, int y) {
     return f.pixel(x, y)[0];
@@ -101,17 +113,15 @@ TEST(Truth, NearAndFarPlanesCutWhatLiesBeyondThem) {
     // facing it: red across the whole view at z = −0.5 (nearer than the near plane), green
     // over the middle at z = −5, blue across the whole view at z = −20 (past the far plane).
     // Only the green one may show: green in the middle, the background elsewhere.
-    auto square = [](float z, float half, int material) {
-        std::vector<glm::vec3> p = {
+    auto square = [](float z, float half) {
+        return std::vector<glm::vec3>{
             {-half, -half, z}, {half, -half, z}, {half, half, z}, {-half, half, z}};
-        (void)material;
-        return p;
     };
     auto mesh = std::make_shared<Mesh>();
     const float sizes[3][2] = {{-0.5f, 1.0f}, {-5.0f, 1.0f}, {-20.0f, 40.0f}};
     for (int k = 0; k < 3; ++k) {
         const std::uint32_t b = std::uint32_t(mesh->positions.size());
-        for (const glm::vec3& p : square(sizes[k][0], sizes[k][1], k)) mesh->positions.push_back(p);
+        for (const glm::vec3& p : square(sizes[k][0], sizes[k][1])) mesh->positions.push_back(p);
         mesh->triangles.push_back({b, b + 1, b + 2});
         mesh->triangles.push_back({b, b + 2, b + 3});
         mesh->triangleMaterials.insert(mesh->triangleMaterials.end(),
@@ -124,13 +134,7 @@ TEST(Truth, NearAndFarPlanesCutWhatLiesBeyondThem) {
         m.emission = {k == 0 ? 1.0f : 0.0f, k == 1 ? 1.0f : 0.0f, k == 2 ? 1.0f : 0.0f, 1};
         mesh->materials.push_back(m);
     }
-    Scene s;
-    s.instances = {{mesh, glm::mat4(1.0f), std::nullopt}};
-    s.camera.eye = {0, 0, 0};
-    s.camera.target = {0, 0, -1};
-    s.camera.fovY = 90;
-    s.camera.near = 1;
-    s.camera.far = 10;
+    const Scene s = fromTheOrigin(mesh, 1, 10);
     for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
         const Frame f = render(s, options(shading));
         // The green square at z = −5 spans ±1 of the ±5 in view: the middle fifth (80..120).
@@ -165,13 +169,7 @@ TEST(Truth, PerspectiveCorrectInterpolation) {
     m.ambient = m.specular = m.emission = {0, 0, 0, 1};
     m.diffuse = {1, 1, 1, 1};
     mesh->materials = {m};
-    Scene s;
-    s.instances = {{mesh, glm::mat4(1.0f), std::nullopt}};
-    s.camera.eye = {0, 0, 0};
-    s.camera.target = {0, 0, -1};
-    s.camera.fovY = 90;
-    s.camera.near = 0.5f;
-    s.camera.far = 100;
+    Scene s = fromTheOrigin(mesh, 0.5f, 100);
     Light light;
     light.position = {1, 1, 0, 0};
     s.lights = {light};
