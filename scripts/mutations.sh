@@ -5,7 +5,7 @@
 #
 #   bash scripts/mutations.sh [NAME …]        # all, or the named ones
 #
-# Works in a scratch copy of the tracked files (FACET_MUTATION_DIR, default
+# 18 breakages. Works in a scratch copy of the tracked files (FACET_MUTATION_DIR, default
 # /tmp/facet-mutations) with a Release build of its own, kept between runs so that each
 # breakage rebuilds only what it touches. A breakage whose text is no longer in its file is
 # reported "NOT APPLIED": the code moved, so the list below must follow it.
@@ -32,6 +32,7 @@ mutations=(
   "line-width-ignored|src/lines/draw_lines.cpp|drawRuns(runs_, true, style.width,|drawRuns(runs_, true, 1.0f,"
   "ply-byte-order|src/io/ply_reader.cpp|(encoding_ == Encoding::bigEndian) == (std::endian::native == std::endian::little)|(encoding_ == Encoding::bigEndian) != (std::endian::native == std::endian::little)"
   "svg-shifted|src/io/svg_writer.cpp|append(out, lines.points[i].y);|append(out, lines.points[i].y + 3.0f);"
+  "mesh-normals-flipped|src/geometry/normals.cpp|for (glm::vec3& n : mesh.normals) n = normalizedOrZero(n);|for (glm::vec3& n : mesh.normals) n = -normalizedOrZero(n);"
   "normals-unweighted|src/geometry/normals.cpp|return glm::cross(b - a, c - a);|return glm::normalize(glm::cross(b - a, c - a));"
 )
 
@@ -70,7 +71,7 @@ for entry in "${mutations[@]}"; do
     echo "SURVIVED     $name (every test passed)"
     survived=$((survived + 1))
   else
-    red=$(grep -E '^\s+[0-9]+ - ' "$scratch/$name.test.log" | grep -v Skipped | sed -E 's/^\s+[0-9]+ - //; s/ \(.*//' | head -4 | paste -sd, -)
+    red=$(grep -E '^\s+[0-9]+ - ' "$scratch/$name.test.log" | grep -v Skipped | sed -E 's/^\s+[0-9]+ - //; s/  # GetParam.*//; s/ \(.*//' | head -4 | paste -sd, -)
     echo "killed       $name by $red"
     killed=$((killed + 1))
   fi
