@@ -49,6 +49,7 @@ add_library(facet
   src/lines/intersections.cpp
   src/lines/line_items.cpp
   src/lines/line_raster.cpp
+  src/lines/occlusion.cpp
   src/lines/owner_test.cpp
   src/lines/segment_coverage.cpp
   src/lines/triangle_views.cpp

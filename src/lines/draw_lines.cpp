@@ -62,7 +62,7 @@ void LineStage::draw(const raster::DrawData& draw, const raster::SurfaceIds* ids
 
     // Lines just outside the image still reach in by half their width.
     const float margin = 0.5f * style.width + 2.0f;
-    cutIntoRuns(items_, draw, frame, ids, keepHidden, margin, runs_);
+    decideVisibility(items_, draw, frame, ids, keepHidden, margin, runs_);
     // Chained only for those who take the vectors, and for dashes, whose pattern runs along
     // whole polylines; solid lines are drawn from the runs as they are.
     const bool dashed = style.drawInImage && keepHidden && style.hidden == HiddenStyle::dashed;

@@ -10,7 +10,7 @@ HWY_BEFORE_NAMESPACE();
 namespace facet::lines::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// The same arithmetic as the one-piece test in visibility.cpp (Cutter::neighbours), lane by
+// The same arithmetic as the one-piece test in visibility.cpp (LineJudge::neighbours), lane by
 // lane: the same cells, so the same answers.
 std::size_t TestOwners(const double* px, const double* py, const std::uint32_t* first,
                        const std::uint32_t* second, std::size_t count,

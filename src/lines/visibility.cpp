@@ -7,51 +7,21 @@
 
 #include <glm/vec4.hpp>
 
+#include "lines/occlusion.hpp"
 #include "lines/owner_test.hpp"
 #include "raster/clip.hpp"
+#include "raster/viewport.hpp"
 
 namespace facet::lines {
 namespace {
 
-constexpr double kDepthEpsilon = 1.0 / (1 << 20);
-// Pixels: a point on a side two surfaces share is inside both, whatever the rounding of their
-// planes (stored in float: their sides are placed to ~1e-7 px).
-constexpr double kInsideSlack = 1e-5;
 constexpr std::size_t kItemsPerTask = 4096;
-
-// Liang–Barsky in homogeneous clip space: the part of a→b inside near, far and the sides
-// widened by guard (NDC units). False when nothing is left.
-bool clipSegment(const glm::dvec4& a, const glm::dvec4& b, double guardX, double guardY, double& t0,
-                 double& t1) {
-    t0 = 0.0, t1 = 1.0;
-    const double da[6] = {a.z + a.w,          a.w - a.z,          guardX * a.w + a.x,
-                          guardX * a.w - a.x, guardY * a.w + a.y, guardY * a.w - a.y};
-    const double db[6] = {b.z + b.w,          b.w - b.z,          guardX * b.w + b.x,
-                          guardX * b.w - b.x, guardY * b.w + b.y, guardY * b.w - b.y};
-    for (int k = 0; k < 6; ++k) {
-        if (da[k] < 0.0 && db[k] < 0.0) return false;
-        if (da[k] < 0.0)
-            t0 = std::max(t0, da[k] / (da[k] - db[k]));
-        else if (db[k] < 0.0)
-            t1 = std::min(t1, da[k] / (da[k] - db[k]));
-    }
-    return t0 < t1;
-}
 
 // Field by field: a Run built whole and copied in stalls on the partial stores.
 void addRun(std::vector<Run>& out, glm::vec2 a, glm::vec2 b, std::uint32_t keyA, std::uint32_t keyB,
             bool visible) {
     Run& run = out.emplace_back();
     run.a = a, run.b = b, run.keyA = keyA, run.keyB = keyB, run.visible = visible;
-}
-
-struct WindowPoint {
-    double x, y, z;  // pixels, y down; window depth
-};
-
-WindowPoint toWindow(const glm::dvec4& c, int width, int height) {
-    return {(c.x / c.w + 1.0) * 0.5 * width, (1.0 - c.y / c.w) * 0.5 * height,
-            (c.z / c.w + 1.0) * 0.5};
 }
 
 // One line to judge: its ends, and the triangles it lies on (DrawData triangle
@@ -84,40 +54,14 @@ struct Owners {
     }
 };
 
-// Whether surface r is nearer at p than the line (depth z there) and its projection holds p.
-// `standsForFan`: r was seen at p's own cell, and may stand for the other fan pieces of a
-// triangle cut by the clipping planes. Branch-free: it is asked of four surfaces at a time.
-bool hides(const raster::SetupTriangle& r, double px, double py, double z, bool standsForFan) {
-    const double dx = px - r.originX, dy = py - r.originY;
-    const double l1 = r.l1dx * dx + r.l1dy * dy, l2 = r.l2dx * dx + r.l2dy * dy;
-    // Inside each side to within kInsideSlack pixels: a weight is the distance from the
-    // opposite side over the height, and its gradient is one over the height.
-    auto inside = [](double l, double gx, double gy) {
-        return (l >= 0.0) | (l * l <= kInsideSlack * kInsideSlack * (gx * gx + gy * gy));
-    };
-    const bool holds =
-        inside(l1, r.l1dx, r.l1dy) & inside(l2, r.l2dx, r.l2dy) &
-        inside(1.0 - l1 - l2, -(double(r.l1dx) + r.l2dx), -(double(r.l1dy) + r.l2dy));
-    // A triangle cut by the clipping planes is drawn as a fan of records: p may lie in a piece
-    // no center saw, and the one seen at p's own cell is taken to reach it.
-    const bool reaches = holds | (standsForFan & (r.baryIndex >= 0));
-    // Nearer than the line all over the kInsideSlack disk around p, so that the slack cannot
-    // let a steep surface (one seen edge-on) hide a line running past it.
-    const double nearer = z - kDepthEpsilon - (r.z0 + l1 * r.dz1 + l2 * r.dz2);
-    const double gx = double(r.dz1) * r.l1dx + double(r.dz2) * r.l2dx;
-    const double gy = double(r.dz1) * r.l1dy + double(r.dz2) * r.l2dy;
-    return reaches & (nearer > 0.0) &
-           (nearer * nearer > kInsideSlack * kInsideSlack * (gx * gx + gy * gy));
-}
-
 inline constexpr std::uint32_t kNoRecord = UINT32_MAX;
 
 // A line of the batch being judged, clipped and projected. Built in place, field by field (one
 // built whole and copied in stalls on the partial stores), as are queries.
-struct CutLine {
-    CutLine() {}  // (nothing to clear)
+struct ProjectedLine {
+    ProjectedLine() {}  // (nothing to clear)
     Line line;
-    WindowPoint p0, p1;
+    raster::WindowPoint p0, p1;
     std::uint32_t keyA, keyB;
     std::uint32_t firstPiece, pieceCount;      // its pieces' states; no pieces: drawn whole
     std::uint32_t firstStretch, stretchCount;  // a long line's stretches (its states unstored)
@@ -125,7 +69,7 @@ struct CutLine {
 };
 
 // The point at parameter t along the cut line (t = 0 at p0, 1 at p1).
-WindowPoint pointOf(const CutLine& cut, double t) {
+raster::WindowPoint pointOf(const ProjectedLine& cut, double t) {
     return {cut.p0.x + t * (cut.p1.x - cut.p0.x), cut.p0.y + t * (cut.p1.y - cut.p0.y),
             cut.p0.z + t * (cut.p1.z - cut.p0.z)};
 }
@@ -159,11 +103,11 @@ inline constexpr std::uint32_t kFirstOfLine = 1u << 4;
 // names asked for; a long line's pieces are judged at once; (2) answer the queue, asking a few
 // queries ahead for the records themselves; (3) merge each line's piece states into runs, in
 // line order.
-class Cutter {
+class LineJudge {
   public:
-    Cutter(const raster::DrawData& draw, const LineItems& lines, const Frame& frame,
-           const raster::SurfaceIds* ids, bool keepHidden, double guardX, double guardY,
-           std::vector<Run>& out)
+    LineJudge(const raster::DrawData& draw, const LineItems& lines, const Frame& frame,
+              const raster::SurfaceIds* ids, bool keepHidden, double guardX, double guardY,
+              std::vector<Run>& out)
         : draw_(draw),
           lines_(lines),
           ids_(ids),
@@ -185,7 +129,7 @@ class Cutter {
     void add(std::uint32_t a, std::uint32_t b, const std::uint32_t* owners,
              std::uint32_t ownerCount, std::uint32_t ownerBase, bool knownHidden) {
         if (knownHidden && !keepHidden_) return;
-        CutLine& cut = cuts_.emplace_back();
+        ProjectedLine& cut = cuts_.emplace_back();
         cut.line.a = a, cut.line.b = b, cut.line.owners = owners;
         cut.line.ownerCount = ownerCount, cut.line.ownerBase = ownerBase;
         cut.line.knownHidden = knownHidden;
@@ -205,7 +149,7 @@ class Cutter {
     void flush() {
         settlePending();
         if (!queries_.empty()) answerQueries();  // (none without an item buffer)
-        for (const CutLine& cut : cuts_) emitRuns(cut);
+        for (const ProjectedLine& cut : cuts_) emitRuns(cut);
         cuts_.clear(), states_.clear(), queries_.clear(), stretches_.clear();
     }
 
@@ -221,7 +165,7 @@ class Cutter {
                                         1.0 / 5, 1.0 / 6, 1.0 / 7, 1.0 / 8};
 
     // The line's ends in the window, clipped. False when nothing of it is left.
-    bool project(CutLine& cut) const {
+    bool project(ProjectedLine& cut) const {
         const Line& item = cut.line;
         cut.keyA = cut.keyB = kUniqueEnd;
         if (!((item.a | item.b) & kPointEnd) &&
@@ -233,9 +177,9 @@ class Cutter {
         } else {
             const glm::dvec4 ca(lines_.clipOf(draw_, item.a)), cb(lines_.clipOf(draw_, item.b));
             double t0, t1;
-            if (!clipSegment(ca, cb, guardX_, guardY_, t0, t1)) return false;
-            cut.p0 = toWindow(ca + t0 * (cb - ca), width_, height_);
-            cut.p1 = toWindow(ca + t1 * (cb - ca), width_, height_);
+            if (!raster::clipSegment(ca, cb, guardX_, guardY_, t0, t1)) return false;
+            cut.p0 = raster::windowPointOf(ca + t0 * (cb - ca), width_, height_);
+            cut.p1 = raster::windowPointOf(ca + t1 * (cb - ca), width_, height_);
             if (t0 == 0.0 && !(item.a & kPointEnd)) cut.keyA = item.a;
             if (t1 == 1.0 && !(item.b & kPointEnd)) cut.keyB = item.b;
             // An end at the eye itself.
@@ -248,7 +192,7 @@ class Cutter {
     // midpoint. A short line's (most of a dense mesh) wait for the owner test; a long line's
     // lie side by side and read the same surfaces, so they are judged at once, while those
     // are at hand.
-    void settleOwnPieces(CutLine& cut) {
+    void settleOwnPieces(ProjectedLine& cut) {
         const Owners owners(cut.line);
         const double dx = cut.p1.x - cut.p0.x, dy = cut.p1.y - cut.p0.y;
         const int count = std::max(1, int(std::ceil(std::max(std::abs(dx), std::abs(dy)))));
@@ -290,9 +234,9 @@ class Cutter {
         for (std::size_t k = 0; k < askedCount; ++k) {
             const std::size_t j = std::size_t(pending_.asked[k]);
             const std::uint32_t line = pending_.line[j];
-            const CutLine& cut = cuts_[line];
+            const ProjectedLine& cut = cuts_[line];
             const std::uint32_t piece = std::uint32_t(&states[j] - states_.data());
-            const WindowPoint p =
+            const raster::WindowPoint p =
                 pointOf(cut, (piece - cut.firstPiece + 0.5) * kSteps[cut.pieceCount]);
             Query& q = queries_.emplace_back();
             q.px = p.x, q.py = p.y, q.z = p.z;
@@ -316,11 +260,11 @@ class Cutter {
 
     // A long line's pieces judged one after another, their states kept in registers and
     // stored as the line's stretches (lines behind a wall are thousands of pieces).
-    void judgeLongLine(CutLine& cut, const Owners& owners, int count) {
+    void judgeLongLine(ProjectedLine& cut, const Owners& owners, int count) {
         const double step = 1.0 / count;
         std::uint32_t lastHider = kNoRecord;
         auto stateOf = [&](int i) {
-            const WindowPoint p = pointOf(cut, (i + 0.5) * step);
+            const raster::WindowPoint p = pointOf(cut, (i + 0.5) * step);
             return judgeNow(owners, p.x, p.y, p.z, lastHider);
         };
         int state = stateOf(0);
@@ -441,7 +385,7 @@ class Cutter {
     }
 
     // The line's runs: its stretches of one state, merged.
-    void emitRuns(const CutLine& cut) {
+    void emitRuns(const ProjectedLine& cut) {
         const glm::vec2 a(float(cut.p0.x), float(cut.p0.y)), b(float(cut.p1.x), float(cut.p1.y));
         if (cut.pieceCount == 0) {
             addRun(out_, a, b, cut.keyA, cut.keyB, cut.visible);
@@ -488,7 +432,7 @@ class Cutter {
             if (k + 1 < stretchCount && stretches[k + 1].second == stretches[k].second) continue;
             const double end = stretches[k].first;
             const bool atEnd = end >= 1.0;
-            const WindowPoint p = pointOf(cut, end);
+            const raster::WindowPoint p = pointOf(cut, end);
             const glm::vec2 to = atEnd ? b : glm::vec2(float(p.x), float(p.y));
             const bool visible = stretches[k].second == kVisible;
             if (visible || keepHidden_)
@@ -517,7 +461,7 @@ class Cutter {
     // afresh for each of a CAD model's hundreds of parts cost more than judging them.
     struct Batch {
         Pending pending;
-        std::vector<CutLine> cuts;
+        std::vector<ProjectedLine> cuts;
         std::vector<std::int8_t> states;
         std::vector<Query> queries;
         std::vector<Stretch> stretches;  // long lines'
@@ -526,7 +470,7 @@ class Cutter {
     static inline thread_local Batch batch_;
     // (the thread_local once, here: each use checks it is made)
     Pending& pending_ = batch_.pending;
-    std::vector<CutLine>& cuts_ = batch_.cuts;
+    std::vector<ProjectedLine>& cuts_ = batch_.cuts;
     std::size_t pendingCount_ = 0;  // pieces pending
     std::vector<std::int8_t>& states_ = batch_.states;
     std::vector<Query>& queries_ = batch_.queries;
@@ -536,8 +480,9 @@ class Cutter {
 
 }  // namespace
 
-void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Frame& frame,
-                 const raster::SurfaceIds* ids, bool keepHidden, float margin, RunBlocks& parts) {
+void decideVisibility(const LineItems& lines, const raster::DrawData& draw, const Frame& frame,
+                      const raster::SurfaceIds* ids, bool keepHidden, float margin,
+                      RunBlocks& parts) {
     const int width = frame.width, height = frame.height;
     const double guardX = 1.0 + 2.0 * margin / width, guardY = 1.0 + 2.0 * margin / height;
     // Tasks of consecutive lines: each mesh's edges, then the items; their runs in that order.
@@ -558,7 +503,7 @@ void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Fra
         const Task& task = tasks[t];
         std::vector<Run>& out = parts[t];
         out.clear();
-        Cutter cutter(draw, lines, frame, ids, keepHidden, guardX, guardY, out);
+        LineJudge judge(draw, lines, frame, ids, keepHidden, guardX, guardY, out);
         for (std::size_t i = task.begin; i < task.end; ++i) {
             if (task.mesh) {
                 // Ask for the window positions of the ends of a line a little ahead.
@@ -573,16 +518,16 @@ void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Fra
                 if (choice == kNotDrawn) continue;
                 const MeshEdges& edges = task.mesh->cached->edges;
                 const MeshEdges::Edge& e = edges.edges[i];
-                cutter.add(task.mesh->firstVertex + e.v0, task.mesh->firstVertex + e.v1,
-                           &edges.faces[e.firstFace], e.faceCount, task.mesh->firstTriangle,
-                           choice == kKnownHidden);
+                judge.add(task.mesh->firstVertex + e.v0, task.mesh->firstVertex + e.v1,
+                          &edges.faces[e.firstFace], e.faceCount, task.mesh->firstTriangle,
+                          choice == kKnownHidden);
             } else {
                 const LineItem& item = lines.items[i];
-                cutter.add(item.a, item.b, &lines.owners[item.ownerBegin], item.ownerCount, 0,
-                           item.knownHidden);
+                judge.add(item.a, item.b, &lines.owners[item.ownerBegin], item.ownerCount, 0,
+                          item.knownHidden);
             }
         }
-        cutter.flush();
+        judge.flush();
     });
 }
 

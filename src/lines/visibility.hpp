@@ -48,9 +48,10 @@ struct Run {
 // The runs of a frame, in item order: block after block of items (kept between frames).
 using RunBlocks = std::vector<std::vector<Run>>;
 
-// Cuts every item into runs. Without `ids` (wire frame) every line is visible. `margin`
+// Decides which parts of every item are visible and hands them back as runs. Without `ids`
+// (wire frame) every line is visible. `margin`
 // (pixels) keeps lines just outside the image, whose width reaches in.
-void cutIntoRuns(const LineItems& lines, const raster::DrawData& draw, const Frame& frame,
-                 const raster::SurfaceIds* ids, bool keepHidden, float margin, RunBlocks& out);
+void decideVisibility(const LineItems& lines, const raster::DrawData& draw, const Frame& frame,
+                      const raster::SurfaceIds* ids, bool keepHidden, float margin, RunBlocks& out);
 
 }  // namespace facet::lines

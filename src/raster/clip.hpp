@@ -4,6 +4,7 @@
 // while most triangles that stick out of the viewport are never cut.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -48,5 +49,25 @@ inline std::uint32_t outcodeOf(const glm::vec4& v, float guardX, float guardY) {
 // Writes `polygon` only when the result is `clipped`.
 ClipResult clipTriangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, float guardX,
                         float guardY, ClipPolygon& polygon);
+
+// A segment, for lines: Liang–Barsky in homogeneous clip space, in double (a line's pieces are
+// placed along it to a fraction of a pixel). [t0, t1] is the part of a→b inside near, far and
+// the sides widened by guard (NDC units); false when nothing is left.
+inline bool clipSegment(const glm::dvec4& a, const glm::dvec4& b, double guardX, double guardY,
+                        double& t0, double& t1) {
+    t0 = 0.0, t1 = 1.0;
+    const double da[6] = {a.z + a.w,          a.w - a.z,          guardX * a.w + a.x,
+                          guardX * a.w - a.x, guardY * a.w + a.y, guardY * a.w - a.y};
+    const double db[6] = {b.z + b.w,          b.w - b.z,          guardX * b.w + b.x,
+                          guardX * b.w - b.x, guardY * b.w + b.y, guardY * b.w - b.y};
+    for (int k = 0; k < 6; ++k) {
+        if (da[k] < 0.0 && db[k] < 0.0) return false;
+        if (da[k] < 0.0)
+            t0 = std::max(t0, da[k] / (da[k] - db[k]));
+        else if (db[k] < 0.0)
+            t1 = std::min(t1, da[k] / (da[k] - db[k]));
+    }
+    return t0 < t1;
+}
 
 }  // namespace facet::raster

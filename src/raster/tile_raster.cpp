@@ -36,6 +36,12 @@ struct Pixels {
         std::uint32_t* const triangleIds = kIds ? target.ids->triangle.data() : nullptr;
         std::uint32_t* const recordIds = kIds ? target.ids->record.data() : nullptr;
         const std::size_t width = std::size_t(target.width);
+        // Flat shading: one color for the whole record, converted once.
+        std::uint8_t face[3] = {0, 0, 0};
+        if constexpr (std::is_same_v<Shader, FaceColors>) {
+            const glm::vec4& c = chunk.flatColors[std::size_t(&t - chunk.triangles.data())];
+            face[0] = toUnorm8(c.r), face[1] = toUnorm8(c.g), face[2] = toUnorm8(c.b);
+        }
         forEachSpan(t, x0, y0, x1, y1, [&](const Span& s) {
             const std::size_t row = std::size_t(s.y) * width + s.x;
             std::uint8_t* rgba = &rgbaBuffer[row * 4];
@@ -53,17 +59,17 @@ struct Pixels {
                     triangleIds[row + i] = t.source;
                     recordIds[row + i] = record;
                 }
-                if constexpr (!std::is_same_v<Shader, DepthOnly>) {
-                    glm::vec4 color;
-                    if constexpr (std::is_same_v<Shader, FaceColors>)
-                        color = chunk.flatColors[std::size_t(&t - chunk.triangles.data())];
-                    else
-                        color = shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
-                    std::uint8_t* out = rgba + i * 4;
+                std::uint8_t* out = rgba + i * 4;
+                if constexpr (std::is_same_v<Shader, FaceColors>) {
+                    out[0] = face[0], out[1] = face[1], out[2] = face[2];
+                    out[3] = 255;  // surfaces are opaque until blending is asked for
+                } else if constexpr (!std::is_same_v<Shader, DepthOnly>) {
+                    const glm::vec4 color =
+                        shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
                     out[0] = toUnorm8(color.r);
                     out[1] = toUnorm8(color.g);
                     out[2] = toUnorm8(color.b);
-                    out[3] = 255;  // surfaces are opaque until blending is asked for
+                    out[3] = 255;
                 }
             }
         });

@@ -39,4 +39,16 @@ inline bool toWindow(const glm::vec4& clip, int width, int height, WindowVertex&
     return true;
 }
 
+// A point's window position unsnapped and in double, for lines judged along their length:
+// pixels with y down (row 0 at the top), and window depth in [0, 1] for points inside the
+// depth range.
+struct WindowPoint {
+    double x, y, z;
+};
+
+inline WindowPoint windowPointOf(const glm::dvec4& c, int width, int height) {
+    return {(c.x / c.w + 1.0) * 0.5 * width, (1.0 - c.y / c.w) * 0.5 * height,
+            (c.z / c.w + 1.0) * 0.5};
+}
+
 }  // namespace facet::raster
