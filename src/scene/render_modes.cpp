@@ -3,37 +3,33 @@
 #include <facet/render.hpp>
 
 namespace facet {
+namespace {
+
+struct Preset {
+    RenderMode mode;
+    Shading shading;
+    EdgeSet edges;
+    bool removeHidden;
+};
+
+constexpr Preset kPresets[] = {
+    {RenderMode::wireframe, Shading::none, EdgeSet::all, false},
+    {RenderMode::hiddenLine, Shading::none, EdgeSet::all, true},
+    {RenderMode::outline, Shading::none, EdgeSet::feature, true},
+    {RenderMode::flat, Shading::flat, EdgeSet::none, true},
+    {RenderMode::gouraud, Shading::gouraud, EdgeSet::none, true},
+    {RenderMode::phong, Shading::phong, EdgeSet::none, true},
+};
+
+}  // namespace
 
 void applyMode(RenderOptions& options, RenderMode mode) {
-    LineOptions& lines = options.lines;
-    lines.removeHidden = true;
-    switch (mode) {
-        case RenderMode::wireframe:
-            options.shading = Shading::none;
-            lines.edges = EdgeSet::all;
-            lines.removeHidden = false;
-            break;
-        case RenderMode::hiddenLine:
-            options.shading = Shading::none;
-            lines.edges = EdgeSet::all;
-            break;
-        case RenderMode::outline:
-            options.shading = Shading::none;
-            lines.edges = EdgeSet::feature;
-            break;
-        case RenderMode::flat:
-            options.shading = Shading::flat;
-            lines.edges = EdgeSet::none;
-            break;
-        case RenderMode::gouraud:
-            options.shading = Shading::gouraud;
-            lines.edges = EdgeSet::none;
-            break;
-        case RenderMode::phong:
-            options.shading = Shading::phong;
-            lines.edges = EdgeSet::none;
-            break;
-    }
+    for (const Preset& p : kPresets)
+        if (p.mode == mode) {
+            options.shading = p.shading;
+            options.lines.edges = p.edges;
+            options.lines.removeHidden = p.removeHidden;
+        }
 }
 
 }  // namespace facet
