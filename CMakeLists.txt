@@ -48,9 +48,10 @@ add_library(facet
   src/lines/edge_order.cpp
   src/lines/intersections.cpp
   src/lines/line_items.cpp
+  src/lines/line_judge.cpp
   src/lines/line_raster.cpp
-  src/lines/occlusion.cpp
   src/lines/owner_test.cpp
+  src/lines/runs.cpp
   src/lines/segment_coverage.cpp
   src/lines/triangle_views.cpp
   src/lines/visibility.cpp
@@ -62,6 +63,7 @@ add_library(facet
   src/pipeline/surface_pass.cpp
   src/raster/clip.cpp
   src/raster/setup.cpp
+  src/raster/surface_ids.cpp
   src/raster/tile_raster.cpp
   src/raster/vertex_stage.cpp
   src/scene/camera.cpp

@@ -16,7 +16,7 @@ scratch=${FACET_MUTATION_DIR:-/tmp/facet-mutations}
 # name | file | text | replacement — the text must occur in the file (the first occurrence is
 # replaced). At least one per stage: raster, shade, lines, io, geometry.
 mutations=(
-  "occlusion-visible|src/lines/visibility.cpp|return reaches & (nearer > 0.0) &|return false & (nearer > 0.0) &"
+  "occlusion-visible|src/raster/surface_ids.cpp|return reaches & (nearer > 0.0) &|return false & (nearer > 0.0) &"
   "normals-flipped|src/raster/vertex_stage.cpp|haveNormals ? normalizedOrZero(normalMatrix * mesh.normals[source])|haveNormals ? -normalizedOrZero(normalMatrix * mesh.normals[source])"
   "near-plane-skipped|src/raster/clip.hpp|return beyond(v.z + v.w, 0) |return beyond(1.0f, 0) |"
   "specular-dropped|src/shade/lighting.hpp|term += std::pow(std::max(highlight, 0.0f), m.shininess) * m.specular * light.specular;|(void)highlight;"

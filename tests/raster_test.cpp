@@ -37,7 +37,14 @@ glm::vec4 clipOfFixed(std::int64_t x, std::int64_t y, int width, int height) {
             1.0f - float(y) / 256.0f * 2.0f / float(height), 0.0f, 1.0f};
 }
 
-DrawData drawDataFor(const std::vector<glm::vec4>& clip, const std::vector<glm::uvec3>& triangles,
+// What the vertex stage hands setup for these vertices, and the pass's size and culling.
+struct TestDraw {
+    DrawData draw;
+    int width, height;
+    bool cull;
+};
+
+TestDraw drawDataFor(const std::vector<glm::vec4>& clip, const std::vector<glm::uvec3>& triangles,
                      bool cull, int width, int height) {
     DrawData d;
     d.clip.assign(clip.begin(), clip.end());
@@ -47,10 +54,6 @@ DrawData drawDataFor(const std::vector<glm::vec4>& clip, const std::vector<glm::
     d.materialOf.assign(triangles.size(), 0);
     d.mirrored.assign(triangles.size(), 0);
     d.materials.resize(1);
-    d.options.width = width;
-    d.options.height = height;
-    d.options.cullBackFaces = cull;
-    d.options.shading = Shading::gouraud;
     // What the vertex stage does for each vertex: classify it, project it if nothing cuts it.
     d.guardX = 1.0f + 2.0f * raster::kGuardBand / float(width);
     d.guardY = 1.0f + 2.0f * raster::kGuardBand / float(height);
@@ -58,19 +61,21 @@ DrawData drawDataFor(const std::vector<glm::vec4>& clip, const std::vector<glm::
     d.window.resize(clip.size());
     for (std::size_t i = 0; i < clip.size(); ++i) {
         d.outcode[i] = raster::outcodeOf(clip[i], d.guardX, d.guardY);
-        if (!(d.outcode[i] & raster::kClipPlanes) && !raster::toWindow(clip[i], width, height, d.window[i]))
+        if (!(d.outcode[i] & raster::kClipPlanes) &&
+            !raster::toWindow(clip[i], width, height, d.window[i]))
             d.outcode[i] |= raster::kNoProjection;
     }
-    return d;
+    return {std::move(d), width, height, cull};
 }
 
 // How many times facet's rasterizer covers each pixel.
-std::vector<int> coverageCounts(const DrawData& draw) {
-    const TileGrid grid = gridOf(draw.options.width, draw.options.height);
+std::vector<int> coverageCounts(const TestDraw& test) {
+    const DrawData& draw = test.draw;
+    const TileGrid grid = gridOf(test.width, test.height);
     SetupChunk chunk;
     chunk.reset(grid.count());
     raster::RasterState state;
-    state.cullBackFaces = draw.options.cullBackFaces;
+    state.cullBackFaces = test.cull;
     raster::setupTriangles(draw, state, grid, 0, draw.triangles.size(), chunk);
     std::vector<int> counts(std::size_t(grid.width) * grid.height, 0);
     for (const raster::SetupTriangle& t : chunk.triangles)

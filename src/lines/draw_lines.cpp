@@ -20,10 +20,9 @@ void validateLineOptions(const LineOptions& o) {
         if (!std::isfinite(o.color[k])) throw Error("lines.color", "the line color must be finite");
 }
 
-void LineStage::prepare(const Scene& scene, raster::DrawData& draw) {
-    const RenderOptions& options = draw.options;
-    const bool visibility = options.decidesVisibility();
-    const bool surfacesUnseen = visibility && options.shading == Shading::none;
+void LineStage::prepare(const Scene& scene, const LinePassState& pass, raster::DrawData& draw) {
+    const bool visibility = pass.decidesVisibility;
+    const bool surfacesUnseen = visibility && pass.surfacesUnseen;
     computeTriangleViews(draw, views_);
     if (surfacesUnseen) draw.hiddenSurface.assign(draw.triangles.size(), 0);
     items_.meshes.resize(scene.instances.size());
@@ -34,7 +33,7 @@ void LineStage::prepare(const Scene& scene, raster::DrawData& draw) {
         lines.firstVertex = draw.firstVertex[n];
         lines.firstTriangle = draw.firstTriangle[n];
         if (mesh.triangles.empty()) continue;
-        lines.cached = &cache_.get(scene.instances[n].mesh, options.lines.creaseAngleDeg);
+        lines.cached = &cache_.get(scene.instances[n].mesh, pass.style.creaseAngleDeg);
         if (!visibility) continue;
         const MeshEdges& edges = lines.cached->edges;
         const std::vector<std::uint8_t> seenWhole =
@@ -45,15 +44,15 @@ void LineStage::prepare(const Scene& scene, raster::DrawData& draw) {
     cache_.dropUnused();
 }
 
-void LineStage::draw(const raster::DrawData& draw, const raster::SurfaceIds* ids, Frame& frame) {
-    const RenderOptions& options = draw.options;
-    const LineOptions& style = options.lines;
+void LineStage::draw(const raster::DrawData& draw, const LinePassState& pass,
+                     const raster::SurfaceIds* ids, Frame& frame) {
+    const LineOptions& style = pass.style;
     const bool visibility = ids != nullptr;
     const bool keepHidden = visibility && style.hidden != HiddenStyle::off;
     const bool allEdges = style.edges == EdgeSet::all;
 
     items_.clearItems();
-    chooseEdges(draw, allEdges ? EdgeSelection::all : EdgeSelection::feature,
+    chooseEdges(pass.cullBackFaces, allEdges ? EdgeSelection::all : EdgeSelection::feature,
                 !visibility  ? ClosedBacks::seen
                 : keepHidden ? ClosedBacks::hidden
                              : ClosedBacks::dropped,

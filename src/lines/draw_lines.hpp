@@ -10,6 +10,7 @@
 #include "lines/edge_cache.hpp"
 #include "lines/line_items.hpp"
 #include "lines/line_raster.hpp"
+#include "lines/line_state.hpp"
 #include "lines/triangle_views.hpp"
 #include "lines/visibility.hpp"
 #include "raster/draw_data.hpp"
@@ -27,9 +28,10 @@ class LineStage {
     // Before the surfaces are drawn: each mesh's edges and which way each triangle faces; for
     // line drawings (whose surfaces are not seen), marks the back faces of closed pieces seen
     // from outside in draw.hiddenSurface, so that setup skips them.
-    void prepare(const Scene& scene, raster::DrawData& draw);
+    void prepare(const Scene& scene, const LinePassState& pass, raster::DrawData& draw);
     // After: `ids` holds the surfaces when visibility is decided (null for the wire frame).
-    void draw(const raster::DrawData& draw, const raster::SurfaceIds* ids, Frame& frame);
+    void draw(const raster::DrawData& draw, const LinePassState& pass,
+              const raster::SurfaceIds* ids, Frame& frame);
 
   private:
     EdgeCache cache_;

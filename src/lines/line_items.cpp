@@ -4,11 +4,10 @@
 
 namespace facet::lines {
 
-void chooseEdges(const raster::DrawData& draw, EdgeSelection selection, ClosedBacks closedBacks,
+void chooseEdges(bool cullBackFaces, EdgeSelection selection, ClosedBacks closedBacks,
                  const TriangleViews& views, LineItems& lines) {
     constexpr std::uint8_t kFeature =
         kEdgeBorder | kEdgeCrease | kEdgeMaterialBoundary | kEdgeNonManifold;
-    const bool cull = draw.options.cullBackFaces;
     for (MeshLines& mesh : lines.meshes) {
         if (!mesh.cached) continue;
         const CachedEdges& cached = *mesh.cached;
@@ -31,7 +30,7 @@ void chooseEdges(const raster::DrawData& draw, EdgeSelection selection, ClosedBa
                     const bool silhouette = (any & TriangleViews::kTowardViewer) &&
                                             !(all & TriangleViews::kTowardViewer);
                     std::uint8_t choice = kDrawn;
-                    if (cull && !(any & TriangleViews::kWoundFront))
+                    if (cullBackFaces && !(any & TriangleViews::kWoundFront))
                         choice = kNotDrawn;  // every face culled, as glPolygonMode(GL_LINE) culls
                     else if (selection == EdgeSelection::feature && !silhouette &&
                              !(cached.classes[i] & kFeature))

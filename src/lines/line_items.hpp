@@ -67,8 +67,9 @@ enum class ClosedBacks {
     dropped,  // not drawn
 };
 
-// Makes the choice for every edge of every mesh in `lines.meshes`.
-void chooseEdges(const raster::DrawData& draw, EdgeSelection selection, ClosedBacks closedBacks,
+// Makes the choice for every edge of every mesh in `lines.meshes`; with `cullBackFaces`, the
+// edges of back faces only are not drawn.
+void chooseEdges(bool cullBackFaces, EdgeSelection selection, ClosedBacks closedBacks,
                  const TriangleViews& views, LineItems& lines);
 
 }  // namespace facet::lines

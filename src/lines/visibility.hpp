@@ -20,37 +20,24 @@
 // where a nearer surface's outline passes between p and a center that sees the line's face, the
 // piece counts as visible. A surface no center sees (a sliver thinner than a pixel) hides
 // nothing.
+// The work is split by job: decideVisibility (here) cuts the frame's lines into tasks run in
+// parallel; lines/line_judge.cpp judges a task's lines piece by piece, asking the item buffer
+// (raster/surface_ids.hpp: its triangle names, and hidesPoint for the depth planes); and
+// lines/runs.cpp merges the pieces' states into runs.
 #pragma once
-
-#include <cstdint>
-#include <vector>
-
-#include <glm/vec2.hpp>
 
 #include <facet/render.hpp>
 
 #include "lines/line_items.hpp"
+#include "lines/runs.hpp"
 #include "raster/draw_data.hpp"
 #include "raster/surface_ids.hpp"
 
 namespace facet::lines {
 
-inline constexpr std::uint32_t kUniqueEnd = UINT32_MAX;
-
-// A straight stretch of one line, all visible or all hidden, in image coordinates.
-struct Run {
-    glm::vec2 a, b;
-    std::uint32_t keyA,
-        keyB;  // the line's end (a vertex) where the run reaches it, else kUniqueEnd
-    bool visible;
-};
-
-// The runs of a frame, in item order: block after block of items (kept between frames).
-using RunBlocks = std::vector<std::vector<Run>>;
-
 // Decides which parts of every item are visible and hands them back as runs. Without `ids`
-// (wire frame) every line is visible. `margin`
-// (pixels) keeps lines just outside the image, whose width reaches in.
+// (wire frame) every line is visible. `margin` (pixels) keeps lines just outside the image,
+// whose width reaches in.
 void decideVisibility(const LineItems& lines, const raster::DrawData& draw, const Frame& frame,
                       const raster::SurfaceIds* ids, bool keepHidden, float margin, RunBlocks& out);
 

@@ -22,6 +22,10 @@ std::vector<Pass> planFrame(const RenderOptions& options) {
         Pass lines;
         lines.kind = PassKind::lines;
         lines.target.color = options.lines.drawInImage;
+        lines.lines.style = options.lines;
+        lines.lines.decidesVisibility = options.decidesVisibility();
+        lines.lines.surfacesUnseen = options.shading == Shading::none;
+        lines.lines.cullBackFaces = options.cullBackFaces;
         passes.push_back(lines);
     }
     return passes;

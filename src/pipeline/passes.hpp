@@ -14,6 +14,7 @@
 
 #include <facet/render.hpp>
 
+#include "lines/line_state.hpp"
 #include "raster/raster_state.hpp"
 
 namespace facet::pipeline {
@@ -37,6 +38,7 @@ struct Pass {
     ViewFrom view = ViewFrom::camera;
     Buffers target;
     raster::RasterState state;   // surfaces: shading, culling, depth, clearing
+    lines::LinePassState lines;  // lines: which, how drawn, against what
     bool drawsTriangles = true;  // surfaces: false clears the target only (a wire frame)
 };
 

@@ -87,7 +87,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
         s.ids.triangle.resize(pixels);
         s.ids.record.resize(pixels);
     }
-    const bool drawsLines = std::any_of(passes.begin(), passes.end(), [](const pipeline::Pass& p) {
+    const auto linePass = std::find_if(passes.begin(), passes.end(), [](const pipeline::Pass& p) {
         return p.kind == pipeline::PassKind::lines;
     });
 
@@ -96,7 +96,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
                                s.draw);
         // Before any surface is set up: a line drawing's surface pass skips the back faces of
         // closed pieces, which the line pass finds along with each mesh's edges.
-        if (drawsLines) s.lines.prepare(scene, s.draw);
+        if (linePass != passes.end()) s.lines.prepare(scene, linePass->lines, s.draw);
         for (const pipeline::Pass& pass : passes) {
             switch (pass.kind) {
                 case pipeline::PassKind::surfaces: {
@@ -112,7 +112,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
                     break;
                 }
                 case pipeline::PassKind::lines:
-                    s.lines.draw(s.draw, ids ? &s.ids : nullptr, frame);
+                    s.lines.draw(s.draw, pass.lines, ids ? &s.ids : nullptr, frame);
                     break;
             }
         }

@@ -45,7 +45,6 @@ struct DrawData {
     std::vector<shade::SurfaceMaterial> materials;
     shade::Lighting lighting;
     glm::mat4 projection{1.0f};  // eye space to clip space
-    RenderOptions options;
     bool twoSided = false;
     float guardX = 1.0f, guardY = 1.0f;  // the guard band's half-extent in NDC units
 };

@@ -106,7 +106,6 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     const bool lit = options.shading != Shading::none;
     const bool eyePositions = lit || options.lines.intersections;
 
-    draw.options = options;
     draw.projection = projection;
     draw.twoSided = scene.lightModel.twoSided;
     draw.lighting = shade::makeLighting(scene.lights, scene.lightModel, view);

@@ -1,8 +1,10 @@
-#include "lines/occlusion.hpp"
+#include "raster/surface_ids.hpp"
 
-namespace facet::lines {
+namespace facet::raster {
 
-bool hides(const raster::SetupTriangle& r, double px, double py, double z, bool standsForFan) {
+bool SurfaceIds::hidesPoint(std::uint32_t record, double px, double py, double z,
+                            bool standsForFan) const {
+    const SetupTriangle& r = recordAt(record);
     const double dx = px - r.originX, dy = py - r.originY;
     const double l1 = r.l1dx * dx + r.l1dy * dy, l2 = r.l2dx * dx + r.l2dy * dy;
     // Inside each side to within kInsideSlack pixels: a weight is the distance from the
@@ -16,7 +18,7 @@ bool hides(const raster::SetupTriangle& r, double px, double py, double z, bool 
     // A triangle cut by the clipping planes is drawn as a fan of records: p may lie in a piece
     // no center saw, and the one seen at p's own cell is taken to reach it.
     const bool reaches = holds | (standsForFan & (r.baryIndex >= 0));
-    // Nearer than the line all over the kInsideSlack disk around p, so that the slack cannot
+    // Nearer than the point all over the kInsideSlack disk around it, so that the slack cannot
     // let a steep surface (one seen edge-on) hide a line running past it.
     const double nearer = z - kDepthEpsilon - (r.z0 + l1 * r.dz1 + l2 * r.dz2);
     const double gx = double(r.dz1) * r.l1dx + double(r.dz2) * r.l2dx;
@@ -25,4 +27,4 @@ bool hides(const raster::SetupTriangle& r, double px, double py, double z, bool 
            (nearer * nearer > kInsideSlack * kInsideSlack * (gx * gx + gy * gy));
 }
 
-}  // namespace facet::lines
+}  // namespace facet::raster

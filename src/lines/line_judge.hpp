@@ -1,0 +1,35 @@
+// The judge of line visibility (the rule is in lines/visibility.hpp): one task's lines clipped,
+// projected and cut into pieces, each piece's state decided against the item buffer, and the
+// states merged into runs (lines/runs.hpp).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "lines/line_items.hpp"
+#include "lines/runs.hpp"
+#include "raster/draw_data.hpp"
+#include "raster/surface_ids.hpp"
+
+namespace facet::lines {
+
+// What every task of a frame is judged against.
+struct JudgeContext {
+    const raster::DrawData& draw;
+    const LineItems& lines;
+    const raster::SurfaceIds* ids;  // null: every line is visible (the wire frame)
+    int width, height;              // the image's
+    double guardX, guardY;          // how far beyond the viewport lines are kept, in NDC units
+    bool keepHidden;
+};
+
+// Consecutive lines: edges [begin, end) of a mesh, or (mesh null) items [begin, end).
+struct LineTask {
+    const MeshLines* mesh;
+    std::size_t begin, end;
+};
+
+// Appends the task's runs to `out`, in line order.
+void judgeLines(const JudgeContext& context, const LineTask& task, std::vector<Run>& out);
+
+}  // namespace facet::lines
