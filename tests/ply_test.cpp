@@ -107,6 +107,37 @@ TEST(Ply, TruncationAndBadCountsAreErrors) {
     }
 }
 
+// Fuzz findings (issue 11): each once hung or was undefined behaviour.
+TEST(Ply, ElementOfNoPropertiesReadsNothing) {
+    // 2^64 − 1 instances of nothing: a minimum size of 0 bytes skipped the count check and the
+    // reader looped 2^64 times. Nothing to read, whatever the count: the mesh loads.
+    std::string file = squareAndTriangle("ascii");
+    file.replace(file.find("end_header"), 10, "element junk 18446744073709551615\nend_header");
+    const Mesh m = loadMesh(writeTemp("junk.ply", file));
+    EXPECT_EQ(m.positions.size(), 5u);
+    EXPECT_EQ(m.triangles.size(), 3u);
+}
+
+TEST(Ply, FloatFaceIndicesOutOfRangeAreErrors) {
+    // Indices stored as floats: 1e30 and NaN were cast to int64 (undefined; reported as
+    // "vertex -9223372036854775808"), 1.5 truncated.
+    for (const auto& [index, said] : {std::pair<std::string, std::string>{"1e30", "vertex 1e+30"},
+                                      {"nan", "vertex nan"},
+                                      {"-1", "vertex -1"},
+                                      {"1.5", "vertex 1.5"}}) {
+        std::string file = squareAndTriangle("ascii");
+        file.replace(file.find("uchar int vertex_indices"), 24, "uchar float vertex_indices");
+        file.replace(file.find("3 1 4 2"), 7, "3 1 " + index + " 2");
+        try {
+            loadMesh(writeTemp("float_index.ply", file));
+            ADD_FAILURE() << "no error for index " << index;
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find("face 1 refers to " + said), std::string::npos)
+                << e.what();
+        }
+    }
+}
+
 // Triangles as rotation-independent triples of corner positions, for comparing two readers.
 std::vector<std::array<float, 9>> triangleSet(const std::vector<glm::vec3>& p,
                                               const std::vector<glm::uvec3>& t) {

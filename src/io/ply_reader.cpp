@@ -8,6 +8,7 @@
 #include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <optional>
@@ -35,6 +36,15 @@ struct Element {
     std::uint64_t count = 0;
     std::vector<Property> properties;
 };
+
+// A value read from the file, for a message: whole numbers as such, others (NaN, 1e30, 2.5)
+// as printf's %g does, never a cast that the value could overflow.
+std::string numberText(double v) {
+    if (std::abs(v) < 1e15 && v == std::floor(v)) return std::to_string(std::int64_t(v));
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
 
 std::optional<Scalar> scalarNamed(const std::string& name) {
     static const std::pair<const char*, Scalar> names[] = {
@@ -316,8 +326,11 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
             if (indices < 0) throw Error(path, "its face element has no vertex_indices list");
             mesh.triangles.reserve(e.count);
         }
+        // Instances of no properties take no bytes: any count of them reads nothing (and a
+        // loop over 2^64 of them would never end).
+        if (e.properties.empty()) continue;
         const std::string what = e.name + " element";
-        std::vector<std::int64_t> polygon;
+        std::vector<std::uint32_t> polygon;
         for (std::uint64_t n = 0; n < e.count; ++n) {
             double values[6] = {0, 0, 0, 0, 0, 0};
             for (std::size_t pi = 0; pi < e.properties.size(); ++pi) {
@@ -344,26 +357,26 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
                     header.encoding == Encoding::ascii ? 2 : sizeOf(p.type);
                 if (!(count >= 0 && count <= double(body.remaining() / itemBytes + 1)))
                     body.fail(e.name + " " + std::to_string(n) + " has a list of " +
-                              std::to_string(std::int64_t(count)) +
-                              " entries, more than the file holds");
+                              numberText(count) + " entries, more than the file holds");
                 const bool keep = isFace && int(pi) == indices;
                 polygon.clear();
                 for (std::uint64_t k = 0; k < std::uint64_t(count); ++k) {
                     const double v = body.read(p.type, what.c_str());
-                    if (keep) polygon.push_back(std::int64_t(v));
+                    if (!keep) continue;
+                    // (a float index: tested before the cast, which NaN or 1e30 would make
+                    // undefined)
+                    if (!(v >= 0 && v <= double(UINT32_MAX) && v == std::floor(v)))
+                        throw Error(path, "face " + std::to_string(n) + " refers to vertex " +
+                                              numberText(v));
+                    polygon.push_back(std::uint32_t(v));
                 }
                 if (!keep) continue;
-                for (std::int64_t i : polygon)
-                    if (i < 0 || i > std::int64_t(UINT32_MAX))
-                        throw Error(path, "face " + std::to_string(n) + " refers to vertex " +
-                                              std::to_string(i));
                 if (polygon.size() < 3) {
                     ++degenerate;
                     continue;
                 }
                 for (std::size_t k = 1; k + 1 < polygon.size(); ++k)  // a fan over the polygon
-                    mesh.triangles.push_back({std::uint32_t(polygon[0]), std::uint32_t(polygon[k]),
-                                              std::uint32_t(polygon[k + 1])});
+                    mesh.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
             }
             if (isVertex) {
                 mesh.positions.emplace_back(values[0], values[1], values[2]);
