@@ -29,6 +29,7 @@ facet_test(geometry_test geometry_test.cpp)
 facet_test(ply_test ply_test.cpp)
 target_link_libraries(ply_test PRIVATE assimp::assimp)
 facet_test(scene_test scene_test.cpp)
+facet_test(import_test import_test.cpp)
 # Mesa's driver is unloaded at exit with a few allocations of its own still live, which
 # LeakSanitizer reports without a stack; leaks in facet are caught by every other test binary.
 if(FACET_SANITIZE)

@@ -21,7 +21,11 @@ glm::vec4 toVec4(const aiColor4D& c) {
 }
 
 // An OBJ/MTL, glTF or 3DS material as a GL one: Ka, Kd, Ks, Ke, Ns (clamped to GL's 0–128),
-// and d (opacity) as the diffuse alpha, which is the alpha GL lighting produces.
+// and d (opacity) as the diffuse alpha, which is the alpha GL lighting produces. A file's
+// specular color with no shininess, or shininess 0 (MTL without Ns or with Ns 0; 3DS, LWO and
+// LWS files that leave it out), is read as no highlight: GL's (N·H)^0 = 1 would light every
+// pixel facing a light with the full specular color (white models where other viewers show
+// the diffuse color). A shininess of 0 that a user gives keeps GL's rule.
 Material toGlMaterial(const aiMaterial& in) {
     Material m;
     aiString name;
@@ -34,6 +38,7 @@ Material toGlMaterial(const aiMaterial& in) {
     float shininess = 0.0f;
     if (in.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS && std::isfinite(shininess))
         m.shininess = std::clamp(shininess, 0.0f, 128.0f);
+    if (!(m.shininess > 0.0f)) m.specular = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     float opacity = 1.0f;
     if (in.Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS && std::isfinite(opacity))
         m.diffuse.a = std::clamp(opacity, 0.0f, 1.0f);
