@@ -2,8 +2,11 @@
 // GL would light them, and the checks that refuse what Assimp lets through.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+
+#include <glm/geometric.hpp>
 
 #include <facet/error.hpp>
 #include <facet/io.hpp>
@@ -35,6 +38,53 @@ const std::string kModels = ASSIMP_MODELS;
 // A triangle of `material` from the file `mtl`.
 std::string objWith(const std::string& mtl, const std::string& material) {
     return "mtllib " + mtl + "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl " + material + "\nf 1 2 3\n";
+}
+
+// Base64 of `bytes`, for a glTF data URI.
+std::string base64(const std::string& bytes) {
+    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        std::uint32_t n = std::uint32_t(std::uint8_t(bytes[i])) << 16;
+        if (i + 1 < bytes.size()) n |= std::uint32_t(std::uint8_t(bytes[i + 1])) << 8;
+        if (i + 2 < bytes.size()) n |= std::uint8_t(bytes[i + 2]);
+        out += digits[n >> 18 & 63];
+        out += digits[n >> 12 & 63];
+        out += i + 1 < bytes.size() ? digits[n >> 6 & 63] : '=';
+        out += i + 2 < bytes.size() ? digits[n & 63] : '=';
+    }
+    return out;
+}
+
+// A glTF file of one tetrahedron, its faces counter-clockwise seen from outside, placed by a
+// node with the given scale.
+std::string tetrahedronGltf(const std::string& scale) {
+    const float positions[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const std::uint16_t indices[12] = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
+    std::string buffer(reinterpret_cast<const char*>(positions), sizeof positions);
+    buffer.append(reinterpret_cast<const char*>(indices), sizeof indices);
+    return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+      "nodes": [{"mesh": 0, "scale": )" +
+           scale + R"(}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+      "buffers": [{"byteLength": 72, "uri": "data:application/octet-stream;base64,)" +
+           base64(buffer) + R"("}],
+      "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
+                      {"buffer": 0, "byteOffset": 48, "byteLength": 24}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                     "min": [0, 0, 0], "max": [1, 1, 1]},
+                    {"bufferView": 1, "componentType": 5123, "count": 12, "type": "SCALAR"}]})";
+}
+
+// Six times the signed volume the triangles enclose: positive when they wind counter-clockwise
+// seen from outside.
+double signedVolume6(const Mesh& m) {
+    double v = 0;
+    for (const glm::uvec3& t : m.triangles) {
+        const glm::dvec3 a(m.positions[t.x]), b(m.positions[t.y]), c(m.positions[t.z]);
+        v += glm::dot(a, glm::cross(b, c));
+    }
+    return v;
 }
 
 TEST_F(Import, SpecularWithoutShininessIsNoHighlight) {
@@ -70,6 +120,18 @@ TEST_F(Import, RedCubeOfThe3dsTestModelsHasNoWhiteHighlight) {
         red |= material.diffuse.r > 0.5f && material.diffuse.g < 0.2f && material.diffuse.b < 0.2f;
     }
     EXPECT_TRUE(red) << "the red cube's material";
+}
+
+TEST_F(Import, MirroringNodeTurnsTheFacesAround) {
+    // glTF 2.0 (3.7.4): a node whose transform has a negative determinant turns its mesh's
+    // front faces around; the tetrahedron stays wound counter-clockwise seen from outside
+    // (signed volume +1/6 · |det|), as it is unmirrored.
+    for (const char* scale : {"[1, 1, 1]", "[-1, 1, 1]", "[2, -3, -1]", "[-1, -1, -1]"}) {
+        const Mesh m = loadMesh(file("tetrahedron.gltf", tetrahedronGltf(scale)));
+        ASSERT_EQ(m.triangles.size(), 4u) << scale;
+        const double det = std::string(scale) == "[2, -3, -1]" ? 6.0 : 1.0;
+        EXPECT_NEAR(signedVolume6(m), det, 1e-5) << scale;
+    }
 }
 
 }  // namespace

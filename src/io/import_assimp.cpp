@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -49,14 +51,47 @@ Material toGlMaterial(const aiMaterial& in) {
     return m;
 }
 
+// One mesh placed by a node: the mesh, and the node's transform to the file's world.
+struct Placement {
+    const aiMesh* mesh;
+    aiMatrix4x4 transform;
+};
+
+// Every mesh the node graph places, depth first, each node's meshes in its order (the order
+// aiProcess_PreTransformVertices gives for files of one material). Iterative: a file may nest
+// nodes deeper than a stack can recurse.
+std::vector<Placement> placements(const std::string& path, const aiScene& scene) {
+    std::vector<Placement> out;
+    if (!scene.mRootNode) return out;
+    std::vector<std::pair<const aiNode*, aiMatrix4x4>> stack = {
+        {scene.mRootNode, scene.mRootNode->mTransformation}};
+    while (!stack.empty()) {
+        const auto [node, transform] = stack.back();
+        stack.pop_back();
+        for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+            if (node->mMeshes[i] >= scene.mNumMeshes)
+                throw Error(path, "a node refers to mesh " + std::to_string(node->mMeshes[i]) +
+                                      " of " + std::to_string(scene.mNumMeshes));
+            out.push_back({scene.mMeshes[node->mMeshes[i]], transform});
+        }
+        // Children pushed last to first, so that they are visited first to last.
+        for (unsigned c = node->mNumChildren; c-- > 0;)
+            if (node->mChildren[c])
+                stack.emplace_back(node->mChildren[c],
+                                   transform * node->mChildren[c]->mTransformation);
+    }
+    return out;
+}
+
 }  // namespace
 
 Mesh importWithAssimp(const std::string& path, const std::string& extension) {
     Assimp::Importer importer;
     // Mixed meshes are split by primitive type; the point and line parts are skipped below.
+    // Node transforms are applied here, not by aiProcess_PreTransformVertices, which keeps a
+    // mirroring node's winding (glTF 2.0 §3.7.4: a negative determinant flips the front face).
     const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                           aiProcess_SortByPType | aiProcess_PreTransformVertices |
-                           aiProcess_ValidateDataStructure;
+                           aiProcess_SortByPType | aiProcess_ValidateDataStructure;
     const aiScene* scene = importer.ReadFile(path, flags);
     if (!scene) {
         std::string why = importer.GetErrorString();
@@ -83,18 +118,24 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension) {
     if (!anyRealMaterial) mesh.materials.assign(1, Material{});
 
     bool allHaveNormals = true;
-    for (unsigned mi = 0; mi < scene->mNumMeshes; ++mi) {
-        const aiMesh& am = *scene->mMeshes[mi];
+    for (const Placement& placed : placements(path, *scene)) {
+        const aiMesh& am = *placed.mesh;
         if (!(am.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
         const std::uint32_t first = std::uint32_t(mesh.positions.size());
         const std::uint32_t material =
             anyRealMaterial ? std::min(am.mMaterialIndex, scene->mNumMaterials - 1) : 0;
+        const aiMatrix4x4& m = placed.transform;
+        const bool identity = m.IsIdentity();
+        // Normals by the inverse transpose; a mirroring transform turns the faces around.
+        const aiMatrix3x3 normalMatrix = aiMatrix3x3(m).Inverse().Transpose();
+        const bool mirrors = m.Determinant() < 0.0f;
         allHaveNormals &= am.HasNormals();
         for (unsigned v = 0; v < am.mNumVertices; ++v) {
-            const aiVector3D& p = am.mVertices[v];
+            const aiVector3D p = identity ? am.mVertices[v] : m * am.mVertices[v];
             mesh.positions.emplace_back(p.x, p.y, p.z);
             if (am.HasNormals()) {
-                const aiVector3D& n = am.mNormals[v];
+                aiVector3D n = am.mNormals[v];
+                if (!identity) n = (normalMatrix * n).NormalizeSafe();
                 mesh.normals.emplace_back(n.x, n.y, n.z);
             }
         }
@@ -106,8 +147,9 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension) {
                     throw Error(path, "a face refers to vertex " +
                                           std::to_string(face.mIndices[k]) + " of a mesh with " +
                                           std::to_string(am.mNumVertices) + " vertices");
+            const unsigned b = mirrors ? 2 : 1, c = mirrors ? 1 : 2;
             mesh.triangles.push_back(
-                {first + face.mIndices[0], first + face.mIndices[1], first + face.mIndices[2]});
+                {first + face.mIndices[0], first + face.mIndices[b], first + face.mIndices[c]});
             mesh.triangleMaterials.push_back(material);
         }
     }
