@@ -36,6 +36,21 @@ Scene framed(std::shared_ptr<const Mesh> mesh, float azimuth, float elevation,
                                 projection);
 }
 
+// The mesh with every triangle wound the other way: a closed surface turned inside out, as
+// some files store theirs.
+std::shared_ptr<const Mesh> insideOut(std::shared_ptr<const Mesh> mesh) {
+    Mesh flipped = *mesh;
+    for (glm::uvec3& t : flipped.triangles) std::swap(t.y, t.z);
+    flipped.normals.clear();
+    return std::make_shared<const Mesh>(std::move(flipped));
+}
+
+Scene mirrored(Scene scene) {
+    scene.instances[0].model = glm::mat4(glm::vec4(-1, 0, 0, 0), glm::vec4(0, 1, 0, 0),
+                                         glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1));
+    return scene;
+}
+
 struct LineCase {
     const char* name;
     std::function<Scene()> scene;
@@ -59,6 +74,18 @@ const LineCase kCases[] = {
                        25);
      }},
     {"terrain_3ds", [] { return framed(load(models("3DS/fels.3ds")), 150, 30); }},
+    // Winding not to be trusted: closed meshes wound clockwise (which once drew their hidden
+    // edges: the shortcut for the back of closed pieces took the winding's word for which
+    // side is out), a mirroring instance transform, and a file's mirroring nodes.
+    {"bunny_inside_out",
+     [] { return framed(insideOut(load(FACET_SOURCE_DIR "/data/bunny.ply")), 30, 20); }},
+    {"wuson_off_inside_out", [] { return framed(load(models("OFF/Wuson.off")), 120, 30); }},
+    {"sphere_mirrored",
+     [] { return mirrored(framed(std::make_shared<const Mesh>(makeSphere(3)), 10, 20)); }},
+    {"bunny_mirrored_inside_out",
+     [] { return mirrored(framed(insideOut(load(FACET_SOURCE_DIR "/data/bunny.ply")), 0, 20)); }},
+    {"fbx_mirroring_nodes",
+     [] { return framed(load(models("FBX/cubes_with_mirroring_and_pivot.fbx")), 20, 30); }},
     {"boxes_3ds", [] { return framed(load(models("3DS/test1.3ds")), 15, 25); }},
 };
 

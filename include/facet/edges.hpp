@@ -21,9 +21,13 @@ struct MeshEdges {
     std::vector<std::uint32_t> faces;   // the faces of each edge, edge after edge
     std::vector<std::uint32_t> welded;  // per vertex: the first vertex at its position
     // Pieces: faces joined across edges with two faces wound opposite ways. A closed piece
-    // has no other kind of edge; seen from outside, its back faces are never visible.
+    // has no other kind of edge and encloses a volume; seen from outside, the faces on its
+    // inside are never visible. Which side is inside is told by the sign of the volume, not
+    // trusted to the winding: a file may wind a closed surface clockwise (inside out).
     std::vector<std::uint32_t> piece;       // per face: its piece, numbered from 0
     std::vector<std::uint8_t> closedPiece;  // per piece: 1 when closed
+    std::vector<std::uint8_t> insideOut;    // per piece: 1 when closed and wound clockwise
+                                            // seen from outside (a negative signed volume)
 };
 
 // Builds the edges of `mesh`; O(n log n) in the triangles. Degenerate triangles (two corners at

@@ -30,8 +30,12 @@ void markUnseenBackFaces(const Mesh& mesh, const MeshEdges& edges,
             for (std::size_t f = range.begin(); f != range.end(); ++f) {
                 const std::uint32_t t = firstTriangle + std::uint32_t(f);
                 std::uint8_t& flags = views.flags[t];
-                const bool unseen =
-                    seenWhole[edges.piece[f]] && !(flags & TriangleViews::kTowardViewer);
+                // The piece's outside faces the viewer where the face is toward the viewer,
+                // unless the piece is wound inside out.
+                const std::uint32_t piece = edges.piece[f];
+                const bool outsideToward =
+                    ((flags & TriangleViews::kTowardViewer) != 0) != (edges.insideOut[piece] != 0);
+                const bool unseen = seenWhole[piece] && !outsideToward;
                 if (unseen) flags |= TriangleViews::kUnseenBack;
                 if (hidden) (*hidden)[t] = unseen;
             }

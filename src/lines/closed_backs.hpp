@@ -18,8 +18,8 @@ namespace facet::lines {
 std::vector<std::uint8_t> closedPiecesSeenWhole(const MeshEdges& edges, const TriangleViews& views,
                                                 std::uint32_t firstTriangle);
 
-// Sets kUnseenBack for each face of the instance that is not toward the viewer and lies on a
-// piece seen whole; with `hidden` (the frame's DrawData::hiddenSurface), marks it there too.
+// Sets kUnseenBack for each face of the instance that lies on a piece seen whole and whose
+// outside (by the piece's volume, MeshEdges::insideOut) is not toward the viewer; with `hidden` (the frame's DrawData::hiddenSurface), marks it there too.
 void markUnseenBackFaces(const Mesh& mesh, const MeshEdges& edges,
                          const std::vector<std::uint8_t>& seenWhole, std::uint32_t firstTriangle,
                          TriangleViews& views, std::vector<std::uint8_t>* hidden);
