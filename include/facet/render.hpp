@@ -59,7 +59,7 @@ struct RenderOptions {
     bool cullBackFaces = false;  // GL_CULL_FACE with GL_BACK, counter-clockwise front
     glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
     LineOptions lines;
-    int threads = 0;  // 0: every core
+    int threads = 0;  // 0: every core this process may use; more than that are not started
 
     bool drawsLines() const { return lines.edges != EdgeSet::none; }
     // Whether lines are judged against the surfaces (which are then rasterized, seen or not).

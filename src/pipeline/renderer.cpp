@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <string>
-#include <thread>
 
+#include <tbb/info.h>
 #include <tbb/task_arena.h>
 
 #include "lines/draw_lines.hpp"
@@ -44,9 +44,11 @@ Renderer::~Renderer() = default;
 
 namespace {
 
+// Threads beyond TBB's pool (the cores this process may run on) are not asked for: TBB would
+// not start them, and would say so on stderr.
 int threadCount(int requested) {
-    if (requested > 0) return requested;
-    return int(std::max(1u, std::thread::hardware_concurrency()));
+    const int available = std::max(1, tbb::info::default_concurrency());
+    return requested > 0 ? std::min(requested, available) : available;
 }
 
 raster::View cameraView(const Camera& camera, int width, int height) {
