@@ -204,6 +204,46 @@ TEST_F(BadInput, UsageErrors) {
     EXPECT_FALSE(run("frobnicate").exitCode == 0);
 }
 
+TEST_F(BadInput, NumbersThatAreNotFiniteAreUsageErrors) {
+    // NaN passed CLI11's range checks (black images, exit 0; or exit 1 with the library's
+    // words for --line-width); an infinity printed as 309 digits.
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    for (const char* flag : {"--near", "--far", "--azimuth", "--elevation", "--fov", "--shininess",
+                             "--smooth-angle"}) {
+        expectRenderFails(model, std::string(flag) + ": 'nan' is not a finite number", 2,
+                          std::string(flag) + " nan --size 64x48");
+        expectRenderFails(model, std::string(flag) + ": 'inf' is not a finite number", 2,
+                          std::string(flag) + " inf --size 64x48");
+    }
+    expectRenderFails(model, "--line-width: 'nan' is not a finite number", 2,
+                      "--mode outline --line-width nan");
+    expectRenderFails(model, "--line-width: '100' is outside [0.05, 64] pixels", 2,
+                      "--mode outline --line-width 100");
+    expectRenderFails(model, "--crease-angle: 'nan' is not a finite number", 2,
+                      "--mode outline --crease-angle nan");
+    expectRenderFails(model, "--far: '1e300' is beyond 1e30", 2, "--far 1e300");
+}
+
+TEST_F(BadInput, DepthRangeTheDepthBufferCannotResolveIsRefused) {
+    // --near 1e-9 put every surface at window depth 1.0 (the cleared depth): a silent black
+    // image, and hidden lines let through. The bound is a far/near ratio of 10^6.
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    expectRenderFails(model, "--near: the far plane is", 2, "--near 1e-9");
+    expectRenderFails(model, "--far: the far plane is", 2, "--far 1e8 --size 64x48");
+    EXPECT_EQ(
+        run("render '" + model + "' -o '" + output() + "' --near 0.001 --far 900 --size 64x48")
+            .exitCode,
+        0);
+}
+
+TEST_F(BadInput, MoreThreadsThanCoresSayNothing) {
+    // TBB warned on stderr (even with --quiet) when asked for more workers than it has.
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    const Outcome o = run("render '" + model + "' -o '" + output() + "' --size 64x48 --threads 64");
+    EXPECT_EQ(o.exitCode, 0);
+    EXPECT_TRUE(o.stderrText.empty()) << o.stderrText;
+}
+
 TEST_F(BadInput, SvgOfAShadedModeIsRefused) {
     const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
     const fs::path svg = dir_ / "shaded.svg";
@@ -237,8 +277,8 @@ TEST_F(BadInput, IntersectionsOfACrowdedFanAreRefusedAtOnce) {
     const std::string fan = file("fan.obj", obj);
     expectRenderFails(fan, "--intersections", 1, "--mode outline --intersections --size 64x48");
     // Without the option the same mesh draws.
-    EXPECT_EQ(run("render '" + fan + "' -o '" + output() + "' --mode outline --size 64x48").exitCode,
-              0);
+    EXPECT_EQ(
+        run("render '" + fan + "' -o '" + output() + "' --mode outline --size 64x48").exitCode, 0);
 }
 
 TEST_F(BadInput, UnwritableOutputLeavesNothing) {

@@ -135,7 +135,7 @@ Run addRenderCommand(CLI::App& app) {
     command
         ->add_option("--smooth-angle", flags->smoothAngle,
                      "Recompute normals, averaging only across edges flatter than DEG degrees")
-        ->check(CLI::Range(0.0f, 180.0f));
+        ->check(finiteIn(0.0, 180.0, "degrees"));
     command->add_option("--repeat", flags->repeat, "Render N frames (for timing)")
         ->check(CLI::Range(1, 100000));
     command->add_flag("--stats", flags->stats, "Print timings as one JSON line on standard error");

@@ -15,12 +15,12 @@ void addLineFlags(CLI::App& app, LineFlags& f) {
         ->check(CLI::IsMember(allNames<HiddenStyle>()))
         ->default_val("off");
     app.add_option("--line-width", f.width, "Line width in pixels (fractional, antialiased)")
-        ->check(CLI::Range(0.05f, 64.0f))
+        ->check(finiteIn(0.05, 64.0, "pixels"))
         ->default_val(1);
     app.add_option("--line-color", f.color, "Line color R,G,B[,A] in [0,1] (default black)");
     app.add_option("--crease-angle", f.creaseAngle,
                    "Edges whose faces meet at more than DEG degrees are creases")
-        ->check(CLI::Range(0.0f, 180.0f))
+        ->check(finiteIn(0.0, 180.0, "degrees"))
         ->default_val(30);
     app.add_flag("--intersections", f.intersections,
                  "Also draw the lines where surfaces pass through each other");

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <glm/ext/matrix_transform.hpp>
@@ -28,7 +30,47 @@ void checkUnit(const glm::vec4& c, const std::string& flag) {
             throw UsageError(flag, "color components must lie in [0, 1]");
 }
 
+// The number a flag's text holds, if it is one: strtod's reading of the whole text.
+std::optional<double> numberIn(const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size()) return std::nullopt;
+    return v;
+}
+
+// A bound as a user would write it: 64, 0.05, 1e+06.
+std::string boundText(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+}
+
 }  // namespace
+
+CLI::Validator finiteIn(double min, double max, const std::string& unit) {
+    const std::string range =
+        "[" + boundText(min) + ", " + boundText(max) + "]" + (unit.empty() ? "" : " " + unit);
+    return CLI::Validator(
+        [min, max, range](std::string& text) -> std::string {
+            const std::optional<double> v = numberIn(text);
+            if (!v || !std::isfinite(*v)) return "'" + text + "' is not a finite number";
+            if (*v < min || *v > max) return "'" + text + "' is outside " + range;
+            return "";
+        },
+        "NUMBER in " + range);
+}
+
+CLI::Validator finitePositive() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const std::optional<double> v = numberIn(text);
+            if (!v || !std::isfinite(*v)) return "'" + text + "' is not a finite number";
+            if (!(*v > 0.0)) return "'" + text + "' is not above 0";
+            if (*v > 1e30) return "'" + text + "' is beyond 1e30";
+            return "";
+        },
+        "POSITIVE NUMBER");
+}
 
 glm::vec4 parseColor(const std::string& text, const std::string& flag) {
     const glm::vec4 color = colorOf(parseNumbers(text, 3, 4, flag));
@@ -147,7 +189,7 @@ void addMaterialFlags(CLI::App& app, MaterialFlags& f) {
     app.add_option("--ks", f.ks, "Specular R,G,B[,A]");
     app.add_option("--ke", f.ke, "Emission R,G,B[,A]");
     app.add_option("--shininess", f.shininess, "Shininess exponent in [0, 128]")
-        ->check(CLI::Range(0.0f, 128.0f));
+        ->check(finiteIn(0.0, 128.0));
 }
 
 void addCameraFlags(CLI::App& app, CameraFlags& f) {
@@ -156,15 +198,16 @@ void addCameraFlags(CLI::App& app, CameraFlags& f) {
                    "Point looked at X,Y,Z (default: the center of the bounds)");
     app.add_option("--up", f.up, "Up vector X,Y,Z")->default_val("0,1,0");
     app.add_option("--fov", f.fov, "Vertical field of view in degrees")
-        ->check(CLI::Range(0.1f, 179.0f))
+        ->check(finiteIn(0.1, 179.0, "degrees"))
         ->default_val(30);
-    app.add_option("--near", f.near, "Near plane distance")->check(CLI::PositiveNumber);
-    app.add_option("--far", f.far, "Far plane distance")->check(CLI::PositiveNumber);
+    app.add_option("--near", f.near, "Near plane distance")->check(finitePositive());
+    app.add_option("--far", f.far, "Far plane distance")->check(finitePositive());
     app.add_flag("--ortho", f.ortho, "Orthographic projection (glOrtho) instead of perspective");
     app.add_option("--azimuth", f.azimuth, "Orbit the eye about the up axis by DEG (0 = from +Z)")
+        ->check(finiteIn(-36000.0, 36000.0, "degrees"))
         ->default_val(0);
     app.add_option("--elevation", f.elevation, "Raise the eye above the horizon by DEG")
-        ->check(CLI::Range(-89.9f, 89.9f))
+        ->check(finiteIn(-89.9, 89.9, "degrees"))
         ->default_val(0);
 }
 
@@ -313,6 +356,19 @@ Camera makeCamera(const CameraFlags& f, const Scene& scene, float aspect) {
     if (f.near) camera.near = *f.near;
     if (f.far) camera.far = *f.far;
     if (camera.far <= camera.near) throw UsageError("--far", "must be beyond the near plane");
+    // Window depth is a float in [0, 1]: past this ratio the far part of the view falls into a
+    // handful of depth values (at 1e9 all of it is 1.0, the cleared depth, and nothing is
+    // drawn).
+    constexpr double kMaxDepthRatio = 1e6;
+    if ((f.near || f.far) && double(camera.far) / camera.near > kMaxDepthRatio) {
+        std::ostringstream ratio;
+        ratio.precision(3);
+        ratio << double(camera.far) / camera.near;
+        throw UsageError(f.near ? "--near" : "--far",
+                         "the far plane is " + ratio.str() +
+                             " times as far as the near plane; depth tells surfaces apart up to " +
+                             boundText(kMaxDepthRatio) + " (raise --near or lower --far)");
+    }
     return camera;
 }
 

@@ -90,6 +90,12 @@ void requirePngOutput(const std::string& output);
 enum class OutputFormat { png, svg };
 OutputFormat outputFormat(const std::string& output);
 
+// The check of a number flag: a finite number in [min, max] (CLI11's Range lets NaN through,
+// and an infinity prints as 309 digits). `unit` follows the number in the message ("degrees").
+CLI::Validator finiteIn(double min, double max, const std::string& unit = "");
+// A finite number above 0.
+CLI::Validator finitePositive();
+
 // "R,G,B[,A]" with every component in [0, 1], or a UsageError naming the flag.
 glm::vec4 parseColor(const std::string& text, const std::string& flag);
 
