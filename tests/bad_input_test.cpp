@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -34,10 +35,12 @@ class BadInput : public ::testing::Test {
     }
     std::string output() const { return (dir_ / "out.png").string(); }
 
-    Outcome run(const std::string& arguments) {
+    // facet with `arguments`; `prefix` goes before it (setpriv, to run as another user).
+    Outcome run(const std::string& arguments, const std::string& facet = FACET_CLI,
+                const std::string& prefix = "") {
         const std::string errPath = (dir_ / "stderr.txt").string();
-        const std::string command = "timeout 60 " + std::string(FACET_CLI) + " " + arguments +
-                                    " 2>" + errPath + " >/dev/null";
+        const std::string command =
+            prefix + "timeout 60 " + facet + " " + arguments + " 2>" + errPath + " >/dev/null";
         const int status = std::system(command.c_str());
         Outcome o;
         o.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -287,6 +290,82 @@ TEST_F(BadInput, UnwritableOutputLeavesNothing) {
         run("render '" + model + "' -o '" + (dir_ / "no/such/dir/out.png").string() + "'");
     EXPECT_EQ(o.exitCode, 1);
     EXPECT_NE(o.stderrText.find("out.png"), std::string::npos) << o.stderrText;
+}
+
+// The output's first bytes, or "" when it cannot be read.
+std::string headOf(const fs::path& p, std::size_t n) {
+    std::ifstream in(p, std::ios::binary);
+    std::string bytes(n, '\0');
+    in.read(bytes.data(), std::streamsize(n));
+    return in ? bytes : std::string();
+}
+
+const std::string kPngMagic = "\x89PNG";
+
+TEST_F(BadInput, OutputThroughASymlinkWritesItsTarget) {
+    // The rename put a regular file in the link's place.
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    const fs::path real = dir_ / "real.png", link = dir_ / "link.png";
+    file("real.png", "old bytes");
+    fs::create_symlink("real.png", link);
+    const Outcome o = run("render '" + model + "' -o '" + link.string() + "' --size 64x48");
+    EXPECT_EQ(o.exitCode, 0) << o.stderrText;
+    EXPECT_TRUE(fs::is_symlink(link));
+    EXPECT_EQ(headOf(real, 4), kPngMagic);
+    // A link to a file not there yet makes it.
+    fs::remove(real);
+    EXPECT_EQ(run("render '" + model + "' -o '" + link.string() + "' --size 64x48").exitCode, 0);
+    EXPECT_TRUE(fs::is_symlink(link));
+    EXPECT_EQ(headOf(real, 4), kPngMagic);
+}
+
+TEST_F(BadInput, ReplacedOutputKeepsItsMode) {
+    // Every output was reset to 0644.
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    file("out.png", "old bytes");
+    fs::permissions(output(),
+                    fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    EXPECT_EQ(run("render '" + model + "' -o '" + output() + "' --size 64x48").exitCode, 0);
+    EXPECT_EQ(fs::status(output()).permissions(),
+              fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    EXPECT_EQ(headOf(output(), 4), kPngMagic);
+}
+
+TEST_F(BadInput, ReadOnlyOutputIsRefused) {
+    // A file its user may not write was replaced all the same (the folder allowed the rename).
+    // Root may write any file: as root, facet runs as nobody here (setpriv, from util-linux),
+    // from a copy beside the model, in a folder nobody may write.
+    fs::copy_file(std::string(FACET_SOURCE_DIR) + "/data/bunny.ply", dir_ / "bunny.ply");
+    std::string facet = FACET_CLI, prefix;
+    if (::getuid() == 0) {
+        constexpr const char* kAsNobody = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+        if (std::system((std::string(kAsNobody) + "true").c_str()) != 0)
+            GTEST_SKIP() << "root, and setpriv cannot run a command as nobody here";
+        fs::copy_file(FACET_CLI, dir_ / "facet");
+        facet = (dir_ / "facet").string();
+        prefix = kAsNobody;
+        fs::permissions(dir_, fs::perms::all);
+    }
+    file("out.png", "keep me");
+    fs::permissions(output(),
+                    fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    const Outcome o = run("render bunny.ply -o out.png --size 64x48", facet,
+                          "cd '" + dir_.string() + "' && " + prefix);
+    EXPECT_EQ(o.exitCode, 1) << o.stderrText;
+    EXPECT_NE(o.stderrText.find("out.png: cannot be written: Permission denied"), std::string::npos)
+        << o.stderrText;
+    EXPECT_EQ(headOf(output(), 7), "keep me");
+}
+
+TEST_F(BadInput, OutputLinkedToADeviceIsWrittenIntoNotReplaced) {
+    // Followed blindly, a link to /dev/null would have had facet rename a file over the device.
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    const fs::path link = dir_ / "null.png";
+    fs::create_symlink("/dev/null", link);
+    const Outcome o = run("render '" + model + "' -o '" + link.string() + "' --size 64x48");
+    EXPECT_EQ(o.exitCode, 0) << o.stderrText;
+    EXPECT_TRUE(fs::is_character_file("/dev/null"));
+    EXPECT_TRUE(fs::is_symlink(link));
 }
 
 TEST_F(BadInput, GoodInputStillWorks) {
