@@ -38,6 +38,7 @@ add_library(facet
   src/io/declared_sizes.cpp
   src/io/import_assimp.cpp
   src/io/load_mesh.cpp
+  src/io/mtl_guard.cpp
   src/io/ply_reader.cpp
   src/io/png_writer.cpp
   src/io/svg_writer.cpp

@@ -14,6 +14,7 @@
 #include <assimp/Importer.hpp>
 
 #include "io/importers.hpp"
+#include "io/mtl_guard.hpp"
 
 namespace facet::io {
 namespace {
@@ -85,14 +86,17 @@ std::vector<Placement> placements(const std::string& path, const aiScene& scene)
 
 }  // namespace
 
-Mesh importWithAssimp(const std::string& path, const std::string& extension) {
+Mesh importWithAssimp(const std::string& path, const std::string& extension, LoadReport& report) {
     Assimp::Importer importer;
+    auto* files = new MtlGuard;  // (the importer owns it)
+    importer.SetIOHandler(files);
     // Mixed meshes are split by primitive type; the point and line parts are skipped below.
     // Node transforms are applied here, not by aiProcess_PreTransformVertices, which keeps a
     // mirroring node's winding (glTF 2.0 §3.7.4: a negative determinant flips the front face).
     const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                            aiProcess_SortByPType | aiProcess_ValidateDataStructure;
     const aiScene* scene = importer.ReadFile(path, flags);
+    report.warnings.insert(report.warnings.end(), files->notes.begin(), files->notes.end());
     if (!scene) {
         std::string why = importer.GetErrorString();
         // Assimp's validation refuses a mesh of bare vertices; to the user that is a file with

@@ -13,8 +13,9 @@ namespace facet::io {
 
 inline constexpr const char* kNoTriangles = "has no triangles (only points, lines or nothing)";
 
-// Every format Assimp reads.
-Mesh importWithAssimp(const std::string& path, const std::string& extension);
+// Every format Assimp reads (an OBJ's MTL files through MtlGuard); what it changed on the
+// way goes to the report's warnings.
+Mesh importWithAssimp(const std::string& path, const std::string& extension, LoadReport& report);
 
 // PLY, ASCII and binary, read natively: Assimp's PLY importer crashes or hangs on malformed
 // files (seen with mutated copies of its own test models), and PLY is the classic format of

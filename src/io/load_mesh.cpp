@@ -98,7 +98,7 @@ Mesh loadMesh(const std::string& path, LoadReport* report) {
         mesh = io::readPly(path, fileSize, out);
     } else {
         io::checkDeclaredSizes(path, extension, fileSize);
-        mesh = io::importWithAssimp(path, extension);
+        mesh = io::importWithAssimp(path, extension, out);
     }
     finish(path, mesh, out);
     return mesh;
