@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <glm/geometric.hpp>
 
@@ -132,6 +133,69 @@ TEST_F(Import, MirroringNodeTurnsTheFacesAround) {
         const double det = std::string(scale) == "[2, -3, -1]" ? 6.0 : 1.0;
         EXPECT_NEAR(signedVolume6(m), det, 1e-5) << scale;
     }
+}
+
+TEST_F(Import, TextureStatementBeforeAnyMaterialIsLeftOut) {
+    // Assimp 5.2 crashed (SIGSEGV) on a texture statement before the MTL's first newmtl. The
+    // statement is left out with a warning; the material after it is read.
+    for (const char* statement : {"map_Kd t.png", "map_Ka t.png", "bump t.png", "map_Bump t.png",
+                                  "disp t.png", "norm t.png", "map_Pr t.png", "MAP_KD t.png"}) {
+        file("early.mtl", std::string(statement) + "\nnewmtl red\nKd 1 0 0\nmap_Kd t.png\n");
+        LoadReport report;
+        const Mesh m = loadMesh(file("early.obj", objWith("early.mtl", "red")), &report);
+        ASSERT_EQ(m.triangles.size(), 1u) << statement;
+        EXPECT_EQ(m.materials.at(m.triangleMaterials.at(0)).diffuse, glm::vec4(1, 0, 0, 1))
+            << statement;
+        ASSERT_EQ(report.warnings.size(), 1u) << statement;
+        EXPECT_NE(report.warnings[0].find("early.mtl: left out a texture statement that comes "
+                                          "before the first newmtl"),
+                  std::string::npos)
+            << report.warnings[0];
+    }
+}
+
+// The file's bytes.
+std::string bytesOf(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void putLittleEndian32(std::string& bytes, std::size_t at, std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) bytes[at + k] = char(v >> (8 * k) & 0xFF);
+}
+
+// Expects loading `path` to throw an Error whose text holds `says`.
+void expectRefused(const std::string& path, const std::string& says) {
+    try {
+        loadMesh(path);
+        ADD_FAILURE() << path << " loaded";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(Import, GlbSizesBeyondTheFileAreRefused) {
+    // A 1,924-byte GLB whose JSON chunk claims 0xFFFFFFF0 bytes: Assimp allocated and zeroed
+    // 4 GB (7 s) and then said "No suitable reader found".
+    const std::string engine =
+        bytesOf(kModels + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb");
+    ASSERT_GT(engine.size(), 2000u);
+    std::string cut = engine.substr(0, 1924);
+    putLittleEndian32(cut, 8, 1924);  // the total length, true
+    putLittleEndian32(cut, 12, 0xFFFFFFF0u);
+    expectRefused(file("huge_chunk.glb", cut), "declares a chunk of 4294967280 bytes at byte 12");
+    // The header's total length beyond the file: truncated.
+    expectRefused(file("truncated.glb", engine.substr(0, engine.size() / 2)),
+                  "declares " + std::to_string(engine.size()) + " bytes of binary glTF");
+    // The whole file still loads.
+    EXPECT_GT(loadMesh(file("whole.glb", engine)).triangles.size(), 100000u);
+}
+
+TEST_F(Import, BinaryStlTriangleCountBeyondTheFileIsRefused) {
+    // 80 bytes of header, a count, 50 bytes a triangle: a count of 10^9 in a 134-byte file.
+    std::string stl(84 + 50, '\0');
+    putLittleEndian32(stl, 80, 1000000000u);
+    expectRefused(file("count.stl", stl), "declares 1000000000 triangles");
 }
 
 }  // namespace

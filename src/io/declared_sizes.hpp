@@ -1,4 +1,4 @@
-// A look at the header of formats that announce their element counts (OFF) before Assimp
+// A look at the header of formats that announce their sizes (OFF, binary STL, GLB) before Assimp
 // reads them: a file that claims more vertices or faces than its bytes can hold is truncated or
 // corrupt, and handing it on would make the importer reserve gigabytes first and fail later.
 #pragma once
