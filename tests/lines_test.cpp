@@ -26,6 +26,7 @@
 #include <facet/facet.hpp>
 
 #include "line_metrics.hpp"
+#include "lines/edge_order.hpp"
 #include "test_scenes.hpp"
 
 namespace facet {
@@ -147,6 +148,36 @@ TEST(Edges, InconsistentWindingLeavesThePieceOpen) {
     std::swap(m.triangles[0].y, m.triangles[0].z);  // one face turned inside out
     const MeshEdges e = buildEdges(m);
     for (std::uint8_t closed : e.closedPiece) EXPECT_EQ(closed, 0);
+}
+
+TEST(Edges, ClosedPiecesKnowTheirOutsideByVolume) {
+    // The cube encloses 8 units: wound counter-clockwise from outside it is not inside out;
+    // every face turned around, it is, and still closed.
+    const MeshEdges out = buildEdges(cube());
+    ASSERT_EQ(out.insideOut.size(), 1u);
+    EXPECT_EQ(out.closedPiece[0], 1);
+    EXPECT_EQ(out.insideOut[0], 0);
+    Mesh turned = cube();
+    for (glm::uvec3& t : turned.triangles) std::swap(t.y, t.z);
+    const MeshEdges in = buildEdges(turned);
+    EXPECT_EQ(in.closedPiece[0], 1);
+    EXPECT_EQ(in.insideOut[0], 1);
+    // Squashed flat (z = ±1e-9 of a 2×2 square: a volume 10^-9 of its area's), nothing tells
+    // inside from outside: not closed, so no face of it is taken to be unseen.
+    Mesh flat = cube();
+    for (glm::vec3& p : flat.positions) p.z *= 1e-9f;
+    EXPECT_EQ(buildEdges(flat).closedPiece[0], 0);
+}
+
+TEST(Edges, HugeCoordinatesAreOrderedWithoutOverflow) {
+    // The bounds' extent of coordinates near ±3e38 overflowed a float, and NaN was cast to an
+    // integer (undefined; caught by -fsanitize=float-cast-overflow in the sanitizer build).
+    Mesh m = cube();
+    for (glm::vec3& p : m.positions) p *= 3e38f;
+    MeshEdges e = buildEdges(m);
+    lines::orderEdgesByPlace(m, e);
+    EXPECT_EQ(e.edges.size(), 18u);
+    EXPECT_EQ(e.faces.size(), 36u);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -14,6 +14,7 @@ namespace {
 // its item-buffer rows fit in the first-level cache.
 constexpr int kCellBits = 5;
 constexpr std::uint32_t kCells = 1u << (3 * kCellBits);
+constexpr double kTop = double((1 << kCellBits) - 1);  // the last cell's coordinate
 
 // The kCellBits low bits of v, two zero bits after each.
 std::uint32_t spreadBits(std::uint32_t v) {
@@ -28,16 +29,18 @@ std::uint32_t spreadBits(std::uint32_t v) {
 
 void orderEdgesByPlace(const Mesh& mesh, MeshEdges& edges) {
     if (edges.edges.empty()) return;
+    // In double: the extent of coordinates near ±3e38 overflows a float.
     const Bounds bounds = computeBounds(mesh);
-    const glm::vec3 lo = bounds.min, extent = bounds.max - bounds.min;
-    constexpr float kTop = float((1 << kCellBits) - 1);
-    const glm::vec3 scale(extent.x > 0 ? kTop / extent.x : 0.0f,
-                          extent.y > 0 ? kTop / extent.y : 0.0f,
-                          extent.z > 0 ? kTop / extent.z : 0.0f);
+    const glm::dvec3 lo(bounds.min), extent = glm::dvec3(bounds.max) - lo;
+    const glm::dvec3 scale(extent.x > 0 ? kTop / extent.x : 0.0,
+                           extent.y > 0 ? kTop / extent.y : 0.0,
+                           extent.z > 0 ? kTop / extent.z : 0.0);
+    // Written so that NaN (a non-finite position) falls in cell 0 before any cast.
+    auto cellCoordinate = [](double u) { return u > 0.0 ? std::uint32_t(std::min(u, kTop)) : 0u; };
     auto cellOf = [&](const glm::vec3& p) {
-        const glm::vec3 u = glm::clamp((p - lo) * scale, 0.0f, kTop);  // (NaN: cell 0)
-        return spreadBits(std::uint32_t(u.x)) | spreadBits(std::uint32_t(u.y)) << 1 |
-               spreadBits(std::uint32_t(u.z)) << 2;
+        const glm::dvec3 u = (glm::dvec3(p) - lo) * scale;
+        return spreadBits(cellCoordinate(u.x)) | spreadBits(cellCoordinate(u.y)) << 1 |
+               spreadBits(cellCoordinate(u.z)) << 2;
     };
 
     // A counting sort by cell, of the edges and of their faces alike. Edges come by first
