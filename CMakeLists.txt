@@ -36,6 +36,7 @@ add_library(facet
   src/geometry/normals.cpp
   src/geometry/sphere.cpp
   src/geometry/weld.cpp
+  src/io/assimp_refusals.cpp
   src/io/atomic_file.cpp
   src/io/declared_sizes.cpp
   src/io/import_assimp.cpp

@@ -106,6 +106,31 @@ TEST_F(BadInput, AssimpInvalidModels) {
         expectRenderFails(kModels + "/invalid/" + name, name);
 }
 
+TEST_F(BadInput, RefusalsSayWhatIsWrongInFacetsWords) {
+    // Assimp's words were its internals ("aiScene::mNumMeshes is 0", "A node of the scene-graph
+    // is nullptr") or another reader's ("BLEND: BLENDER magic bytes are missing" for VRML).
+    const std::pair<const char*, const char*> cases[] = {
+        {"WRL/Wuson.wrl", "is VRML 97, a format facet cannot read"},
+        {"M3D/WusonBlitz1.m3d", "is Model 3D, a format facet cannot read"},
+        {"IRR/box.irr", "is UTF-16 text, which Assimp's readers cannot parse (save it as UTF-8)"},
+        {"OpenGEX/light_issue1262.ogex", "has no triangles"},
+        {"OpenGEX/camera.ogex", "has a broken scene graph"},
+        {"TER/RealisticTerrain.ter", "ends in the middle of its data (truncated or corrupt)"},
+        {"MDL/MDL (HL1)/man01.mdl", "is a Half-Life sequence file"},
+        {"AMF/README", "is not a model file facet can read"},
+        {"glTF2/wrongTypes/badArray.gltf", "is not valid glTF"},
+        {"invalid/malformed.obj", "has a face that refers to a vertex it does not have"},
+    };
+    for (const auto& [name, says] : cases) {
+        expectRenderFails(kModels + "/" + name, std::string(name) + ": " + says);
+        for (const char* internal : {"aiScene", "nullptr", "BLEND:", "No suitable reader"})
+            EXPECT_EQ(run("render '" + kModels + "/" + name + "' -o '" + output() + "'")
+                          .stderrText.find(internal),
+                      std::string::npos)
+                << name;
+    }
+}
+
 TEST_F(BadInput, OutOfMemoryOffFailsAtOnce) {
     // It declares 353,535,235,358 vertices in 309 bytes: refused from the header, not after
     // Assimp has tried to reserve them.

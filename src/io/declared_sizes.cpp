@@ -56,8 +56,9 @@ void checkGlb(const std::string& path, std::uintmax_t fileSize) {
         throw Error(path, "declares " + std::to_string(length) + " bytes of binary glTF, more " +
                               "than its " + std::to_string(fileSize) +
                               " bytes (the file is truncated or corrupt)");
+    if (littleEndian32(header + 4) != 2) return;  // glTF 1.0's binary layout has no chunks
     std::uintmax_t at = 12;
-    for (int chunk = 0; at + 8 <= length; ++chunk) {
+    while (at + 8 <= length) {
         unsigned char chunkHeader[8];
         in.seekg(std::streamoff(at));
         if (!in.read(reinterpret_cast<char*>(chunkHeader), 8)) return;

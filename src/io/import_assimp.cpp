@@ -13,6 +13,7 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include "io/assimp_refusals.hpp"
 #include "io/importers.hpp"
 #include "io/mtl_guard.hpp"
 
@@ -97,18 +98,11 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
                            aiProcess_SortByPType | aiProcess_ValidateDataStructure;
     const aiScene* scene = importer.ReadFile(path, flags);
     report.warnings.insert(report.warnings.end(), files->notes.begin(), files->notes.end());
-    if (!scene) {
-        std::string why = importer.GetErrorString();
-        // Assimp's validation refuses a mesh of bare vertices; to the user that is a file with
-        // no triangles.
-        if (why.find("contains no faces") != std::string::npos) throw Error(path, kNoTriangles);
-        if (why.empty()) why = "not a mesh file Assimp can read";
-        throw Error(path, "cannot be read: " + why);
-    }
+    if (!scene) throw Error(path, refusalOf(path, extension, importer.GetErrorString()));
     if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) {
         // Assimp marks files without any mesh (animations, skeletons, cameras) incomplete.
         if (scene->mNumMeshes == 0) throw Error(path, kNoTriangles);
-        throw Error(path, "is incomplete (Assimp could not read all of it)");
+        throw Error(path, refusalOf(path, extension, "it could not read all of the scene"));
     }
 
     Mesh mesh;
