@@ -34,6 +34,7 @@ add_library(facet
   src/geometry/bounds.cpp
   src/geometry/edges.cpp
   src/geometry/normals.cpp
+  src/geometry/orientation.cpp
   src/geometry/sphere.cpp
   src/geometry/weld.cpp
   src/io/assimp_refusals.cpp
@@ -42,6 +43,7 @@ add_library(facet
   src/io/import_assimp.cpp
   src/io/load_mesh.cpp
   src/io/mtl_guard.cpp
+  src/io/off_reader.cpp
   src/io/ply_reader.cpp
   src/io/png_writer.cpp
   src/io/svg_writer.cpp

@@ -264,6 +264,19 @@ TEST_F(BadInput, DepthRangeTheDepthBufferCannotResolveIsRefused) {
         0);
 }
 
+TEST_F(BadInput, KeepWindingKeepsTheFilesWindingWithoutAWord) {
+    const std::string wuson = kModels + "/OFF/Wuson.off";
+    const Outcome mended = run("render '" + wuson + "' -o '" + output() + "' --size 64x48");
+    EXPECT_EQ(mended.exitCode, 0);
+    EXPECT_NE(mended.stderrText.find("turned 3420 triangles the right way round"),
+              std::string::npos)
+        << mended.stderrText;
+    const Outcome kept =
+        run("render '" + wuson + "' -o '" + output() + "' --size 64x48 --keep-winding");
+    EXPECT_EQ(kept.exitCode, 0);
+    EXPECT_TRUE(kept.stderrText.empty()) << kept.stderrText;
+}
+
 TEST_F(BadInput, MoreThreadsThanCoresSayNothing) {
     // TBB warned on stderr (even with --quiet) when asked for more workers than it has.
     const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -80,6 +82,84 @@ TEST(Normals, WeldMergesRepeatedCorners) {
     weldPositions(separate);
     EXPECT_EQ(separate.positions.size(), 8u);
     EXPECT_EQ(separate.triangles.size(), 12u);
+}
+
+// Six times the signed volume the triangles enclose, from the origin (a hand sum, apart from
+// the library's).
+double volume6(const Mesh& m) {
+    double v = 0;
+    for (const glm::uvec3& t : m.triangles)
+        v += glm::dot(glm::dvec3(m.positions[t.x]),
+                      glm::cross(glm::dvec3(m.positions[t.y]), glm::dvec3(m.positions[t.z])));
+    return v;
+}
+
+Mesh turnedInsideOut(Mesh m) {
+    for (glm::uvec3& t : m.triangles) std::swap(t.y, t.z);
+    return m;
+}
+
+// Two meshes as one, the second's vertices after the first's, moved by `offset`.
+Mesh together(const Mesh& a, Mesh b, glm::vec3 offset) {
+    Mesh m = a;
+    const auto base = std::uint32_t(a.positions.size());
+    for (glm::vec3& p : b.positions) m.positions.push_back(p + offset);
+    for (glm::uvec3 t : b.triangles) m.triangles.push_back(t + base);
+    m.triangleMaterials.assign(m.triangles.size(), 0);
+    return m;
+}
+
+TEST(Orientation, InsideOutClosedPartsAreTurnedOthersLeft) {
+    Mesh outward = cube();
+    EXPECT_EQ(orientClosedParts(outward), 0u);
+    EXPECT_NEAR(volume6(outward), 6.0, 1e-9);  // the unit cube: 6 × 1
+
+    Mesh inward = turnedInsideOut(cube());
+    EXPECT_EQ(orientClosedParts(inward), 12u);
+    EXPECT_NEAR(volume6(inward), 6.0, 1e-9);
+
+    // One cube of each: only the inside-out one turns (together their volumes cancel).
+    Mesh pair = together(cube(), turnedInsideOut(cube()), {3, 0, 0});
+    EXPECT_EQ(orientClosedParts(pair), 12u);
+    EXPECT_NEAR(volume6(pair), 12.0, 1e-6);  // two unit cubes (a closed volume does not move)
+
+    // A box without its top (a cup) wound inward is inside out from every point of its box:
+    // from the center, 6 · (−1 + 1/6 for the missing face) = −5, which the opening's doubled
+    // area (2, along z) times the half height (0.5) cannot bring to 0.
+    Mesh cup = turnedInsideOut(cube());
+    cup.triangles.erase(cup.triangles.begin() + 2, cup.triangles.begin() + 4);
+    EXPECT_EQ(orientClosedParts(cup), 10u);
+
+    // A flat square encloses nothing: either side may be out.
+    Mesh square = cube();
+    square.triangles.resize(2);
+    EXPECT_EQ(orientClosedParts(square), 0u);
+
+    // Squashed flat, a closed cube has no volume to tell its outside by.
+    Mesh flat = turnedInsideOut(cube());
+    for (glm::vec3& p : flat.positions) p.z *= 1e-9f;
+    EXPECT_EQ(orientClosedParts(flat), 0u);
+
+    // Split at a seam (every corner its own vertex, as files with per-face normals store them),
+    // the cube is still one part.
+    Mesh split = turnedInsideOut(cube());
+    std::vector<glm::vec3> corners;
+    for (glm::uvec3& t : split.triangles)
+        for (int k = 0; k < 3; ++k) {
+            corners.push_back(split.positions[t[k]]);
+            t[k] = std::uint32_t(corners.size() - 1);
+        }
+    split.positions = corners;
+    EXPECT_EQ(orientClosedParts(split), 12u);
+}
+
+TEST(Orientation, NormalsAgainstTheWindingAreFound) {
+    Mesh m = cube();
+    m.normals.clear();
+    for (const glm::vec3& p : m.positions) m.normals.push_back(glm::normalize(p - glm::vec3(0.5f)));
+    EXPECT_FALSE(normalsPointAgainstWinding(m));
+    for (glm::vec3& n : m.normals) n = -n;
+    EXPECT_TRUE(normalsPointAgainstWinding(m));
 }
 
 TEST(Mesh, InconsistentArraysAreRefused) {

@@ -2,6 +2,7 @@
 // GL would light them, and the checks that refuse what Assimp lets through.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -196,6 +197,87 @@ TEST_F(Import, BinaryStlTriangleCountBeyondTheFileIsRefused) {
     std::string stl(84 + 50, '\0');
     putLittleEndian32(stl, 80, 1000000000u);
     expectRefused(file("count.stl", stl), "declares 1000000000 triangles");
+}
+
+TEST_F(Import, OffPolygonsAreFansAndEveryIndexIsChecked) {
+    // Assimp's OFF reader dropped faces of more than 9 corners and let indices beyond the
+    // vertices (or negative) through as some other vertex; the native reader keeps every
+    // polygon (n − 2 triangles) and refuses a bad index, naming its line.
+    std::string off = "OFF\n12 1 0\n";
+    for (int i = 0; i < 12; ++i)
+        off += std::to_string(std::cos(i * 0.5235987755982988)) + " " +
+               std::to_string(std::sin(i * 0.5235987755982988)) + " 0\n";
+    off += "12 0 1 2 3 4 5 6 7 8 9 10 11\n";
+    const Mesh dodecagon = loadMesh(file("twelve.off", off));
+    EXPECT_EQ(dodecagon.triangles.size(), 10u);
+    const std::string square = "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+    expectRefused(file("beyond.off", square + "4 0 1 2 7\n"),
+                  "line 7: face 0 refers to vertex 7 of 4");
+    expectRefused(file("negative.off", square + "4 0 1 -1 3\n"),
+                  "line 7: face 0 refers to vertex -1 of 4");
+    expectRefused(file("short.off", square + "4 0 1 2\n"),
+                  "line 7: face 0 has 3 of the 4 corners it declares");
+    expectRefused(file("cut.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"),
+                  "ends after 2 of its 3 vertices (truncated)");
+    expectRefused(file("binary.off", "OFF BINARY\n"), "binary OFF is a layout facet cannot read");
+}
+
+TEST_F(Import, OffVariantsCommentsAndCountsOnTheKeywordLine) {
+    // NOFF: normals after the position; 4OFF: homogeneous, divided by w; COFF: colors ignored;
+    // comments anywhere; the counts on the keyword's line.
+    const Mesh n = loadMesh(
+        file("n.off", "NOFF 3 1 0 # a comment\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n"));
+    ASSERT_EQ(n.normals.size(), 3u);
+    EXPECT_EQ(n.normals[1], glm::vec3(0, 0, 1));
+    const Mesh h = loadMesh(file("h.off", "4OFF\n3 1 0\n0 0 0 1\n2 0 0 2\n0 4 0 2\n3 0 1 2\n"));
+    ASSERT_EQ(h.positions.size(), 3u);
+    EXPECT_EQ(h.positions[2], glm::vec3(0, 2, 0));
+    const Mesh c = loadMesh(file(
+        "c.off",
+        "# leading\nCOFF\n3 1 0\n\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n3 0 1 2 9 9 9\n"));
+    EXPECT_EQ(c.triangles.size(), 1u);
+}
+
+TEST_F(Import, InsideOutWusonIsTurnedTheRightWayRound) {
+    // OFF/Wuson.off winds its body clockwise seen from outside (a signed volume of −6.8/6): lit
+    // from within, drawn black. Its body is turned (the open horns and tail tip are left), with
+    // a warning, and the whole then encloses a positive volume.
+    LoadReport report;
+    const Mesh m = loadMesh(kModels + "/OFF/Wuson.off", &report);
+    EXPECT_EQ(m.triangles.size(), 3732u);
+    EXPECT_GT(signedVolume6(m), 6.0);
+    ASSERT_EQ(report.warnings.size(), 1u);
+    EXPECT_NE(report.warnings[0].find("turned 3420 triangles the right way round"),
+              std::string::npos)
+        << report.warnings[0];
+    // Asked to keep the file's winding, it is drawn as GL would draw the file.
+    LoadOptions keep;
+    keep.orient = false;
+    LoadReport kept;
+    EXPECT_LT(signedVolume6(loadMesh(kModels + "/OFF/Wuson.off", &kept, keep)), 0.0);
+    EXPECT_TRUE(kept.warnings.empty());
+    // A closed outward model is left as it is, without a word.
+    LoadReport quiet;
+    const Mesh cube = loadMesh(kModels + "/OFF/Cube.off", &quiet);
+    EXPECT_TRUE(quiet.warnings.empty());
+    EXPECT_GT(signedVolume6(cube), 0.0);
+}
+
+TEST_F(Import, NormalsPointingIntoTheSurfaceAreTurned) {
+    // minigun.MDL's normals point against its faces' winding (lit only with --two-sided).
+    LoadReport report;
+    const Mesh m = loadMesh(kModels + "/MDL/MDL3 (3DGS A4)/minigun.MDL", &report);
+    ASSERT_FALSE(m.normals.empty());
+    double agreement = 0;
+    for (const glm::uvec3& t : m.triangles) {
+        const glm::dvec3 a(m.positions[t.x]), b(m.positions[t.y]), c(m.positions[t.z]);
+        agreement += glm::dot(glm::cross(b - a, c - a),
+                              glm::dvec3(m.normals[t.x] + m.normals[t.y] + m.normals[t.z]));
+    }
+    EXPECT_GT(agreement, 0.0);
+    ASSERT_EQ(report.warnings.size(), 1u);
+    EXPECT_NE(report.warnings[0].find("normals point against its faces' winding"),
+              std::string::npos);
 }
 
 }  // namespace

@@ -79,7 +79,8 @@ const LineCase kCases[] = {
     // side is out), a mirroring instance transform, and a file's mirroring nodes.
     {"bunny_inside_out",
      [] { return framed(insideOut(load(FACET_SOURCE_DIR "/data/bunny.ply")), 30, 20); }},
-    {"wuson_off_inside_out", [] { return framed(load(models("OFF/Wuson.off")), 120, 30); }},
+    // (Assimp's OFF reader read this one inside out; facet's own reads it as the file says.)
+    {"wuson_off", [] { return framed(load(models("OFF/Wuson.off")), 120, 30); }},
     {"sphere_mirrored",
      [] { return mirrored(framed(std::make_shared<const Mesh>(makeSphere(3)), 10, 20)); }},
     {"bunny_mirrored_inside_out",

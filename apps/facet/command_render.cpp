@@ -25,6 +25,7 @@ struct RenderFlags {
     int repeat = 1;
     bool stats = false;
     bool quiet = false;
+    bool keepWinding = false;
 };
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
@@ -48,7 +49,9 @@ int runRender(const CLI::App& command, RenderFlags& f) {
 
     auto start = Clock::now();
     LoadReport report;
-    Mesh mesh = loadMesh(f.model, &report);
+    LoadOptions loadOptions;
+    loadOptions.orient = !f.keepWinding;
+    Mesh mesh = loadMesh(f.model, &report, loadOptions);
     const double loadMs = millisecondsSince(start);
     if (!f.quiet)
         for (const std::string& w : report.warnings)
@@ -138,6 +141,9 @@ Run addRenderCommand(CLI::App& app) {
         ->check(finiteIn(0.0, 180.0, "degrees"));
     command->add_option("--repeat", flags->repeat, "Render N frames (for timing)")
         ->check(CLI::Range(1, 100000));
+    command->add_flag("--keep-winding", flags->keepWinding,
+                      "Keep the file's winding and normals as they are (by default a closed "
+                      "surface wound inside out, and normals pointing into it, are turned)");
     command->add_flag("--stats", flags->stats, "Print timings as one JSON line on standard error");
     command->add_flag("-q,--quiet", flags->quiet, "Say nothing but errors");
     return [command, flags] { return runRender(*command, *flags); };

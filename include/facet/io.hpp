@@ -16,10 +16,20 @@ struct LoadReport {
     std::vector<std::string> warnings;  // said once each, for the user
 };
 
+// What loadMesh may mend, each with a warning in the report.
+struct LoadOptions {
+    // Closed (or nearly closed) parts wound inside out are turned the right way round
+    // (orientClosedParts), and normals that point against the winding are turned too. Off keeps
+    // the file's winding and normals as they are, as GL would draw them (a model seen from
+    // inside, a room or a sky box, is wound inward on purpose).
+    bool orient = true;
+};
+
 // Reads a mesh, with every node transform of the file applied, its primitives triangulated and
 // points and lines dropped. Throws facet::Error (naming the file) for a missing, unreadable,
 // malformed, truncated or unsupported file, or one with no triangles.
-Mesh loadMesh(const std::string& path, LoadReport* report = nullptr);
+Mesh loadMesh(const std::string& path, LoadReport* report = nullptr,
+              const LoadOptions& options = {});
 
 // Encodes a frame as PNG: RGB, or RGBA `withAlpha`. The zlib level runs from 0 (stored) and 1
 // (fastest) to 9 (smallest); 6 is zlib's own default.

@@ -41,6 +41,15 @@ struct Mesh {
 };
 
 Bounds computeBounds(const Mesh& mesh);
+
+// Turns every closed (or nearly closed) part of the mesh — triangles joined by shared vertex
+// positions — that is wound inside out, clockwise seen from outside by the sign of its volume,
+// the right way round, and returns how many triangles it turned. Open parts, and parts too flat
+// for their volume to have a sign, are left as they are: nothing says which side of them is out.
+std::size_t orientClosedParts(Mesh& mesh);
+// Whether the mesh's normals mostly point against its winding (the area-weighted sum of the
+// faces' agreement is negative): a surface lit from its other side.
+bool normalsPointAgainstWinding(const Mesh& mesh);
 BoundingSphere computeBoundingSphere(const Mesh& mesh);
 
 // Throws facet::Error when the mesh's arrays disagree: an index past the vertices, a material

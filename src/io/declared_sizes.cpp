@@ -4,7 +4,6 @@
 
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 namespace facet::io {
 namespace {
@@ -14,28 +13,6 @@ void fail(const std::string& path, const std::string& what, std::uintmax_t count
     throw Error(path, "declares " + std::to_string(count) + " " + what + ", more than its " +
                           std::to_string(fileSize) +
                           " bytes can hold (the file is truncated or corrupt)");
-}
-
-void checkOff(const std::string& path, std::uintmax_t fileSize) {
-    std::ifstream in(path);
-    std::string word;
-    if (!(in >> word) || word.find("OFF") == std::string::npos) return;
-    // Counts follow the keyword, after any comment lines.
-    std::string line;
-    std::getline(in, line);
-    std::uintmax_t vertices = 0, faces = 0;
-    std::istringstream rest(line);
-    if (!(rest >> vertices >> faces)) {
-        while (std::getline(in, line)) {
-            if (line.empty() || line[0] == '#') continue;
-            std::istringstream counts(line);
-            if (!(counts >> vertices >> faces)) return;
-            break;
-        }
-    }
-    // "0 0 0\n" is the shortest vertex, "3 0 1 2\n" the shortest face worth reading.
-    if (vertices > fileSize / 6) fail(path, "vertices", vertices, fileSize);
-    if (faces > fileSize / 8) fail(path, "faces", faces, fileSize);
 }
 
 std::uint32_t littleEndian32(const unsigned char* b) {
@@ -87,7 +64,6 @@ void checkBinaryStl(const std::string& path, std::uintmax_t fileSize) {
 
 void checkDeclaredSizes(const std::string& path, const std::string& extension,
                         std::uintmax_t fileSize) {
-    if (extension == "off") checkOff(path, fileSize);
     if (extension == "stl") checkBinaryStl(path, fileSize);
     checkGlb(path, fileSize);
 }

@@ -1,5 +1,5 @@
-// A look at the header of formats that announce their sizes (OFF, binary STL, GLB) before Assimp
-// reads them: a file that claims more vertices or faces than its bytes can hold is truncated or
+// A look at the header of formats that announce their sizes (binary STL, GLB) before Assimp
+// reads them: a file that claims more triangles or bytes than it holds is truncated or
 // corrupt, and handing it on would make the importer reserve gigabytes first and fail later.
 #pragma once
 
@@ -10,7 +10,7 @@ namespace facet::io {
 
 // Throws facet::Error naming `path` when its header's counts cannot fit in `fileSize` bytes.
 // Formats without such a header, and headers it does not understand, pass (Assimp judges them).
-// PLY has its own reader, which checks its counts as it goes.
+// PLY and OFF have their own readers, which check their counts as they go.
 void checkDeclaredSizes(const std::string& path, const std::string& extension,
                         std::uintmax_t fileSize);
 

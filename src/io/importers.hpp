@@ -22,4 +22,10 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
 // scanned meshes.
 Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& report);
 
+// OFF, read natively: Assimp's reader let indices beyond the vertices through and dropped
+// polygons of more than 9 corners.
+Mesh readOff(const std::string& path, std::uintmax_t fileSize, LoadReport& report);
+// Whether the file's first word is an OFF keyword ([ST][C][N][4]OFF).
+bool startsWithOff(const std::string& path);
+
 }  // namespace facet::io

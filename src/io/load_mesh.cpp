@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include "io/declared_sizes.hpp"
 #include "io/importers.hpp"
@@ -26,7 +27,7 @@ bool startsWithPly(const std::string& path) {
 }
 
 // Skips triangles with a non-finite corner and vertices no triangle uses.
-void finish(const std::string& path, Mesh& mesh, LoadReport& report) {
+void finish(const std::string& path, Mesh& mesh, const LoadOptions& options, LoadReport& report) {
     std::size_t skipped = 0;
     std::vector<glm::uvec3> triangles;
     std::vector<std::uint32_t> materials;
@@ -56,6 +57,20 @@ void finish(const std::string& path, Mesh& mesh, LoadReport& report) {
             "the file's normals are not all finite; computing normals instead");
         mesh.normals.clear();
     }
+    // A closed surface wound clockwise seen from outside is lit from within and culled from
+    // without (OFF/Wuson.off of the test models): turned the right way round. Then normals
+    // that point against the winding (into closed surfaces, as the file's own may) are turned.
+    if (options.orient) {
+        if (const std::size_t turned = orientClosedParts(mesh); turned > 0)
+            report.warnings.push_back("turned " + std::to_string(turned) +
+                                      " triangles the right way round: they close a surface "
+                                      "and were wound inside out (clockwise seen from outside)");
+        if (normalsPointAgainstWinding(mesh)) {
+            for (glm::vec3& n : mesh.normals) n = -n;
+            report.warnings.push_back(
+                "the file's normals point against its faces' winding; turned them round");
+        }
+    }
     // Drop positions no triangle uses (they would only widen the bounds).
     std::vector<std::uint32_t> remap(mesh.positions.size(), UINT32_MAX);
     std::vector<glm::vec3> positions, normals;
@@ -75,7 +90,7 @@ void finish(const std::string& path, Mesh& mesh, LoadReport& report) {
 
 }  // namespace
 
-Mesh loadMesh(const std::string& path, LoadReport* report) {
+Mesh loadMesh(const std::string& path, LoadReport* report, const LoadOptions& options) {
     namespace fs = std::filesystem;
     std::error_code ec;
     if (!fs::exists(path, ec)) throw Error(path, "no such file");
@@ -96,11 +111,14 @@ Mesh loadMesh(const std::string& path, LoadReport* report) {
     if (extension == "ply" || startsWithPly(path)) {
         out.format = "ply";
         mesh = io::readPly(path, fileSize, out);
+    } else if (extension == "off" || io::startsWithOff(path)) {
+        out.format = "off";
+        mesh = io::readOff(path, fileSize, out);
     } else {
         io::checkDeclaredSizes(path, extension, fileSize);
         mesh = io::importWithAssimp(path, extension, out);
     }
-    finish(path, mesh, out);
+    finish(path, mesh, options, out);
     return mesh;
 }
 

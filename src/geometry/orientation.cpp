@@ -1,0 +1,139 @@
+// Which side of a closed surface is out, told by the sign of its volume. The signed volume of a
+// surface seen from a point o (the sum of the tetrahedra from o to each face) is
+// V(o) = V(center) − (o − center)·S, S the sum of the faces' doubled area vectors: the same from
+// every point when the surface is closed (S = 0), and nearly so when it has small holes (a
+// model's open eye sockets). A part's winding is known when V keeps its sign from every point
+// of the mesh's bounding box; the sign then says which way its faces wind seen from outside.
+// Parts are the sets of triangles that share vertex positions (a union-find, no edges built:
+// loading a million triangles pays a few milliseconds for it), summed in double.
+#include <facet/mesh.hpp>
+
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+#include <glm/geometric.hpp>
+
+namespace facet {
+namespace {
+
+struct Parts {
+    std::vector<std::uint32_t> parent;
+    explicit Parts(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+    std::uint32_t find(std::uint32_t i) {
+        while (parent[i] != i) i = parent[i] = parent[parent[i]];
+        return i;
+    }
+    void join(std::uint32_t a, std::uint32_t b) {
+        a = find(a), b = find(b);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+};
+
+// Six times a surface's signed volume from the center, S, and about twice its area.
+struct VolumeSums {
+    double volume = 0, area = 0;
+    glm::dvec3 s{0.0};
+
+    void add(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+        const glm::dvec3 doubledArea = glm::cross(b - a, c - a);
+        volume += glm::dot(a, glm::cross(b, c));
+        s += doubledArea;
+        // (a norm without a square root: within √3 of the length, enough for a measure of size)
+        area += std::abs(doubledArea.x) + std::abs(doubledArea.y) + std::abs(doubledArea.z);
+    }
+    void add(const VolumeSums& o) { volume += o.volume, area += o.area, s += o.s; }
+    // The volume's sign, if it keeps it from every point of the box (center ± half): V(center)
+    // beyond the most o·S can move it there, and not too flat to have a sign (under 10^-5 of a
+    // sphere's of that area). 0: no sign.
+    int sign(const glm::dvec3& half) const {
+        const double reach =
+            std::abs(s.x) * half.x + std::abs(s.y) * half.y + std::abs(s.z) * half.z;
+        if (!(std::abs(volume) > 1e-6 * std::pow(area, 1.5))) return 0;
+        return volume > reach ? 1 : volume < -reach ? -1 : 0;
+    }
+};
+
+}  // namespace
+
+std::size_t orientClosedParts(Mesh& mesh) {
+    if (mesh.triangles.empty()) return 0;
+    const Bounds bounds = computeBounds(mesh);
+    const glm::dvec3 center = 0.5 * (glm::dvec3(bounds.min) + glm::dvec3(bounds.max));
+    const glm::dvec3 half = 0.5 * (glm::dvec3(bounds.max) - glm::dvec3(bounds.min));
+    if (!std::isfinite(half.x + half.y + half.z)) return 0;
+    auto corners = [&](const glm::uvec3& t) {
+        return std::array<glm::dvec3, 3>{glm::dvec3(mesh.positions[t.x]) - center,
+                                         glm::dvec3(mesh.positions[t.y]) - center,
+                                         glm::dvec3(mesh.positions[t.z]) - center};
+    };
+    // The whole mesh first, in parallel: when together its surfaces enclose a volume wound
+    // outward (most meshes), it is left as it is, and no parts are found.
+    const VolumeSums whole = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 65536), VolumeSums{},
+        [&](const tbb::blocked_range<std::size_t>& range, VolumeSums sums) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                const auto [a, b, c] = corners(mesh.triangles[i]);
+                sums.add(a, b, c);
+            }
+            return sums;
+        },
+        [](VolumeSums x, const VolumeSums& y) {
+            x.add(y);
+            return x;
+        });
+    if (whole.sign(half) > 0) return 0;
+
+    // Vertices at one position are one (files split them at seams, or repeat every corner).
+    const std::vector<std::uint32_t> first = firstAtSamePosition(mesh.positions);
+    Parts parts(mesh.positions.size());
+    for (std::size_t v = 0; v < first.size(); ++v) parts.join(std::uint32_t(v), first[v]);
+    for (const glm::uvec3& t : mesh.triangles) parts.join(t.x, t.y), parts.join(t.x, t.z);
+    // Dense part numbers, so that the sums below are a short array.
+    std::vector<std::uint32_t> partOf(mesh.positions.size());
+    std::uint32_t partCount = 0;
+    for (std::size_t v = 0; v < partOf.size(); ++v) {
+        const std::uint32_t root = parts.find(std::uint32_t(v));
+        partOf[v] = root == v ? partCount++ : partOf[root];  // (a root is its part's lowest)
+    }
+    std::vector<VolumeSums> sums(partCount);
+    for (const glm::uvec3& t : mesh.triangles) {
+        const auto [a, b, c] = corners(t);
+        sums[partOf[t.x]].add(a, b, c);
+    }
+    std::vector<std::uint8_t> insideOut(partCount, 0);
+    bool any = false;
+    for (std::uint32_t p = 0; p < partCount; ++p) {
+        insideOut[p] = sums[p].sign(half) < 0;
+        any |= insideOut[p] != 0;
+    }
+    if (!any) return 0;
+    std::size_t turned = 0;
+    for (glm::uvec3& t : mesh.triangles)
+        if (insideOut[partOf[t.x]]) std::swap(t.y, t.z), ++turned;
+    return turned;
+}
+
+bool normalsPointAgainstWinding(const Mesh& mesh) {
+    if (mesh.normals.size() != mesh.positions.size() || mesh.normals.empty()) return false;
+    const double agreement = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 65536), 0.0,
+        [&](const tbb::blocked_range<std::size_t>& range, double sum) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                const glm::uvec3 t = mesh.triangles[i];
+                const glm::vec3 a = mesh.positions[t.x], b = mesh.positions[t.y],
+                                c = mesh.positions[t.z];
+                const glm::vec3 given = mesh.normals[t.x] + mesh.normals[t.y] + mesh.normals[t.z];
+                sum += glm::dot(glm::dvec3(glm::cross(b - a, c - a)), glm::dvec3(given));
+            }
+            return sum;
+        },
+        [](double x, double y) { return x + y; });
+    return agreement < 0.0;
+}
+
+}  // namespace facet
