@@ -40,6 +40,7 @@ add_library(facet
   src/io/assimp_refusals.cpp
   src/io/atomic_file.cpp
   src/io/declared_sizes.cpp
+  src/io/gltf_counts.cpp
   src/io/import_assimp.cpp
   src/io/load_mesh.cpp
   src/io/mtl_guard.cpp
@@ -86,7 +87,8 @@ target_include_directories(facet PUBLIC include ${CMAKE_BINARY_DIR}/include PRIV
 # same results) instead of calls into libm, once per pixel channel and vertex.
 target_compile_options(facet PRIVATE -Wall -Wextra -fno-math-errno)
 target_compile_definitions(facet PRIVATE FACET_FONT_PATH="${FACET_FONT_PATH}")
-target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb hwy::hwy PkgConfig::SPNG Freetype::Freetype)
+target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb hwy::hwy PkgConfig::SPNG Freetype::Freetype
+                      nlohmann_json::nlohmann_json)
 
 add_executable(facet_cli
   apps/facet/main.cpp

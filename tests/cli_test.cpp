@@ -169,6 +169,28 @@ TEST(Cli, LineDrawingAsSvg) {
     EXPECT_NE(text.find("fill=\"#ffffff\""), std::string::npos);  // drawings default to white
 }
 
+TEST(Cli, FlatModelSeenEdgeOnIsViewedFromAboveOrSaysWhyItIsBlank) {
+    // concave_polygon.obj lies in the y = 0 plane: the default view, from the horizon, saw it
+    // exactly edge-on and wrote a blank image with exit 0 and no word. Not asked for a view,
+    // facet now looks from 30° above; asked for that very view, it says why the image is empty.
+    const std::string flat = std::string(ASSIMP_MODELS) + "/OBJ/concave_polygon.obj";
+    const Result shown = facet("render '" + flat + "' -o - --size 64x48");
+    EXPECT_EQ(shown.exitCode, 0);
+    EXPECT_EQ(shown.err.find("the image is empty"), std::string::npos) << shown.err;
+    const Result edgeOn = facet("render '" + flat + "' -o - --size 64x48 --elevation 0");
+    EXPECT_EQ(edgeOn.exitCode, 0);
+    EXPECT_NE(edgeOn.err.find("the image is empty: the model covers no pixel"), std::string::npos)
+        << edgeOn.err;
+    EXPECT_NE(shown.out, edgeOn.out);
+    // Drawn in the background's own color, it says that instead.
+    const Result black =
+        facet("render '" + kBunny +
+              "' -o - --size 64x48 --kd 0,0,0 --ka 0,0,0 --ks 0,0,0 --ambient 0,0,0");
+    EXPECT_NE(black.err.find("drawn in the background's color"), std::string::npos) << black.err;
+    // And quiet is quiet.
+    EXPECT_TRUE(facet("render '" + flat + "' -o - --size 64x48 --elevation 0 -q").err.empty());
+}
+
 TEST(Cli, EdgesOverShadingDarkenThePicture) {
     // The same phong image with and without feature edges: the edges add dark pixels.
     auto darkPixels = [](const std::string& extra) {

@@ -280,5 +280,17 @@ TEST_F(Import, NormalsPointingIntoTheSurfaceAreTurned) {
               std::string::npos);
 }
 
+TEST_F(Import, GltfTrianglesWithIndicesOutOfRangeAreRefused) {
+    // Assimp drops them without a word: 11 of IndexOutOfRange.gltf's 12 triangles were drawn.
+    expectRefused(kModels + "/glTF2/IndexOutOfRange/IndexOutOfRange.gltf",
+                  "1 of its 12 triangles refer to vertices their meshes do not have");
+    // Good files are counted alike, GLB and glTF, and load.
+    EXPECT_GT(loadMesh(kModels + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb")
+                  .triangles.size(),
+              100000u);
+    EXPECT_EQ(loadMesh(file("tetrahedron.gltf", tetrahedronGltf("[1, 1, 1]"))).triangles.size(),
+              4u);
+}
+
 }  // namespace
 }  // namespace facet

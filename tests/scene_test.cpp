@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -143,6 +144,27 @@ TEST(Camera, FramingFitsAndDollyMovesAlongTheLineOfSight) {
     dolly(c, 0.5f);
     EXPECT_NEAR(c.eye.z, 0.525f * std::sqrt(2.0f), 1e-5f);
     EXPECT_NEAR(c.eye.x, 0, 1e-6f);
+}
+
+TEST(Camera, DefaultViewOfAFlatModelIsNotEdgeOn) {
+    // A plan in the ground plane (no extent along up) is looked at from 30° above; a plane
+    // facing sideways (none along the view's right) from 30° around; anything else, or a view
+    // asked for, is left alone.
+    auto viewOf = [](glm::vec3 lo, glm::vec3 hi, ViewRequest request = {}) {
+        avoidEdgeOnView(request, Bounds{lo, hi});
+        return std::pair(request.azimuthDeg, request.elevationDeg);
+    };
+    EXPECT_EQ(viewOf({-1, 0, -1}, {1, 0, 1}), std::pair(0.0f, kEdgeOnElevationDeg));
+    EXPECT_EQ(viewOf({0, -1, -1}, {0, 1, 1}), std::pair(kEdgeOnAzimuthDeg, 0.0f));
+    EXPECT_EQ(viewOf({-1, -1, 0}, {1, 1, 0}), std::pair(0.0f, 0.0f));  // face-on already
+    EXPECT_EQ(viewOf({-1, -1, -1}, {1, 1, 1}), std::pair(0.0f, 0.0f));
+    ViewRequest asked;
+    asked.azimuthDeg = 90.0f;
+    EXPECT_EQ(viewOf({-1, 0, -1}, {1, 0, 1}, asked), std::pair(90.0f, 0.0f));
+    // With Z up, the ground plane is z = 0.
+    ViewRequest zUp;
+    zUp.up = {0, 0, 1};
+    EXPECT_EQ(viewOf({-1, -1, 0}, {1, 1, 0}, zUp), std::pair(0.0f, kEdgeOnElevationDeg));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // facet render MODEL -o OUT.png|OUT.svg: load, prepare, render (N times with --repeat), write.
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -27,6 +28,24 @@ struct RenderFlags {
     bool quiet = false;
     bool keepWinding = false;
 };
+
+// Why the frame shows nothing but its background, or "" when it shows something. (23 of the
+// test models once gave a blank image with exit 0 and no word.)
+std::string whyNothingShows(const Frame& frame, OutputFormat format, bool lineDrawing) {
+    if (format == OutputFormat::svg)
+        return frame.visibleLines.points.empty() && frame.hiddenLines.points.empty()
+                   ? "no line of the model is in view"
+                   : "";
+    const std::size_t pixels = std::size_t(frame.width) * frame.height;
+    for (std::size_t i = 1; i < pixels; ++i)
+        if (std::memcmp(&frame.rgba[4 * i], &frame.rgba[0], 4) != 0) return "";
+    if (lineDrawing) return "no line of the model is in view";
+    if (std::any_of(frame.depth.begin(), frame.depth.end(), [](float z) { return z < 1.0f; }))
+        return "the model is drawn in the background's color (try --material, --kd or "
+               "--background)";
+    return "the model covers no pixel: outside the view, seen exactly edge-on, or without area "
+           "(try --azimuth and --elevation)";
+}
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -72,6 +91,8 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     scene.lightModel = makeLightModel(f.lighting);
     instance.mesh = std::make_shared<const Mesh>(std::move(mesh));
     scene.instances.push_back(instance);
+    f.camera.viewGiven =
+        command.count("--eye") || command.count("--azimuth") || command.count("--elevation");
     scene.camera = makeCamera(f.camera, scene, aspect);
     const double prepareMs = millisecondsSince(start);
 
@@ -83,6 +104,10 @@ int runRender(const CLI::App& command, RenderFlags& f) {
         frame = &renderer.render(scene, options);
         renderMs.push_back(millisecondsSince(start));
     }
+
+    if (const std::string why = whyNothingShows(*frame, format, options.shading == Shading::none);
+        !why.empty() && !f.quiet)
+        std::cerr << "facet: warning: " << f.model << ": the image is empty: " << why << "\n";
 
     start = Clock::now();
     writeFileAtomically(f.output,

@@ -345,6 +345,8 @@ Camera makeCamera(const CameraFlags& f, const Scene& scene, float aspect) {
     if (!f.eye.empty()) request.eye = vec3Of(parseNumbers(f.eye, 3, 3, "--eye"));
     request.azimuthDeg = f.azimuth;
     request.elevationDeg = f.elevation;
+    // Not asked for a view: the default one, unless it would see the model edge-on.
+    if (!f.viewGiven) avoidEdgeOnView(request, scene.bounds());
     const glm::vec3 target = f.target.empty() ? scene.bounds().center()
                                               : vec3Of(parseNumbers(f.target, 3, 3, "--target"));
     // The sphere around the target that holds the model: framed whole, or hugged by near and far.

@@ -47,6 +47,7 @@ struct CameraFlags {
     std::optional<float> near, far;
     bool ortho = false;
     float azimuth = 0.0f, elevation = 0.0f;
+    bool viewGiven = false;  // --eye, --azimuth or --elevation was given
 };
 
 void addImageFlags(CLI::App& app, ImageFlags& flags, const std::string& defaultSize,

@@ -8,6 +8,7 @@
 
 namespace facet {
 
+struct Bounds;
 struct BoundingSphere;
 
 enum class Projection { perspective, orthographic };
@@ -57,6 +58,14 @@ struct ViewRequest {
     glm::vec3 up{0.0f, 1.0f, 0.0f};
     float azimuthDeg = 0.0f, elevationDeg = 0.0f;  // the orbit (see orbit) of the eye's direction
 };
+
+// The default view (no eye, azimuth and elevation 0) of a model flat across it would see the
+// model exactly edge-on: a blank image. For bounds with no extent along `up` (a plan lying in
+// the ground plane, seen from the horizon) the view is raised to kEdgeOnElevationDeg; with none
+// along the view's right (a plane facing sideways) it is turned by kEdgeOnAzimuthDeg. "No
+// extent": under 10^-3 of the largest. Other requests are left as they are.
+inline constexpr float kEdgeOnElevationDeg = 30.0f, kEdgeOnAzimuthDeg = 30.0f;
+void avoidEdgeOnView(ViewRequest& request, const Bounds& bounds);
 
 // Aims the camera (its projection and fovY as they are) at the sphere's center as asked: up
 // normalized, the eye's direction orbited, then framed (frameSphere) or, from a given eye,

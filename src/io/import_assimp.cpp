@@ -14,6 +14,7 @@
 #include <assimp/Importer.hpp>
 
 #include "io/assimp_refusals.hpp"
+#include "io/gltf_counts.hpp"
 #include "io/importers.hpp"
 #include "io/mtl_guard.hpp"
 
@@ -103,6 +104,20 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
         // Assimp marks files without any mesh (animations, skeletons, cameras) incomplete.
         if (scene->mNumMeshes == 0) throw Error(path, kNoTriangles);
         throw Error(path, refusalOf(path, extension, "it could not read all of the scene"));
+    }
+
+    // Triangles Assimp dropped without a word: glTF's with indices beyond their vertices.
+    if (extension == "gltf" || extension == "glb") {
+        std::uint64_t made = 0;
+        for (unsigned i = 0; i < scene->mNumMeshes; ++i)
+            for (unsigned f = 0; f < scene->mMeshes[i]->mNumFaces; ++f)
+                made += scene->mMeshes[i]->mFaces[f].mNumIndices == 3;
+        if (const std::optional<std::uint64_t> declared = declaredGltfTriangles(path);
+            declared && made < *declared)
+            throw Error(path, std::to_string(*declared - made) + " of its " +
+                                  std::to_string(*declared) +
+                                  " triangles refer to vertices their meshes do not have "
+                                  "(indices out of range)");
     }
 
     Mesh mesh;

@@ -92,6 +92,25 @@ void dolly(Camera& camera, float factor) {
     camera.eye = camera.target + (camera.eye - camera.target) * factor;
 }
 
+void avoidEdgeOnView(ViewRequest& request, const Bounds& bounds) {
+    if (request.eye || request.azimuthDeg != 0.0f || request.elevationDeg != 0.0f) return;
+    if (!(glm::length(request.up) > 0.0f)) return;  // (aimCamera says why)
+    const glm::vec3 up = glm::normalize(request.up), front = frontFor(up);
+    const glm::vec3 right = glm::cross(up, front);
+    const glm::dvec3 extent = glm::dvec3(bounds.max) - glm::dvec3(bounds.min);
+    // The box's extent along a unit axis.
+    auto along = [&](const glm::vec3& axis) {
+        return std::abs(axis.x) * extent.x + std::abs(axis.y) * extent.y +
+               std::abs(axis.z) * extent.z;
+    };
+    const double largest = std::max({extent.x, extent.y, extent.z});
+    if (!(largest > 0.0)) return;
+    if (along(up) < 1e-3 * largest)
+        request.elevationDeg = kEdgeOnElevationDeg;
+    else if (along(right) < 1e-3 * largest)
+        request.azimuthDeg = kEdgeOnAzimuthDeg;
+}
+
 void aimCamera(Camera& camera, const BoundingSphere& sphere, const ViewRequest& request,
                float aspect) {
     if (glm::length(request.up) == 0.0f) throw Error("camera.up", "must not be the zero vector");
