@@ -148,11 +148,23 @@ TEST_F(Import, TextureStatementBeforeAnyMaterialIsLeftOut) {
         EXPECT_EQ(m.materials.at(m.triangleMaterials.at(0)).diffuse, glm::vec4(1, 0, 0, 1))
             << statement;
         ASSERT_EQ(report.warnings.size(), 1u) << statement;
-        EXPECT_NE(report.warnings[0].find("early.mtl: left out a texture statement that comes "
-                                          "before the first newmtl"),
+        EXPECT_NE(report.warnings[0].find("early.mtl: left out 1 statement of no material "
+                                          "(before the first newmtl)"),
                   std::string::npos)
             << report.warnings[0];
     }
+}
+
+TEST_F(Import, MtlOfZeroBytesAndNoMaterialDoesNotCrash) {
+    // Found by fuzz_obj_mtl (fuzz/corpus/obj_mtl/regression_mtl_zero_bytes.bin): an MTL of zero
+    // bytes and statements before any newmtl crashed Assimp 5.2 (SIGSEGV). They are left out.
+    file("zeros.mtl", std::string("\0\0\0\0\0\0a 0.1 0 0\nKd 0.8\n0 0\nKs  1 1 1\nNs  0400\n", 45));
+    LoadReport report;
+    const Mesh m = loadMesh(file("zeros.obj", objWith("zeros.mtl", "red")), &report);
+    EXPECT_EQ(m.triangles.size(), 1u);
+    ASSERT_FALSE(report.warnings.empty());
+    EXPECT_NE(report.warnings[0].find("left out 5 statements"), std::string::npos)
+        << report.warnings[0];
 }
 
 // The file's bytes.
@@ -173,6 +185,22 @@ void expectRefused(const std::string& path, const std::string& says) {
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
     }
+}
+
+TEST_F(Import, MalformedMtlStatementsAreNotHandedToAssimp) {
+    // Found by fuzz_obj_mtl: after a newmtl, "N{ 40", "map_Kdap_1 0 0" and "Kd g" crashed
+    // Assimp 5.2 (SIGSEGV) under an OBJ of no faces. Assimp gets a canonical MTL: the material,
+    // its well-formed numbers, nothing else.
+    file("junk.mtl",
+         "newmtl red\nKa 0.1 0 0\nKd 0.8 0 0\nKs 1 1 1\nN{ 40\nd 1\nmap_Kdap_1 0 0\nKd g\n");
+    expectRefused(file("junk.obj", "mtllib junk.mtl\nv 0 0 0\nv 1 0 0\nv"), "has no triangles");
+    LoadReport report;
+    const Mesh m = loadMesh(file("junk2.obj", objWith("junk.mtl", "red")), &report);
+    const Material& red = m.materials.at(m.triangleMaterials.at(0));
+    EXPECT_EQ(red.diffuse, glm::vec4(0.8f, 0, 0, 1));  // the good Kd, not the bad one after it
+    ASSERT_EQ(report.warnings.size(), 1u);
+    EXPECT_NE(report.warnings[0].find("left out 1 statement"), std::string::npos)
+        << report.warnings[0];
 }
 
 TEST_F(Import, GlbSizesBeyondTheFileAreRefused) {

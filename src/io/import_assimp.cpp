@@ -16,7 +16,7 @@
 #include "io/assimp_refusals.hpp"
 #include "io/gltf_counts.hpp"
 #include "io/importers.hpp"
-#include "io/mtl_guard.hpp"
+#include "io/obj_guard.hpp"
 
 namespace facet::io {
 namespace {
@@ -90,7 +90,7 @@ std::vector<Placement> placements(const std::string& path, const aiScene& scene)
 
 Mesh importWithAssimp(const std::string& path, const std::string& extension, LoadReport& report) {
     Assimp::Importer importer;
-    auto* files = new MtlGuard;  // (the importer owns it)
+    auto* files = new ObjGuard;  // (the importer owns it)
     importer.SetIOHandler(files);
     // Mixed meshes are split by primitive type; the point and line parts are skipped below.
     // Node transforms are applied here, not by aiProcess_PreTransformVertices, which keeps a

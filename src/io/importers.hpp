@@ -13,7 +13,7 @@ namespace facet::io {
 
 inline constexpr const char* kNoTriangles = "has no triangles (only points, lines or nothing)";
 
-// Every format Assimp reads (an OBJ's MTL files through MtlGuard); what it changed on the
+// Every format Assimp reads (an OBJ's MTL files through ObjGuard); what it changed on the
 // way goes to the report's warnings.
 Mesh importWithAssimp(const std::string& path, const std::string& extension, LoadReport& report);
 
