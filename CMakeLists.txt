@@ -13,6 +13,17 @@ option(FACET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 set(FACET_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
     "The TrueType font for labels (Debian: fonts-dejavu-core)")
 
+option(FACET_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; the library instrumented)" OFF)
+
+if(FACET_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FACET_FUZZ needs clang (CXX=clang++), for libFuzzer")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(FACET_SANITIZE)
   # float-cast-overflow is not part of GCC's "undefined": a float out of an integer's range cast to it.
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
@@ -119,4 +130,7 @@ if(FACET_BUILD_TESTS)
   add_test(NAME layers COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
   add_subdirectory(tests)
   add_subdirectory(bench)  # needs the tests' OpenGL reference
+endif()
+if(FACET_FUZZ)
+  add_subdirectory(fuzz)
 endif()

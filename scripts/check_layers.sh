@@ -4,7 +4,7 @@
 #      pipeline, with io and overlay at the edge; a folder includes only itself and the folders
 #      before it (io and overlay include neither each other nor anything that comes after them;
 #      nothing includes them).
-#   2. include/, apps/, bench/, examples/ and python/ include only the public headers (<facet/…>), never a
+#   2. include/, apps/, bench/, examples/, fuzz/ and python/ include only the public headers (<facet/…>), never a
 #      src/ internal.
 #   3. No command-line flag ("--size") is written in src/ or include/: the library names its
 #      fields, the front ends their flags.
@@ -43,7 +43,7 @@ while IFS= read -r file; do
   done < <(grep -oE '^\s*#\s*include\s+"[a-z_]+/' "$file" | sed -E 's/.*"([a-z_]+)\//\1/' | sort -u)
 done < <(find src -name '*.cpp' -o -name '*.hpp' | sort)
 
-for dir in include apps bench examples python; do
+for dir in include apps bench examples fuzz python; do
   [ -d "$dir" ] || continue
   while IFS= read -r hit; do
     breach "$hit: includes a src/ internal (only <facet/…> is public)"
@@ -59,4 +59,4 @@ if [ "$breaches" -gt 0 ]; then
   echo "layers: $breaches breaches in $files files"
   exit 1
 fi
-echo "layers: $files files of src/ follow the order; apps, bench and examples use the public API"
+echo "layers: $files files of src/ follow the order; apps, bench, examples and fuzz use the public API"

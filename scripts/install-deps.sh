@@ -9,6 +9,8 @@ packages=(
   # an XML parser and librsvg's rsvg-convert to read back and rasterize the SVG drawings
   libgtest-dev libegl-dev libgl-dev libglu1-mesa-dev libegl-mesa0 libgl1-mesa-dri assimp-testmodels
   libpugixml-dev librsvg2-bin
+  # the fuzz harnesses (scripts/fuzz.sh): clang with libFuzzer and its sanitizers
+  clang libclang-rt-14-dev
 )
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
