@@ -5,7 +5,7 @@
 #
 #   bash scripts/mutations.sh [NAME …]        # all, or the named ones
 #
-# 18 breakages. Works in a scratch copy of the tracked files (FACET_MUTATION_DIR, default
+# 24 breakages. Works in a scratch copy of the tracked files (FACET_MUTATION_DIR, default
 # /tmp/facet-mutations) with a Release build of its own, kept between runs so that each
 # breakage rebuilds only what it touches. A breakage whose text is no longer in its file is
 # reported "NOT APPLIED": the code moved, so the list below must follow it.
@@ -34,6 +34,13 @@ mutations=(
   "svg-shifted|src/io/svg_writer.cpp|append(out, lines.points[i].y);|append(out, lines.points[i].y + 3.0f);"
   "mesh-normals-flipped|src/geometry/normals.cpp|for (glm::vec3& n : mesh.normals) n = normalizedOrZero(n);|for (glm::vec3& n : mesh.normals) n = -normalizedOrZero(n);"
   "normals-unweighted|src/geometry/normals.cpp|return glm::cross(b - a, c - a);|return glm::normalize(glm::cross(b - a, c - a));"
+  # issue 11's fixes, each undone
+  "closed-winding-trusted|src/geometry/edges.cpp|edges.insideOut[p] = volume[p] < 0.0;|edges.insideOut[p] = false;"
+  "mirroring-node-kept|src/io/import_assimp.cpp|const bool mirrors = m.Determinant() < 0.0f;|const bool mirrors = false;"
+  "file-specular-kept|src/io/import_assimp.cpp|if (!(m.shininess > 0.0f)) m.specular|if (false) m.specular"
+  "off-index-unchecked|src/io/off_reader.cpp|std::uint64_t(index) >= vertexCount)|false)"
+  "inside-out-kept|src/geometry/orientation.cpp|insideOut[p] = sums[p].sign(half) < 0;|insideOut[p] = false;"
+  "symlink-replaced|src/io/atomic_file.cpp|const fs::path target = fileWrittenFor(path);|const fs::path target(path);"
 )
 
 # The scratch copy: the tracked files as they are in the work tree (mtimes kept, so an
