@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "folder_test.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -20,19 +22,9 @@ struct Outcome {
     std::string stderrText;
 };
 
-class BadInput : public ::testing::Test {
+class BadInput : public facet::testing::FolderTest {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("facet_bad_input_" + std::to_string(::getpid()));
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    std::string file(const std::string& name, const std::string& content) {
-        const fs::path p = dir_ / name;
-        std::ofstream(p, std::ios::binary) << content;
-        return p.string();
-    }
+    BadInput() : FolderTest("facet_bad_input_") {}
     std::string output() const { return (dir_ / "out.png").string(); }
 
     // facet with `arguments`; `prefix` goes before it (setpriv, to run as another user).
@@ -68,8 +60,6 @@ class BadInput : public ::testing::Test {
             EXPECT_EQ(entry.path().filename().string().find(".out.png"), std::string::npos)
                 << "a temporary file was left behind";
     }
-
-    fs::path dir_;
 };
 
 const std::string kModels = ASSIMP_MODELS;

@@ -13,26 +13,16 @@
 #include <facet/error.hpp>
 #include <facet/io.hpp>
 
+#include "folder_test.hpp"
+
 namespace facet {
 namespace {
 
 namespace fs = std::filesystem;
 
-class Import : public ::testing::Test {
+class Import : public testing::FolderTest {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("facet_import_" + std::to_string(::getpid()));
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    std::string file(const std::string& name, const std::string& content) {
-        const fs::path p = dir_ / name;
-        std::ofstream(p, std::ios::binary) << content;
-        return p.string();
-    }
-
-    fs::path dir_;
+    Import() : FolderTest("facet_import_") {}
 };
 
 const std::string kModels = ASSIMP_MODELS;

@@ -10,6 +10,8 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "geometry/disjoint_sets.hpp"
+
 namespace facet {
 namespace {
 
@@ -18,18 +20,6 @@ struct Side {
     std::uint32_t high;  // the higher position index
     std::uint32_t face;  // << 1 | 1 when the face runs from high to low
     bool operator<(const Side& o) const { return high != o.high ? high < o.high : face < o.face; }
-};
-
-struct Pieces {
-    std::vector<std::uint32_t> parent;
-    std::uint32_t find(std::uint32_t i) {
-        while (parent[i] != i) i = parent[i] = parent[parent[i]];
-        return i;
-    }
-    void join(std::uint32_t a, std::uint32_t b) {
-        a = find(a), b = find(b);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
 };
 
 // Tells each closed piece's outside by the sign of the volume it encloses (the sum of the
@@ -107,9 +97,7 @@ MeshEdges buildEdges(const Mesh& mesh) {
                                         sides.begin() + bucketStart[v + 1]);
                       });
 
-    Pieces pieces;
-    pieces.parent.resize(faceCount);
-    for (std::size_t f = 0; f < faceCount; ++f) pieces.parent[f] = std::uint32_t(f);
+    DisjointSets pieces(faceCount);
     std::vector<std::uint32_t> openEdgeFace;  // the faces of every edge that cannot close a piece
     out.faces.reserve(sides.size());
     out.edges.reserve(sides.size() / 2 + 1);

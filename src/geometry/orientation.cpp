@@ -10,7 +10,6 @@
 
 #include <array>
 #include <cmath>
-#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -18,21 +17,10 @@
 #include <tbb/parallel_reduce.h>
 #include <glm/geometric.hpp>
 
+#include "geometry/disjoint_sets.hpp"
+
 namespace facet {
 namespace {
-
-struct Parts {
-    std::vector<std::uint32_t> parent;
-    explicit Parts(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-    std::uint32_t find(std::uint32_t i) {
-        while (parent[i] != i) i = parent[i] = parent[parent[i]];
-        return i;
-    }
-    void join(std::uint32_t a, std::uint32_t b) {
-        a = find(a), b = find(b);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
-};
 
 // Six times a surface's signed volume from the center, S, and about twice its area.
 struct VolumeSums {
@@ -90,7 +78,7 @@ std::size_t orientClosedParts(Mesh& mesh) {
 
     // Vertices at one position are one (files split them at seams, or repeat every corner).
     const std::vector<std::uint32_t> first = firstAtSamePosition(mesh.positions);
-    Parts parts(mesh.positions.size());
+    DisjointSets parts(mesh.positions.size());
     for (std::size_t v = 0; v < first.size(); ++v) parts.join(std::uint32_t(v), first[v]);
     for (const glm::uvec3& t : mesh.triangles) parts.join(t.x, t.y), parts.join(t.x, t.z);
     // Dense part numbers, so that the sums below are a short array.

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "io/importers.hpp"
+#include "io/polygon_fans.hpp"
 
 namespace facet::io {
 namespace {
@@ -157,7 +158,7 @@ Mesh readOff(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
             n.z = lines.number<float>("nz");
         }
     }
-    std::size_t degenerate = 0;
+    PolygonFans fans;
     std::vector<std::uint32_t> polygon;
     for (std::uint64_t f = 0; f < faceCount; ++f) {
         if (!lines.next())
@@ -177,16 +178,9 @@ Mesh readOff(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
             polygon.push_back(std::uint32_t(index));
         }
         // (the rest of the line: the face's color, not read)
-        if (polygon.size() < 3) {
-            ++degenerate;
-            continue;
-        }
-        for (std::size_t k = 1; k + 1 < polygon.size(); ++k)  // a fan over the polygon
-            mesh.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
+        fans.add(polygon, mesh.triangles);
     }
-    if (degenerate > 0)
-        report.warnings.push_back("skipped " + std::to_string(degenerate) +
-                                  " faces with fewer than 3 corners");
+    fans.reportTo(report);
     mesh.triangleMaterials.assign(mesh.triangles.size(), 0);
     return mesh;
 }

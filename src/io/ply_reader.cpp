@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "io/importers.hpp"
+#include "io/polygon_fans.hpp"
 
 namespace facet::io {
 namespace {
@@ -299,7 +300,7 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
     Mesh mesh;
     mesh.materials = {Material{}};
     bool sawVertices = false;
-    std::size_t degenerate = 0;
+    PolygonFans fans;
     for (const Element& e : header.elements) {
         const std::uint64_t least = minimumBytes(e, header.encoding);
         if (least > 0 && e.count > body.remaining() / least)
@@ -370,13 +371,7 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
                                               numberText(v));
                     polygon.push_back(std::uint32_t(v));
                 }
-                if (!keep) continue;
-                if (polygon.size() < 3) {
-                    ++degenerate;
-                    continue;
-                }
-                for (std::size_t k = 1; k + 1 < polygon.size(); ++k)  // a fan over the polygon
-                    mesh.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
+                if (keep) fans.add(polygon, mesh.triangles);
             }
             if (isVertex) {
                 mesh.positions.emplace_back(values[0], values[1], values[2]);
@@ -391,9 +386,7 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
                 throw Error(path, "a face refers to vertex " +
                                       std::to_string(mesh.triangles[t][k]) + " of " +
                                       std::to_string(mesh.positions.size()));
-    if (degenerate > 0)
-        report.warnings.push_back("skipped " + std::to_string(degenerate) +
-                                  " faces with fewer than 3 corners");
+    fans.reportTo(report);
     mesh.triangleMaterials.assign(mesh.triangles.size(), 0);
     return mesh;
 }
