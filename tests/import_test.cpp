@@ -117,9 +117,13 @@ TEST_F(Import, RedCubeOfThe3dsTestModelsHasNoWhiteHighlight) {
 TEST_F(Import, MirroringNodeTurnsTheFacesAround) {
     // glTF 2.0 (3.7.4): a node whose transform has a negative determinant turns its mesh's
     // front faces around; the tetrahedron stays wound counter-clockwise seen from outside
-    // (signed volume +1/6 · |det|), as it is unmirrored.
+    // (signed volume +1/6 · |det|), as it is unmirrored. Loaded without the mending of inside-out
+    // parts, which would hide a mirroring node's winding left as it was.
+    LoadOptions asTheNodesSay;
+    asTheNodesSay.orient = false;
     for (const char* scale : {"[1, 1, 1]", "[-1, 1, 1]", "[2, -3, -1]", "[-1, -1, -1]"}) {
-        const Mesh m = loadMesh(file("tetrahedron.gltf", tetrahedronGltf(scale)));
+        const Mesh m =
+            loadMesh(file("tetrahedron.gltf", tetrahedronGltf(scale)), nullptr, asTheNodesSay);
         ASSERT_EQ(m.triangles.size(), 4u) << scale;
         const double det = std::string(scale) == "[2, -3, -1]" ? 6.0 : 1.0;
         EXPECT_NEAR(signedVolume6(m), det, 1e-5) << scale;
