@@ -11,6 +11,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "geometry/disjoint_sets.hpp"
+#include "geometry/volume_sums.hpp"
 
 namespace facet {
 namespace {
@@ -22,41 +23,32 @@ struct Side {
     bool operator<(const Side& o) const { return high != o.high ? high < o.high : face < o.face; }
 };
 
-// Tells each closed piece's outside by the sign of the volume it encloses (the sum of the
-// tetrahedra from a point to each face: positive when the faces wind counter-clockwise seen
-// from outside, as GL's front faces do), in double, from the mesh's center. A closed piece
-// whose volume is too small for its sign to mean anything (flat, folded onto itself) is not
-// treated as closed: nothing is known of its inside.
+// Tells each closed piece's outside by the sign of the volume it encloses (VolumeSums: positive
+// when the faces wind counter-clockwise seen from outside, as GL's front faces do). A closed
+// piece whose volume is too small for its sign to mean anything (flat, folded onto itself) is
+// not treated as closed: nothing is known of its inside.
 void orientClosedPieces(const Mesh& mesh, MeshEdges& edges) {
     const std::size_t pieceCount = edges.closedPiece.size();
     edges.insideOut.assign(pieceCount, 0);
     if (std::find(edges.closedPiece.begin(), edges.closedPiece.end(), 1) == edges.closedPiece.end())
         return;
-    glm::dvec3 lo(mesh.positions.empty() ? glm::vec3(0) : mesh.positions[0]), hi = lo;
-    for (const glm::vec3& p : mesh.positions)
-        lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
-    const glm::dvec3 center = 0.5 * (lo + hi);
-    std::vector<double> volume(pieceCount, 0.0), area(pieceCount, 0.0);
+    const Bounds bounds = computeBounds(mesh);
+    const glm::dvec3 center = 0.5 * (glm::dvec3(bounds.min) + glm::dvec3(bounds.max));
+    const glm::dvec3 half = 0.5 * (glm::dvec3(bounds.max) - glm::dvec3(bounds.min));
+    std::vector<VolumeSums> sums(pieceCount);
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
         const std::uint32_t piece = edges.piece[f];
         if (!edges.closedPiece[piece]) continue;
         const glm::uvec3 t = mesh.triangles[f];
-        const glm::dvec3 a = glm::dvec3(mesh.positions[t.x]) - center,
-                         b = glm::dvec3(mesh.positions[t.y]) - center,
-                         c = glm::dvec3(mesh.positions[t.z]) - center;
-        const glm::dvec3 n = glm::cross(b - a, c - a);
-        volume[piece] += glm::dot(a, glm::cross(b, c)) / 6.0;
-        area[piece] += 0.5 * glm::length(n);
+        sums[piece].add(glm::dvec3(mesh.positions[t.x]) - center,
+                        glm::dvec3(mesh.positions[t.y]) - center,
+                        glm::dvec3(mesh.positions[t.z]) - center);
     }
     for (std::size_t p = 0; p < pieceCount; ++p) {
         if (!edges.closedPiece[p]) continue;
-        // A sphere encloses A^1.5 / (6√π) ≈ 0.094·A^1.5; a closed piece 10⁵ times flatter than
-        // that cannot be told inside from outside.
-        if (!(std::abs(volume[p]) > 1e-6 * std::pow(area[p], 1.5))) {
-            edges.closedPiece[p] = 0;
-            continue;
-        }
-        edges.insideOut[p] = volume[p] < 0.0;
+        const int sign = sums[p].sign(half);
+        edges.closedPiece[p] = sign != 0;
+        edges.insideOut[p] = sign < 0;
     }
 }
 
