@@ -109,8 +109,8 @@ Assimp::IOStream* ObjGuard::Open(const char* file, const char* mode) {
     if (dropped > 0)
         notes.push_back(std::string(file) + ": left out " + std::to_string(dropped) +
                         (dropped == 1 ? " statement" : " statements") +
-                        " of no material (before the first newmtl) or without the numbers it "
-                        "needs");
+                        " of no material (before the first newmtl) or without the numbers " +
+                        (dropped == 1 ? "it needs" : "they need"));
     return served(kept);
 }
 
