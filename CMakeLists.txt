@@ -69,6 +69,7 @@ add_library(facet
   src/lines/line_judge.cpp
   src/lines/line_raster.cpp
   src/lines/owner_test.cpp
+  src/lines/polyline_rows.cpp
   src/lines/runs.cpp
   src/lines/segment_coverage.cpp
   src/lines/triangle_views.cpp

@@ -60,6 +60,14 @@ struct RenderOptions {
     glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
     LineOptions lines;
     int threads = 0;  // 0: every core this process may use; more than that are not started
+    // Only these rows of the width × height image (count 0: every row). The frame then holds
+    // just them, and its polylines, still in the whole image's coordinates, are cut to them:
+    // an image drawn band by band needs the memory of one band (as `facet render` draws a
+    // large image), and its bands put together show what the whole frame would.
+    struct Rows {
+        int first = 0;
+        int count = 0;
+    } rows;
 
     bool drawsLines() const { return lines.edges != EdgeSet::none; }
     // Whether lines are judged against the surfaces (which are then rasterized, seen or not).
@@ -98,10 +106,12 @@ struct Polylines {
 
 // A rendered image: RGBA8, rows top to bottom, and window-space depth in [0, 1]. With
 // LineOptions::polylines, also the line drawing as vectors: each edge piece once, chained where
-// pieces meet.
+// pieces meet. Of a band (RenderOptions::rows), the frame holds the band's rows, and firstRow
+// says which row of the image its first row is.
 struct Frame {
     int width = 0;
-    int height = 0;
+    int height = 0;                  // rows in the frame
+    int firstRow = 0;                // of the image
     std::vector<std::uint8_t> rgba;  // width * height * 4
     std::vector<float> depth;        // width * height, 1 where nothing was drawn
     Polylines visibleLines;
@@ -114,6 +124,10 @@ struct Frame {
 
 // Throws facet::Error (subject "image size") for a size facet does not render.
 void validateImageSize(int width, int height);
+
+// The rows options.rows asks for, as a range [first, first + count) of the image (every row
+// for count 0); throws facet::Error (subject "image rows") for rows outside the image.
+RenderOptions::Rows rowsToRender(const RenderOptions& options);
 
 // Keeps the buffers and per-frame work areas between frames, so rendering N frames of a scene
 // allocates once.

@@ -20,6 +20,20 @@ void validateLineOptions(const LineOptions& o) {
         if (!std::isfinite(o.color[k])) throw Error("lines.color", "the line color must be finite");
 }
 
+namespace {
+
+// Lines just outside the image still reach in by half their width.
+float marginOf(const LineOptions& style) {
+    return 0.5f * style.width + 2.0f;
+}
+
+}  // namespace
+
+int reachBeyondBand(const LineOptions& options) {
+    // The margin, and the pixel beside a sample that the judge reads.
+    return int(std::ceil(marginOf(options))) + 2;
+}
+
 void LineStage::prepare(const Scene& scene, const LinePassState& pass, raster::DrawData& draw) {
     const bool visibility = pass.decidesVisibility;
     const bool surfacesUnseen = visibility && pass.surfacesUnseen;
@@ -59,9 +73,7 @@ void LineStage::draw(const raster::DrawData& draw, const LinePassState& pass,
                 views_, items_);
     if (style.intersections && visibility) collectIntersections(draw, items_);
 
-    // Lines just outside the image still reach in by half their width.
-    const float margin = 0.5f * style.width + 2.0f;
-    decideVisibility(items_, draw, frame, ids, keepHidden, margin, runs_);
+    decideVisibility(items_, draw, frame, ids, keepHidden, marginOf(style), runs_);
     // Chained only for those who take the vectors, and for dashes, whose pattern runs along
     // whole polylines; solid lines are drawn from the runs as they are.
     const bool dashed = style.drawInImage && keepHidden && style.hidden == HiddenStyle::dashed;

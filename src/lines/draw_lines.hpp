@@ -22,6 +22,10 @@ namespace facet::lines {
 // outside (0, 256] pixels, a crease angle outside [0, 180], a color that is not finite).
 void validateLineOptions(const LineOptions& options);
 
+// How many pixels beyond a band's edge its lines may depend on: a line that far out still
+// reaches into the band by half its width, and is judged against the surfaces around it.
+int reachBeyondBand(const LineOptions& options);
+
 // Keeps each mesh's edges and the frame's work areas from one frame to the next.
 class LineStage {
   public:

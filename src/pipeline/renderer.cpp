@@ -11,6 +11,7 @@
 #include <tbb/task_arena.h>
 
 #include "lines/draw_lines.hpp"
+#include "lines/polyline_rows.hpp"
 #include "pipeline/passes.hpp"
 #include "pipeline/surface_pass.hpp"
 #include "raster/draw_data.hpp"
@@ -39,6 +40,17 @@ struct Renderer::State {
     int arenaThreads = 0;
 };
 
+RenderOptions::Rows rowsToRender(const RenderOptions& options) {
+    const RenderOptions::Rows rows = options.rows;
+    if (rows.count == 0 && rows.first == 0) return {0, options.height};
+    if (rows.first < 0 || rows.count < 1 || rows.first > options.height - rows.count)
+        throw Error("image rows", "rows " + std::to_string(rows.first) + " to " +
+                                      std::to_string(std::int64_t(rows.first) + rows.count - 1) +
+                                      " are not rows of an image " +
+                                      std::to_string(options.height) + " pixels high");
+    return rows;
+}
+
 Renderer::Renderer() : state_(std::make_unique<State>()) {}
 Renderer::~Renderer() = default;
 
@@ -51,13 +63,54 @@ int threadCount(int requested) {
     return requested > 0 ? std::min(requested, available) : available;
 }
 
-raster::View cameraView(const Camera& camera, int width, int height) {
+// The camera's view of rows [drawn.first, drawn.first + drawn.count) of a width × height
+// image: the whole image's projection, followed by the scale and shift in y that bring those
+// rows to the whole of the viewport (as glFrustum's off-axis tiles of a large image do).
+raster::View cameraView(const Camera& camera, int width, int height, RenderOptions::Rows drawn) {
     raster::View view;
     view.view = camera.viewMatrix();
     view.projection = camera.projectionMatrix(float(width) / float(height));
     view.width = width;
-    view.height = height;
+    view.height = drawn.count;
+    if (drawn.count != height) {
+        // Image row r lies at NDC y = 1 − 2r/H; the band's rows must run over [1, −1].
+        const float scale = float(height) / float(drawn.count);
+        const float center = 1.0f - float(2 * drawn.first + drawn.count) / float(height);
+        glm::mat4 band(1.0f);
+        band[1][1] = scale;
+        band[3][1] = -scale * center;
+        view.projection = band * view.projection;
+    }
     return view;
+}
+
+// The rows a band's frame draws: its own, and as many beyond each edge as its lines need
+// (within the image).
+RenderOptions::Rows rowsDrawn(const RenderOptions& options, RenderOptions::Rows rows) {
+    if (rows.count == options.height || !options.drawsLines()) return rows;
+    const int reach = lines::reachBeyondBand(options.lines);
+    const int first = std::max(0, rows.first - reach);
+    const int end = std::min(options.height, rows.first + rows.count + reach);
+    return {first, end - first};
+}
+
+// Keeps only the band's own rows of a frame drawn over `drawn`, and puts its polylines in the
+// image's coordinates, cut to those rows.
+void keepOwnRows(Frame& frame, RenderOptions::Rows drawn, RenderOptions::Rows rows) {
+    const std::size_t above = std::size_t(rows.first - drawn.first) * frame.width;
+    const std::size_t kept = std::size_t(rows.count) * frame.width;
+    if (above > 0) {
+        frame.rgba.erase(frame.rgba.begin(), frame.rgba.begin() + std::ptrdiff_t(above * 4));
+        frame.depth.erase(frame.depth.begin(), frame.depth.begin() + std::ptrdiff_t(above));
+    }
+    frame.rgba.resize(kept * 4);
+    frame.depth.resize(kept);
+    frame.height = rows.count;
+    frame.firstRow = rows.first;
+    if (drawn.first == 0 && drawn.count == rows.count) return;
+    const float top = float(rows.first), bottom = float(rows.first + rows.count);
+    lines::cutToRows(frame.visibleLines, float(drawn.first), top, bottom);
+    lines::cutToRows(frame.hiddenLines, float(drawn.first), top, bottom);
 }
 
 }  // namespace
@@ -65,6 +118,8 @@ raster::View cameraView(const Camera& camera, int width, int height) {
 const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) {
     validateImageSize(options.width, options.height);
     if (options.drawsLines()) lines::validateLineOptions(options.lines);
+    const RenderOptions::Rows rows = rowsToRender(options);
+    const RenderOptions::Rows drawn = rowsDrawn(options, rows);
     const std::vector<pipeline::Pass> passes = pipeline::planFrame(options);
 
     State& s = *state_;
@@ -77,8 +132,9 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     if (!s.frame || s.frame.use_count() > 1) s.frame = std::make_shared<Frame>();
     Frame& frame = *s.frame;
     frame.width = options.width;
-    frame.height = options.height;
-    const std::size_t pixels = std::size_t(options.width) * options.height;
+    frame.height = drawn.count;
+    frame.firstRow = drawn.first;
+    const std::size_t pixels = std::size_t(options.width) * drawn.count;
     frame.rgba.resize(pixels * 4);
     frame.depth.resize(pixels);
     frame.visibleLines.clear();
@@ -94,8 +150,8 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     });
 
     s.arena->execute([&] {
-        raster::runVertexStage(scene, cameraView(scene.camera, frame.width, frame.height), options,
-                               s.draw);
+        raster::runVertexStage(
+            scene, cameraView(scene.camera, options.width, options.height, drawn), options, s.draw);
         // Before any surface is set up: a line drawing's surface pass skips the back faces of
         // closed pieces, which the line pass finds along with each mesh's edges.
         if (linePass != passes.end()) s.lines.prepare(scene, linePass->lines, s.draw);
@@ -119,6 +175,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
             }
         }
     });
+    if (drawn.first != rows.first || drawn.count != rows.count) keepOwnRows(frame, drawn, rows);
     return frame;
 }
 
