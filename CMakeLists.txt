@@ -106,6 +106,7 @@ add_executable(facet_cli
   apps/facet/main.cpp
   apps/facet/command_info.cpp
   apps/facet/command_materials.cpp
+  apps/facet/band_output.cpp
   apps/facet/command_render.cpp
   apps/facet/errors.cpp
   apps/facet/huge_pages.cpp

@@ -1,6 +1,8 @@
-// The CLI as a user drives it: outputs, reports, the chart's answer key.
+// The CLI as a user drives it: outputs, reports, the chart's answer key, large images in bands.
 #include <gtest/gtest.h>
 
+#include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -8,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <spng.h>
 #include <nlohmann/json.hpp>
 
 namespace {
@@ -205,3 +208,68 @@ TEST(Cli, EdgesOverShadingDarkenThePicture) {
 }
 
 }  // namespace
+
+namespace {
+
+// RGBA8 pixels of a PNG (empty if it does not decode).
+std::vector<std::uint8_t> decodePng(const std::string& bytes) {
+    std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(0), spng_ctx_free);
+    std::size_t size = 0;
+    if (spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size()) != 0 ||
+        spng_decoded_image_size(ctx.get(), SPNG_FMT_RGBA8, &size) != 0)
+        return {};
+    std::vector<std::uint8_t> pixels(size);
+    if (spng_decode_image(ctx.get(), pixels.data(), size, SPNG_FMT_RGBA8, 0) != 0) return {};
+    return pixels;
+}
+
+// The peak resident memory (kB) of facet run with these arguments, and its exit code.
+std::pair<long, int> peakMemory(std::vector<std::string> arguments) {
+    arguments.insert(arguments.begin(), FACET_CLI);
+    std::vector<char*> argv;
+    for (std::string& a : arguments) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    if (posix_spawn(&pid, FACET_CLI, nullptr, nullptr, argv.data(), environ) != 0) return {0, -1};
+    int status = 0;
+    struct rusage usage {};
+    ::wait4(pid, &status, 0, &usage);
+    return {usage.ru_maxrss, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+}
+
+}  // namespace
+
+TEST(Cli, AnImageDrawnInBandsIsTheImageDrawnWhole) {
+    // --band-rows as a small image's bands: each band streamed into the PNG as it is drawn.
+    // Truth: the image drawn as one frame; a band's projection may round a corner otherwise
+    // (bands_test), by at most one step of a channel.
+    for (const std::string mode : {"phong", "hidden-line"}) {
+        const std::string args = "render '" + kBunny + "' -o - --size 301x207 --mode " + mode;
+        const Result whole = facet(args);
+        const Result banded = facet(args + " --band-rows 19");
+        ASSERT_EQ(banded.exitCode, 0) << banded.err;
+        const std::vector<std::uint8_t> a = decodePng(whole.out), b = decodePng(banded.out);
+        ASSERT_EQ(a.size(), std::size_t(301) * 207 * 4);
+        ASSERT_EQ(b.size(), a.size());
+        int most = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) most = std::max(most, std::abs(a[i] - b[i]));
+        EXPECT_LE(most, 1) << mode;
+    }
+}
+
+#if !defined(__SANITIZE_ADDRESS__)  // the sanitizers' own memory would be measured
+TEST(Cli, ALargeImageNeedsTheMemoryOfABand) {
+    // 16384×2048 outline: drawn whole it would hold 33.5 M pixels × 16 bytes (color, depth,
+    // item buffer) = 537 MB; in bands of 16.8 M pixels (1,024 rows) half that, and no image
+    // is kept whole. Measured: 281 MB peak (the whole frame, --band-rows 2048: 542 MB).
+    const std::string out =
+        (fs::temp_directory_path() / ("facet_cli_large_" + std::to_string(::getpid()) + ".png"))
+            .string();
+    const auto [kilobytes, exitCode] = peakMemory(
+        {"render", kBunny, "-o", out, "--size", "16384x2048", "--mode", "outline", "-q"});
+    EXPECT_EQ(exitCode, 0);
+    EXPECT_LT(kilobytes, 400 * 1024);
+    EXPECT_EQ(pngHeader(slurp(out)).height, 2048u);
+    fs::remove(out);
+}
+#endif

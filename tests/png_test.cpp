@@ -1,6 +1,10 @@
-// PNG output decoded again by libspng's decoder: the same pixels at every compression level.
+// PNG output decoded again by libspng's decoder: the same pixels at every compression level,
+// whether encoded at once or streamed band by band into a file.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <random>
 
@@ -69,6 +73,81 @@ TEST(Png, ARenderedFramesAlphaSurvivesEncoding) {
     EXPECT_EQ(rgba[0], 51);                                     // 0.2·255
     decode(encodePng(frame, false), SPNG_FMT_RGB8, header);
     EXPECT_EQ(header.color_type, SPNG_COLOR_TYPE_TRUECOLOR);
+}
+
+// A frame of noise over gradients, odd sizes so that no row happens to align.
+Frame noiseFrame(int width, int height) {
+    Frame frame;
+    frame.width = width;
+    frame.height = height;
+    frame.rgba.resize(std::size_t(width) * height * 4);
+    std::mt19937 rng(5);
+    for (std::size_t i = 0; i < frame.rgba.size(); ++i)
+        frame.rgba[i] = std::uint8_t(i % 5 == 0 ? rng() : i / 61);
+    return frame;
+}
+
+// Rows [first, first + count) of a frame, as a band of it.
+Frame bandOf(const Frame& frame, int first, int count) {
+    Frame band;
+    band.width = frame.width;
+    band.height = count;
+    band.firstRow = first;
+    const auto begin = frame.rgba.begin() + std::ptrdiff_t(first) * frame.width * 4;
+    band.rgba.assign(begin, begin + std::ptrdiff_t(count) * frame.width * 4);
+    return band;
+}
+
+std::vector<std::uint8_t> fileBytes(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+const std::filesystem::path kStreamed =
+    std::filesystem::temp_directory_path() / ("facet_png_test_" + std::to_string(::getpid()));
+
+TEST(PngStream, BandsStreamedIntoAFileDecodeToTheWholeFrame) {
+    const Frame frame = noiseFrame(61, 47);
+    for (bool alpha : {true, false}) {
+        for (int rows : {1, 10, 47}) {
+            {
+                OutputFile file(kStreamed.string());
+                PngStream png(file, frame.width, frame.height, alpha, 6);
+                for (int first = 0; first < frame.height; first += rows)
+                    png.addRows(bandOf(frame, first, std::min(rows, frame.height - first)));
+                png.finish();
+                file.commit();
+            }
+            // The same bytes as the frame encoded at once: one encoder, fed row by row.
+            EXPECT_EQ(fileBytes(kStreamed), encodePng(frame, alpha, 6))
+                << "bands of " << rows << (alpha ? " rows, RGBA" : " rows, RGB");
+            spng_ihdr header{};
+            const std::vector<std::uint8_t> rgba =
+                decode(fileBytes(kStreamed), SPNG_FMT_RGBA8, header);
+            if (alpha) EXPECT_EQ(rgba, frame.rgba);
+            EXPECT_EQ(header.height, 47u);
+        }
+    }
+    std::filesystem::remove(kStreamed);
+}
+
+TEST(PngStream, RowsOutOfOrderOrMissingAreRefusedAndNoFileIsLeft) {
+    const Frame frame = noiseFrame(16, 12);
+    std::filesystem::remove(kStreamed);
+    {
+        OutputFile file(kStreamed.string());
+        PngStream png(file, 16, 12, false, 6);
+        png.addRows(bandOf(frame, 0, 4));
+        EXPECT_THROW(png.addRows(bandOf(frame, 6, 4)), Error);               // rows 4 and 5 skipped
+        EXPECT_THROW(png.addRows(bandOf(noiseFrame(15, 12), 4, 4)), Error);  // another width
+        png.addRows(bandOf(frame, 4, 4));
+        EXPECT_THROW(png.finish(), Error);  // rows 8 to 11 never came
+    }                                       // never committed
+    EXPECT_FALSE(std::filesystem::exists(kStreamed));
+    for (const auto& entry : std::filesystem::directory_iterator(kStreamed.parent_path()))
+        EXPECT_EQ(entry.path().filename().string().rfind("." + kStreamed.filename().string(), 0),
+                  std::string::npos)
+            << "a temporary file is left: " << entry.path();
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "band_output.hpp"
 #include "commands.hpp"
 #include "line_flags.hpp"
 #include "scene_flags.hpp"
@@ -24,28 +25,11 @@ struct RenderFlags {
     LineFlags lines;
     std::optional<float> smoothAngle;
     int repeat = 1;
+    std::optional<int> bandRows;
     bool stats = false;
     bool quiet = false;
     bool keepWinding = false;
 };
-
-// Why the frame shows nothing but its background, or "" when it shows something. (23 of the
-// test models once gave a blank image with exit 0 and no word.)
-std::string whyNothingShows(const Frame& frame, OutputFormat format, bool lineDrawing) {
-    if (format == OutputFormat::svg)
-        return frame.visibleLines.points.empty() && frame.hiddenLines.points.empty()
-                   ? "no line of the model is in view"
-                   : "";
-    const std::size_t pixels = std::size_t(frame.width) * frame.height;
-    for (std::size_t i = 1; i < pixels; ++i)
-        if (std::memcmp(&frame.rgba[4 * i], &frame.rgba[0], 4) != 0) return "";
-    if (lineDrawing) return "no line of the model is in view";
-    if (std::any_of(frame.depth.begin(), frame.depth.end(), [](float z) { return z < 1.0f; }))
-        return "the model is drawn in the background's color (try --material, --kd or "
-               "--background)";
-    return "the model covers no pixel: outside the view, seen exactly edge-on, or without area "
-           "(try --azimuth and --elevation)";
-}
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -96,25 +80,33 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     scene.camera = makeCamera(f.camera, scene, aspect);
     const double prepareMs = millisecondsSince(start);
 
+    // Opened before anything is drawn: an output that cannot be written costs no render.
+    BandOutput output(f.output, format, options, f.image.pngLevel);
+    const int bandRows =
+        std::min(options.height, f.bandRows.value_or(rowsPerBand(options.width, options.height)));
     Renderer renderer;
     std::vector<double> renderMs;
-    const Frame* frame = nullptr;
+    double writeMs = 0;
     for (int i = 0; i < f.repeat; ++i) {
-        start = Clock::now();
-        frame = &renderer.render(scene, options);
-        renderMs.push_back(millisecondsSince(start));
+        double ms = 0;
+        for (int first = 0; first < options.height; first += bandRows) {
+            if (bandRows < options.height)
+                options.rows = {first, std::min(bandRows, options.height - first)};
+            start = Clock::now();
+            const Frame& band = renderer.render(scene, options);
+            ms += millisecondsSince(start);
+            if (i + 1 < f.repeat) continue;  // the last frame is the one written
+            start = Clock::now();
+            output.add(band);
+            writeMs += millisecondsSince(start);
+        }
+        renderMs.push_back(ms);
     }
-
-    if (const std::string why = whyNothingShows(*frame, format, options.shading == Shading::none);
-        !why.empty() && !f.quiet)
+    if (const std::string why = output.whyNothingShows(); !why.empty() && !f.quiet)
         std::cerr << "facet: warning: " << f.model << ": the image is empty: " << why << "\n";
-
     start = Clock::now();
-    writeFileAtomically(f.output,
-                        format == OutputFormat::svg
-                            ? encodeSvg(*frame, options.lines, options.background)
-                            : encodePng(*frame, options.background.a < 1.0f, f.image.pngLevel));
-    const double writeMs = millisecondsSince(start);
+    output.commit();
+    writeMs += millisecondsSince(start);
 
     if (f.stats) {
         std::vector<double> sorted = renderMs;
@@ -156,6 +148,11 @@ Run addRenderCommand(CLI::App& app) {
                      "The image to write: .png, .svg (line modes), or - for PNG on standard output")
         ->required();
     addImageFlags(*command, flags->image, "800x600", "0,0,0,1");
+    command->get_option("--size")->description(
+        "Image size WxH, 1 to 16384 a side. Memory: 8 bytes a pixel for shaded images, 16 with "
+        "hidden lines, up to 16.8 megapixels (4096x4096: 145 or 280 MB); a larger image is "
+        "drawn in bands of that size and written as it is drawn (16384x16384: 145 to 350 MB, "
+        "8 to 10 s on 2 cores)");
     addCameraFlags(*command, flags->camera);
     addLightingFlags(*command, flags->lighting);
     addMaterialFlags(*command, flags->material);
@@ -164,6 +161,12 @@ Run addRenderCommand(CLI::App& app) {
         ->add_option("--smooth-angle", flags->smoothAngle,
                      "Recompute normals, averaging only across edges flatter than DEG degrees")
         ->check(finiteIn(0.0, 180.0, "degrees"));
+    command
+        ->add_option("--band-rows", flags->bandRows,
+                     "Draw the image N rows at a time, each band encoded as it is drawn (by "
+                     "default an image over 16.8 megapixels is drawn in bands of that many "
+                     "pixels): less memory, the same image")
+        ->check(CLI::Range(1, kMaxImageSide));
     command->add_option("--repeat", flags->repeat, "Render N frames (for timing)")
         ->check(CLI::Range(1, 100000));
     command->add_flag("--keep-winding", flags->keepWinding,

@@ -130,7 +130,7 @@ void addImageFlags(CLI::App& app, ImageFlags& f, const std::string& defaultSize,
                    const std::string& defaultBackground) {
     f.size = defaultSize;
     f.background = defaultBackground;
-    app.add_option("--size", f.size, "Image size WxH")->default_val(defaultSize);
+    app.add_option("--size", f.size, "Image size WxH, 1 to 16384 a side")->default_val(defaultSize);
     app.add_option("--mode", f.mode,
                    "Lines: wireframe, hidden-line, outline; shading: flat, gouraud (GL_SMOOTH), "
                    "phong (per pixel)")

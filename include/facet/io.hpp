@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,51 @@ std::vector<std::uint8_t> encodePng(const Frame& frame, bool withAlpha, int comp
 std::vector<std::uint8_t> encodeSvg(const Frame& frame, const LineOptions& options,
                                     const glm::vec4& background);
 
-// Writes bytes whole or not at all: to a temporary file beside `path`, then renamed. "-" is
-// standard output.
+// An output file written in pieces that appears whole or not at all: the pieces go to a
+// temporary file beside `path`, renamed over it by commit(); a file never committed is removed.
+// A symbolic link is written through, a file the user may not write is refused (when opened),
+// a file replaced keeps its mode. "-" is standard output, and a device is written into, as the
+// pieces come.
+class OutputFile {
+  public:
+    explicit OutputFile(const std::string& path);
+    ~OutputFile();
+    OutputFile(const OutputFile&) = delete;
+    OutputFile& operator=(const OutputFile&) = delete;
+
+    void write(const void* data, std::size_t size);
+    void commit();
+
+  private:
+    std::string path_;       // as the user named it
+    std::string target_;     // the file written, at the end of any symbolic links
+    std::string temporary_;  // until committed; empty for standard output and devices
+    int fd_ = -1;
+};
+
+// Writes bytes whole or not at all (an OutputFile written once).
 void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes);
+
+// Encodes an image as PNG as its rows come, band after band, into an output file: for images
+// too large to hold whole (RGB, or RGBA `withAlpha`; zlib level as encodePng's).
+class PngStream {
+  public:
+    PngStream(OutputFile& out, int width, int height, bool withAlpha, int compressionLevel = 6);
+    ~PngStream();
+    PngStream(const PngStream&) = delete;
+    PngStream& operator=(const PngStream&) = delete;
+
+    // The band's rows, which must be the next rows of the image (band.firstRow says which).
+    void addRows(const Frame& band);
+    // After the last row.
+    void finish();
+
+  private:
+    struct Encoder;
+    std::unique_ptr<Encoder> encoder_;
+    int width_, height_, rowsDone_ = 0;
+    bool withAlpha_;
+    std::vector<std::uint8_t> row_;
+};
 
 }  // namespace facet

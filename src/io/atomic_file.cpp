@@ -19,16 +19,6 @@
 namespace facet {
 namespace {
 
-void writeAll(int fd, const std::vector<std::uint8_t>& bytes, const std::string& name) {
-    std::size_t done = 0;
-    while (done < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) throw Error(name, std::string("cannot be written: ") + std::strerror(errno));
-        done += std::size_t(n);
-    }
-}
-
 // Where writing to `path` writes: the file at the end of its chain of symbolic links (a link
 // to nothing yet included).
 std::filesystem::path fileWrittenFor(const std::string& path) {
@@ -60,68 +50,78 @@ mode_t newFileMode() {
 
 }  // namespace
 
-void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+OutputFile::OutputFile(const std::string& path) : path_(path) {
     if (path == "-") {
-        writeAll(STDOUT_FILENO, bytes, "standard output");
+        fd_ = STDOUT_FILENO;
         return;
     }
     namespace fs = std::filesystem;
-    const fs::path target = fileWrittenFor(path);
+    target_ = fileWrittenFor(path).string();
     std::error_code ec;
-    if (fs::is_directory(target, ec)) throw Error(path, "is a directory");
+    if (fs::is_directory(target_, ec)) throw Error(path, "is a directory");
     struct stat existing {};
-    const bool replaces = ::stat(target.c_str(), &existing) == 0;
-    if (replaces && ::access(target.c_str(), W_OK) != 0)
+    const bool replaces = ::stat(target_.c_str(), &existing) == 0;
+    if (replaces && ::access(target_.c_str(), W_OK) != 0)
         throw Error(path, std::string("cannot be written: ") + std::strerror(errno));
     if (replaces && !S_ISREG(existing.st_mode)) {
         // A device or a pipe (/dev/null, /dev/stdout): written into, never renamed over.
-        const int fd = ::open(target.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
-        if (fd < 0) throw Error(path, std::string("cannot be written: ") + std::strerror(errno));
-        try {
-            writeAll(fd, bytes, path);
-        } catch (...) {
-            ::close(fd);
-            throw;
-        }
-        ::close(fd);
+        fd_ = ::open(target_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+        if (fd_ < 0) throw Error(path, std::string("cannot be written: ") + std::strerror(errno));
         return;
     }
+    const fs::path target(target_);
     const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
     // A hidden name beside the target: ".NAME.XXXXXX".
     std::string hidden = target.filename().string();
     hidden.insert(hidden.begin(), '.');
     hidden.append(".XXXXXX");
-    std::string pattern = (folder / hidden).string();
-    const int fd = ::mkstemp(pattern.data());
-    if (fd < 0) throw Error(path, std::string("cannot be created: ") + std::strerror(errno));
-    try {
-        writeAll(fd, bytes, path);
-        if (::fsync(fd) != 0)
-            throw Error(path, std::string("cannot be written: ") + std::strerror(errno));
-        if (replaces) {
-            // As root, a replaced file of another user's stays theirs; anyone else cannot
-            // give a file away, and the file stays the writer's.
-            const bool ownerKept = ::fchown(fd, existing.st_uid, existing.st_gid) == 0;
-            (void)ownerKept;
-            ::fchmod(fd, existing.st_mode & 07777);
-        } else {
-            ::fchmod(fd, newFileMode());
-        }
-    } catch (...) {
-        ::close(fd);
-        ::unlink(pattern.c_str());
-        throw;
+    temporary_ = (folder / hidden).string();
+    fd_ = ::mkstemp(temporary_.data());
+    if (fd_ < 0) throw Error(path, std::string("cannot be created: ") + std::strerror(errno));
+    if (replaces) {
+        // As root, a replaced file of another user's stays theirs; anyone else cannot give a
+        // file away, and the file stays the writer's.
+        const bool ownerKept = ::fchown(fd_, existing.st_uid, existing.st_gid) == 0;
+        (void)ownerKept;
+        ::fchmod(fd_, existing.st_mode & 07777);
+    } else {
+        ::fchmod(fd_, newFileMode());
     }
-    if (::close(fd) != 0) {
-        const int saved = errno;
-        ::unlink(pattern.c_str());
-        throw Error(path, std::string("cannot be written: ") + std::strerror(saved));
+}
+
+OutputFile::~OutputFile() {
+    if (fd_ >= 0 && fd_ != STDOUT_FILENO) ::close(fd_);
+    if (!temporary_.empty()) ::unlink(temporary_.c_str());  // never committed
+}
+
+void OutputFile::write(const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const std::uint8_t*>(data);
+    const std::string name = fd_ == STDOUT_FILENO ? "standard output" : path_;
+    std::size_t done = 0;
+    while (done < size) {
+        const ssize_t n = ::write(fd_, bytes + done, size - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) throw Error(name, std::string("cannot be written: ") + std::strerror(errno));
+        done += std::size_t(n);
     }
-    if (std::rename(pattern.c_str(), target.c_str()) != 0) {
-        const int saved = errno;
-        ::unlink(pattern.c_str());
-        throw Error(path, std::string("cannot be written: ") + std::strerror(saved));
-    }
+}
+
+void OutputFile::commit() {
+    if (temporary_.empty()) return;  // standard output or a device: written as it went
+    if (::fsync(fd_) != 0)
+        throw Error(path_, std::string("cannot be written: ") + std::strerror(errno));
+    const int closed = ::close(fd_);
+    fd_ = -1;
+    if (closed != 0) throw Error(path_, std::string("cannot be written: ") + std::strerror(errno));
+    if (std::rename(temporary_.c_str(), target_.c_str()) != 0)
+        throw Error(path_, std::string("cannot be written: ") + std::strerror(errno));
+    temporary_.clear();
+}
+
+void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+    OutputFile file(path);
+    file.write(bytes.data(), bytes.size());
+    file.commit();
 }
 
 }  // namespace facet
