@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include <spng.h>
 #include <nlohmann/json.hpp>
@@ -90,10 +91,14 @@ TEST(Cli, StatsLine) {
          {"load_ms", "prepare_ms", "render_ms_median", "render_ms_mean", "write_ms"})
         EXPECT_GE(stats.at(key).get<double>(), 0.0) << key;
     EXPECT_EQ(stats.at("triangles").get<int>(), 3674);  // the bunny's face count (its PLY header)
-    EXPECT_EQ(stats.at("threads").get<int>(), 2);
+    const int cores = int(std::thread::hardware_concurrency());
+    EXPECT_EQ(stats.at("threads").get<int>(), std::min(2, cores));
     EXPECT_EQ(stats.at("frames").get<int>(), 3);
     EXPECT_TRUE(fs::exists(png));
     fs::remove(png);
+    // More threads than cores are not started, and the line says how many ran.
+    const Result many = facet("render '" + kBunny + "' -o - --size 32x32 --stats --threads 64");
+    EXPECT_LE(nlohmann::json::parse(many.err).at("threads").get<int>(), cores);
 }
 
 TEST(Cli, Info) {

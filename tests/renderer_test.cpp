@@ -1,9 +1,13 @@
 // A Renderer across many frames: frames a caller keeps stay as they were drawn, buffers are
 // reused when nobody keeps them, and what it keeps per mesh (the edges) follows the mesh's
-// identity and version. Truth: a fresh renderer drawing the same scene once.
+// identity and version; renderers on several threads at once share meshes and draw what each
+// draws alone (the ThreadSanitizer build watches them). Truth: a fresh renderer drawing the
+// same scene once.
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <thread>
+#include <vector>
 
 #include <facet/facet.hpp>
 
@@ -106,6 +110,42 @@ TEST(Renderer, ANewMeshWhereAFreedOneWasIsNotTakenForIt) {
     for (glm::vec3& p : b->positions) p.z *= 0.3f;  // same counts, other shape
     const Scene scene = sceneOf(b, 0);
     EXPECT_TRUE(sameImage(renderer.render(scene, outline()), render(scene, outline())));
+}
+
+TEST(Renderer, RenderersOnSeveralThreadsAtOnceDrawWhatEachDrawsAlone) {
+    // Three threads, each with a renderer of its own and each rendering multi-threaded inside,
+    // drawing the same meshes (shared, const) in every mode at once: as a batch or a Python
+    // pool would. Each frame is the bytes a renderer draws alone.
+    const std::shared_ptr<const Mesh> sphere = sphereMesh(3), squashed = [] {
+        auto m = sphereMesh(2);
+        for (glm::vec3& p : m->positions) p.y *= 0.5f;
+        return std::shared_ptr<const Mesh>(m);
+    }();
+    auto optionsFor = [](int i) {
+        RenderOptions o = i % 2 ? outline() : shaded();
+        if (i % 3 == 1) o.shading = Shading::gouraud, o.lines.edges = EdgeSet::feature;
+        o.threads = 2;
+        return o;
+    };
+    constexpr int kThreads = 3, kFrames = 6;
+    std::vector<std::vector<Frame>> drawn(kThreads);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < kThreads; ++t)
+        threads.emplace_back([&, t] {
+            Renderer renderer;
+            for (int i = 0; i < kFrames; ++i) {
+                const Scene scene = sceneOf(i % 2 ? sphere : squashed, 20.0f * (t + i));
+                renderer.render(scene, optionsFor(t + i));
+                drawn[t].push_back(renderer.takeFrame());
+            }
+        });
+    for (std::thread& t : threads) t.join();
+    for (int t = 0; t < kThreads; ++t)
+        for (int i = 0; i < kFrames; ++i) {
+            const Scene scene = sceneOf(i % 2 ? sphere : squashed, 20.0f * (t + i));
+            EXPECT_TRUE(sameImage(drawn[t][i], render(scene, optionsFor(t + i))))
+                << "thread " << t << ", frame " << i;
+        }
 }
 
 }  // namespace

@@ -4,7 +4,6 @@
 #include <cstring>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -115,19 +114,16 @@ int runRender(const CLI::App& command, RenderFlags& f) {
         const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
         double mean = 0;
         for (double ms : renderMs) mean += ms / double(n);
-        nlohmann::json stats = {
-            {"load_ms", loadMs},
-            {"prepare_ms", prepareMs},
-            {"render_ms_median", median},
-            {"render_ms_mean", mean},
-            {"write_ms", writeMs},
-            {"triangles", instance.mesh->triangleCount()},
-            {"threads", options.threads > 0
-                            ? options.threads
-                            : int(std::max(1u, std::thread::hardware_concurrency()))},
-            {"frames", n},
-            {"width", options.width},
-            {"height", options.height}};
+        nlohmann::json stats = {{"load_ms", loadMs},
+                                {"prepare_ms", prepareMs},
+                                {"render_ms_median", median},
+                                {"render_ms_mean", mean},
+                                {"write_ms", writeMs},
+                                {"triangles", instance.mesh->triangleCount()},
+                                {"threads", renderThreads(options.threads)},
+                                {"frames", n},
+                                {"width", options.width},
+                                {"height", options.height}};
         std::cerr << stats.dump() << "\n";
     }
     return 0;

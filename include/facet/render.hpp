@@ -125,6 +125,10 @@ struct Frame {
 // Throws facet::Error (subject "image size") for a size facet does not render.
 void validateImageSize(int width, int height);
 
+// The threads a render asked for `requested` (RenderOptions::threads) runs on: every core this
+// process may use for 0, and never more.
+int renderThreads(int requested);
+
 // The rows options.rows asks for, as a range [first, first + count) of the image (every row
 // for count 0); throws facet::Error (subject "image rows") for rows outside the image.
 RenderOptions::Rows rowsToRender(const RenderOptions& options);

@@ -40,6 +40,13 @@ struct Renderer::State {
     int arenaThreads = 0;
 };
 
+int renderThreads(int requested) {
+    // Threads beyond TBB's pool (the cores this process may run on) are not asked for: TBB
+    // would not start them, and would say so on stderr.
+    const int available = std::max(1, tbb::info::default_concurrency());
+    return requested > 0 ? std::min(requested, available) : available;
+}
+
 RenderOptions::Rows rowsToRender(const RenderOptions& options) {
     const RenderOptions::Rows rows = options.rows;
     if (rows.count == 0 && rows.first == 0) return {0, options.height};
@@ -55,13 +62,6 @@ Renderer::Renderer() : state_(std::make_unique<State>()) {}
 Renderer::~Renderer() = default;
 
 namespace {
-
-// Threads beyond TBB's pool (the cores this process may run on) are not asked for: TBB would
-// not start them, and would say so on stderr.
-int threadCount(int requested) {
-    const int available = std::max(1, tbb::info::default_concurrency());
-    return requested > 0 ? std::min(requested, available) : available;
-}
 
 // The camera's view of rows [drawn.first, drawn.first + drawn.count) of a width × height
 // image: the whole image's projection, followed by the scale and shift in y that bring those
@@ -123,7 +123,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     const std::vector<pipeline::Pass> passes = pipeline::planFrame(options);
 
     State& s = *state_;
-    const int threads = threadCount(options.threads);
+    const int threads = renderThreads(options.threads);
     if (!s.arena || s.arenaThreads != threads) {
         s.arena = std::make_unique<tbb::task_arena>(threads);
         s.arenaThreads = threads;
