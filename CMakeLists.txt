@@ -13,6 +13,11 @@ option(FACET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 set(FACET_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
     "The TrueType font for labels (Debian: fonts-dejavu-core)")
 
+# ThreadSanitizer sees only what is instrumented: Debian's TBB is not, and TSan takes every
+# handoff between its workers for a race. Build against a TBB built with TBB_SANITIZE=thread
+# (scripts/tsan-tbb.sh) by pointing TBB_DIR at it.
+option(FACET_TSAN "Build with ThreadSanitizer (needs an instrumented TBB: scripts/tsan-tbb.sh)" OFF)
+
 option(FACET_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; the library instrumented)" OFF)
 
 if(FACET_FUZZ)
@@ -29,6 +34,10 @@ if(FACET_SANITIZE)
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined,float-cast-overflow)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+if(FACET_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(glm REQUIRED)

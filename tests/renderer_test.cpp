@@ -124,6 +124,11 @@ TEST(Renderer, RenderersOnSeveralThreadsAtOnceDrawWhatEachDrawsAlone) {
     auto optionsFor = [](int i) {
         RenderOptions o = i % 2 ? outline() : shaded();
         if (i % 3 == 1) o.shading = Shading::gouraud, o.lines.edges = EdgeSet::feature;
+        if (i % 4 == 1) {  // every line path: dashes, intersections, vectors
+            o.lines.hidden = HiddenStyle::dashed;
+            o.lines.intersections = true;
+            o.lines.polylines = true;
+        }
         o.threads = 2;
         return o;
     };
