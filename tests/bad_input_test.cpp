@@ -64,6 +64,13 @@ class BadInput : public facet::testing::FolderTest {
 
 const std::string kModels = ASSIMP_MODELS;
 
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+}
+
 TEST_F(BadInput, MissingFile) {
     expectRenderFails((dir_ / "nope.obj").string(), "nope.obj: no such file");
 }
@@ -188,6 +195,37 @@ TEST_F(BadInput, NonFiniteCoordinates) {
     EXPECT_EQ(o.exitCode, 0) << o.stderrText;
     EXPECT_NE(o.stderrText.find("skipped 1 triangles"), std::string::npos) << o.stderrText;
     EXPECT_TRUE(fs::exists(output()));
+}
+
+TEST_F(BadInput, ModelsTooLargeOrTooSmallForFloatAreDrawnRescaledWithAWarning) {
+    // A triangle 8.5e38 units across, and one 1.4e-40 across (denormal coordinates): each once
+    // a blank image ("covers no pixel"). Drawn rescaled to 2 units about its center, each is the
+    // very image of the same triangle at unit size (the framing does not depend on the scale).
+    auto triangle = [&](const std::string& name, const std::string& s) {
+        return file(name,
+                    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                    "property float y\nproperty float z\nelement face 1\n"
+                    "property list uchar int vertex_indices\nend_header\n-" +
+                        s + " -" + s + " 0\n" + s + " -" + s + " 0\n0 " + s + " 0\n3 0 1 2\n");
+    };
+    const std::string unit = (dir_ / "unit.png").string();
+    ASSERT_EQ(
+        run("render '" + triangle("unit.ply", "1") + "' -o '" + unit + "' --size 64x48").exitCode,
+        0);
+    for (const std::string scale : {"3e38", "1e-40", "1e-9", "1e20"}) {
+        const Outcome o = run("render '" + triangle("scaled.ply", scale) + "' -o '" + output() +
+                              "' --size 64x48");
+        EXPECT_EQ(o.exitCode, 0) << o.stderrText;
+        EXPECT_NE(o.stderrText.find("units across, beyond what facet's single-precision"),
+                  std::string::npos)
+            << scale << ": " << o.stderrText;
+        EXPECT_EQ(o.stderrText.find("the image is empty"), std::string::npos) << o.stderrText;
+        EXPECT_EQ(slurp(output()), slurp(unit)) << scale;
+    }
+    // Sizes float frames are left as they are, without a word.
+    const Outcome plain =
+        run("render '" + triangle("plain.ply", "1e5") + "' -o '" + output() + "' --size 64x48");
+    EXPECT_TRUE(plain.stderrText.empty()) << plain.stderrText;
 }
 
 TEST_F(BadInput, AbsurdSizeFailsAtOnce) {

@@ -1,6 +1,7 @@
 // facet render MODEL -o OUT.png|OUT.svg: load, prepare, render (N times with --repeat), write.
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <memory>
@@ -30,6 +31,32 @@ struct RenderFlags {
     bool keepWinding = false;
 };
 
+// A model too large or too small for the single-precision pipeline (its squares and products
+// leave float's range, or it is framed as a speck) is moved, in double, to 2 units across
+// about its center: "" when it needs no rescaling, else what was done, for a warning. Past
+// 1e18 units the view matrix overflows and below 1e-7 the framing's floor swallows it, each
+// once a silent blank image.
+std::string rescaleIfOutOfRange(Mesh& mesh) {
+    if (mesh.positions.empty()) return "";
+    glm::dvec3 lo(mesh.positions.front()), hi(lo);
+    for (const glm::vec3& p : mesh.positions)
+        lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+    const glm::dvec3 center = 0.5 * (lo + hi);
+    double radius = 0;
+    for (const glm::vec3& p : mesh.positions)
+        radius = std::max(radius, glm::length(glm::dvec3(p) - center));
+    const double farthest = std::max(glm::length(lo), glm::length(hi));
+    if (radius == 0 || (radius >= 1e-6 && farthest <= 1e17)) return "";
+    for (glm::vec3& p : mesh.positions) p = glm::vec3((glm::dvec3(p) - center) / radius);
+    ++mesh.version;
+    char across[32];
+    std::snprintf(across, sizeof across, "%.3g", 2 * radius);
+    return std::string("the model is ") + across +
+           " units across, beyond what facet's single-precision pipeline frames (1e-6 to "
+           "1e17): drawn scaled to 2 units about its center, the units --eye, --target, "
+           "--near, --far and light positions are taken in";
+}
+
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
         .count();
@@ -58,6 +85,9 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     if (!f.quiet)
         for (const std::string& w : report.warnings)
             std::cerr << "facet: warning: " << f.model << ": " << w << "\n";
+
+    if (const std::string rescaled = rescaleIfOutOfRange(mesh); !rescaled.empty() && !f.quiet)
+        std::cerr << "facet: warning: " << f.model << ": " << rescaled << "\n";
 
     start = Clock::now();
     NormalOptions normalOptions;
