@@ -34,7 +34,7 @@ command -v dpkg-source >/dev/null || apt-get install -y -qq dpkg-dev
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-(cd "$work" && apt-get source -qq onetbb >/dev/null 2>&1)
+(cd "$work" && apt-get source -qq onetbb >/dev/null)
 source_dir=$(find "$work" -maxdepth 1 -type d -name 'onetbb-*' | head -n 1)
 log="$work/build.log"
 {
