@@ -43,6 +43,7 @@ endif()
 find_package(glm REQUIRED)
 find_package(assimp REQUIRED)
 find_package(TBB REQUIRED)
+find_package(embree 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Freetype REQUIRED)
@@ -83,6 +84,7 @@ add_library(facet
   src/lines/segment_coverage.cpp
   src/lines/triangle_views.cpp
   src/lines/visibility.cpp
+  src/shadow/occluders.cpp
   src/memory/huge_pages.cpp
   src/overlay/materials_chart.cpp
   src/overlay/text.cpp
@@ -108,7 +110,7 @@ target_include_directories(facet PUBLIC include ${CMAKE_BINARY_DIR}/include PRIV
 # same results) instead of calls into libm, once per pixel channel and vertex.
 target_compile_options(facet PRIVATE -Wall -Wextra -fno-math-errno)
 target_compile_definitions(facet PRIVATE FACET_FONT_PATH="${FACET_FONT_PATH}")
-target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb hwy::hwy PkgConfig::SPNG Freetype::Freetype
+target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::SPNG Freetype::Freetype
                       nlohmann_json::nlohmann_json)
 
 add_executable(facet_cli

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The house's rules, read from the sources (run by ctest as `layers`):
-#   1. src/ folders depend one way: memory → geometry → scene → shade → raster → lines →
-#      pipeline, with io and overlay at the edge; a folder includes only itself and the folders
-#      before it (io and overlay include neither each other nor anything that comes after them;
-#      nothing includes them).
+#   1. src/ folders depend one way: memory → geometry → scene → shade → raster → lines and
+#      shadow (neither including the other) → pipeline, with io and overlay at the edge; a
+#      folder includes only itself and the folders before it (io and overlay include neither
+#      each other nor anything that comes after them; nothing includes them).
 #   2. include/, apps/, bench/, examples/, fuzz/ and python/ include only the public headers (<facet/…>), never a
 #      src/ internal.
 #   3. No command-line flag ("--size") is written in src/ or include/: the library names its
@@ -16,7 +16,7 @@ cd "$root" || exit 2
 rank() {
   case "$1" in
     memory) echo 0 ;; geometry) echo 1 ;; scene) echo 2 ;; shade) echo 3 ;; raster) echo 4 ;;
-    lines) echo 5 ;; pipeline) echo 6 ;; io | overlay) echo 7 ;; *) echo "" ;;
+    lines | shadow) echo 5 ;; pipeline) echo 6 ;; io | overlay) echo 7 ;; *) echo "" ;;
   esac
 }
 
@@ -47,7 +47,7 @@ for dir in include apps bench examples fuzz python; do
   [ -d "$dir" ] || continue
   while IFS= read -r hit; do
     breach "$hit: includes a src/ internal (only <facet/…> is public)"
-  done < <(grep -rnE '^\s*#\s*include\s+"(memory|geometry|scene|shade|raster|lines|pipeline|io|overlay)/' \
+  done < <(grep -rnE '^\s*#\s*include\s+"(memory|geometry|scene|shade|raster|lines|shadow|pipeline|io|overlay)/' \
              --include='*.cpp' --include='*.hpp' --include='*.h' --include='*.cc' "$dir")
 done
 

@@ -5,6 +5,8 @@ packages=(
   build-essential cmake pkg-config
   libglm-dev libassimp-dev libspng-dev libcli11-dev nlohmann-json3-dev libtbb-dev
   libfreetype-dev fonts-dejavu-core libhwy-dev
+  # exact shadows: Intel Embree 3
+  libembree-dev
   # tests: GoogleTest, Mesa's llvmpipe through EGL (the OpenGL reference), GLU, test models,
   # an XML parser and librsvg's rsvg-convert to read back and rasterize the SVG drawings
   libgtest-dev libegl-dev libgl-dev libglu1-mesa-dev libegl-mesa0 libgl1-mesa-dri assimp-testmodels
