@@ -85,6 +85,8 @@ add_library(facet
   src/lines/triangle_views.cpp
   src/lines/visibility.cpp
   src/shadow/occluders.cpp
+  src/shadow/shadow_maps.cpp
+  src/shadow/shadow_pass.cpp
   src/memory/huge_pages.cpp
   src/overlay/materials_chart.cpp
   src/overlay/text.cpp
@@ -122,6 +124,7 @@ add_executable(facet_cli
   apps/facet/errors.cpp
   apps/facet/huge_pages.cpp
   apps/facet/line_flags.cpp
+  apps/facet/shadow_flags.cpp
   apps/facet/scene_flags.cpp
 )
 set_target_properties(facet_cli PROPERTIES OUTPUT_NAME facet RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -7,3 +7,8 @@ target_link_libraries(compare_llvmpipe PRIVATE facet gl_reference)
 # Big smooth meshes for the line benchmarks (the bunny subdivided four times: 940k triangles).
 add_executable(loop_subdivide loop_subdivide.cpp)
 target_link_libraries(loop_subdivide PRIVATE facet)
+
+# What shadows cost against the unshadowed frame (maps and exact), alternated in one process.
+add_executable(shadow_cost shadow_cost.cpp)
+target_compile_definitions(shadow_cost PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(shadow_cost PRIVATE facet)

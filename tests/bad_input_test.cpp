@@ -260,6 +260,29 @@ TEST_F(BadInput, UsageErrors) {
     EXPECT_FALSE(run("frobnicate").exitCode == 0);
 }
 
+TEST_F(BadInput, ShadowFlagsThatMeanNothingAreUsageErrors) {
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    expectRenderFails(model, "--shadows: needs a shaded mode", 2, "--mode outline --shadows");
+    expectRenderFails(model, "--shadows: needs a shaded mode", 2,
+                      "--mode wireframe --shadows exact");
+    expectRenderFails(model, "--shadows: 'soft' is not one of off, map or exact", 2,
+                      "--shadows soft");
+    expectRenderFails(model, "--shadow-size", 2, "--shadows --shadow-size 0");
+    expectRenderFails(model, "--shadow-size", 2, "--shadows --shadow-size 100000");
+    expectRenderFails(model, "--shadow-size: applies to shadows; give --shadows too", 2,
+                      "--shadow-size 512");
+    expectRenderFails(model, "--shadow-softness", 2, "--shadows --shadow-softness nan");
+    expectRenderFails(model, "--shadow-softness", 2, "--shadows --shadow-softness 40");
+    expectRenderFails(model, "--shadow-size: applies to shadow maps, not to --shadows exact", 2,
+                      "--shadows exact --shadow-size 512");
+    expectRenderFails(model, "--no-shadow-light: there is no light 2 (the scene has 1)", 2,
+                      "--shadows --light 1,1,1,0 --no-shadow-light 2");
+    EXPECT_EQ(run("render '" + model + "' -o '" + output() +
+                  "' --size 64x48 --shadows --light 1,1,1,0 --no-shadow-light 1")
+                  .exitCode,
+              0);
+}
+
 TEST_F(BadInput, NumbersThatAreNotFiniteAreUsageErrors) {
     // NaN passed CLI11's range checks (black images, exit 0; or exit 1 with the library's
     // words for --line-width); an infinity printed as 309 digits.

@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "line_flags.hpp"
 #include "scene_flags.hpp"
+#include "shadow_flags.hpp"
 
 namespace facet::cli {
 namespace {
@@ -23,6 +24,7 @@ struct RenderFlags {
     MaterialFlags material;
     CameraFlags camera;
     LineFlags lines;
+    ShadowFlags shadows;
     std::optional<float> smoothAngle;
     int repeat = 1;
     std::optional<int> bandRows;
@@ -66,7 +68,10 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     using Clock = std::chrono::steady_clock;
     const OutputFormat format = outputFormat(f.output);
     RenderOptions options = makeRenderOptions(f.image);  // refuses absurd sizes before any work
+    std::vector<std::string> advice;
     applyLineFlags(command, f.lines, options);
+    std::vector<Light> lights = makeLights(command, f.lighting, advice);
+    applyShadowFlags(command, f.shadows, options, lights);
     if (format == OutputFormat::svg && options.shading != Shading::none)
         throw UsageError("-o", "'" + f.output +
                                    "': SVG holds line drawings; use --mode wireframe, "
@@ -97,8 +102,7 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     Scene scene;
     Instance instance;
     instance.material = makeMaterial(f.material, mesh.materials);
-    std::vector<std::string> advice;
-    scene.lights = makeLights(command, f.lighting, advice);
+    scene.lights = std::move(lights);
     if (!f.quiet)
         for (const std::string& w : advice) std::cerr << "facet: warning: " << w << "\n";
     scene.lightModel = makeLightModel(f.lighting);
@@ -183,6 +187,7 @@ Run addRenderCommand(CLI::App& app) {
     addLightingFlags(*command, flags->lighting);
     addMaterialFlags(*command, flags->material);
     addLineFlags(*command, flags->lines);
+    addShadowFlags(*command, flags->shadows);
     command
         ->add_option("--smooth-angle", flags->smoothAngle,
                      "Recompute normals, averaging only across edges flatter than DEG degrees")

@@ -21,6 +21,8 @@ struct Light {
     // When set, position and spotDirection are in eye space, as GL's own default LIGHT0 (a
     // headlight shining from the viewer) is.
     bool eyeSpace = false;
+    // Whether it casts shadows where RenderOptions::shadows asks for them.
+    bool castsShadows = true;
 };
 
 enum class SpecularModel {

@@ -48,6 +48,26 @@ struct LineOptions {
     bool polylines = false;        // also hand the drawing back as Frame's polylines (for SVG)
 };
 
+// How shaded surfaces find what lies between them and each light that casts shadows
+// (Light::castsShadows). In a light's shadow, its diffuse and specular terms drop out and its
+// ambient term stays; emission and the scene's ambient are unaffected.
+enum class ShadowMethod {
+    off,
+    map,    // a depth map seen from the light, rasterized (directional: orthographic; point:
+            // a cube; spot: a perspective map of its cone), its bias chosen from its resolution
+    exact,  // a ray from every pixel to every light, through the scene's triangles (Embree)
+};
+
+struct ShadowOptions {
+    ShadowMethod method = ShadowMethod::off;
+    int mapSize = 0;        // texels on a side of each map; 0: chosen for the image size
+    float softness = 0.0f;  // percentage-closer filtering radius in texels (0: hard)
+};
+
+// The largest shadow map side, and the widest filter.
+inline constexpr int kMaxShadowMapSize = 16384;
+inline constexpr float kMaxShadowSoftness = 16.0f;
+
 // The largest image side facet renders; bigger requests are refused before anything is allocated.
 inline constexpr int kMaxImageSide = 16384;
 
@@ -59,7 +79,8 @@ struct RenderOptions {
     bool cullBackFaces = false;  // GL_CULL_FACE with GL_BACK, counter-clockwise front
     glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
     LineOptions lines;
-    int threads = 0;  // 0: every core this process may use; more than that are not started
+    ShadowOptions shadows;  // with a shading mode
+    int threads = 0;        // 0: every core this process may use; more than that are not started
     // Only these rows of the width × height image (count 0: every row). The frame then holds
     // just them, and its polylines, still in the whole image's coordinates, are cut to them:
     // an image drawn band by band needs the memory of one band (as `facet render` draws a
@@ -74,6 +95,9 @@ struct RenderOptions {
     bool decidesVisibility() const { return drawsLines() && lines.removeHidden; }
     // A line drawing: lines and no shaded surface (what SVG can hold).
     bool isLineDrawing() const { return shading == Shading::none && drawsLines(); }
+    bool drawsShadows() const {
+        return shadows.method != ShadowMethod::off && shading != Shading::none;
+    }
 };
 
 // The classic ways of drawing a mesh, each a choice of shading and of lines.
@@ -124,6 +148,11 @@ struct Frame {
 
 // Throws facet::Error (subject "image size") for a size facet does not render.
 void validateImageSize(int width, int height);
+
+// Throws facet::Error (subject "shadows") for shadow options facet cannot draw: shadows without
+// shaded surfaces, a map size outside [0, kMaxShadowMapSize], a softness outside
+// [0, kMaxShadowSoftness].
+void validateShadowOptions(const RenderOptions& options);
 
 // The threads a render asked for `requested` (RenderOptions::threads) runs on: every core this
 // process may use for 0, and never more.

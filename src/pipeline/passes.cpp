@@ -10,13 +10,22 @@ std::vector<Pass> planFrame(const RenderOptions& options) {
     Pass surfaces;
     surfaces.kind = PassKind::surfaces;
     surfaces.target.color = true;  // the background, at least
-    surfaces.target.ids = options.decidesVisibility();
+    // The shadow pass finds each pixel's surface point through the item buffer.
+    surfaces.target.ids = options.decidesVisibility() || options.drawsShadows();
     surfaces.drawsTriangles = options.shading != Shading::none || options.decidesVisibility();
     surfaces.state.shading = options.shading;
     surfaces.state.flatLighting = options.flatLighting;
     surfaces.state.cullBackFaces = options.cullBackFaces;
     surfaces.state.clearColor = options.background;
     passes.push_back(surfaces);
+
+    if (options.drawsShadows()) {
+        Pass shadows;
+        shadows.kind = PassKind::shadows;
+        shadows.target.color = true;
+        shadows.state = surfaces.state;  // shades again as the surfaces were shaded
+        passes.push_back(shadows);
+    }
 
     if (options.drawsLines()) {
         Pass lines;

@@ -2,12 +2,13 @@
 // pbrt's one place that sequences the work). planFrame says which passes a frame has;
 // Renderer::render (pipeline/renderer.cpp) runs them in order. A frame today is
 //
-//     surfaces → lines
+//     surfaces → shadows → lines
 //
-// and the passes to come slot in as kinds of their own: shadow maps (surfaces seen from a light
-// into a depth target) before the surfaces, translucent surfaces (blending) after them. None of
-// them needs the rasterizer changed: a pass hands it a raster::View, RasterState and
-// RenderTarget.
+// The shadow pass, with shadows asked for, runs its own depth-only surface passes, one per
+// shadow map, fitted to the points the surfaces pass left in view (shadow/shadow_maps.hpp), then
+// shades again what the lights do not reach (shadow/shadow_pass.hpp). Translucent surfaces
+// (blending) will come after the surfaces. None of them needs the rasterizer changed: a pass
+// hands it a raster::View, RasterState and RenderTarget.
 #pragma once
 
 #include <vector>
@@ -21,6 +22,7 @@ namespace facet::pipeline {
 
 enum class PassKind {
     surfaces,  // rasterize the triangles into depth, and color and/or ids as the target says
+    shadows,   // find what each light does not reach, by maps or rays, and shade that again
     lines,     // choose edges, judge them against the ids, draw them or hand them back as vectors
 };
 

@@ -18,6 +18,7 @@
 #include "raster/setup.hpp"
 #include "raster/surface_ids.hpp"
 #include "raster/vertex_stage.hpp"
+#include "shadow/shadow_pass.hpp"
 
 namespace facet {
 
@@ -36,6 +37,8 @@ struct Renderer::State {
     std::shared_ptr<Frame> frame;  // shared with whoever keeps it (keepFrame)
     raster::SurfaceIds ids;
     lines::LineStage lines;
+    shadow::ShadowPass shadows;
+    std::vector<raster::SetupChunk> shadowChunks;  // a shadow map's setup output
     std::unique_ptr<tbb::task_arena> arena;
     int arenaThreads = 0;
 };
@@ -45,6 +48,21 @@ int renderThreads(int requested) {
     // would not start them, and would say so on stderr.
     const int available = std::max(1, tbb::info::default_concurrency());
     return requested > 0 ? std::min(requested, available) : available;
+}
+
+void validateShadowOptions(const RenderOptions& options) {
+    const ShadowOptions& o = options.shadows;
+    if (o.method == ShadowMethod::off) return;
+    if (options.shading == Shading::none)
+        throw Error("shadows", "need shaded surfaces (flat, gouraud or phong), not a line drawing");
+    if (o.mapSize < 0 || o.mapSize > kMaxShadowMapSize)
+        throw Error("shadows", "a shadow map of " + std::to_string(o.mapSize) +
+                                   " texels on a side is not usable (1 to " +
+                                   std::to_string(kMaxShadowMapSize) + ", or 0 for the default)");
+    if (!(o.softness >= 0.0f && o.softness <= kMaxShadowSoftness))
+        throw Error("shadows", "a softness of " + std::to_string(o.softness) +
+                                   " texels is not usable (0 to " +
+                                   std::to_string(int(kMaxShadowSoftness)) + ")");
 }
 
 RenderOptions::Rows rowsToRender(const RenderOptions& options) {
@@ -113,11 +131,40 @@ void keepOwnRows(Frame& frame, RenderOptions::Rows drawn, RenderOptions::Rows ro
     lines::cutToRows(frame.hiddenLines, float(drawn.first), top, bottom);
 }
 
+// The shadow pass: the occluders built, or each shadow map drawn (depth only, by a surface pass
+// of its own), then the pixels the lights do not reach shaded again.
+void drawShadows(shadow::ShadowPass& shadows, std::vector<raster::SetupChunk>& mapChunks,
+                 const raster::DrawData& draw, const raster::SurfaceIds& ids,
+                 const ShadowOptions& options, const raster::RasterState& state,
+                 const raster::RenderTarget& target) {
+    if (options.method == ShadowMethod::exact) {
+        shadows.buildOccluders(draw);
+    } else {
+        shadow::ShadowMaps& maps = shadows.maps();
+        maps.plan(draw, target.depth, target.width, target.height, options);
+        raster::RasterState depthOnly;
+        depthOnly.shading = Shading::none;
+        for (std::size_t k = 0; k < maps.count(); ++k) {
+            if (maps.map(k).size == 0) continue;
+            pipeline::runSurfacePass(maps.project(k, draw), draw.triangles.size(), depthOnly,
+                                     maps.target(k), mapChunks);
+        }
+    }
+    shadows.resolve(draw, ids, state, options, target);
+}
+
 }  // namespace
 
 const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) {
     validateImageSize(options.width, options.height);
     if (options.drawsLines()) lines::validateLineOptions(options.lines);
+    validateShadowOptions(options);
+    if (options.drawsShadows())
+        for (std::size_t i = shade::kMaxShadowLights; i < scene.lights.size(); ++i)
+            if (scene.lights[i].castsShadows)
+                throw Error("shadows", "only the first " + std::to_string(shade::kMaxShadowLights) +
+                                           " lights can cast shadows; light " +
+                                           std::to_string(i + 1) + " has castsShadows set");
     const RenderOptions::Rows rows = rowsToRender(options);
     const RenderOptions::Rows drawn = rowsDrawn(options, rows);
     const std::vector<pipeline::Pass> passes = pipeline::planFrame(options);
@@ -169,8 +216,19 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
                                              pass.state, target, s.chunks);
                     break;
                 }
+                case pipeline::PassKind::shadows: {
+                    raster::RenderTarget target;
+                    target.width = frame.width;
+                    target.height = frame.height;
+                    target.rgba = frame.rgba.data();
+                    target.depth = frame.depth.data();
+                    drawShadows(s.shadows, s.shadowChunks, s.draw, s.ids, options.shadows,
+                                pass.state, target);
+                    break;
+                }
                 case pipeline::PassKind::lines:
-                    s.lines.draw(s.draw, pass.lines, ids ? &s.ids : nullptr, frame);
+                    s.lines.draw(s.draw, pass.lines,
+                                 pass.lines.decidesVisibility ? &s.ids : nullptr, frame);
                     break;
             }
         }

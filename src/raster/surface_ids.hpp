@@ -35,6 +35,7 @@ struct SurfaceIds {
     static std::uint32_t recordOf(std::size_t chunk, std::uint32_t index) {
         return std::uint32_t(chunk << kRecordIndexBits) | index;
     }
+    const SetupChunk& chunkOf(std::uint32_t r) const { return (*chunks)[r >> kRecordIndexBits]; }
     const SetupTriangle& recordAt(std::uint32_t r) const {
         return (*chunks)[r >> kRecordIndexBits].triangles[r & ((1u << kRecordIndexBits) - 1)];
     }

@@ -7,15 +7,11 @@
 
 #include "raster/coverage.hpp"
 #include "raster/interpolation.hpp"
+#include "raster/unorm8.hpp"
 #include "shade/fragment.hpp"
 
 namespace facet::raster {
 namespace {
-
-// Float to 8-bit unorm as llvmpipe converts it: scale by 255, round half to even.
-std::uint8_t toUnorm8(float c) {
-    return std::uint8_t(std::lrint(std::clamp(c, 0.0f, 1.0f) * 255.0f));
-}
 
 // What a fragment's color comes from: nothing (depth and ids only), its record's face color
 // (flat shading, lit at setup), or a shader of interpolated attributes.

@@ -42,6 +42,13 @@ std::span<const NamedValue<HiddenStyle>> namedValues() {
 }
 
 template <>
+std::span<const NamedValue<ShadowMethod>> namedValues() {
+    static constexpr NamedValue<ShadowMethod> kValues[] = {
+        {ShadowMethod::off, "off"}, {ShadowMethod::map, "map"}, {ShadowMethod::exact, "exact"}};
+    return kValues;
+}
+
+template <>
 std::span<const NamedValue<SpecularModel>> namedValues() {
     static constexpr NamedValue<SpecularModel> kValues[] = {{SpecularModel::blinn, "blinn"},
                                                             {SpecularModel::phong, "phong"}};

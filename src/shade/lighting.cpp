@@ -33,6 +33,7 @@ Lighting makeLighting(const std::vector<Light>& lights, const LightModel& model,
         e.k0 = light.constantAttenuation;
         e.k1 = light.linearAttenuation;
         e.k2 = light.quadraticAttenuation;
+        e.castsShadows = light.castsShadows;
         lighting.lights.push_back(e);
     }
     return lighting;

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -34,6 +35,18 @@ struct EyeLight {
     float spotCosCutoff = -1.0f;
     float spotExponent = 0.0f;
     float k0 = 1.0f, k1 = 0.0f, k2 = 0.0f;  // constant, linear, quadratic attenuation
+    bool castsShadows = true;
+};
+
+// At most this many lights cast shadows: which of them a point is in the shadow of is a bit mask.
+inline constexpr int kMaxShadowLights = 32;
+
+// How much of each light reaches a point: all of it, except for the lights `dimmed` names
+// (bit i: light i), of which the fraction `fraction[i]` does (0: the point is in its shadow).
+struct LightReach {
+    std::uint32_t dimmed = 0;
+    float fraction[kMaxShadowLights];
+    void dim(int light, float f) { dimmed |= 1u << light, fraction[light] = f; }
 };
 
 // A material with the products of the equation that do not depend on the light precomputed.
@@ -58,12 +71,15 @@ Lighting makeLighting(const std::vector<Light>& lights, const LightModel& model,
 
 SurfaceMaterial makeSurfaceMaterial(const Material& material, const Lighting& lighting);
 
-// The lit color of a point at `p` with unit normal `n`, both in eye space.
+// The lit color of a point at `p` with unit normal `n`, both in eye space. Of the lights that
+// `reach` dims, the diffuse and specular terms are scaled by the fraction that reaches the
+// point (0 in shadow) and the ambient term stays (GL's per-light ambient is not occluded).
 inline glm::vec4 evaluateLighting(const Lighting& lighting, const SurfaceMaterial& m, glm::vec3 p,
-                                  glm::vec3 n) {
+                                  glm::vec3 n, const LightReach* reach = nullptr) {
     glm::vec3 c = m.emissionAndAmbient;
     const glm::vec3 toEye = lighting.localViewer ? glm::normalize(-p) : glm::vec3(0, 0, 1);
-    for (const EyeLight& light : lighting.lights) {
+    for (std::size_t i = 0; i < lighting.lights.size(); ++i) {
+        const EyeLight& light = lighting.lights[i];
         glm::vec3 toLight = light.position;
         float attenuation = 1.0f;
         if (light.positional) {
@@ -83,7 +99,11 @@ inline glm::vec4 evaluateLighting(const Lighting& lighting, const SurfaceMateria
         glm::vec3 term = m.ambient * light.ambient;  // a_cm·a_cli, not limited by n·L
         const float nDotL = glm::dot(n, toLight);
         if (nDotL > 0.0f) {
-            term += nDotL * m.diffuse * light.diffuse;  // Lambert: (n⊙L)·d_cm·d_cli
+            // 1 unless a shadow dims the light (1·x is x: unshadowed, the terms are GL's)
+            const float reached = reach && i < kMaxShadowLights && (reach->dimmed >> i & 1u)
+                                      ? reach->fraction[i]
+                                      : 1.0f;
+            term += reached * (nDotL * m.diffuse * light.diffuse);  // Lambert: (n⊙L)·d_cm·d_cli
             float highlight;
             if (lighting.specularModel == SpecularModel::blinn) {
                 highlight = glm::dot(n, glm::normalize(toLight + toEye));  // n·H
@@ -91,7 +111,8 @@ inline glm::vec4 evaluateLighting(const Lighting& lighting, const SurfaceMateria
                 highlight = glm::dot(toEye, 2.0f * nDotL * n - toLight);  // V·R
             }
             // (n⊙H)^s with 0^0 = 1: shininess 0 lights the whole lit side, as GL does.
-            term += std::pow(std::max(highlight, 0.0f), m.shininess) * m.specular * light.specular;
+            term += reached * (std::pow(std::max(highlight, 0.0f), m.shininess) * m.specular *
+                               light.specular);
         }
         c += attenuation * term;
     }

@@ -13,6 +13,8 @@ namespace facet::shadow {
 struct Occluders::Embree {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
+    RTCGeometry mesh = nullptr;  // attached to the scene; its buffers kept from build to build
+    std::size_t vertices = 0, triangles = 0;
     ~Embree() {
         if (scene) rtcReleaseScene(scene);
         if (device) rtcReleaseDevice(device);
@@ -24,6 +26,12 @@ Occluders::Occluders() : embree_(std::make_unique<Embree>()) {
     if (!embree_->device)
         throw Error("shadows", std::string("Embree could not start: error ") +
                                    std::to_string(int(rtcGetDeviceError(nullptr))));
+    embree_->scene = rtcNewScene(embree_->device);
+    // Robust: no optimization that loses accuracy, so that no ray slips between two triangles
+    // sharing an edge. Dynamic, low quality: built every frame, by Embree's fast (Morton)
+    // builder, into memory kept from the last build (a fresh BVH's pages cost as much again).
+    rtcSetSceneFlags(embree_->scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_DYNAMIC);
+    rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_LOW);
 }
 
 Occluders::~Occluders() = default;
@@ -32,12 +40,7 @@ Occluders& Occluders::operator=(Occluders&&) noexcept = default;
 
 void Occluders::build(const glm::vec3* positions, std::size_t positionCount,
                       const glm::uvec3* triangles, std::size_t triangleCount) {
-    if (embree_->scene) rtcReleaseScene(embree_->scene), embree_->scene = nullptr;
-    RTCScene scene = rtcNewScene(embree_->device);
-    // Robust: no optimization that loses accuracy, so that no ray slips between two triangles
-    // sharing an edge.
-    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+    Embree& e = *embree_;
     auto finite = [&](std::uint32_t v) {
         return v < positionCount && std::isfinite(positions[v].x + positions[v].y + positions[v].z);
     };
@@ -46,28 +49,42 @@ void Occluders::build(const glm::vec3* positions, std::size_t positionCount,
     for (std::size_t t = 0; t < triangleCount; ++t)
         if (finite(triangles[t].x) && finite(triangles[t].y) && finite(triangles[t].z))
             kept.push_back(triangles[t]);
+    if (e.mesh && (kept.empty() || e.vertices != positionCount || e.triangles != kept.size())) {
+        rtcDetachGeometry(e.scene, 0);
+        e.mesh = nullptr;
+    }
     if (!kept.empty()) {
-        RTCGeometry mesh = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-            mesh, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), positionCount));
+        if (!e.mesh) {
+            e.mesh = rtcNewGeometry(e.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+            rtcSetNewGeometryBuffer(e.mesh, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                    3 * sizeof(float), positionCount);
+            rtcSetNewGeometryBuffer(e.mesh, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                    3 * sizeof(std::uint32_t), kept.size());
+            rtcSetGeometryBuildQuality(e.mesh, RTC_BUILD_QUALITY_LOW);
+            rtcAttachGeometryByID(e.scene, e.mesh, 0);
+            rtcReleaseGeometry(e.mesh);  // the scene holds it
+            e.vertices = positionCount;
+            e.triangles = kept.size();
+        }
+        auto* vertices =
+            static_cast<float*>(rtcGetGeometryBufferData(e.mesh, RTC_BUFFER_TYPE_VERTEX, 0));
         for (std::size_t v = 0; v < positionCount; ++v)
             for (int k = 0; k < 3; ++k)
                 vertices[3 * v + k] = std::isfinite(positions[v][k]) ? positions[v][k] : 0.0f;
-        auto* indices = static_cast<std::uint32_t*>(
-            rtcSetNewGeometryBuffer(mesh, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                    3 * sizeof(std::uint32_t), kept.size()));
+        auto* indices =
+            static_cast<std::uint32_t*>(rtcGetGeometryBufferData(e.mesh, RTC_BUFFER_TYPE_INDEX, 0));
         for (std::size_t t = 0; t < kept.size(); ++t)
             for (int k = 0; k < 3; ++k) indices[3 * t + k] = kept[t][k];
-        rtcCommitGeometry(mesh);
-        rtcAttachGeometry(scene, mesh);
-        rtcReleaseGeometry(mesh);
+        rtcUpdateGeometryBuffer(e.mesh, RTC_BUFFER_TYPE_VERTEX, 0);
+        rtcUpdateGeometryBuffer(e.mesh, RTC_BUFFER_TYPE_INDEX, 0);
+        rtcCommitGeometry(e.mesh);
     }
-    rtcCommitScene(scene);
-    embree_->scene = scene;
+    rtcCommitScene(e.scene);
+    built_ = true;
 }
 
 bool Occluders::occluded(glm::vec3 origin, glm::vec3 toLight, bool positional) const {
-    if (!embree_->scene) return false;
+    if (!built_) return false;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRay ray{};

@@ -31,6 +31,7 @@ class Occluders {
   private:
     struct Embree;
     std::unique_ptr<Embree> embree_;
+    bool built_ = false;
 };
 
 }  // namespace facet::shadow

@@ -1,0 +1,328 @@
+#include "shadow/shadow_maps.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "raster/clip.hpp"
+#include "raster/fixed_point.hpp"
+#include "raster/viewport.hpp"
+#include "shade/lighting.hpp"
+
+namespace facet::shadow {
+namespace {
+
+// The bias, in texels of the map at the point (none of it a scene's constant). The point is
+// moved out along its facet's normal by half a texel, then toward the light by half a texel
+// plus as much as a surface at its slope can rise within a texel's half diagonal and the
+// filter's radius: tan θ·(√2/2 + radius), θ between the normal and the light, tan θ capped
+// where the light grazes the surface. Measured (shadow_image_test): a quarter-texel normal
+// offset leaves acne on a coarse sphere in flat mode; a whole texel makes maps disagree with
+// exact shadows on 1.1% of the 2CylinderEngine's pixels (0.6% with half).
+constexpr float kNormalOffsetTexels = 0.5f;
+constexpr float kConstantTexels = 0.5f;
+constexpr float kSlopeTexels = 0.7072f;
+constexpr float kMaxSlope = 16.0f;
+// Spot lights with a wider cone than this get a cube: a perspective map's texels grow without
+// bound toward a 180° field of view.
+constexpr float kMaxSpotMapCutoff = 60.0f;
+
+float inf() {
+    return std::numeric_limits<float>::infinity();
+}
+
+struct Bounds {
+    glm::vec3 min{inf()}, max{-inf()};
+    void add(glm::vec3 p) { min = glm::min(min, p), max = glm::max(max, p); }
+    void add(const Bounds& b) { min = glm::min(min, b.min), max = glm::max(max, b.max); }
+    bool empty() const { return !(min.x <= max.x); }
+};
+
+// The eye-space points of `depth` that a surface was drawn at, each mapped by `toSpace` and
+// gathered by `add` into per-thread partial results that `join` merges.
+template <class Result, class Add>
+Result reduceReceivers(const raster::DrawData& draw, const float* depth, int width, int height,
+                       Result identity, Add add) {
+    const glm::mat4 toEye = glm::inverse(draw.projection);
+    return tbb::parallel_reduce(
+        tbb::blocked_range<int>(0, height, 16), identity,
+        [&](const tbb::blocked_range<int>& rows, Result r) {
+            for (int y = rows.begin(); y != rows.end(); ++y) {
+                const float ndcY = 1.0f - 2.0f * (float(y) + 0.5f) / float(height);
+                for (int x = 0; x < width; ++x) {
+                    const float z = depth[std::size_t(y) * width + x];
+                    if (!(z < 1.0f)) continue;
+                    const float ndcX = 2.0f * (float(x) + 0.5f) / float(width) - 1.0f;
+                    const glm::vec4 e = toEye * glm::vec4(ndcX, ndcY, 2.0f * z - 1.0f, 1.0f);
+                    add(r, glm::vec3(e) / e.w);
+                }
+            }
+            return r;
+        },
+        [](Result a, const Result& b) {
+            a.join(b);
+            return a;
+        });
+}
+
+// A unit vector perpendicular to `axis`, for a view's up.
+glm::vec3 upFor(glm::vec3 axis) {
+    return std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+}
+
+// Every vertex's position mapped by `view`: the casters' bounds as the light sees them.
+Bounds casterBounds(const raster::DrawData& draw, const glm::mat4& view) {
+    const auto& eye = draw.eyePosition;
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, eye.size(), 16384), Bounds{},
+        [&](const tbb::blocked_range<std::size_t>& range, Bounds b) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i)
+                b.add(glm::vec3(view * glm::vec4(eye[i], 1.0f)));
+            return b;
+        },
+        [](Bounds a, const Bounds& b) {
+            a.add(b);
+            return a;
+        });
+}
+
+struct ReceiverBounds {
+    Bounds b;
+    void join(const ReceiverBounds& o) { b.add(o.b); }
+};
+
+// The distances from `origin` of every vertex: the nearest and farthest caster.
+std::pair<float, float> casterDistances(const raster::DrawData& draw, glm::vec3 origin) {
+    const auto& eye = draw.eyePosition;
+    using Range = std::pair<float, float>;
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, eye.size(), 16384), Range{inf(), 0.0f},
+        [&](const tbb::blocked_range<std::size_t>& range, Range r) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                const float d = glm::length(eye[i] - origin);
+                if (std::isfinite(d))
+                    r.first = std::min(r.first, d), r.second = std::max(r.second, d);
+            }
+            return r;
+        },
+        [](Range a, const Range& b) {
+            return Range{std::min(a.first, b.first), std::max(a.second, b.second)};
+        });
+}
+
+// Per cube face (+x, −x, +y, −y, +z, −z of eye space), whether a seen point lies in it, and the
+// farthest seen point from the light.
+struct CubeReceivers {
+    glm::vec3 origin;
+    std::array<bool, 6> seen{};
+    float farthest = 0.0f;
+    void join(const CubeReceivers& o) {
+        for (int f = 0; f < 6; ++f) seen[f] = seen[f] || o.seen[f];
+        farthest = std::max(farthest, o.farthest);
+    }
+};
+
+int cubeFace(glm::vec3 d) {
+    const glm::vec3 a = glm::abs(d);
+    if (a.x >= a.y && a.x >= a.z) return d.x >= 0.0f ? 0 : 1;
+    if (a.y >= a.z) return d.y >= 0.0f ? 2 : 3;
+    return d.z >= 0.0f ? 4 : 5;
+}
+
+const glm::vec3 kCubeAxes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+
+// Where a perspective map looks from `origin` along `axis`, over a field of view whose half
+// angle has tangent `halfTan`, between distances near and far.
+ShadowMap perspectiveMap(glm::vec3 origin, glm::vec3 axis, float halfTan, float near, float far,
+                         int size) {
+    ShadowMap m;
+    m.perspective = true;
+    m.origin = origin;
+    m.axis = axis;
+    m.size = size;
+    m.texel = 2.0f * halfTan / float(size);
+    const glm::mat4 view = glm::lookAt(origin, origin + axis, upFor(axis));
+    m.eyeToClip = glm::perspective(2.0f * std::atan(halfTan), 1.0f, near, far) * view;
+    return m;
+}
+
+}  // namespace
+
+int defaultShadowMapSize(int width, int height) {
+    return int(std::clamp(std::bit_ceil(unsigned(std::max(width, height))), 1024u, 8192u));
+}
+
+void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int width, int height,
+                      const ShadowOptions& options) {
+    maps_.clear();
+    first_.assign(draw.lighting.lights.size(), -1);
+    cube_.assign(draw.lighting.lights.size(), 0);
+    softness_ = options.softness;
+    drawn_ = -1;
+    const int size = options.mapSize > 0 ? options.mapSize : defaultShadowMapSize(width, height);
+    // Texels kept beyond what must be covered: the filter's reach and a rounding margin.
+    const float margin = 2.0f + std::ceil(softness_);
+
+    for (std::size_t i = 0; i < draw.lighting.lights.size() && i < shade::kMaxShadowLights; ++i) {
+        const shade::EyeLight& light = draw.lighting.lights[i];
+        if (!light.castsShadows) continue;
+        if (!light.positional) {
+            // Orthographic, looking along −L: across, the seen points; along, from past every
+            // caster to the farthest seen point.
+            const glm::vec3 toLight = light.position;
+            const glm::mat4 view = glm::lookAt(glm::vec3(0.0f), -toLight, upFor(toLight));
+            const ReceiverBounds seen = reduceReceivers(
+                draw, depth, width, height, ReceiverBounds{}, [&](ReceiverBounds& r, glm::vec3 p) {
+                    r.b.add(glm::vec3(view * glm::vec4(p, 1)));
+                });
+            if (seen.b.empty()) continue;
+            const Bounds casters = casterBounds(draw, view);
+            const glm::vec3 extent = seen.b.max - seen.b.min;
+            const float across = std::max({extent.x, extent.y, 1e-6f * glm::length(seen.b.max)});
+            // The margin in texels of the map it widens: t = (across + 2·margin·t) / size.
+            const float texel = across / (float(size) - 2.0f * margin);
+            const glm::vec2 center = 0.5f * (glm::vec2(seen.b.min) + glm::vec2(seen.b.max));
+            const float half = 0.5f * float(size) * texel;
+            // The view looks along −z: nearer the light is larger z.
+            const float nearest = std::max(casters.max.z, seen.b.max.z);
+            const float depthPad = 4.0f * texel + 1e-4f * (nearest - seen.b.min.z);
+            ShadowMap m;
+            m.size = size;
+            m.texel = texel;
+            m.eyeToClip =
+                glm::ortho(center.x - half, center.x + half, center.y - half, center.y + half,
+                           -(nearest + depthPad), -(seen.b.min.z - depthPad)) *
+                view;
+            first_[i] = int(maps_.size());
+            maps_.push_back(std::move(m));
+            continue;
+        }
+        const auto [nearestCaster, farthestCaster] = casterDistances(draw, light.position);
+        if (!std::isfinite(nearestCaster)) continue;
+        CubeReceivers seen =
+            reduceReceivers(draw, depth, width, height, CubeReceivers{light.position},
+                            [](CubeReceivers& r, glm::vec3 p) {
+                                const glm::vec3 d = p - r.origin;
+                                r.seen[cubeFace(d)] = true;
+                                r.farthest = std::max(r.farthest, glm::length(d));
+                            });
+        if (seen.farthest == 0.0f) continue;
+        const float far = 1.01f * seen.farthest;
+        const float near = std::max(0.5f * nearestCaster, 1e-5f * far);
+        if (light.spot && light.spotCosCutoff >= std::cos(glm::radians(kMaxSpotMapCutoff))) {
+            // The cone, widened by the margin.
+            const float halfTan =
+                std::tan(std::acos(light.spotCosCutoff)) * (1.0f + 2.0f * margin / float(size)) +
+                2.0f * margin / float(size);
+            first_[i] = int(maps_.size());
+            maps_.push_back(
+                perspectiveMap(light.position, light.spotDirection, halfTan, near, far, size));
+            continue;
+        }
+        // A cube, its faces widened by the margin so that a filter near a face's edge stays on
+        // the face; faces no seen point lies in are left empty.
+        first_[i] = int(maps_.size());
+        cube_[i] = 1;
+        const float halfTan = 1.0f + 4.0f * margin / float(size);
+        for (int f = 0; f < 6; ++f) {
+            ShadowMap m = perspectiveMap(light.position, kCubeAxes[f], halfTan, near, far, size);
+            if (!seen.seen[f]) m.size = 0;
+            maps_.push_back(std::move(m));
+        }
+    }
+    if (depth_.size() < maps_.size()) depth_.resize(maps_.size());
+    for (std::size_t k = 0; k < maps_.size(); ++k) {
+        depth_[k].resize(std::size_t(maps_[k].size) * maps_[k].size);
+        maps_[k].depth = depth_[k].data();
+    }
+    draw_.triangles.assign(draw.triangles.begin(), draw.triangles.end());
+    draw_.mirrored.assign(draw.triangles.size(), 0);
+    draw_.hiddenSurface.clear();
+}
+
+const raster::DrawData& ShadowMaps::project(std::size_t k, const raster::DrawData& draw) {
+    const ShadowMap& m = maps_[k];
+    drawn_ = int(k);
+    const std::size_t n = draw.eyePosition.size();
+    draw_.clip.resize(n);
+    draw_.outcode.resize(n);
+    draw_.window.resize(n);
+    draw_.guardX = 1.0f + 2.0f * raster::kGuardBand / float(m.size);
+    draw_.guardY = draw_.guardX;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+        for (std::size_t v = range.begin(); v != range.end(); ++v) {
+            const glm::vec4 c = m.eyeToClip * glm::vec4(draw.eyePosition[v], 1.0f);
+            draw_.clip[v] = c;
+            std::uint32_t code = raster::outcodeOf(c, draw_.guardX, draw_.guardY);
+            if (!(code & raster::kClipPlanes) &&
+                !raster::toWindow(c, m.size, m.size, draw_.window[v]))
+                code |= raster::kNoProjection;
+            draw_.outcode[v] = code;
+        }
+    });
+    return draw_;
+}
+
+raster::RenderTarget ShadowMaps::target(std::size_t k) {
+    ShadowMap& m = maps_[k];
+    raster::RenderTarget t;
+    t.width = m.size;
+    t.height = m.size;
+    t.depth = m.depth;
+    return t;
+}
+
+float ShadowMaps::reach(int light, glm::vec3 p, glm::vec3 facet, glm::vec3 toLight) const {
+    const int first = first_[std::size_t(light)];
+    if (first < 0) return 1.0f;
+    const ShadowMap& m = maps_[std::size_t(
+        first + (cube_[std::size_t(light)] ? cubeFace(p - maps_[first].origin) : 0))];
+    if (m.size == 0) return 1.0f;
+    const float texel = m.perspective ? m.texel * glm::dot(p - m.origin, m.axis) : m.texel;
+    const float c = glm::dot(facet, toLight);
+    const float slope =
+        c > 0.0f ? std::min(std::sqrt(std::max(0.0f, 1.0f - c * c)) / c, kMaxSlope) : kMaxSlope;
+    const glm::vec3 q = p + facet * (kNormalOffsetTexels * texel) +
+                        toLight * (texel * (kConstantTexels + (kSlopeTexels + softness_) * slope));
+    const glm::vec4 clip = m.eyeToClip * glm::vec4(q, 1.0f);
+    if (!(clip.w > 0.0f)) return 1.0f;
+    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    const float x = (ndc.x + 1.0f) * 0.5f * float(m.size);
+    const float y = (1.0f - ndc.y) * 0.5f * float(m.size);
+    const float z = (ndc.z + 1.0f) * 0.5f;
+    if (!(x >= 0.0f && y >= 0.0f && x < float(m.size) && y < float(m.size))) return 1.0f;
+    const int cx = int(x), cy = int(y);
+    auto lit = [&](int tx, int ty) {
+        tx = std::clamp(tx, 0, m.size - 1), ty = std::clamp(ty, 0, m.size - 1);
+        const float stored = m.depth[std::size_t(ty) * m.size + tx];
+        return stored >= 1.0f || z <= stored;
+    };
+    if (softness_ <= 0.0f) return lit(cx, cy) ? 1.0f : 0.0f;
+    // Percentage-closer filtering over a disk of the softness's radius, its rim antialiased.
+    const int r = int(std::ceil(softness_));
+    float total = 0.0f, reached = 0.0f;
+    for (int j = -r; j <= r; ++j)
+        for (int i = -r; i <= r; ++i) {
+            const float w =
+                std::clamp(softness_ + 0.5f - std::sqrt(float(i * i + j * j)), 0.0f, 1.0f);
+            if (w == 0.0f) continue;
+            total += w;
+            if (lit(cx + i, cy + j)) reached += w;
+        }
+    return reached / total;
+}
+
+}  // namespace facet::shadow

@@ -1,0 +1,153 @@
+#include "shadow/shadow_pass.hpp"
+
+#include <algorithm>
+
+#include <tbb/parallel_for.h>
+
+#include <glm/geometric.hpp>
+
+#include "raster/interpolation.hpp"
+#include "raster/setup.hpp"
+#include "raster/unorm8.hpp"
+#include "shade/gl_shading.hpp"
+#include "shade/lighting.hpp"
+#include "shadow/ray_origin.hpp"
+
+namespace facet::shadow {
+namespace {
+
+constexpr int kTile = raster::TileGrid::kTileSize;
+
+// A pixel's surface point, as its triangle's record and the frame's vertex arrays give it.
+struct SurfacePoint {
+    glm::vec3 corner[3];  // eye space
+    glm::vec3 normal[3];  // the corners' normals, on the side the surface is lit from
+    glm::vec3 weights;
+    glm::vec3 position;
+    glm::vec3 shading;  // the shading normal there (unit)
+    glm::vec3 facet;    // the facet's unit normal, on the shading normal's side
+};
+
+SurfacePoint surfacePointAt(const raster::DrawData& draw, const raster::SetupTriangle& t,
+                            const raster::SetupChunk& chunk, int x, int y, Shading shading) {
+    // The weights exactly as the tile rasterizer computed them at this pixel's center.
+    const float dx = float(x) + 0.5f - t.originX, dy = float(y) + 0.5f - t.originY;
+    const float l1 = t.l1dx * dx + t.l1dy * dy;
+    const float l2 = t.l2dx * dx + t.l2dy * dy;
+    SurfacePoint s;
+    s.weights = raster::perspectiveWeights(t, chunk, 1.0f - l1 - l2, l1, l2);
+    const glm::uvec3 v = draw.triangles[t.source];
+    for (int k = 0; k < 3; ++k) s.corner[k] = draw.eyePosition[v[k]];
+    const glm::vec3 w = s.weights;
+    s.position = w.x * s.corner[0] + w.y * s.corner[1] + w.z * s.corner[2];
+    glm::vec3 facet = glm::cross(s.corner[1] - s.corner[0], s.corner[2] - s.corner[0]);
+    const float area = glm::length(facet);
+    facet = area > 0.0f ? facet / area : glm::vec3(0.0f);
+    if (draw.mirrored[t.source]) facet = -facet;
+    const bool fromBehind = t.backFacing && draw.twoSided;
+    if (shading == Shading::flat) {
+        // Lit with the facet's own normal (shade::lightFace).
+        s.facet = fromBehind ? -facet : facet;
+        s.shading = s.facet;
+        for (glm::vec3& n : s.normal) n = s.facet;
+        return s;
+    }
+    for (int k = 0; k < 3; ++k)
+        s.normal[k] = fromBehind ? -draw.eyeNormal[v[k]] : draw.eyeNormal[v[k]];
+    const glm::vec3 n = w.x * s.normal[0] + w.y * s.normal[1] + w.z * s.normal[2];
+    const float len = glm::length(n);
+    s.shading = len > 0.0f ? n / len : facet;
+    s.facet = glm::dot(facet, s.shading) < 0.0f ? -facet : facet;
+    return s;
+}
+
+// The pixel's color shaded again with `reach`, as its mode shades it.
+glm::vec4 shadeAgain(const raster::DrawData& draw, const raster::RasterState& state,
+                     const raster::SetupTriangle& t, const SurfacePoint& s,
+                     const shade::LightReach& reach) {
+    const shade::SurfaceMaterial& material = draw.materials[draw.materialOf[t.source]];
+    switch (state.shading) {
+        case Shading::flat:
+            return shade::lightFace(draw.lighting, material, s.corner[0], s.corner[1], s.corner[2],
+                                    draw.mirrored[t.source] != 0, t.backFacing && draw.twoSided,
+                                    state.flatLighting, &reach);
+        case Shading::gouraud: {
+            // Each corner lit as the vertex stage lit it, but for the shadowed lights;
+            // interpolated as the gouraud shader interpolates.
+            glm::vec4 c[3];
+            for (int k = 0; k < 3; ++k)
+                c[k] = shade::evaluateLighting(draw.lighting, material, s.corner[k], s.normal[k],
+                                               &reach);
+            const glm::vec3 w = s.weights;
+            return w.x * c[0] + w.y * c[1] + w.z * c[2];
+        }
+        default:
+            return shade::evaluateLighting(draw.lighting, material, s.position, s.shading, &reach);
+    }
+}
+
+}  // namespace
+
+void ShadowPass::buildOccluders(const raster::DrawData& draw) {
+    occluders_.build(draw.eyePosition.data(), draw.eyePosition.size(), draw.triangles.data(),
+                     draw.triangles.size());
+}
+
+void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds& ids,
+                         const raster::RasterState& state, const ShadowOptions& options,
+                         const raster::RenderTarget& target) {
+    const bool exact = options.method == ShadowMethod::exact;
+    const std::size_t lights =
+        std::min<std::size_t>(draw.lighting.lights.size(), shade::kMaxShadowLights);
+    const int columns = (target.width + kTile - 1) / kTile;
+    const int rows = (target.height + kTile - 1) / kTile;
+    tbb::parallel_for(0, columns * rows, [&](int tile) {
+        const int x0 = (tile % columns) * kTile, y0 = (tile / columns) * kTile;
+        const int x1 = std::min(x0 + kTile, target.width), y1 = std::min(y0 + kTile, target.height);
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) {
+                const std::size_t i = std::size_t(y) * target.width + x;
+                if (ids.triangle[i] == raster::SurfaceIds::kNoSurface) continue;
+                const std::uint32_t record = ids.record[i];
+                const raster::SetupTriangle& t = ids.recordAt(record);
+                const SurfacePoint s =
+                    surfacePointAt(draw, t, ids.chunkOf(record), x, y, state.shading);
+                // Off the facets toward the smooth surface the normals describe: a point near
+                // the terminator of a coarse curved mesh is not shadowed by its neighbors.
+                const glm::vec3 lifted =
+                    liftToSmoothSurface(s.corner, s.normal, s.weights, s.position);
+                shade::LightReach reach;
+                for (std::size_t l = 0; l < lights; ++l) {
+                    const shade::EyeLight& light = draw.lighting.lights[l];
+                    if (!light.castsShadows) continue;
+                    const glm::vec3 toLight = light.positional
+                                                  ? glm::normalize(light.position - s.position)
+                                                  : light.position;
+                    // Per pixel, a light the point does not face, or outside its cone, adds no
+                    // direct term to be shadowed.
+                    if (state.shading == Shading::phong &&
+                        (glm::dot(s.shading, toLight) <= 0.0f ||
+                         (light.spot &&
+                          glm::dot(-toLight, light.spotDirection) < light.spotCosCutoff)))
+                        continue;
+                    float f;
+                    if (exact) {
+                        const glm::vec3 origin = pushOffSurface(lifted, s.facet);
+                        f = occluders_.occluded(origin, light.position, light.positional) ? 0.0f
+                                                                                          : 1.0f;
+                    } else {
+                        f = maps_.reach(int(l), lifted, s.facet, toLight);
+                    }
+                    if (f < 1.0f) reach.dim(int(l), f);
+                }
+                if (!reach.dimmed) continue;
+                const glm::vec4 c = shadeAgain(draw, state, t, s, reach);
+                std::uint8_t* out = &target.rgba[i * 4];
+                out[0] = raster::toUnorm8(c.r);
+                out[1] = raster::toUnorm8(c.g);
+                out[2] = raster::toUnorm8(c.b);
+            }
+    });
+}
+
+}  // namespace facet::shadow
