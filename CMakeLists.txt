@@ -99,6 +99,7 @@ add_library(facet
   src/raster/tile_raster.cpp
   src/raster/vertex_stage.cpp
   src/scene/camera.cpp
+  src/scene/floor.cpp
   src/scene/material_library.cpp
   src/scene/names.cpp
   src/scene/render_modes.cpp

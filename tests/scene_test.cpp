@@ -13,6 +13,7 @@
 #include <facet/error.hpp>
 #include <facet/material.hpp>
 #include <facet/mesh.hpp>
+#include <facet/scene.hpp>
 
 namespace facet {
 namespace {
@@ -165,6 +166,37 @@ TEST(Camera, DefaultViewOfAFlatModelIsNotEdgeOn) {
     ViewRequest zUp;
     zUp.up = {0, 0, 1};
     EXPECT_EQ(viewOf({-1, -1, 0}, {1, 1, 0}, zUp), std::pair(0.0f, kEdgeOnElevationDeg));
+}
+
+TEST(Floor, LiesUnderTheLowestPointFacingUp) {
+    // A unit sphere at (2, 5, −1), turned by (x, y, z) → (x, −z, y), so that its center is at
+    // (2, 1, 5); with +Z up, the floor is the plane z = 4 through its lowest point, a square 4
+    // radii across centered under the center, facing +Z.
+    auto sphere = std::make_shared<Mesh>(makeSphere(3));
+    for (glm::vec3& p : sphere->positions) p += glm::vec3(2, 5, -1);
+    Scene scene;
+    glm::mat4 turn(1.0f);
+    turn[1] = {0, 0, 1, 0};   // y → z
+    turn[2] = {0, -1, 0, 0};  // z → −y
+    scene.instances.push_back({sphere, turn, {}});
+    const Instance floor = floorUnder(scene, {0, 0, 3});
+    const Mesh& f = *floor.mesh;
+    ASSERT_EQ(f.positions.size(), 4u);
+    ASSERT_EQ(f.triangles.size(), 2u);
+    // The turned center is (2, 1, 5); its lowest point along +Z is at z = 4.
+    for (const glm::vec3& p : f.positions) {
+        EXPECT_NEAR(p.z, 4.0f, 1e-5f);
+        EXPECT_NEAR(std::max(std::abs(p.x - 2.0f), std::abs(p.y - 1.0f)), 2.0f, 1e-4f);
+    }
+    for (const glm::uvec3& t : f.triangles) {
+        const glm::vec3 n =
+            glm::cross(f.positions[t.y] - f.positions[t.x], f.positions[t.z] - f.positions[t.x]);
+        EXPECT_GT(n.z, 0.0f) << "counter-clockwise seen from above";
+    }
+    for (const glm::vec3& n : f.normals) EXPECT_EQ(n, glm::vec3(0, 0, 1));
+    EXPECT_FALSE(floor.material);
+    EXPECT_THROW(floorUnder(scene, {0, 0, 0}), Error);
+    EXPECT_THROW(floorUnder(Scene{}), Error);
 }
 
 }  // namespace

@@ -157,6 +157,7 @@ struct SphereCase {
     glm::vec4 light;
     RenderMode mode;
     ShadowMethod method;
+    float spotCutoff = 180.0f;  // a spot light aimed at the ball's center (a perspective map)
 };
 
 class SphereOverPlane : public ::testing::TestWithParam<SphereCase> {};
@@ -170,6 +171,11 @@ TEST_P(SphereOverPlane, ShadowIsTheBallsShadowExceptAtItsEdge) {
     scene.camera = lookingDown();
     Light light;
     light.position = p.light;
+    const glm::dvec3 spotDirection = glm::normalize(glm::dvec3(ball.center) - glm::dvec3(p.light));
+    if (p.spotCutoff != 180.0f) {
+        light.spotCutoff = p.spotCutoff;
+        light.spotDirection = glm::vec3(spotDirection);
+    }
     scene.lights = {light};
 
     const Frame plain = render(scene, optionsFor(p.mode, ShadowMethod::off));
@@ -186,7 +192,18 @@ TEST_P(SphereOverPlane, ShadowIsTheBallsShadowExceptAtItsEdge) {
             if (const auto hit = hitBall(r.origin, r.direction, c, 1.0); hit && *hit < t) continue;
             const bool outer = shadowedByBall(onFloor, glm::dvec4(p.light), c, 1.0);
             const bool inner = shadowedByBall(onFloor, glm::dvec4(p.light), c, ball.inner);
-            truth[std::size_t(y) * kWidth + x] = inner ? kShadowed : outer ? kUnsure : kLit;
+            Class& is = truth[std::size_t(y) * kWidth + x];
+            is = inner ? kShadowed : outer ? kUnsure : kLit;
+            if (p.spotCutoff != 180.0f) {
+                // Outside the cone the light adds nothing to shadow: no pixel changes there.
+                const double angle = std::acos(
+                    glm::dot(glm::normalize(onFloor - glm::dvec3(p.light)), spotDirection));
+                const double cutoff = p.spotCutoff * M_PI / 180.0;
+                if (angle > cutoff + 1e-3)
+                    is = kLit;
+                else if (angle > cutoff - 1e-3)
+                    is = kUnsure;
+            }
         }
     const Judged j = judge(truth, differing(plain, shadowed), kWidth, kHeight);
     EXPECT_GT(j.shadowedJudged, 800) << "the shadow should cover many pixels";
@@ -212,7 +229,14 @@ INSTANTIATE_TEST_SUITE_P(
         SphereCase{"point_map_gouraud", {1.0f, 6, 1.0f, 1}, RenderMode::gouraud, ShadowMethod::map},
         SphereCase{
             "point_exact_gouraud", {1.0f, 6, 1.0f, 1}, RenderMode::gouraud, ShadowMethod::exact},
-        SphereCase{"point_map_flat", {1.0f, 6, 1.0f, 1}, RenderMode::flat, ShadowMethod::map}),
+        SphereCase{"point_map_flat", {1.0f, 6, 1.0f, 1}, RenderMode::flat, ShadowMethod::map},
+        SphereCase{
+            "spot_map_phong", {1.0f, 6, 1.0f, 1}, RenderMode::phong, ShadowMethod::map, 35.0f},
+        SphereCase{"spot_exact_gouraud",
+                   {1.0f, 6, 1.0f, 1},
+                   RenderMode::gouraud,
+                   ShadowMethod::exact,
+                   35.0f}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // A closed box [lo, hi]: 8 corners, 12 triangles wound counter-clockwise from outside, and a
@@ -408,26 +432,38 @@ TEST(ShadowMaps, AgreeWithExactShadowsOnRealMeshes) {
     }
 }
 
-// The same bytes for any number of threads, with shadows of either kind.
-TEST(ShadowMaps, SameBytesForAnyThreadCount) {
+// The same bytes for any number of threads, with shadows of either kind: two lights, one a
+// point light (a cube of maps), soft maps.
+void expectSameBytesForAnyThreadCount(ShadowMethod method) {
     Mesh bunny = loadMesh(FACET_SOURCE_DIR "/data/bunny.ply");
     prepareNormals(bunny, {});
     Scene scene = testing::framedScene(std::make_shared<const Mesh>(std::move(bunny)), 20, 20,
                                        float(kWidth) / kHeight);
     Light sun, bulb;
     sun.position = {0.5f, 1.0f, 0.2f, 0.0f};
-    bulb.position = {-0.1f, 0.3f, 0.2f, 1.0f};
+    bulb.position = {-4.0f, 12.0f, 6.0f, 1.0f};
+    bulb.diffuse = {0.5f, 0.5f, 0.5f, 1.0f};
     scene.lights = {sun, bulb};
-    for (RenderMode mode : {RenderMode::flat, RenderMode::gouraud, RenderMode::phong})
-        for (ShadowMethod method : {ShadowMethod::map, ShadowMethod::exact}) {
-            RenderOptions o = optionsFor(mode, method);
-            o.shadows.softness = method == ShadowMethod::map ? 1.5f : 0.0f;
-            o.threads = 1;
-            const Frame one = render(scene, o);
-            o.threads = 2;
-            const Frame two = render(scene, o);
-            EXPECT_TRUE(one.rgba == two.rgba) << nameOf(mode) << " " << nameOf(method);
-        }
+    for (RenderMode mode : {RenderMode::flat, RenderMode::gouraud, RenderMode::phong}) {
+        RenderOptions o = optionsFor(mode, method);
+        o.shadows.softness = method == ShadowMethod::map ? 1.5f : 0.0f;
+        o.threads = 1;
+        const Frame one = render(scene, o);
+        o.threads = 2;
+        const Frame two = render(scene, o);
+        EXPECT_TRUE(one.rgba == two.rgba) << nameOf(mode);
+        const Frame plain = render(scene, optionsFor(mode, ShadowMethod::off));
+        EXPECT_FALSE(one.rgba == plain.rgba) << nameOf(mode) << ": no shadow drawn";
+    }
+}
+
+// (Run under ThreadSanitizer in CI, with the renderer's other multi-threaded tests.)
+TEST(ShadowMaps, SameBytesForAnyThreadCount) {
+    expectSameBytesForAnyThreadCount(ShadowMethod::map);
+}
+
+TEST(ExactShadows, SameBytesForAnyThreadCount) {
+    expectSameBytesForAnyThreadCount(ShadowMethod::exact);
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ struct RenderFlags {
     bool stats = false;
     bool quiet = false;
     bool keepWinding = false;
+    bool floor = false;
 };
 
 // A model too large or too small for the single-precision pipeline (its squares and products
@@ -111,6 +112,15 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     f.camera.viewGiven =
         command.count("--eye") || command.count("--azimuth") || command.count("--elevation");
     scene.camera = makeCamera(f.camera, scene, aspect);
+    if (f.floor) {
+        // Framed as the model alone; the depth range reaches over the floor too.
+        scene.instances.push_back(floorUnder(scene, scene.camera.up));
+        if (!f.camera.near && !f.camera.far) {
+            const float height = scene.camera.orthoHeight;
+            fitDepthRange(scene.camera, scene.boundingSphere(), aspect);
+            scene.camera.orthoHeight = height;
+        }
+    }
     const double prepareMs = millisecondsSince(start);
 
     // Opened before anything is drawn: an output that cannot be written costs no render.
@@ -200,6 +210,10 @@ Run addRenderCommand(CLI::App& app) {
         ->check(CLI::Range(1, kMaxImageSide));
     command->add_option("--repeat", flags->repeat, "Render N frames (for timing)")
         ->check(CLI::Range(1, 100000));
+    command->add_flag("--floor", flags->floor,
+                      "Stand the model on a floor (a square 4 bounding radii across, "
+                      "perpendicular to --up, under its lowest point): for its shadows to fall "
+                      "on");
     command->add_flag("--keep-winding", flags->keepWinding,
                       "Keep the file's winding and normals as they are (by default a closed "
                       "surface wound inside out, and normals pointing into it, are turned)");

@@ -30,4 +30,10 @@ struct Scene {
     BoundingSphere boundingSphere(std::optional<glm::vec3> center = std::nullopt) const;
 };
 
+// A floor for the scene to stand on (for its shadows to fall on): a square perpendicular to
+// `up`, through the lowest vertex along it, centered under the bounding sphere and 4 of its radii
+// across, facing up, with GL's default material. Throws facet::Error (subject "floor") for a zero
+// up vector or a scene without vertices.
+Instance floorUnder(const Scene& scene, glm::vec3 up = {0.0f, 1.0f, 0.0f});
+
 }  // namespace facet
