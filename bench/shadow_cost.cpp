@@ -16,6 +16,7 @@
 
 #include <facet/facet.hpp>
 
+#include "bench_args.hpp"
 #include "loop_subdivision.hpp"
 
 namespace {
@@ -59,31 +60,21 @@ Scene onFloor(Mesh mesh, const char* material, float aspect) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    int frames = 9, width = 1920, height = 1080;
-    std::string modes = "all", only;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) {
-            frames = std::max(1, std::atoi(argv[++i]));
-        } else if (!std::strcmp(argv[i], "--modes") && i + 1 < argc) {
-            modes = argv[++i];
-        } else if (!std::strcmp(argv[i], "--scene") && i + 1 < argc) {
-            only = argv[++i];
-        } else if (!std::strcmp(argv[i], "--size") && i + 1 < argc &&
-                   std::sscanf(argv[++i], "%dx%d", &width, &height) == 2) {
-        } else {
-            std::fprintf(stderr,
-                         "usage: shadow_cost [--frames N] [--size WxH] "
-                         "[--modes flat|gouraud|phong|all] [--scene NAME]\n");
-            return 2;
-        }
-    }
+    bench::BenchArgs args;
+    if (!bench::parseBenchArgs(argc, argv,
+                               "shadow_cost [--frames N] [--size WxH] "
+                               "[--modes flat|gouraud|phong|all] [--scene NAME]",
+                               false, args))
+        return 2;
+    const int frames = args.frames, width = args.width, height = args.height;
+    const std::string& modes = args.modes;
     const float aspect = float(width) / float(height);
     struct Case {
         std::string name;
         Scene scene;
     };
     std::vector<Case> cases;
-    auto wanted = [&](const char* name) { return std::strstr(name, only.c_str()) != nullptr; };
+    auto wanted = [&](const char* name) { return args.wanted(name); };
     if (wanted("sphere_1.3M"))
         cases.push_back({"sphere_1.3M", onFloor(makeSphere(8), "gold", aspect)});
     if (wanted("bunny_940k")) {

@@ -1,0 +1,44 @@
+// The flags the benchmarks share: how many frames, at what size, which modes and scenes.
+#pragma once
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+namespace facet::bench {
+
+struct BenchArgs {
+    int frames = 9, width = 1920, height = 1080;
+    std::string modes = "all";
+    std::string only;  // keep the scenes whose name contains it
+    bool facetOnly = false;
+    // Whether a scene of this name is asked for.
+    bool wanted(const char* name) const { return std::strstr(name, only.c_str()) != nullptr; }
+};
+
+// --frames N, --size WxH, --modes M, --scene NAME and, where `facetOnlyFlag`, --facet-only;
+// false (after printing `usage`) for anything else.
+inline bool parseBenchArgs(int argc, char** argv, const char* usage, bool facetOnlyFlag,
+                           BenchArgs& a) {
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) {
+            a.frames = std::max(1, std::atoi(argv[++i]));
+        } else if (!std::strcmp(argv[i], "--modes") && i + 1 < argc) {
+            a.modes = argv[++i];
+        } else if (!std::strcmp(argv[i], "--scene") && i + 1 < argc) {
+            a.only = argv[++i];
+        } else if (facetOnlyFlag && !std::strcmp(argv[i], "--facet-only")) {
+            a.facetOnly = true;
+        } else if (!std::strcmp(argv[i], "--size") && i + 1 < argc &&
+                   std::sscanf(argv[++i], "%dx%d", &a.width, &a.height) == 2) {
+        } else {
+            std::fprintf(stderr, "usage: %s\n", usage);
+            return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace facet::bench
