@@ -18,46 +18,65 @@ namespace {
 
 constexpr int kTile = raster::TileGrid::kTileSize;
 
-// A pixel's surface point, as its triangle's record and the frame's vertex arrays give it.
-struct SurfacePoint {
+// What a pixel's triangle gives each of its pixels: its corners, their normals on the side the
+// surface is lit from (flat: the facet's), and its facet's normal. Kept for consecutive pixels
+// of one set-up record.
+struct TriangleCorners {
+    const raster::SetupTriangle* record = nullptr;
     glm::vec3 corner[3];  // eye space
-    glm::vec3 normal[3];  // the corners' normals, on the side the surface is lit from
+    glm::vec3 normal[3];
+    glm::vec3 facet;  // unit, outward (the winding and the mirroring taken into account)
+};
+
+void cornersOf(const raster::DrawData& draw, const raster::SetupTriangle& t, Shading shading,
+               TriangleCorners& c) {
+    c.record = &t;
+    const glm::uvec3 v = draw.triangles[t.source];
+    for (int k = 0; k < 3; ++k) c.corner[k] = draw.eyePosition[v[k]];
+    glm::vec3 facet = glm::cross(c.corner[1] - c.corner[0], c.corner[2] - c.corner[0]);
+    const float area = glm::length(facet);
+    facet = area > 0.0f ? facet / area : glm::vec3(0.0f);
+    if (draw.mirrored[t.source]) facet = -facet;
+    c.facet = facet;
+    const bool fromBehind = t.backFacing && draw.twoSided;
+    if (shading == Shading::flat) {
+        // Lit with the facet's own normal (shade::lightFace).
+        for (glm::vec3& n : c.normal) n = fromBehind ? -facet : facet;
+        return;
+    }
+    for (int k = 0; k < 3; ++k)
+        c.normal[k] = fromBehind ? -draw.eyeNormal[v[k]] : draw.eyeNormal[v[k]];
+}
+
+// A pixel's surface point on its triangle.
+struct SurfacePoint {
+    const TriangleCorners* triangle;
     glm::vec3 weights;
     glm::vec3 position;
     glm::vec3 shading;  // the shading normal there (unit)
     glm::vec3 facet;    // the facet's unit normal, on the shading normal's side
 };
 
-SurfacePoint surfacePointAt(const raster::DrawData& draw, const raster::SetupTriangle& t,
-                            const raster::SetupChunk& chunk, int x, int y, Shading shading) {
+SurfacePoint surfacePointAt(const TriangleCorners& c, const raster::SetupChunk& chunk, int x, int y,
+                            Shading shading) {
+    const raster::SetupTriangle& t = *c.record;
     // The weights exactly as the tile rasterizer computed them at this pixel's center.
     const float dx = float(x) + 0.5f - t.originX, dy = float(y) + 0.5f - t.originY;
     const float l1 = t.l1dx * dx + t.l1dy * dy;
     const float l2 = t.l2dx * dx + t.l2dy * dy;
     SurfacePoint s;
+    s.triangle = &c;
     s.weights = raster::perspectiveWeights(t, chunk, 1.0f - l1 - l2, l1, l2);
-    const glm::uvec3 v = draw.triangles[t.source];
-    for (int k = 0; k < 3; ++k) s.corner[k] = draw.eyePosition[v[k]];
     const glm::vec3 w = s.weights;
-    s.position = w.x * s.corner[0] + w.y * s.corner[1] + w.z * s.corner[2];
-    glm::vec3 facet = glm::cross(s.corner[1] - s.corner[0], s.corner[2] - s.corner[0]);
-    const float area = glm::length(facet);
-    facet = area > 0.0f ? facet / area : glm::vec3(0.0f);
-    if (draw.mirrored[t.source]) facet = -facet;
-    const bool fromBehind = t.backFacing && draw.twoSided;
+    s.position = w.x * c.corner[0] + w.y * c.corner[1] + w.z * c.corner[2];
     if (shading == Shading::flat) {
-        // Lit with the facet's own normal (shade::lightFace).
-        s.facet = fromBehind ? -facet : facet;
-        s.shading = s.facet;
-        for (glm::vec3& n : s.normal) n = s.facet;
+        s.shading = s.facet = c.normal[0];
         return s;
     }
-    for (int k = 0; k < 3; ++k)
-        s.normal[k] = fromBehind ? -draw.eyeNormal[v[k]] : draw.eyeNormal[v[k]];
-    const glm::vec3 n = w.x * s.normal[0] + w.y * s.normal[1] + w.z * s.normal[2];
+    const glm::vec3 n = w.x * c.normal[0] + w.y * c.normal[1] + w.z * c.normal[2];
     const float len = glm::length(n);
-    s.shading = len > 0.0f ? n / len : facet;
-    s.facet = glm::dot(facet, s.shading) < 0.0f ? -facet : facet;
+    s.shading = len > 0.0f ? n / len : c.facet;
+    s.facet = glm::dot(c.facet, s.shading) < 0.0f ? -c.facet : c.facet;
     return s;
 }
 
@@ -66,20 +85,21 @@ glm::vec4 shadeAgain(const raster::DrawData& draw, const raster::RasterState& st
                      const raster::SetupTriangle& t, const SurfacePoint& s,
                      const shade::LightReach& reach) {
     const shade::SurfaceMaterial& material = draw.materials[draw.materialOf[t.source]];
+    const TriangleCorners& c = *s.triangle;
     switch (state.shading) {
         case Shading::flat:
-            return shade::lightFace(draw.lighting, material, s.corner[0], s.corner[1], s.corner[2],
+            return shade::lightFace(draw.lighting, material, c.corner[0], c.corner[1], c.corner[2],
                                     draw.mirrored[t.source] != 0, t.backFacing && draw.twoSided,
                                     state.flatLighting, &reach);
         case Shading::gouraud: {
             // Each corner lit as the vertex stage lit it, but for the shadowed lights;
             // interpolated as the gouraud shader interpolates.
-            glm::vec4 c[3];
+            glm::vec4 lit[3];
             for (int k = 0; k < 3; ++k)
-                c[k] = shade::evaluateLighting(draw.lighting, material, s.corner[k], s.normal[k],
-                                               &reach);
+                lit[k] = shade::evaluateLighting(draw.lighting, material, c.corner[k], c.normal[k],
+                                                 &reach);
             const glm::vec3 w = s.weights;
-            return w.x * c[0] + w.y * c[1] + w.z * c[2];
+            return w.x * lit[0] + w.y * lit[1] + w.z * lit[2];
         }
         default:
             return shade::evaluateLighting(draw.lighting, material, s.position, s.shading, &reach);
@@ -102,6 +122,7 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
     const int columns = (target.width + kTile - 1) / kTile;
     const int rows = (target.height + kTile - 1) / kTile;
     tbb::parallel_for(0, columns * rows, [&](int tile) {
+        TriangleCorners corners;
         const int x0 = (tile % columns) * kTile, y0 = (tile / columns) * kTile;
         const int x1 = std::min(x0 + kTile, target.width), y1 = std::min(y0 + kTile, target.height);
         for (int y = y0; y < y1; ++y)
@@ -110,12 +131,13 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
                 if (ids.triangle[i] == raster::SurfaceIds::kNoSurface) continue;
                 const std::uint32_t record = ids.record[i];
                 const raster::SetupTriangle& t = ids.recordAt(record);
+                if (corners.record != &t) cornersOf(draw, t, state.shading, corners);
                 const SurfacePoint s =
-                    surfacePointAt(draw, t, ids.chunkOf(record), x, y, state.shading);
+                    surfacePointAt(corners, ids.chunkOf(record), x, y, state.shading);
                 // Off the facets toward the smooth surface the normals describe: a point near
                 // the terminator of a coarse curved mesh is not shadowed by its neighbors.
                 const glm::vec3 lifted =
-                    liftToSmoothSurface(s.corner, s.normal, s.weights, s.position);
+                    liftToSmoothSurface(corners.corner, corners.normal, s.weights, s.position);
                 shade::LightReach reach;
                 for (std::size_t l = 0; l < lights; ++l) {
                     const shade::EyeLight& light = draw.lighting.lights[l];
