@@ -27,7 +27,7 @@ void runSurfacePass(const raster::DrawData& draw, std::size_t triangles,
         std::max<std::size_t>(1, (triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
     if (target.ids && chunkCount > raster::SurfaceIds::kMaxChunks)
         throw Error("scene",
-                    "too many triangles for a line drawing (at most " +
+                    "too many triangles for a line drawing or shadows (at most " +
                         std::to_string(raster::SurfaceIds::kMaxChunks * kTrianglesPerChunk) + ")");
     chunks.resize(chunkCount);
     tbb::parallel_for(std::size_t(0), chunkCount, [&](std::size_t c) {

@@ -21,17 +21,25 @@ struct Occluders::Embree {
     }
 };
 
-Occluders::Occluders() : embree_(std::make_unique<Embree>()) {
-    embree_->device = rtcNewDevice(nullptr);
-    if (!embree_->device)
+Occluders::Occluders() = default;
+
+// The Embree device and scene, started by the first build: a renderer that draws no exact
+// shadow never starts Embree.
+Occluders::Embree& Occluders::started() {
+    if (embree_) return *embree_;
+    auto e = std::make_unique<Embree>();
+    e->device = rtcNewDevice(nullptr);
+    if (!e->device)
         throw Error("shadows", std::string("Embree could not start: error ") +
                                    std::to_string(int(rtcGetDeviceError(nullptr))));
-    embree_->scene = rtcNewScene(embree_->device);
+    e->scene = rtcNewScene(e->device);
     // Robust: no optimization that loses accuracy, so that no ray slips between two triangles
     // sharing an edge. Dynamic, low quality: built every frame, by Embree's fast (Morton)
     // builder, into memory kept from the last build (a fresh BVH's pages cost as much again).
-    rtcSetSceneFlags(embree_->scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_DYNAMIC);
-    rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_LOW);
+    rtcSetSceneFlags(e->scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_DYNAMIC);
+    rtcSetSceneBuildQuality(e->scene, RTC_BUILD_QUALITY_LOW);
+    embree_ = std::move(e);
+    return *embree_;
 }
 
 Occluders::~Occluders() = default;
@@ -40,7 +48,7 @@ Occluders& Occluders::operator=(Occluders&&) noexcept = default;
 
 void Occluders::build(const glm::vec3* positions, std::size_t positionCount,
                       const glm::uvec3* triangles, std::size_t triangleCount) {
-    Embree& e = *embree_;
+    Embree& e = started();
     auto finite = [&](std::uint32_t v) {
         return v < positionCount && std::isfinite(positions[v].x + positions[v].y + positions[v].z);
     };

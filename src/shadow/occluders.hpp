@@ -30,6 +30,7 @@ class Occluders {
 
   private:
     struct Embree;
+    Embree& started();
     std::unique_ptr<Embree> embree_;
     bool built_ = false;
 };
