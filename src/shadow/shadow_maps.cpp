@@ -103,23 +103,19 @@ struct ReceiverBounds {
     void join(const ReceiverBounds& o) { b.add(o.b); }
 };
 
-// The distances from `origin` of every vertex: the nearest and farthest caster.
-std::pair<float, float> casterDistances(const raster::DrawData& draw, glm::vec3 origin) {
+// The distance from `origin` of the nearest vertex: the nearest caster's, near enough.
+float nearestVertexDistance(const raster::DrawData& draw, glm::vec3 origin) {
     const auto& eye = draw.eyePosition;
-    using Range = std::pair<float, float>;
     return tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, eye.size(), 16384), Range{inf(), 0.0f},
-        [&](const tbb::blocked_range<std::size_t>& range, Range r) {
+        tbb::blocked_range<std::size_t>(0, eye.size(), 16384), inf(),
+        [&](const tbb::blocked_range<std::size_t>& range, float nearest) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
                 const float d = glm::length(eye[i] - origin);
-                if (std::isfinite(d))
-                    r.first = std::min(r.first, d), r.second = std::max(r.second, d);
+                if (std::isfinite(d)) nearest = std::min(nearest, d);
             }
-            return r;
+            return nearest;
         },
-        [](Range a, const Range& b) {
-            return Range{std::min(a.first, b.first), std::max(a.second, b.second)};
-        });
+        [](float a, float b) { return std::min(a, b); });
 }
 
 // Per cube face (+x, −x, +y, −y, +z, −z of eye space), whether a seen point lies in it, and the
@@ -171,7 +167,6 @@ void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int widt
     first_.assign(draw.lighting.lights.size(), -1);
     cube_.assign(draw.lighting.lights.size(), 0);
     softness_ = options.softness;
-    drawn_ = -1;
     const int size = options.mapSize > 0 ? options.mapSize : defaultShadowMapSize(width, height);
     // Texels kept beyond what must be covered: the filter's reach and a rounding margin.
     const float margin = 2.0f + std::ceil(softness_);
@@ -210,7 +205,7 @@ void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int widt
             maps_.push_back(std::move(m));
             continue;
         }
-        const auto [nearestCaster, farthestCaster] = casterDistances(draw, light.position);
+        const float nearestCaster = nearestVertexDistance(draw, light.position);
         if (!std::isfinite(nearestCaster)) continue;
         CubeReceivers seen =
             reduceReceivers(draw, depth, width, height, CubeReceivers{light.position},
@@ -248,14 +243,13 @@ void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int widt
         depth_[k].resize(std::size_t(maps_[k].size) * maps_[k].size);
         maps_[k].depth = depth_[k].data();
     }
+    // Depth only: setup reads the triangles and the projected vertices, no material or facing.
     draw_.triangles.assign(draw.triangles.begin(), draw.triangles.end());
-    draw_.mirrored.assign(draw.triangles.size(), 0);
     draw_.hiddenSurface.clear();
 }
 
 const raster::DrawData& ShadowMaps::project(std::size_t k, const raster::DrawData& draw) {
     const ShadowMap& m = maps_[k];
-    drawn_ = int(k);
     const std::size_t n = draw.eyePosition.size();
     draw_.clip.resize(n);
     draw_.outcode.resize(n);

@@ -68,7 +68,6 @@ class ShadowMaps {
     std::vector<std::uint8_t> cube_;  // per light: its maps are a cube's six faces (−1 unused)
     float softness_ = 0.0f;
     raster::DrawData draw_;  // the triangles as the map being drawn sees them
-    int drawn_ = -1;         // which map draw_ projects
 };
 
 }  // namespace facet::shadow
