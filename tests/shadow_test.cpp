@@ -36,6 +36,16 @@ PlacedSphere sphereAt(int subdivisions, glm::vec3 center) {
     return s;
 }
 
+// Where the shadow pass starts a ray from the point with these weights on the triangle: lifted
+// toward the smooth surface, then pushed off the facet on the side the shading normal faces.
+glm::vec3 rayOrigin(const glm::vec3 corner[3], const glm::vec3 normal[3], glm::vec3 w,
+                    glm::vec3 shading) {
+    const glm::vec3 point = w.x * corner[0] + w.y * corner[1] + w.z * corner[2];
+    glm::vec3 facet = glm::normalize(glm::cross(corner[1] - corner[0], corner[2] - corner[0]));
+    if (glm::dot(facet, shading) < 0.0f) facet = -facet;
+    return shadow::pushOffSurface(shadow::liftToSmoothSurface(corner, normal, w, point), facet);
+}
+
 shadow::Occluders occludersOf(const Mesh& mesh) {
     shadow::Occluders o;
     o.build(mesh.positions.data(), mesh.positions.size(), mesh.triangles.data(),
@@ -122,7 +132,7 @@ TEST(ExactShadows, ALitConvexSurfaceNeverShadowsItself) {
                     const glm::vec3 n =
                         glm::normalize(w.x * normal[0] + w.y * normal[1] + w.z * normal[2]);
                     if (glm::dot(n, toLight) <= 0.05f) continue;
-                    const glm::vec3 origin = shadow::shadowRayOrigin(corner, normal, w, n);
+                    const glm::vec3 origin = rayOrigin(corner, normal, w, n);
                     EXPECT_FALSE(occluders.occluded(origin, toLight, false))
                         << "triangle " << t << ", light " << l;
                     ++tried;
@@ -145,8 +155,7 @@ TEST(ExactShadows, RaysLeaveSurfacesFarFromTheOrigin) {
                                      plane.positions[tri.z]};
         for (float u = 0.01f; u < 1.0f; u += 0.07f)
             for (float v = 0.01f; u + v < 1.0f; v += 0.07f) {
-                const glm::vec3 origin =
-                    shadow::shadowRayOrigin(corner, normal, {1 - u - v, u, v}, n);
+                const glm::vec3 origin = rayOrigin(corner, normal, {1 - u - v, u, v}, n);
                 EXPECT_FALSE(
                     occluders.occluded(origin, glm::normalize(glm::vec3(1, 0.3f, 0.2f)), false));
             }

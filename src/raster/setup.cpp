@@ -11,16 +11,6 @@
 namespace facet::raster {
 namespace {
 
-// Flat shading's color for a record, lit once per triangle (and once more for its back, if
-// two-sided).
-glm::vec4 flatColor(const DrawData& draw, FlatLighting at, std::uint32_t t, bool backFacing) {
-    const glm::uvec3 tri = draw.triangles[t];
-    return shade::lightFace(draw.lighting, draw.materials[draw.materialOf[t]],
-                            draw.eyePosition[tri.x], draw.eyePosition[tri.y],
-                            draw.eyePosition[tri.z], draw.mirrored[t] != 0,
-                            backFacing && draw.twoSided, at);
-}
-
 void setupOne(const DrawData& draw, const RasterState& state, const TileGrid& grid,
               std::uint32_t source, const WindowVertex (&v)[3],
               const std::array<glm::vec3, 3>* bary, glm::vec4 (&flatCache)[2], bool (&flatDone)[2],
@@ -93,7 +83,7 @@ void setupOne(const DrawData& draw, const RasterState& state, const TileGrid& gr
     if (state.shading == Shading::flat) {
         const int side = backFacing ? 1 : 0;
         if (!flatDone[side])
-            flatCache[side] = flatColor(draw, state.flatLighting, source, backFacing),
+            flatCache[side] = faceColor(draw, state.flatLighting, source, backFacing),
             flatDone[side] = true;
         chunk.flatColors.push_back(flatCache[side]);
     }
@@ -107,6 +97,15 @@ void setupOne(const DrawData& draw, const RasterState& state, const TileGrid& gr
 }
 
 }  // namespace
+
+glm::vec4 faceColor(const DrawData& draw, FlatLighting at, std::uint32_t t, bool backFacing,
+                    const shade::LightReach* reach) {
+    const glm::uvec3 tri = draw.triangles[t];
+    return shade::lightFace(draw.lighting, draw.materials[draw.materialOf[t]],
+                            draw.eyePosition[tri.x], draw.eyePosition[tri.y],
+                            draw.eyePosition[tri.z], draw.mirrored[t] != 0,
+                            backFacing && draw.twoSided, at, reach);
+}
 
 void SetupChunk::reset(std::size_t tileCount) {
     triangles.clear();

@@ -58,6 +58,18 @@ struct TileGrid {
     int count() const { return columns * rows; }
 };
 
+// Flat shading's color of triangle t of `draw`, seen from its front or its back (lit from
+// behind with two-sided lighting), with as much of each light as `reach` says.
+glm::vec4 faceColor(const DrawData& draw, FlatLighting at, std::uint32_t t, bool backFacing,
+                    const shade::LightReach* reach = nullptr);
+
+// A fragment's weights of vertices 1 and 2 in the record's screen-space planes, at (dx, dy)
+// pixels from vertex 0 (the same arithmetic wherever a pixel's weights are asked for).
+inline void screenWeights(const SetupTriangle& t, float dx, float dy, float& l1, float& l2) {
+    l1 = t.l1dx * dx + t.l1dy * dy;
+    l2 = t.l2dx * dx + t.l2dy * dy;
+}
+
 // Sets up triangles [begin, end) of `draw` into `chunk`, in order, culled as `state` says (and
 // for flat shading, lit).
 void setupTriangles(const DrawData& draw, const RasterState& state, const TileGrid& grid,

@@ -45,8 +45,8 @@ struct Pixels {
             const float dy = float(s.y) + 0.5f - t.originY;
             for (std::int64_t i = s.first; i <= s.last; ++i) {
                 const float dx = float(s.x + i) + 0.5f - t.originX;  // from vertex 0 to the center
-                const float l1 = t.l1dx * dx + t.l1dy * dy;
-                const float l2 = t.l2dx * dx + t.l2dy * dy;
+                float l1, l2;
+                screenWeights(t, dx, dy, l1, l2);
                 const float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;  // window z is linear on screen
                 if constexpr (kDepthTest)
                     if (!(z < depth[i])) continue;  // GL_LESS

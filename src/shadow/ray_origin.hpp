@@ -46,17 +46,4 @@ inline glm::vec3 pushOffSurface(glm::vec3 p, glm::vec3 n) {
     return out;
 }
 
-// The origin of a shadow ray from the point with these weights on the triangle (eye or world
-// space, as the occluders are): lifted to the smooth surface, then pushed off the facet on the
-// side its shading normal `shading` faces.
-inline glm::vec3 shadowRayOrigin(const glm::vec3 corner[3], const glm::vec3 normal[3],
-                                 glm::vec3 weights, glm::vec3 shading) {
-    const glm::vec3 point = weights.x * corner[0] + weights.y * corner[1] + weights.z * corner[2];
-    glm::vec3 facet = glm::cross(corner[1] - corner[0], corner[2] - corner[0]);
-    const float area = glm::length(facet);
-    facet = area > 0.0f ? facet / area : shading;
-    if (glm::dot(facet, shading) < 0.0f) facet = -facet;
-    return pushOffSurface(liftToSmoothSurface(corner, normal, weights, point), facet);
-}
-
 }  // namespace facet::shadow

@@ -9,7 +9,6 @@
 #include "raster/interpolation.hpp"
 #include "raster/setup.hpp"
 #include "raster/unorm8.hpp"
-#include "shade/gl_shading.hpp"
 #include "shade/lighting.hpp"
 #include "shadow/ray_origin.hpp"
 
@@ -40,7 +39,7 @@ void cornersOf(const raster::DrawData& draw, const raster::SetupTriangle& t, Sha
     c.facet = facet;
     const bool fromBehind = t.backFacing && draw.twoSided;
     if (shading == Shading::flat) {
-        // Lit with the facet's own normal (shade::lightFace).
+        // Lit with the facet's own normal (raster::faceColor).
         for (glm::vec3& n : c.normal) n = fromBehind ? -facet : facet;
         return;
     }
@@ -62,8 +61,8 @@ SurfacePoint surfacePointAt(const TriangleCorners& c, const raster::SetupChunk& 
     const raster::SetupTriangle& t = *c.record;
     // The weights exactly as the tile rasterizer computed them at this pixel's center.
     const float dx = float(x) + 0.5f - t.originX, dy = float(y) + 0.5f - t.originY;
-    const float l1 = t.l1dx * dx + t.l1dy * dy;
-    const float l2 = t.l2dx * dx + t.l2dy * dy;
+    float l1, l2;
+    raster::screenWeights(t, dx, dy, l1, l2);
     SurfacePoint s;
     s.triangle = &c;
     s.weights = raster::perspectiveWeights(t, chunk, 1.0f - l1 - l2, l1, l2);
@@ -88,9 +87,7 @@ glm::vec4 shadeAgain(const raster::DrawData& draw, const raster::RasterState& st
     const TriangleCorners& c = *s.triangle;
     switch (state.shading) {
         case Shading::flat:
-            return shade::lightFace(draw.lighting, material, c.corner[0], c.corner[1], c.corner[2],
-                                    draw.mirrored[t.source] != 0, t.backFacing && draw.twoSided,
-                                    state.flatLighting, &reach);
+            return raster::faceColor(draw, state.flatLighting, t.source, t.backFacing, &reach);
         case Shading::gouraud: {
             // Each corner lit as the vertex stage lit it, but for the shadowed lights;
             // interpolated as the gouraud shader interpolates.
@@ -138,6 +135,8 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
                 // the terminator of a coarse curved mesh is not shadowed by its neighbors.
                 const glm::vec3 lifted =
                     liftToSmoothSurface(corners.corner, corners.normal, s.weights, s.position);
+                // An exact ray leaves from there, pushed off the facet by ulps.
+                const glm::vec3 origin = exact ? pushOffSurface(lifted, s.facet) : lifted;
                 shade::LightReach reach;
                 for (std::size_t l = 0; l < lights; ++l) {
                     const shade::EyeLight& light = draw.lighting.lights[l];
@@ -154,7 +153,6 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
                         continue;
                     float f;
                     if (exact) {
-                        const glm::vec3 origin = pushOffSurface(lifted, s.facet);
                         f = occluders_.occluded(origin, light.position, light.positional) ? 0.0f
                                                                                           : 1.0f;
                     } else {
