@@ -282,6 +282,9 @@ class CubeOnPlane : public ::testing::TestWithParam<std::tuple<RenderMode, Shado
 // No peter-panning: the shadow of a cube standing on the floor starts at its base. Every floor
 // pixel of the analytic shadow whose 3×3 neighborhood is floor, in the shadow, is drawn in
 // shadow (so the gap between the base and the drawn shadow is at most a pixel), and none outside.
+// (A solid cube's map holds its lit faces, far nearer the light than the floor at its shaded
+// base: this fails when lookups move, by 4 texels, but not for a bias too large, which the
+// agreement with exact shadows on real meshes below catches.)
 TEST_P(CubeOnPlane, ShadowTouchesTheBase) {
     const auto [mode, method] = GetParam();
     const glm::vec3 lo(-1, 0, -1), hi(1, 2, 1);
