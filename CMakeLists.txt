@@ -53,6 +53,7 @@ pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 
 add_library(facet
   src/geometry/bounds.cpp
+  src/geometry/closed_surface.cpp
   src/geometry/edges.cpp
   src/geometry/normals.cpp
   src/geometry/orientation.cpp
@@ -84,6 +85,7 @@ add_library(facet
   src/lines/segment_coverage.cpp
   src/lines/triangle_views.cpp
   src/lines/visibility.cpp
+  src/shadow/closed_casters.cpp
   src/shadow/occluders.cpp
   src/shadow/shadow_maps.cpp
   src/shadow/shadow_pass.cpp

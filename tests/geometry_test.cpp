@@ -8,7 +8,10 @@
 #include <glm/geometric.hpp>
 
 #include <facet/error.hpp>
+#include <facet/io.hpp>
 #include <facet/mesh.hpp>
+
+#include "geometry/closed_surface.hpp"
 
 namespace facet {
 namespace {
@@ -151,6 +154,70 @@ TEST(Orientation, InsideOutClosedPartsAreTurnedOthersLeft) {
         }
     split.positions = corners;
     EXPECT_EQ(orientClosedParts(split), 12u);
+}
+
+// Every corner of every triangle its own vertex, as files with per-face normals store them.
+Mesh splitAtEveryCorner(Mesh m) {
+    std::vector<glm::vec3> corners;
+    for (glm::uvec3& t : m.triangles)
+        for (int k = 0; k < 3; ++k) {
+            corners.push_back(m.positions[t[k]]);
+            t[k] = std::uint32_t(corners.size() - 1);
+        }
+    m.positions = corners;
+    return m;
+}
+
+TEST(Closure, ClosedSurfacesAndTheirWindingAreTold) {
+    EXPECT_EQ(closureOf(cube()), Closure::outward);
+    EXPECT_EQ(closureOf(turnedInsideOut(cube())), Closure::inward);
+    EXPECT_EQ(closureOf(together(cube(), cube(), {3, 0, 0})), Closure::outward);
+
+    // Joined by positions, not vertex indices: split at every corner, still closed; and −0 is 0.
+    Mesh split = splitAtEveryCorner(cube());
+    EXPECT_EQ(closureOf(split), Closure::outward);
+    for (glm::vec3& p : split.positions)
+        if (p.x == 0.0f) p.x = -0.0f;
+    split.positions[0].x = 0.0f;  // one corner at +0 where the others at its place are −0
+    EXPECT_EQ(closureOf(split), Closure::outward);
+
+    // A crack of one ulp is a crack: the corner of one triangle moved off its neighbors'.
+    Mesh cracked = splitAtEveryCorner(cube());
+    cracked.positions[4].y = std::nextafter(cracked.positions[4].y, 2.0f);
+    EXPECT_EQ(closureOf(cracked), Closure::open);
+
+    // A cup (the top's two triangles gone) has a border.
+    Mesh cup = cube();
+    cup.triangles.erase(cup.triangles.begin() + 2, cup.triangles.begin() + 4);
+    EXPECT_EQ(closureOf(cup), Closure::open);
+    // Its border run twice the same way (the top put back wound like the bottom) is no closure.
+    Mesh wrongTop = cube();
+    std::swap(wrongTop.triangles[2].y, wrongTop.triangles[2].z);
+    std::swap(wrongTop.triangles[3].y, wrongTop.triangles[3].z);
+    EXPECT_EQ(closureOf(wrongTop), Closure::open);
+
+    // A square drawn from both sides closes every edge but encloses nothing; nor do a cube and
+    // its inside-out twin whose volumes cancel: neither has an outside to tell.
+    Mesh sheet = cube();
+    sheet.triangles = {{0, 2, 1}, {0, 3, 2}, {0, 1, 2}, {0, 2, 3}};
+    EXPECT_EQ(closureOf(sheet), Closure::open);
+    EXPECT_EQ(closureOf(together(cube(), turnedInsideOut(cube()), {3, 0, 0})), Closure::open);
+
+    // Degenerate triangles (two corners at one position) add nothing either way.
+    Mesh needles = cube();
+    needles.triangles.push_back({0, 0, 1});
+    needles.triangles.push_back({6, 2, 6});
+    EXPECT_EQ(closureOf(needles), Closure::outward);
+    EXPECT_EQ(closureOf(Mesh{}), Closure::open);
+}
+
+TEST(Closure, TheReducedBunnyIsClosed) {
+    // Every edge of the npm bunny is run once each way (counted by a map of directed edges
+    // while this test was written); the open Stanford original has holes in its base.
+    LoadOptions asInTheFile;
+    asInTheFile.orient = false;
+    EXPECT_EQ(closureOf(loadMesh(FACET_SOURCE_DIR "/data/bunny.ply", nullptr, asInTheFile)),
+              Closure::outward);
 }
 
 TEST(Orientation, NormalsAgainstTheWindingAreFound) {

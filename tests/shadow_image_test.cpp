@@ -7,6 +7,7 @@
 // 3×3 neighborhood classified otherwise) are not judged.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -322,6 +323,36 @@ INSTANTIATE_TEST_SUITE_P(Shadows, CubeOnPlane,
                          ::testing::Combine(::testing::Values(RenderMode::flat, RenderMode::phong),
                                             ::testing::Values(ShadowMethod::map,
                                                               ShadowMethod::exact)));
+
+// A point light shut in a closed box floating over the floor reaches nothing outside it: the
+// shadowed image is the image of the light with its diffuse and specular terms off (its ambient
+// term stays, as in any shadow), to a step. (Shadow maps drop a closed caster's faces turned
+// away from a light outside it; from inside, every face of the box is turned away.)
+TEST(Shadows, ALightShutInAClosedBoxReachesNothingOutsideIt) {
+    Scene scene;
+    scene.instances.push_back({std::make_shared<const Mesh>(floorMesh(4)), glm::mat4(1), {}});
+    scene.instances.push_back(
+        {std::make_shared<const Mesh>(boxMesh({-1, 1.5f, -1}, {1, 3.5f, 1})), glm::mat4(1), {}});
+    scene.camera = lookingDown();
+    Light light;
+    light.position = {0.2f, 2.5f, 0.1f, 1};
+    scene.lights = {light};
+    Scene dark = scene;
+    dark.lights[0].diffuse = dark.lights[0].specular = {0, 0, 0, 1};
+    for (RenderMode mode : {RenderMode::flat, RenderMode::gouraud, RenderMode::phong}) {
+        const Frame expected = render(dark, optionsFor(mode, ShadowMethod::off));
+        // Unshadowed, the light reaches the floor: the test can tell.
+        const std::vector<bool> lit =
+            differing(expected, render(scene, optionsFor(mode, ShadowMethod::off)));
+        EXPECT_GT(std::count(lit.begin(), lit.end(), true), 20000) << nameOf(mode);
+        for (ShadowMethod method : {ShadowMethod::map, ShadowMethod::exact}) {
+            const std::vector<bool> wrong =
+                differing(expected, render(scene, optionsFor(mode, method)));
+            EXPECT_EQ(std::count(wrong.begin(), wrong.end(), true), 0)
+                << nameOf(mode) << ", " << nameOf(method);
+        }
+    }
+}
 
 class NoAcne : public ::testing::TestWithParam<std::tuple<RenderMode, ShadowMethod>> {};
 

@@ -10,6 +10,9 @@
 
 #include <facet/facet.hpp>
 
+#include <glm/ext/matrix_transform.hpp>
+
+#include "shadow/closed_casters.hpp"
 #include "shadow/occluders.hpp"
 #include "shadow/ray_origin.hpp"
 
@@ -162,6 +165,65 @@ TEST(ExactShadows, RaysLeaveSurfacesFarFromTheOrigin) {
     }
     // From behind, through the plane, the light is hidden.
     EXPECT_TRUE(occluders.occluded({990, 0, 0}, {1, 0, 0}, false));
+}
+
+// A unit cube over [0, 1]³, counter-clockwise from outside, and the same without its top.
+Mesh unitCube(bool withTop) {
+    Mesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                   {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+    m.triangles = {{0, 2, 1}, {0, 3, 2}, {0, 1, 5}, {0, 5, 4}, {3, 6, 2},
+                   {3, 7, 6}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};
+    if (withTop) m.triangles.insert(m.triangles.end(), {{4, 5, 6}, {4, 6, 7}});
+    return m;
+}
+
+TEST(ShadowMaps, DropTheFacesOfClosedCastersTurnedAwayFromALightOutsideThem) {
+    // Three instances, the eye at the world's origin looking down −z (eye space = world space):
+    // a cube; the cube mirrored into x ∈ [−3, −2] (clockwise from outside, as the eye sees it);
+    // an open box.
+    Scene scene;
+    const auto cube = std::make_shared<const Mesh>(unitCube(true));
+    scene.instances.push_back({cube, glm::mat4(1.0f), {}});
+    scene.instances.push_back(
+        {cube, glm::scale(glm::translate(glm::mat4(1.0f), {-2, 0, 0}), {-1, 1, 1}), {}});
+    scene.instances.push_back({std::make_shared<const Mesh>(unitCube(false)), glm::mat4(1.0f), {}});
+    // The frame as the vertex stage assembles it: triangles one instance after another, and
+    // which of them a mirroring transform flips.
+    raster::DrawData draw;
+    draw.firstTriangle = {0, 12, 24};
+    draw.triangles.resize(34);
+    draw.mirrored.assign(34, 0);
+    std::fill(draw.mirrored.begin() + 12, draw.mirrored.begin() + 24, 1);
+    shadow::ClosedCasters closed;
+    closed.update(scene, glm::mat4(1.0f), draw);
+
+    auto expectDrops = [&](glm::vec4 light, raster::FaceDrop first, raster::FaceDrop second) {
+        std::vector<std::uint8_t> drops;
+        closed.facesToDrop(light, drops);
+        ASSERT_EQ(drops.size(), 34u);
+        for (int t = 0; t < 34; ++t)
+            EXPECT_EQ(drops[t], t < 12   ? first
+                                : t < 24 ? second
+                                         : raster::kKeepFaces)
+                << "triangle " << t;
+    };
+    // A directional light is outside everything.
+    expectDrops({0.3f, 1, 0.2f, 0}, raster::kDropBackFacing, raster::kDropFrontFacing);
+    // A point light in the first cube may be inside it: its faces all stay.
+    expectDrops({0.5f, 0.5f, 0.5f, 1}, raster::kKeepFaces, raster::kDropFrontFacing);
+    // With no closed caster there is nothing to drop: no array for setup to read.
+    std::vector<std::uint8_t> drops{1};
+    shadow::ClosedCasters none;
+    Scene open;
+    open.instances = {scene.instances[2]};
+    raster::DrawData openDraw;
+    openDraw.firstTriangle = {0};
+    openDraw.triangles.resize(10);
+    openDraw.mirrored.assign(10, 0);
+    none.update(open, glm::mat4(1.0f), openDraw);
+    none.facesToDrop({0, 1, 0, 0}, drops);
+    EXPECT_TRUE(drops.empty());
 }
 
 }  // namespace

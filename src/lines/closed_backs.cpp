@@ -4,6 +4,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "raster/draw_data.hpp"
+
 namespace facet::lines {
 
 std::vector<std::uint8_t> closedPiecesSeenWhole(const MeshEdges& edges, const TriangleViews& views,
@@ -37,7 +39,7 @@ void markUnseenBackFaces(const Mesh& mesh, const MeshEdges& edges,
                     ((flags & TriangleViews::kTowardViewer) != 0) != (edges.insideOut[piece] != 0);
                 const bool unseen = seenWhole[piece] && !outsideToward;
                 if (unseen) flags |= TriangleViews::kUnseenBack;
-                if (hidden) (*hidden)[t] = unseen;
+                if (hidden) (*hidden)[t] = unseen ? raster::kDropTriangle : raster::kKeepFaces;
             }
         });
 }

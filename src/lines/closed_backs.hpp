@@ -19,7 +19,8 @@ std::vector<std::uint8_t> closedPiecesSeenWhole(const MeshEdges& edges, const Tr
                                                 std::uint32_t firstTriangle);
 
 // Sets kUnseenBack for each face of the instance that lies on a piece seen whole and whose
-// outside (by the piece's volume, MeshEdges::insideOut) is not toward the viewer; with `hidden` (the frame's DrawData::hiddenSurface), marks it there too.
+// outside (by the piece's volume, MeshEdges::insideOut) is not toward the viewer; with `hidden`
+// (the frame's DrawData::dropFaces), drops it there too.
 void markUnseenBackFaces(const Mesh& mesh, const MeshEdges& edges,
                          const std::vector<std::uint8_t>& seenWhole, std::uint32_t firstTriangle,
                          TriangleViews& views, std::vector<std::uint8_t>* hidden);

@@ -38,7 +38,7 @@ void LineStage::prepare(const Scene& scene, const LinePassState& pass, raster::D
     const bool visibility = pass.decidesVisibility;
     const bool surfacesUnseen = visibility && pass.surfacesUnseen;
     computeTriangleViews(draw, views_);
-    if (surfacesUnseen) draw.hiddenSurface.assign(draw.triangles.size(), 0);
+    if (surfacesUnseen) draw.dropFaces.assign(draw.triangles.size(), raster::kKeepFaces);
     items_.meshes.resize(scene.instances.size());
     for (std::size_t n = 0; n < scene.instances.size(); ++n) {
         const Mesh& mesh = *scene.instances[n].mesh;
@@ -53,7 +53,7 @@ void LineStage::prepare(const Scene& scene, const LinePassState& pass, raster::D
         const std::vector<std::uint8_t> seenWhole =
             closedPiecesSeenWhole(edges, views_, draw.firstTriangle[n]);
         markUnseenBackFaces(mesh, edges, seenWhole, draw.firstTriangle[n], views_,
-                            surfacesUnseen ? &draw.hiddenSurface : nullptr);
+                            surfacesUnseen ? &draw.dropFaces : nullptr);
     }
     cache_.dropUnused();
 }

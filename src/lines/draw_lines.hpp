@@ -31,7 +31,7 @@ class LineStage {
   public:
     // Before the surfaces are drawn: each mesh's edges and which way each triangle faces; for
     // line drawings (whose surfaces are not seen), marks the back faces of closed pieces seen
-    // from outside in draw.hiddenSurface, so that setup skips them.
+    // from outside in draw.dropFaces, so that setup skips them.
     void prepare(const Scene& scene, const LinePassState& pass, raster::DrawData& draw);
     // After: `ids` holds the surfaces when visibility is decided (null for the wire frame).
     void draw(const raster::DrawData& draw, const LinePassState& pass,

@@ -134,7 +134,7 @@ void keepOwnRows(Frame& frame, RenderOptions::Rows drawn, RenderOptions::Rows ro
 // The shadow pass: the occluders built, or each shadow map drawn (depth only, by a surface pass
 // of its own), then the pixels the lights do not reach shaded again.
 void drawShadows(shadow::ShadowPass& shadows, std::vector<raster::SetupChunk>& mapChunks,
-                 const raster::DrawData& draw, const raster::SurfaceIds& ids,
+                 const Scene& scene, const raster::DrawData& draw, const raster::SurfaceIds& ids,
                  const ShadowOptions& options, const raster::RasterState& state,
                  const raster::RenderTarget& target) {
     if (options.method == ShadowMethod::exact) {
@@ -142,12 +142,13 @@ void drawShadows(shadow::ShadowPass& shadows, std::vector<raster::SetupChunk>& m
     } else {
         shadow::ShadowMaps& maps = shadows.maps();
         maps.plan(draw, target.depth, target.width, target.height, options);
+        shadows.closedCasters().update(scene, scene.camera.viewMatrix(), draw);
         raster::RasterState depthOnly;
         depthOnly.shading = Shading::none;
         for (std::size_t k = 0; k < maps.count(); ++k) {
             if (maps.map(k).size == 0) continue;
-            pipeline::runSurfacePass(maps.project(k, draw), draw.triangles.size(), depthOnly,
-                                     maps.target(k), mapChunks);
+            pipeline::runSurfacePass(maps.project(k, draw, shadows.closedCasters()),
+                                     draw.triangles.size(), depthOnly, maps.target(k), mapChunks);
         }
     }
     shadows.resolve(draw, ids, state, options, target);
@@ -222,7 +223,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
                     target.height = frame.height;
                     target.rgba = frame.rgba.data();
                     target.depth = frame.depth.data();
-                    drawShadows(s.shadows, s.shadowChunks, s.draw, s.ids, options.shadows,
+                    drawShadows(s.shadows, s.shadowChunks, scene, s.draw, s.ids, options.shadows,
                                 pass.state, target);
                     break;
                 }

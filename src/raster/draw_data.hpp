@@ -18,6 +18,15 @@
 
 namespace facet::raster {
 
+// Which faces of a triangle setup drops, besides what the pass's culling says.
+enum FaceDrop : std::uint8_t {
+    kKeepFaces = 0,
+    kDropTriangle = 1,     // no eye sees it and no drawn pixel shows it (a line drawing's back
+                           // faces of closed pieces)
+    kDropBackFacing = 2,   // a shadow map's closed casters: their faces turned away from the
+    kDropFrontFacing = 3,  // light (counter-clockwise, or for one wound inside out, clockwise)
+};
+
 struct DrawData {
     // One entry per vertex of every instance, instances one after another (for gouraud, with
     // a copy of each vertex for every further material that uses it). Read at random, by a
@@ -34,9 +43,8 @@ struct DrawData {
     std::vector<glm::uvec3> triangles;      // indices into the vertex arrays above
     std::vector<std::uint32_t> materialOf;  // index into materials
     std::vector<std::uint8_t> mirrored;     // 1 where the instance's transform flips orientation
-    // Empty, or 1 for triangles no eye can see and no drawn pixel shows (a line drawing's back
-    // faces of closed pieces): setup skips them.
-    std::vector<std::uint8_t> hiddenSurface;
+    // Empty, or per triangle which of its faces setup drops (FaceDrop).
+    std::vector<std::uint8_t> dropFaces;
 
     // Per instance: where its vertices and its triangles start in the arrays above (mesh vertex
     // i is vertex firstVertex + i; copies for further materials come after the mesh's own).

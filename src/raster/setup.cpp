@@ -12,7 +12,7 @@ namespace facet::raster {
 namespace {
 
 void setupOne(const DrawData& draw, const RasterState& state, const TileGrid& grid,
-              std::uint32_t source, const WindowVertex (&v)[3],
+              std::uint32_t source, std::uint8_t drop, const WindowVertex (&v)[3],
               const std::array<glm::vec3, 3>* bary, glm::vec4 (&flatCache)[2], bool (&flatDone)[2],
               SetupChunk& chunk) {
     // Twice the signed area in fixed point, y down: negative means counter-clockwise in GL's
@@ -22,11 +22,25 @@ void setupOne(const DrawData& draw, const RasterState& state, const TileGrid& gr
     const std::int64_t area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
     if (area == 0) return;
     const bool backFacing = area > 0;
-    if (backFacing && state.cullBackFaces) return;
+    if (backFacing ? state.cullBackFaces || drop == kDropBackFacing : drop == kDropFrontFacing)
+        return;
 
     SetupTriangle t;
+    // Pixels whose centers (i + ½) lie in the fixed-point bounding box, clamped to the viewport;
+    // first, for most of a dense mesh's triangles hold no center at all.
+    const std::int64_t minFx = std::min({x[0], x[1], x[2]}), maxFx = std::max({x[0], x[1], x[2]});
+    const std::int64_t minFy = std::min({y[0], y[1], y[2]}), maxFy = std::max({y[0], y[1], y[2]});
+    t.minX = std::int32_t(
+        std::max<std::int64_t>(0, floorDiv(minFx - kHalfPixel + kSubpixelOne - 1, kSubpixelOne)));
+    t.minY = std::int32_t(
+        std::max<std::int64_t>(0, floorDiv(minFy - kHalfPixel + kSubpixelOne - 1, kSubpixelOne)));
+    t.maxX = std::int32_t(
+        std::min<std::int64_t>(grid.width - 1, floorDiv(maxFx - kHalfPixel, kSubpixelOne)));
+    t.maxY = std::int32_t(
+        std::min<std::int64_t>(grid.height - 1, floorDiv(maxFy - kHalfPixel, kSubpixelOne)));
+    if (t.minX > t.maxX || t.minY > t.maxY) return;
+
     const std::int64_t sign = area > 0 ? 1 : -1;  // make every edge ≥ 0 inside
-    std::int64_t minFx = x[0], maxFx = x[0], minFy = y[0], maxFy = y[0];
     for (int k = 0; k < 3; ++k) {
         const int from = (k + 1) % 3, to = (k + 2) % 3;
         // E(p) = (to − from) × (p − from) = a·px + b·py + c
@@ -39,19 +53,7 @@ void setupOne(const DrawData& draw, const RasterState& state, const TileGrid& gr
         // In the image that is a bottom-left rule; the parity tests check ties against llvmpipe.
         const bool topLeft = t.a[k] > 0 || (t.a[k] == 0 && t.b[k] < 0);
         if (!topLeft) t.c[k] -= 1;
-        minFx = std::min(minFx, x[k]), maxFx = std::max(maxFx, x[k]);
-        minFy = std::min(minFy, y[k]), maxFy = std::max(maxFy, y[k]);
     }
-    // Pixels whose centers (i + ½) lie in the fixed-point bounding box, clamped to the viewport.
-    t.minX = std::int32_t(
-        std::max<std::int64_t>(0, floorDiv(minFx - kHalfPixel + kSubpixelOne - 1, kSubpixelOne)));
-    t.minY = std::int32_t(
-        std::max<std::int64_t>(0, floorDiv(minFy - kHalfPixel + kSubpixelOne - 1, kSubpixelOne)));
-    t.maxX = std::int32_t(
-        std::min<std::int64_t>(grid.width - 1, floorDiv(maxFx - kHalfPixel, kSubpixelOne)));
-    t.maxY = std::int32_t(
-        std::min<std::int64_t>(grid.height - 1, floorDiv(maxFy - kHalfPixel, kSubpixelOne)));
-    if (t.minX > t.maxX || t.minY > t.maxY) return;
 
     // The weight planes, in double: l1 = ((p−v0)×(v2−v0))/det, l2 = ((v1−v0)×(p−v0))/det.
     double ex1 = double(v[1].fx) - v[0].fx, ey1 = double(v[1].fy) - v[0].fy;
@@ -119,7 +121,7 @@ void SetupChunk::reset(std::size_t tileCount) {
 void setupTriangles(const DrawData& draw, const RasterState& state, const TileGrid& grid,
                     std::size_t begin, std::size_t end, SetupChunk& chunk) {
     ClipPolygon polygon;
-    const bool skips = !draw.hiddenSurface.empty();
+    const bool drops = !draw.dropFaces.empty();
     for (std::size_t t = begin; t < end; ++t) {
         if (t + 16 < end) {
             // The corners of a triangle a little ahead: a mesh's vertex order may scatter them.
@@ -129,7 +131,8 @@ void setupTriangles(const DrawData& draw, const RasterState& state, const TileGr
                 __builtin_prefetch(&draw.outcode[ahead[k]]);
             }
         }
-        if (skips && draw.hiddenSurface[t]) continue;
+        const std::uint8_t drop = drops ? draw.dropFaces[t] : std::uint8_t(kKeepFaces);
+        if (drop == kDropTriangle) continue;
         const glm::uvec3 tri = draw.triangles[t];
         glm::vec4 flatCache[2];
         bool flatDone[2] = {false, false};
@@ -141,7 +144,8 @@ void setupTriangles(const DrawData& draw, const RasterState& state, const TileGr
         if (!(any & kClipPlanes)) {
             if (any & kNoProjection) continue;
             const WindowVertex v[3] = {draw.window[tri.x], draw.window[tri.y], draw.window[tri.z]};
-            setupOne(draw, state, grid, std::uint32_t(t), v, nullptr, flatCache, flatDone, chunk);
+            setupOne(draw, state, grid, std::uint32_t(t), drop, v, nullptr, flatCache, flatDone,
+                     chunk);
             continue;
         }
         const ClipResult result = clipTriangle(draw.clip[tri.x], draw.clip[tri.y], draw.clip[tri.z],
@@ -158,7 +162,8 @@ void setupTriangles(const DrawData& draw, const RasterState& state, const TileGr
             const WindowVertex v[3] = {window[0], window[i], window[i + 1]};
             const std::array<glm::vec3, 3> bary = {
                 polygon.vertices[0].bary, polygon.vertices[i].bary, polygon.vertices[i + 1].bary};
-            setupOne(draw, state, grid, std::uint32_t(t), v, &bary, flatCache, flatDone, chunk);
+            setupOne(draw, state, grid, std::uint32_t(t), drop, v, &bary, flatCache, flatDone,
+                     chunk);
         }
     }
 }

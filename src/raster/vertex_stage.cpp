@@ -118,7 +118,7 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     draw.triangles.resize(triangleCount);
     draw.materialOf.resize(triangleCount);
     draw.mirrored.resize(triangleCount);
-    draw.hiddenSurface.clear();
+    draw.dropFaces.clear();
     draw.firstVertex.clear();
     draw.firstTriangle.clear();
 

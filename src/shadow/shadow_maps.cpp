@@ -103,14 +103,45 @@ struct ReceiverBounds {
     void join(const ReceiverBounds& o) { b.add(o.b); }
 };
 
-// The distance from `origin` of the nearest vertex: the nearest caster's, near enough.
-float nearestVertexDistance(const raster::DrawData& draw, glm::vec3 origin) {
+float distanceToSegment(glm::vec3 p, glm::vec3 a, glm::vec3 b) {
+    const glm::vec3 ab = b - a;
+    const float length2 = glm::dot(ab, ab);
+    const float t = length2 > 0.0f ? std::clamp(glm::dot(p - a, ab) / length2, 0.0f, 1.0f) : 0.0f;
+    return glm::length(p - (a + t * ab));
+}
+
+float distanceToTriangle(glm::vec3 p, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    const glm::vec3 n = glm::cross(b - a, c - a);
+    const float n2 = glm::dot(n, n);
+    if (n2 > 0.0f) {
+        // Straight to the plane, when p projects inside the triangle.
+        const float d = glm::dot(p - a, n);
+        const glm::vec3 q = p - (d / n2) * n;
+        if (glm::dot(glm::cross(b - a, q - a), n) >= 0.0f &&
+            glm::dot(glm::cross(c - b, q - b), n) >= 0.0f &&
+            glm::dot(glm::cross(a - c, q - c), n) >= 0.0f)
+            return std::abs(d) / std::sqrt(n2);
+    }
+    return std::min(
+        {distanceToSegment(p, a, b), distanceToSegment(p, b, c), distanceToSegment(p, c, a)});
+}
+
+// The distance from `origin` of the nearest surface: where a perspective map's near plane may
+// lie (a large face near a light is nearer than any of its corners). Each triangle is first
+// bounded by the sphere around its centroid; only those that could be nearer are measured.
+float nearestSurfaceDistance(const raster::DrawData& draw, glm::vec3 origin) {
     const auto& eye = draw.eyePosition;
     return tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, eye.size(), 16384), inf(),
+        tbb::blocked_range<std::size_t>(0, draw.triangles.size(), 16384), inf(),
         [&](const tbb::blocked_range<std::size_t>& range, float nearest) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                const float d = glm::length(eye[i] - origin);
+                const glm::uvec3 t = draw.triangles[i];
+                const glm::vec3 a = eye[t.x], b = eye[t.y], c = eye[t.z];
+                const glm::vec3 m = (a + b + c) / 3.0f;
+                const float r = std::sqrt(std::max(
+                    {glm::dot(a - m, a - m), glm::dot(b - m, b - m), glm::dot(c - m, c - m)}));
+                if (!(glm::length(m - origin) - r < nearest)) continue;
+                const float d = distanceToTriangle(origin, a, b, c);
                 if (std::isfinite(d)) nearest = std::min(nearest, d);
             }
             return nearest;
@@ -195,6 +226,7 @@ void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int widt
             const float nearest = std::max(casters.max.z, seen.b.max.z);
             const float depthPad = 4.0f * texel + 1e-4f * (nearest - seen.b.min.z);
             ShadowMap m;
+            m.light = int(i);
             m.size = size;
             m.texel = texel;
             m.eyeToClip =
@@ -205,7 +237,7 @@ void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int widt
             maps_.push_back(std::move(m));
             continue;
         }
-        const float nearestCaster = nearestVertexDistance(draw, light.position);
+        const float nearestCaster = nearestSurfaceDistance(draw, light.position);
         if (!std::isfinite(nearestCaster)) continue;
         CubeReceivers seen =
             reduceReceivers(draw, depth, width, height, CubeReceivers{light.position},
@@ -225,6 +257,7 @@ void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int widt
             first_[i] = int(maps_.size());
             maps_.push_back(
                 perspectiveMap(light.position, light.spotDirection, halfTan, near, far, size));
+            maps_.back().light = int(i);
             continue;
         }
         // A cube, its faces widened by the margin so that a filter near a face's edge stays on
@@ -234,6 +267,7 @@ void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int widt
         const float halfTan = 1.0f + 4.0f * margin / float(size);
         for (int f = 0; f < 6; ++f) {
             ShadowMap m = perspectiveMap(light.position, kCubeAxes[f], halfTan, near, far, size);
+            m.light = int(i);
             if (!seen.seen[f]) m.size = 0;
             maps_.push_back(std::move(m));
         }
@@ -243,13 +277,21 @@ void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int widt
         depth_[k].resize(std::size_t(maps_[k].size) * maps_[k].size);
         maps_[k].depth = depth_[k].data();
     }
-    // Depth only: setup reads the triangles and the projected vertices, no material or facing.
+    // Depth only: setup reads the triangles, the projected vertices and the faces to drop (filled
+    // per light by project), no material.
     draw_.triangles.assign(draw.triangles.begin(), draw.triangles.end());
-    draw_.hiddenSurface.clear();
+    dropsFor_ = -1;
 }
 
-const raster::DrawData& ShadowMaps::project(std::size_t k, const raster::DrawData& draw) {
+const raster::DrawData& ShadowMaps::project(std::size_t k, const raster::DrawData& draw,
+                                            const ClosedCasters& closed) {
     const ShadowMap& m = maps_[k];
+    if (m.light != dropsFor_) {
+        const shade::EyeLight& light = draw.lighting.lights[std::size_t(m.light)];
+        closed.facesToDrop(glm::vec4(light.position, light.positional ? 1.0f : 0.0f),
+                           draw_.dropFaces);
+        dropsFor_ = m.light;
+    }
     const std::size_t n = draw.eyePosition.size();
     draw_.clip.resize(n);
     draw_.outcode.resize(n);

@@ -20,6 +20,7 @@
 
 #include "raster/draw_data.hpp"
 #include "raster/raster_state.hpp"
+#include "shadow/closed_casters.hpp"
 
 namespace facet::shadow {
 
@@ -32,6 +33,7 @@ struct ShadowMap {
     // A texel's side in eye-space units: orthographic, everywhere; perspective, at unit
     // distance along the axis.
     float texel = 0.0f;
+    int light = 0;           // the light's index in the frame's lighting
     int size = 0;            // 0: a cube face no seen point lies in, not drawn
     float* depth = nullptr;  // size × size window depths, 1 where nothing is
 };
@@ -51,8 +53,10 @@ class ShadowMaps {
 
     std::size_t count() const { return maps_.size(); }
     // The frame's triangles projected as map k sees them (its clip, outcode and window arrays),
-    // for a surface pass to rasterize.
-    const raster::DrawData& project(std::size_t k, const raster::DrawData& draw);
+    // for a surface pass to rasterize; without the faces of `closed` casters turned away from
+    // its light.
+    const raster::DrawData& project(std::size_t k, const raster::DrawData& draw,
+                                    const ClosedCasters& closed);
     raster::RenderTarget target(std::size_t k);
     const ShadowMap& map(std::size_t k) const { return maps_[k]; }
 
@@ -68,6 +72,7 @@ class ShadowMaps {
     std::vector<std::uint8_t> cube_;  // per light: its maps are a cube's six faces (−1 unused)
     float softness_ = 0.0f;
     raster::DrawData draw_;  // the triangles as the map being drawn sees them
+    int dropsFor_ = -1;      // the light whose faces to drop draw_ holds
 };
 
 }  // namespace facet::shadow

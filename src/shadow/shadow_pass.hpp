@@ -23,6 +23,7 @@ class ShadowPass {
     // Exact shadows: the frame's triangles, in eye space, as the rays' occluders.
     void buildOccluders(const raster::DrawData& draw);
     ShadowMaps& maps() { return maps_; }
+    ClosedCasters& closedCasters() { return closed_; }
 
     // Shades again the pixels of `target` (its rgba, drawn by a surface pass with `state` that
     // also wrote `ids`) that a shadow-casting light does not fully reach.
@@ -33,6 +34,7 @@ class ShadowPass {
   private:
     Occluders occluders_;
     ShadowMaps maps_;
+    ClosedCasters closed_;
 };
 
 }  // namespace facet::shadow
