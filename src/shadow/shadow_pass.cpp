@@ -1,6 +1,7 @@
 #include "shadow/shadow_pass.hpp"
 
 #include <algorithm>
+#include <bit>
 
 #include <tbb/parallel_for.h>
 
@@ -25,11 +26,24 @@ struct TriangleCorners {
     glm::vec3 corner[3];  // eye space
     glm::vec3 normal[3];
     glm::vec3 facet;  // unit, outward (the winding and the mirroring taken into account)
+    // The triangle shaded again, for the pixels of it that a light does not reach alike (a
+    // hard shadow's, mostly): gouraud, its corners lit; flat, its face's color.
+    bool relit = false;
+    shade::LightReach relitReach;
+    glm::vec4 relitColor[3];
 };
+
+bool sameReach(const shade::LightReach& a, const shade::LightReach& b) {
+    if (a.dimmed != b.dimmed) return false;
+    for (std::uint32_t bits = a.dimmed; bits != 0; bits &= bits - 1)
+        if (a.fraction[std::countr_zero(bits)] != b.fraction[std::countr_zero(bits)]) return false;
+    return true;
+}
 
 void cornersOf(const raster::DrawData& draw, const raster::SetupTriangle& t, Shading shading,
                TriangleCorners& c) {
     c.record = &t;
+    c.relit = false;
     const glm::uvec3 v = draw.triangles[t.source];
     for (int k = 0; k < 3; ++k) c.corner[k] = draw.eyePosition[v[k]];
     glm::vec3 facet = glm::cross(c.corner[1] - c.corner[0], c.corner[2] - c.corner[0]);
@@ -49,7 +63,6 @@ void cornersOf(const raster::DrawData& draw, const raster::SetupTriangle& t, Sha
 
 // A pixel's surface point on its triangle.
 struct SurfacePoint {
-    const TriangleCorners* triangle;
     glm::vec3 weights;
     glm::vec3 position;
     glm::vec3 shading;  // the shading normal there (unit)
@@ -64,7 +77,6 @@ SurfacePoint surfacePointAt(const TriangleCorners& c, const raster::SetupChunk& 
     float l1, l2;
     raster::screenWeights(t, dx, dy, l1, l2);
     SurfacePoint s;
-    s.triangle = &c;
     s.weights = raster::perspectiveWeights(t, chunk, 1.0f - l1 - l2, l1, l2);
     const glm::vec3 w = s.weights;
     s.position = w.x * c.corner[0] + w.y * c.corner[1] + w.z * c.corner[2];
@@ -81,25 +93,48 @@ SurfacePoint surfacePointAt(const TriangleCorners& c, const raster::SetupChunk& 
 
 // The pixel's color shaded again with `reach`, as its mode shades it.
 glm::vec4 shadeAgain(const raster::DrawData& draw, const raster::RasterState& state,
-                     const raster::SetupTriangle& t, const SurfacePoint& s,
+                     const raster::SetupTriangle& t, TriangleCorners& c, const SurfacePoint& s,
                      const shade::LightReach& reach) {
     const shade::SurfaceMaterial& material = draw.materials[draw.materialOf[t.source]];
-    const TriangleCorners& c = *s.triangle;
-    switch (state.shading) {
-        case Shading::flat:
-            return raster::faceColor(draw, state.flatLighting, t.source, t.backFacing, &reach);
-        case Shading::gouraud: {
-            // Each corner lit as the vertex stage lit it, but for the shadowed lights;
-            // interpolated as the gouraud shader interpolates.
-            glm::vec4 lit[3];
+    if (state.shading == Shading::phong)
+        return shade::evaluateLighting(draw.lighting, material, s.position, s.shading, &reach);
+    if (!c.relit || !sameReach(c.relitReach, reach)) {
+        if (state.shading == Shading::flat) {
+            c.relitColor[0] =
+                raster::faceColor(draw, state.flatLighting, t.source, t.backFacing, &reach);
+        } else {
+            // Each corner lit as the vertex stage lit it, but for the shadowed lights.
             for (int k = 0; k < 3; ++k)
-                lit[k] = shade::evaluateLighting(draw.lighting, material, c.corner[k], c.normal[k],
-                                                 &reach);
-            const glm::vec3 w = s.weights;
-            return w.x * lit[0] + w.y * lit[1] + w.z * lit[2];
+                c.relitColor[k] = shade::evaluateLighting(draw.lighting, material, c.corner[k],
+                                                          c.normal[k], &reach);
         }
-        default:
-            return shade::evaluateLighting(draw.lighting, material, s.position, s.shading, &reach);
+        c.relit = true;
+        c.relitReach = reach;
+    }
+    if (state.shading == Shading::flat) return c.relitColor[0];
+    // Interpolated as the gouraud shader interpolates.
+    const glm::vec3 w = s.weights;
+    return w.x * c.relitColor[0] + w.y * c.relitColor[1] + w.z * c.relitColor[2];
+}
+
+// Asks for what the pixels a little further along the row will read: on a dense mesh nearly
+// every pixel has a triangle of its own, its record and corners anywhere in memory. The record
+// and the triangle's corner indices well ahead, its corners' positions and normals nearer (by
+// then the indices have come).
+[[gnu::always_inline]] inline void prefetchAhead(const raster::DrawData& draw,
+                                                 const raster::SurfaceIds& ids, std::size_t i,
+                                                 int left) {
+    constexpr int kFar = 24, kNear = 10;
+    if (left > kFar && ids.triangle[i + kFar] != raster::SurfaceIds::kNoSurface) {
+        ids.prefetchRecord(ids.record[i + kFar]);
+        __builtin_prefetch(&draw.triangles[ids.triangle[i + kFar]]);
+    }
+    if (left > kNear && ids.triangle[i + kNear] != raster::SurfaceIds::kNoSurface) {
+        const glm::uvec3 v = draw.triangles[ids.triangle[i + kNear]];
+        for (int k = 0; k < 3; ++k) {
+            __builtin_prefetch(&draw.eyePosition[v[k]]);
+            if (!draw.eyeNormal.empty()) __builtin_prefetch(&draw.eyeNormal[v[k]]);
+        }
     }
 }
 
@@ -125,6 +160,7 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
         for (int y = y0; y < y1; ++y)
             for (int x = x0; x < x1; ++x) {
                 const std::size_t i = std::size_t(y) * target.width + x;
+                prefetchAhead(draw, ids, i, x1 - x);
                 if (ids.triangle[i] == raster::SurfaceIds::kNoSurface) continue;
                 const std::uint32_t record = ids.record[i];
                 const raster::SetupTriangle& t = ids.recordAt(record);
@@ -161,7 +197,7 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
                     if (f < 1.0f) reach.dim(int(l), f);
                 }
                 if (!reach.dimmed) continue;
-                const glm::vec4 c = shadeAgain(draw, state, t, s, reach);
+                const glm::vec4 c = shadeAgain(draw, state, t, corners, s, reach);
                 std::uint8_t* out = &target.rgba[i * 4];
                 out[0] = raster::toUnorm8(c.r);
                 out[1] = raster::toUnorm8(c.g);
