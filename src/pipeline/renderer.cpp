@@ -134,7 +134,7 @@ void keepOwnRows(Frame& frame, RenderOptions::Rows drawn, RenderOptions::Rows ro
 // The shadow pass: the occluders built, or each shadow map drawn (depth only, by a surface pass
 // of its own), then the pixels the lights do not reach shaded again.
 void drawShadows(shadow::ShadowPass& shadows, std::vector<raster::SetupChunk>& mapChunks,
-                 const Scene& scene, const raster::DrawData& draw, const raster::SurfaceIds& ids,
+                 const Scene& scene, raster::DrawData& draw, const raster::SurfaceIds& ids,
                  const ShadowOptions& options, const raster::RasterState& state,
                  const raster::RenderTarget& target) {
     if (options.method == ShadowMethod::exact) {
@@ -145,10 +145,19 @@ void drawShadows(shadow::ShadowPass& shadows, std::vector<raster::SetupChunk>& m
         shadows.closedCasters().update(scene, scene.camera.viewMatrix(), draw);
         raster::RasterState depthOnly;
         depthOnly.shading = Shading::none;
+        // The frame's triangles, seen from each map in turn; the frame's own view back after
+        // each (and whatever a pass throws).
+        struct Unproject {
+            shadow::ShadowMaps& maps;
+            raster::DrawData& draw;
+            ~Unproject() { maps.unproject(draw); }
+        } unproject{maps, draw};
         for (std::size_t k = 0; k < maps.count(); ++k) {
             if (maps.map(k).size == 0) continue;
-            pipeline::runSurfacePass(maps.project(k, draw, shadows.closedCasters()),
-                                     draw.triangles.size(), depthOnly, maps.target(k), mapChunks);
+            maps.project(k, draw, shadows.closedCasters());
+            pipeline::runSurfacePass(draw, draw.triangles.size(), depthOnly, maps.target(k),
+                                     mapChunks);
+            maps.unproject(draw);
         }
     }
     shadows.resolve(draw, ids, state, options, target);

@@ -277,39 +277,57 @@ void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int widt
         depth_[k].resize(std::size_t(maps_[k].size) * maps_[k].size);
         maps_[k].depth = depth_[k].data();
     }
-    // Depth only: setup reads the triangles, the projected vertices and the faces to drop (filled
-    // per light by project), no material.
-    draw_.triangles.assign(draw.triangles.begin(), draw.triangles.end());
     dropsFor_ = -1;
 }
 
-const raster::DrawData& ShadowMaps::project(std::size_t k, const raster::DrawData& draw,
-                                            const ClosedCasters& closed) {
+namespace {
+
+// What a depth-only surface pass reads of the vertices and triangles besides the triangles'
+// corners: all that differs between the camera's view and a map's.
+void swapProjection(raster::DrawData& a, raster::DrawData& b) {
+    a.clip.swap(b.clip);
+    a.outcode.swap(b.outcode);
+    a.window.swap(b.window);
+    a.dropFaces.swap(b.dropFaces);
+    std::swap(a.guardX, b.guardX);
+    std::swap(a.guardY, b.guardY);
+}
+
+}  // namespace
+
+void ShadowMaps::project(std::size_t k, raster::DrawData& draw, const ClosedCasters& closed) {
+    unproject(draw);
     const ShadowMap& m = maps_[k];
     if (m.light != dropsFor_) {
         const shade::EyeLight& light = draw.lighting.lights[std::size_t(m.light)];
         closed.facesToDrop(glm::vec4(light.position, light.positional ? 1.0f : 0.0f),
-                           draw_.dropFaces);
+                           seen_.dropFaces);
         dropsFor_ = m.light;
     }
     const std::size_t n = draw.eyePosition.size();
-    draw_.clip.resize(n);
-    draw_.outcode.resize(n);
-    draw_.window.resize(n);
-    draw_.guardX = 1.0f + 2.0f * raster::kGuardBand / float(m.size);
-    draw_.guardY = draw_.guardX;
+    seen_.clip.resize(n);
+    seen_.outcode.resize(n);
+    seen_.window.resize(n);
+    seen_.guardX = 1.0f + 2.0f * raster::kGuardBand / float(m.size);
+    seen_.guardY = seen_.guardX;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
         for (std::size_t v = range.begin(); v != range.end(); ++v) {
             const glm::vec4 c = m.eyeToClip * glm::vec4(draw.eyePosition[v], 1.0f);
-            draw_.clip[v] = c;
-            std::uint32_t code = raster::outcodeOf(c, draw_.guardX, draw_.guardY);
+            seen_.clip[v] = c;
+            std::uint32_t code = raster::outcodeOf(c, seen_.guardX, seen_.guardY);
             if (!(code & raster::kClipPlanes) &&
-                !raster::toWindow(c, m.size, m.size, draw_.window[v]))
+                !raster::toWindow(c, m.size, m.size, seen_.window[v]))
                 code |= raster::kNoProjection;
-            draw_.outcode[v] = code;
+            seen_.outcode[v] = code;
         }
     });
-    return draw_;
+    swapProjection(draw, seen_);
+    swapped_ = true;
+}
+
+void ShadowMaps::unproject(raster::DrawData& draw) {
+    if (swapped_) swapProjection(draw, seen_);
+    swapped_ = false;
 }
 
 raster::RenderTarget ShadowMaps::target(std::size_t k) {

@@ -52,11 +52,12 @@ class ShadowMaps {
               const ShadowOptions& options);
 
     std::size_t count() const { return maps_.size(); }
-    // The frame's triangles projected as map k sees them (its clip, outcode and window arrays),
-    // for a surface pass to rasterize; without the faces of `closed` casters turned away from
-    // its light.
-    const raster::DrawData& project(std::size_t k, const raster::DrawData& draw,
-                                    const ClosedCasters& closed);
+    // Puts the frame's vertices as map k sees them (clip, outcode and window arrays) into
+    // `draw`, and the faces of `closed` casters turned away from its light to drop, for a
+    // surface pass to rasterize the frame's triangles into the map; `unproject` gives `draw`
+    // its own back (the arrays are swapped, not copied).
+    void project(std::size_t k, raster::DrawData& draw, const ClosedCasters& closed);
+    void unproject(raster::DrawData& draw);
     raster::RenderTarget target(std::size_t k);
     const ShadowMap& map(std::size_t k) const { return maps_[k]; }
 
@@ -71,8 +72,9 @@ class ShadowMaps {
     std::vector<int> first_;                    // per light: its first map, or −1
     std::vector<std::uint8_t> cube_;  // per light: its maps are a cube's six faces (−1 unused)
     float softness_ = 0.0f;
-    raster::DrawData draw_;  // the triangles as the map being drawn sees them
-    int dropsFor_ = -1;      // the light whose faces to drop draw_ holds
+    raster::DrawData seen_;  // the vertices as the map being drawn sees them, and its drops
+    int dropsFor_ = -1;      // the light whose faces to drop seen_ holds
+    bool swapped_ = false;   // seen_ holds the frame's own arrays
 };
 
 }  // namespace facet::shadow
