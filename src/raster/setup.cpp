@@ -118,14 +118,19 @@ void SetupChunk::reset(std::size_t tileCount) {
     for (auto& bin : bins) bin.clear();
 }
 
+// How far ahead setup asks for triangles' corners. Measured on a 1.3M-triangle sphere at
+// 1920x1080 (2 threads): 16 ahead, 26 ms to set up a shadow map's triangles, half of them
+// turned away and dropped at once; 64, 22 ms (the camera's 27 → 24); 128, no better.
+constexpr std::size_t kCornersAhead = 64;
+
 void setupTriangles(const DrawData& draw, const RasterState& state, const TileGrid& grid,
                     std::size_t begin, std::size_t end, SetupChunk& chunk) {
     ClipPolygon polygon;
     const bool drops = !draw.dropFaces.empty();
     for (std::size_t t = begin; t < end; ++t) {
-        if (t + 16 < end) {
-            // The corners of a triangle a little ahead: a mesh's vertex order may scatter them.
-            const glm::uvec3 ahead = draw.triangles[t + 16];
+        if (t + kCornersAhead < end) {
+            // The corners of a triangle ahead: a mesh's vertex order may scatter them.
+            const glm::uvec3 ahead = draw.triangles[t + kCornersAhead];
             for (int k = 0; k < 3; ++k) {
                 __builtin_prefetch(&draw.window[ahead[k]]);
                 __builtin_prefetch(&draw.outcode[ahead[k]]);
