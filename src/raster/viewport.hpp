@@ -2,6 +2,7 @@
 // triangles that need no clipping and once per clipped corner for those that do.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -34,7 +35,8 @@ inline bool toWindow(const glm::vec4& clip, int width, int height, WindowVertex&
         std::int32_t(std::int64_t(height) * kSubpixelOne - std::llrint(yUp * float(kSubpixelOne)));
     out.fx = x;
     out.fy = float(height) - yUp;
-    out.z = std::fmin(std::fmax((ndc.z + 1.0f) * 0.5f, 0.0f), 1.0f);
+    // (Finite here: clamped by comparisons, which compile inline, where fmin and fmax are calls.)
+    out.z = std::clamp((ndc.z + 1.0f) * 0.5f, 0.0f, 1.0f);
     out.invW = invW;
     return true;
 }
