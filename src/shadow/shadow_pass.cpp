@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <glm/geometric.hpp>
@@ -16,7 +17,7 @@
 namespace facet::shadow {
 namespace {
 
-constexpr int kTile = raster::TileGrid::kTileSize;
+constexpr int kRows = 8;  // rows a task resolves
 
 // What a pixel's triangle gives each of its pixels: its corners, their normals on the side the
 // surface is lit from (flat: the facet's), and its facet's normal. Kept for consecutive pixels
@@ -151,13 +152,11 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
     const bool exact = options.method == ShadowMethod::exact;
     const std::size_t lights =
         std::min<std::size_t>(draw.lighting.lights.size(), shade::kMaxShadowLights);
-    const int columns = (target.width + kTile - 1) / kTile;
-    const int rows = (target.height + kTile - 1) / kTile;
-    tbb::parallel_for(0, columns * rows, [&](int tile) {
+    // By whole rows: the item buffer and the image are read as the streams they are stored in.
+    tbb::parallel_for(tbb::blocked_range<int>(0, target.height, kRows), [&](const auto& band) {
         TriangleCorners corners;
-        const int x0 = (tile % columns) * kTile, y0 = (tile / columns) * kTile;
-        const int x1 = std::min(x0 + kTile, target.width), y1 = std::min(y0 + kTile, target.height);
-        for (int y = y0; y < y1; ++y)
+        const int x0 = 0, x1 = target.width;
+        for (int y = band.begin(); y < band.end(); ++y)
             for (int x = x0; x < x1; ++x) {
                 const std::size_t i = std::size_t(y) * target.width + x;
                 prefetchAhead(draw, ids, i, x1 - x);
