@@ -50,12 +50,13 @@ struct Bounds {
     bool empty() const { return !(min.x <= max.x); }
 };
 
-// The eye-space points of `depth` that a surface was drawn at, each mapped by `toSpace` and
-// gathered by `add` into per-thread partial results that `join` merges.
+// The eye-space points of `depth` that a surface was drawn at, each mapped by the affine
+// `toSpace` and gathered by `add` into per-thread partial results that `join` merges. (One
+// matrix from the window to that space: a 2-megapixel frame pays for one product a pixel.)
 template <class Result, class Add>
 Result reduceReceivers(const raster::DrawData& draw, const float* depth, int width, int height,
-                       Result identity, Add add) {
-    const glm::mat4 toEye = glm::inverse(draw.projection);
+                       const glm::mat4& toSpace, Result identity, Add add) {
+    const glm::mat4 toEye = toSpace * glm::inverse(draw.projection);
     return tbb::parallel_reduce(
         tbb::blocked_range<int>(0, height, 16), identity,
         [&](const tbb::blocked_range<int>& rows, Result r) {
@@ -210,10 +211,9 @@ void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int widt
             // caster to the farthest seen point.
             const glm::vec3 toLight = light.position;
             const glm::mat4 view = glm::lookAt(glm::vec3(0.0f), -toLight, upFor(toLight));
-            const ReceiverBounds seen = reduceReceivers(
-                draw, depth, width, height, ReceiverBounds{}, [&](ReceiverBounds& r, glm::vec3 p) {
-                    r.b.add(glm::vec3(view * glm::vec4(p, 1)));
-                });
+            const ReceiverBounds seen =
+                reduceReceivers(draw, depth, width, height, view, ReceiverBounds{},
+                                [](ReceiverBounds& r, glm::vec3 p) { r.b.add(p); });
             if (seen.b.empty()) continue;
             const Bounds casters = casterBounds(draw, view);
             const glm::vec3 extent = seen.b.max - seen.b.min;
@@ -240,8 +240,8 @@ void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int widt
         const float nearestCaster = nearestSurfaceDistance(draw, light.position);
         if (!std::isfinite(nearestCaster)) continue;
         CubeReceivers seen =
-            reduceReceivers(draw, depth, width, height, CubeReceivers{light.position},
-                            [](CubeReceivers& r, glm::vec3 p) {
+            reduceReceivers(draw, depth, width, height, glm::mat4(1.0f),
+                            CubeReceivers{light.position}, [](CubeReceivers& r, glm::vec3 p) {
                                 const glm::vec3 d = p - r.origin;
                                 r.seen[cubeFace(d)] = true;
                                 r.farthest = std::max(r.farthest, glm::length(d));
