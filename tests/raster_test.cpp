@@ -59,12 +59,9 @@ TestDraw drawDataFor(const std::vector<glm::vec4>& clip, const std::vector<glm::
     d.guardY = 1.0f + 2.0f * raster::kGuardBand / float(height);
     d.outcode.resize(clip.size());
     d.window.resize(clip.size());
-    for (std::size_t i = 0; i < clip.size(); ++i) {
-        d.outcode[i] = raster::outcodeOf(clip[i], d.guardX, d.guardY);
-        if (!(d.outcode[i] & raster::kClipPlanes) &&
-            !raster::toWindow(clip[i], width, height, d.window[i]))
-            d.outcode[i] |= raster::kNoProjection;
-    }
+    for (std::size_t i = 0; i < clip.size(); ++i)
+        d.outcode[i] =
+            raster::projectVertex(clip[i], d.guardX, d.guardY, width, height, d.window[i]);
     return {std::move(d), width, height, cull};
 }
 

@@ -13,10 +13,22 @@
 #include <facet/huge_pages.hpp>
 #include <facet/render.hpp>
 
+#include "raster/clip.hpp"
 #include "raster/viewport.hpp"
 #include "shade/lighting.hpp"
 
 namespace facet::raster {
+
+// What the vertex stage does for each vertex: classifies it against the clip planes (the guard
+// band's half-extent in NDC units) and, if none cuts it, projects it into a width × height
+// window. Returns its outcode.
+inline std::uint32_t projectVertex(const glm::vec4& clip, float guardX, float guardY, int width,
+                                   int height, WindowVertex& window) {
+    const std::uint32_t code = outcodeOf(clip, guardX, guardY);
+    if (!(code & kClipPlanes) && !toWindow(clip, width, height, window))
+        return code | kNoProjection;
+    return code;
+}
 
 // Which faces of a triangle setup drops, besides what the pass's culling says.
 enum FaceDrop : std::uint8_t {

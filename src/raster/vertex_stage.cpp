@@ -171,11 +171,8 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
                     const std::size_t out = iv.first + i;
                     const glm::vec4 p(mesh.positions[source], 1.0f);
                     draw.clip[out] = mvp * p;
-                    std::uint32_t code = outcodeOf(draw.clip[out], draw.guardX, draw.guardY);
-                    if (!(code & kClipPlanes) &&
-                        !toWindow(draw.clip[out], from.width, from.height, draw.window[out]))
-                        code |= kNoProjection;
-                    draw.outcode[out] = code;
+                    draw.outcode[out] = projectVertex(draw.clip[out], draw.guardX, draw.guardY,
+                                                      from.width, from.height, draw.window[out]);
                     if (eyePositions) {
                         const glm::vec4 eye = modelView * p;
                         draw.eyePosition[out] = glm::vec3(eye) / eye.w;

@@ -314,11 +314,8 @@ void ShadowMaps::project(std::size_t k, raster::DrawData& draw, const ClosedCast
         for (std::size_t v = range.begin(); v != range.end(); ++v) {
             const glm::vec4 c = m.eyeToClip * glm::vec4(draw.eyePosition[v], 1.0f);
             seen_.clip[v] = c;
-            std::uint32_t code = raster::outcodeOf(c, seen_.guardX, seen_.guardY);
-            if (!(code & raster::kClipPlanes) &&
-                !raster::toWindow(c, m.size, m.size, seen_.window[v]))
-                code |= raster::kNoProjection;
-            seen_.outcode[v] = code;
+            seen_.outcode[v] = raster::projectVertex(c, seen_.guardX, seen_.guardY, m.size, m.size,
+                                                     seen_.window[v]);
         }
     });
     swapProjection(draw, seen_);
