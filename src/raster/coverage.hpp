@@ -18,6 +18,9 @@ struct Span {
     std::int64_t first, last;
 };
 
+// Rows at most this many pixels wide are scanned rather than solved.
+inline constexpr std::int64_t kScanBelow = 8;
+
 // Calls visit(span) for every row of `t` inside [x0, x1] × [y0, y1] with covered pixels.
 template <class Visit>
 void forEachSpan(const SetupTriangle& t, int x0, int y0, int x1, int y1, Visit&& visit) {
@@ -30,6 +33,30 @@ void forEachSpan(const SetupTriangle& t, int x0, int y0, int x1, int y1, Visit&&
     for (int y = minY; y <= maxY; ++y) {
         const std::int64_t sampleY = std::int64_t(y) * kSubpixelOne + kHalfPixel;
         std::int64_t first = 0, last = maxX - minX;
+        if (last < kScanBelow) {
+            // A narrow box (most of a dense mesh's triangles): its centers tested one by one,
+            // exact as the solve below, without its divisions. The covered ones are a run.
+            std::int64_t e[3], step[3];
+            for (int k = 0; k < 3; ++k) {
+                e[k] = t.c[k] + t.a[k] * sampleX + t.b[k] * sampleY;
+                step[k] = t.a[k] * kSubpixelOne;
+            }
+            // (The sign bit of the three ORed: set when any edge is negative.)
+            auto inside = [&](std::int64_t i) {
+                return ((e[0] + i * step[0]) | (e[1] + i * step[1]) | (e[2] + i * step[2])) >= 0;
+            };
+            std::int64_t i = 0;
+            while (i <= last && !inside(i)) ++i;
+            first = i;
+            while (i <= last && inside(i)) ++i;
+            last = i - 1;
+            if (first > last) continue;
+            span.y = y;
+            span.first = first;
+            span.last = last;
+            visit(span);
+            continue;
+        }
         for (int k = 0; k < 3; ++k) {
             const std::int64_t e = t.c[k] + t.a[k] * sampleX + t.b[k] * sampleY;
             const std::int64_t step = t.a[k] * kSubpixelOne;  // from one pixel to the next
