@@ -71,6 +71,24 @@ Lighting makeLighting(const std::vector<Light>& lights, const LightModel& model,
 
 SurfaceMaterial makeSurfaceMaterial(const Material& material, const Lighting& lighting);
 
+// The unit vector from `p` toward `light`, and for a positional light the distance to it.
+inline glm::vec3 towardLight(const EyeLight& light, glm::vec3 p, float& distance) {
+    if (!light.positional) return light.position;
+    const glm::vec3 toLight = light.position - p;
+    distance = glm::length(toLight);
+    return toLight / distance;
+}
+
+// Whether `light` adds a diffuse or specular term at `p` with unit normal `n` (eye space),
+// decided as evaluateLighting decides it: outside a spot's cone, or facing away, it adds none,
+// and a shadow there takes nothing away.
+inline bool lightsDirectly(const EyeLight& light, glm::vec3 p, glm::vec3 n) {
+    float d;
+    const glm::vec3 toLight = towardLight(light, p, d);
+    if (light.spot && glm::dot(-toLight, light.spotDirection) < light.spotCosCutoff) return false;
+    return glm::dot(n, toLight) > 0.0f;
+}
+
 // The lit color of a point at `p` with unit normal `n`, both in eye space. Of the lights that
 // `reach` dims, the diffuse and specular terms are scaled by the fraction that reaches the
 // point (0 in shadow) and the ambient term stays (GL's per-light ambient is not occluded).
@@ -80,15 +98,11 @@ inline glm::vec4 evaluateLighting(const Lighting& lighting, const SurfaceMateria
     const glm::vec3 toEye = lighting.localViewer ? glm::normalize(-p) : glm::vec3(0, 0, 1);
     for (std::size_t i = 0; i < lighting.lights.size(); ++i) {
         const EyeLight& light = lighting.lights[i];
-        glm::vec3 toLight = light.position;
+        float d = 0.0f;
+        const glm::vec3 toLight = towardLight(light, p, d);
         float attenuation = 1.0f;
-        if (light.positional) {
-            toLight = light.position - p;
-            const float d = glm::length(toLight);
-            toLight /= d;
-            // att = 1 / (k0 + k1·d + k2·d²)
-            attenuation = 1.0f / (light.k0 + d * (light.k1 + d * light.k2));
-        }
+        // att = 1 / (k0 + k1·d + k2·d²)
+        if (light.positional) attenuation = 1.0f / (light.k0 + d * (light.k1 + d * light.k2));
         if (light.spot) {
             // spot = (−L⊙s)^exponent inside the cone, 0 outside; GL applies it to directional
             // lights too, where L is the same everywhere (Mesa's llvmpipe does)

@@ -11,6 +11,7 @@
 #include "raster/interpolation.hpp"
 #include "raster/setup.hpp"
 #include "raster/unorm8.hpp"
+#include "shade/gl_shading.hpp"
 #include "shade/lighting.hpp"
 #include "shadow/ray_origin.hpp"
 
@@ -27,6 +28,10 @@ struct TriangleCorners {
     glm::vec3 corner[3];  // eye space
     glm::vec3 normal[3];
     glm::vec3 facet;  // unit, outward (the winding and the mirroring taken into account)
+    // Flat and gouraud: per light (bit i), whether it adds a direct term anywhere on the
+    // triangle — at the face's lighting point, or at a corner. Where it adds none, its shadow
+    // takes nothing away: no lookup, no ray. (Phong decides per pixel.)
+    std::uint32_t litDirectly = 0;
     // The triangle shaded again, for the pixels of it that a light does not reach alike (a
     // hard shadow's, mostly): gouraud, its corners lit; flat, its face's color.
     bool relit = false;
@@ -41,8 +46,9 @@ bool sameReach(const shade::LightReach& a, const shade::LightReach& b) {
     return true;
 }
 
-void cornersOf(const raster::DrawData& draw, const raster::SetupTriangle& t, Shading shading,
-               TriangleCorners& c) {
+void cornersOf(const raster::DrawData& draw, const raster::SetupTriangle& t,
+               const raster::RasterState& state, std::size_t lights, TriangleCorners& c) {
+    const Shading shading = state.shading;
     c.record = &t;
     c.relit = false;
     const glm::uvec3 v = draw.triangles[t.source];
@@ -53,13 +59,25 @@ void cornersOf(const raster::DrawData& draw, const raster::SetupTriangle& t, Sha
     if (draw.mirrored[t.source]) facet = -facet;
     c.facet = facet;
     const bool fromBehind = t.backFacing && draw.twoSided;
+    c.litDirectly = 0;
     if (shading == Shading::flat) {
         // Lit with the facet's own normal (raster::faceColor).
         for (glm::vec3& n : c.normal) n = fromBehind ? -facet : facet;
+        const shade::FacePoint f =
+            shade::facePoint(c.corner[0], c.corner[1], c.corner[2], draw.mirrored[t.source] != 0,
+                             fromBehind, state.flatLighting);
+        for (std::size_t l = 0; l < lights; ++l)
+            if (shade::lightsDirectly(draw.lighting.lights[l], f.point, f.normal))
+                c.litDirectly |= 1u << l;
         return;
     }
     for (int k = 0; k < 3; ++k)
         c.normal[k] = fromBehind ? -draw.eyeNormal[v[k]] : draw.eyeNormal[v[k]];
+    if (shading == Shading::gouraud)
+        for (std::size_t l = 0; l < lights; ++l)
+            for (int k = 0; k < 3; ++k)
+                if (shade::lightsDirectly(draw.lighting.lights[l], c.corner[k], c.normal[k]))
+                    c.litDirectly |= 1u << l;
 }
 
 // A pixel's surface point on its triangle.
@@ -163,7 +181,7 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
                 if (ids.triangle[i] == raster::SurfaceIds::kNoSurface) continue;
                 const std::uint32_t record = ids.record[i];
                 const raster::SetupTriangle& t = ids.recordAt(record);
-                if (corners.record != &t) cornersOf(draw, t, state.shading, corners);
+                if (corners.record != &t) cornersOf(draw, t, state, lights, corners);
                 const SurfacePoint s =
                     surfacePointAt(corners, ids.chunkOf(record), x, y, state.shading);
                 // Off the facets toward the smooth surface the normals describe: a point near
@@ -176,16 +194,14 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
                 for (std::size_t l = 0; l < lights; ++l) {
                     const shade::EyeLight& light = draw.lighting.lights[l];
                     if (!light.castsShadows) continue;
-                    const glm::vec3 toLight = light.positional
-                                                  ? glm::normalize(light.position - s.position)
-                                                  : light.position;
-                    // Per pixel, a light the point does not face, or outside its cone, adds no
-                    // direct term to be shadowed.
-                    if (state.shading == Shading::phong &&
-                        (glm::dot(s.shading, toLight) <= 0.0f ||
-                         (light.spot &&
-                          glm::dot(-toLight, light.spotDirection) < light.spotCosCutoff)))
+                    // A light that adds no direct term here has nothing to shadow: phong asks
+                    // at the pixel, flat and gouraud of the triangle.
+                    if (state.shading == Shading::phong
+                            ? !shade::lightsDirectly(light, s.position, s.shading)
+                            : !(corners.litDirectly >> l & 1u))
                         continue;
+                    float distance;
+                    const glm::vec3 toLight = shade::towardLight(light, s.position, distance);
                     float f;
                     if (exact) {
                         f = occluders_.occluded(origin, light.position, light.positional) ? 0.0f
