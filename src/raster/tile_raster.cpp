@@ -72,15 +72,28 @@ struct Pixels {
     }
 };
 
+// Measured at 1.3M triangles (1080p, 2 threads): a shadow map's raster 18.6 ms with none asked
+// for ahead, 16.3 with 4, 14 with 8.
+constexpr std::size_t kRecordsAhead = 8;
+
 template <class Shader, bool kIds, bool kDepthTest, bool kDepthWrite>
 void rasterBins(const DrawData& draw, const std::vector<SetupChunk>& chunks, int tile,
                 const Shader& shader, int x0, int y0, int x1, int y1, const RenderTarget& target) {
     using Draw = Pixels<Shader, kIds, kDepthTest, kDepthWrite>;
     for (std::size_t c = 0; c < chunks.size(); ++c) {
         const SetupChunk& chunk = chunks[c];
-        for (std::uint32_t index : chunk.bins[tile])
-            Draw::draw(draw, chunk, chunk.triangles[index], SurfaceIds::recordOf(c, index), shader,
-                       x0, y0, x1, y1, target);
+        const std::vector<std::uint32_t>& bin = chunk.bins[tile];
+        for (std::size_t i = 0; i < bin.size(); ++i) {
+            // A dense mesh's records are a pixel or two each, scattered over the chunk: ask for
+            // the ones a few ahead (both lines of a record).
+            if (i + kRecordsAhead < bin.size()) {
+                const SetupTriangle* ahead = &chunk.triangles[bin[i + kRecordsAhead]];
+                __builtin_prefetch(ahead);
+                __builtin_prefetch(reinterpret_cast<const char*>(ahead) + 64);
+            }
+            Draw::draw(draw, chunk, chunk.triangles[bin[i]], SurfaceIds::recordOf(c, bin[i]),
+                       shader, x0, y0, x1, y1, target);
+        }
     }
 }
 
