@@ -84,7 +84,7 @@ void cornersOf(const raster::DrawData& draw, const raster::SetupTriangle& t,
 struct SurfacePoint {
     glm::vec3 weights;
     glm::vec3 position;
-    glm::vec3 shading;  // the shading normal there (unit)
+    glm::vec3 shading;  // the shading normal there (unit; gouraud: not normalized)
     glm::vec3 facet;    // the facet's unit normal, on the shading normal's side
 };
 
@@ -104,6 +104,12 @@ SurfacePoint surfacePointAt(const TriangleCorners& c, const raster::SetupChunk& 
         return s;
     }
     const glm::vec3 n = w.x * c.normal[0] + w.y * c.normal[1] + w.z * c.normal[2];
+    if (shading == Shading::gouraud) {
+        // Only the side of the facet is asked for (the sign needs no unit normal).
+        s.shading = n;
+        s.facet = glm::dot(c.facet, n) < 0.0f ? -c.facet : c.facet;
+        return s;
+    }
     const float len = glm::length(n);
     s.shading = len > 0.0f ? n / len : c.facet;
     s.facet = glm::dot(c.facet, s.shading) < 0.0f ? -c.facet : c.facet;
