@@ -198,20 +198,32 @@ TEST(ShadowMaps, DropTheFacesOfClosedCastersTurnedAwayFromALightOutsideThem) {
     shadow::ClosedCasters closed;
     closed.update(scene, glm::mat4(1.0f), draw);
 
-    auto expectDrops = [&](glm::vec4 light, raster::FaceDrop first, raster::FaceDrop second) {
+    auto expectDrops = [&](glm::vec4 light, const std::vector<std::uint8_t>& expected) {
         std::vector<std::uint8_t> drops;
         closed.facesToDrop(light, drops);
         ASSERT_EQ(drops.size(), 34u);
-        for (int t = 0; t < 34; ++t)
-            EXPECT_EQ(drops[t], t < 12   ? first
-                                : t < 24 ? second
-                                         : raster::kKeepFaces)
-                << "triangle " << t;
+        for (int t = 0; t < 34; ++t) EXPECT_EQ(drops[t], expected[t]) << "triangle " << t;
     };
-    // A directional light is outside everything.
-    expectDrops({0.3f, 1, 0.2f, 0}, raster::kDropBackFacing, raster::kDropFrontFacing);
-    // A point light in the first cube may be inside it: its faces all stay.
-    expectDrops({0.5f, 0.5f, 0.5f, 1}, raster::kKeepFaces, raster::kDropFrontFacing);
+    constexpr std::uint8_t K = raster::kKeepFaces, D = raster::kDropTriangle;
+    constexpr std::uint8_t B = raster::kDropBackFacing, F = raster::kDropFrontFacing;
+    // A directional light (toward +x, +y, +z) is outside everything: of the cube, the faces at
+    // x = 1, y = 1 and z = 1 are turned toward it (triangles 8–9, 4–5, 10–11) and the others
+    // dropped whole; of the mirrored cube, the one at its model's x = 0 (6–7), which faces +x
+    // in the world, instead of x = 1; the open box keeps all.
+    std::vector<std::uint8_t> directional = {D, D, D, D, K, K, D, D, K, K, K, K,  // cube
+                                             D, D, D, D, K, K, K, K, D, D, K, K};  // mirrored
+    directional.resize(34, K);
+    expectDrops({0.3f, 1, 0.2f, 0}, directional);
+    // A point light in the first cube may be inside it: its faces all stay. The mirrored cube,
+    // clockwise from outside as the eye sees it, drops its faces wound counter-clockwise in the
+    // map (setup tells them there).
+    std::vector<std::uint8_t> point(12, K);
+    point.resize(24, F);
+    point.resize(34, K);
+    expectDrops({0.5f, 0.5f, 0.5f, 1}, point);
+    // Above both, the cube drops its faces turned away in the map (clockwise there).
+    std::fill_n(point.begin(), 12, B);
+    expectDrops({0.5f, 5, 0.5f, 1}, point);
     // With no closed caster there is nothing to drop: no array for setup to read.
     std::vector<std::uint8_t> drops{1};
     shadow::ClosedCasters none;

@@ -128,7 +128,8 @@ void setupTriangles(const DrawData& draw, const RasterState& state, const TileGr
     ClipPolygon polygon;
     const bool drops = !draw.dropFaces.empty();
     for (std::size_t t = begin; t < end; ++t) {
-        if (t + kCornersAhead < end) {
+        if (t + kCornersAhead < end &&
+            !(drops && draw.dropFaces[t + kCornersAhead] == kDropTriangle)) {
             // The corners of a triangle ahead: a mesh's vertex order may scatter them.
             const glm::uvec3 ahead = draw.triangles[t + kCornersAhead];
             for (int k = 0; k < 3; ++k) {

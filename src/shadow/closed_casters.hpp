@@ -28,18 +28,22 @@ class ClosedCasters {
     // Per triangle of the frame, which of its faces a map of the light at eye-space `light`
     // (w = 0: a direction toward it) drops (raster::FaceDrop): the faces of closed casters
     // turned away from it, unless the light may be inside one. Left empty when it drops none.
+    // A directional light's are told here, from each face's normal (the whole triangle
+    // dropped, so that setup does not fetch its corners); a positional light's by setup, from
+    // the winding in the map.
     void facesToDrop(glm::vec4 light, std::vector<std::uint8_t>& drops) const;
 
   private:
     struct Shape {
         Closure closure = Closure::open;
-        Bounds bounds;  // model space
+        Bounds bounds;                       // model space
+        std::vector<glm::vec3> faceNormals;  // closed: per triangle, (b − a) × (c − a)
     };
     struct Caster {
         std::uint32_t firstTriangle = 0, triangleCount = 0;
         Closure closure = Closure::open;  // as the eye sees it: a mirroring transform turns it
         glm::mat4 eyeToModel{1.0f};
-        Bounds bounds;  // model space
+        const Shape* shape = nullptr;  // the mesh's (kept by shapes_ until the next update)
     };
     PerMeshCache<Shape> shapes_;
     std::vector<Caster> closed_;
