@@ -112,6 +112,18 @@ Mesh together(const Mesh& a, Mesh b, glm::vec3 offset) {
     return m;
 }
 
+// Every corner of every triangle its own vertex, as files with per-face normals store them.
+Mesh splitAtEveryCorner(Mesh m) {
+    std::vector<glm::vec3> corners;
+    for (glm::uvec3& t : m.triangles)
+        for (int k = 0; k < 3; ++k) {
+            corners.push_back(m.positions[t[k]]);
+            t[k] = std::uint32_t(corners.size() - 1);
+        }
+    m.positions = corners;
+    return m;
+}
+
 TEST(Orientation, InsideOutClosedPartsAreTurnedOthersLeft) {
     Mesh outward = cube();
     EXPECT_EQ(orientClosedParts(outward), 0u);
@@ -143,29 +155,9 @@ TEST(Orientation, InsideOutClosedPartsAreTurnedOthersLeft) {
     for (glm::vec3& p : flat.positions) p.z *= 1e-9f;
     EXPECT_EQ(orientClosedParts(flat), 0u);
 
-    // Split at a seam (every corner its own vertex, as files with per-face normals store them),
-    // the cube is still one part.
-    Mesh split = turnedInsideOut(cube());
-    std::vector<glm::vec3> corners;
-    for (glm::uvec3& t : split.triangles)
-        for (int k = 0; k < 3; ++k) {
-            corners.push_back(split.positions[t[k]]);
-            t[k] = std::uint32_t(corners.size() - 1);
-        }
-    split.positions = corners;
+    // Split at a seam (every corner its own vertex), the cube is still one part.
+    Mesh split = splitAtEveryCorner(turnedInsideOut(cube()));
     EXPECT_EQ(orientClosedParts(split), 12u);
-}
-
-// Every corner of every triangle its own vertex, as files with per-face normals store them.
-Mesh splitAtEveryCorner(Mesh m) {
-    std::vector<glm::vec3> corners;
-    for (glm::uvec3& t : m.triangles)
-        for (int k = 0; k < 3; ++k) {
-            corners.push_back(m.positions[t[k]]);
-            t[k] = std::uint32_t(corners.size() - 1);
-        }
-    m.positions = corners;
-    return m;
 }
 
 TEST(Closure, ClosedSurfacesAndTheirWindingAreTold) {
