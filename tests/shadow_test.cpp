@@ -210,7 +210,7 @@ TEST(ShadowMaps, DropTheFacesOfClosedCastersTurnedAwayFromALightOutsideThem) {
     // x = 1, y = 1 and z = 1 are turned toward it (triangles 8–9, 4–5, 10–11) and the others
     // dropped whole; of the mirrored cube, the one at its model's x = 0 (6–7), which faces +x
     // in the world, instead of x = 1; the open box keeps all.
-    std::vector<std::uint8_t> directional = {D, D, D, D, K, K, D, D, K, K, K, K,  // cube
+    std::vector<std::uint8_t> directional = {D, D, D, D, K, K, D, D, K, K, K, K,   // cube
                                              D, D, D, D, K, K, K, K, D, D, K, K};  // mirrored
     directional.resize(34, K);
     expectDrops({0.3f, 1, 0.2f, 0}, directional);
