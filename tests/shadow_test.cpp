@@ -179,21 +179,22 @@ Mesh unitCube(bool withTop) {
 }
 
 TEST(ShadowMaps, DropTheFacesOfClosedCastersTurnedAwayFromALightOutsideThem) {
-    // Three instances, the eye at the world's origin looking down −z (eye space = world space):
+    // Four instances, the eye at the world's origin looking down −z (eye space = world space):
     // a cube; the cube mirrored into x ∈ [−3, −2] (clockwise from outside, as the eye sees it);
-    // an open box.
+    // an open box; the cube flattened to a square (a sheet: both its sides cast).
     Scene scene;
     const auto cube = std::make_shared<const Mesh>(unitCube(true));
     scene.instances.push_back({cube, glm::mat4(1.0f), {}});
     scene.instances.push_back(
         {cube, glm::scale(glm::translate(glm::mat4(1.0f), {-2, 0, 0}), {-1, 1, 1}), {}});
     scene.instances.push_back({std::make_shared<const Mesh>(unitCube(false)), glm::mat4(1.0f), {}});
+    scene.instances.push_back({cube, glm::scale(glm::mat4(1.0f), {1, 0, 1}), {}});
     // The frame as the vertex stage assembles it: triangles one instance after another, and
     // which of them a mirroring transform flips.
     raster::DrawData draw;
-    draw.firstTriangle = {0, 12, 24};
-    draw.triangles.resize(34);
-    draw.mirrored.assign(34, 0);
+    draw.firstTriangle = {0, 12, 24, 34};
+    draw.triangles.resize(46);
+    draw.mirrored.assign(46, 0);
     std::fill(draw.mirrored.begin() + 12, draw.mirrored.begin() + 24, 1);
     shadow::ClosedCasters closed;
     closed.update(scene, glm::mat4(1.0f), draw);
@@ -201,25 +202,25 @@ TEST(ShadowMaps, DropTheFacesOfClosedCastersTurnedAwayFromALightOutsideThem) {
     auto expectDrops = [&](glm::vec4 light, const std::vector<std::uint8_t>& expected) {
         std::vector<std::uint8_t> drops;
         closed.facesToDrop(light, drops);
-        ASSERT_EQ(drops.size(), 34u);
-        for (int t = 0; t < 34; ++t) EXPECT_EQ(drops[t], expected[t]) << "triangle " << t;
+        ASSERT_EQ(drops.size(), 46u);
+        for (int t = 0; t < 46; ++t) EXPECT_EQ(drops[t], expected[t]) << "triangle " << t;
     };
     constexpr std::uint8_t K = raster::kKeepFaces, D = raster::kDropTriangle;
     constexpr std::uint8_t B = raster::kDropBackFacing, F = raster::kDropFrontFacing;
     // A directional light (toward +x, +y, +z) is outside everything: of the cube, the faces at
     // x = 1, y = 1 and z = 1 are turned toward it (triangles 8–9, 4–5, 10–11) and the others
     // dropped whole; of the mirrored cube, the one at its model's x = 0 (6–7), which faces +x
-    // in the world, instead of x = 1; the open box keeps all.
+    // in the world, instead of x = 1; the open box and the sheet keep all.
     std::vector<std::uint8_t> directional = {D, D, D, D, K, K, D, D, K, K, K, K,   // cube
                                              D, D, D, D, K, K, K, K, D, D, K, K};  // mirrored
-    directional.resize(34, K);
+    directional.resize(46, K);
     expectDrops({0.3f, 1, 0.2f, 0}, directional);
     // A point light in the first cube may be inside it: its faces all stay. The mirrored cube,
     // clockwise from outside as the eye sees it, drops its faces wound counter-clockwise in the
     // map (setup tells them there).
     std::vector<std::uint8_t> point(12, K);
     point.resize(24, F);
-    point.resize(34, K);
+    point.resize(46, K);
     expectDrops({0.5f, 0.5f, 0.5f, 1}, point);
     // Above both, the cube drops its faces turned away in the map (clockwise there).
     std::fill_n(point.begin(), 12, B);

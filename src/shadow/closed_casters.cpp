@@ -1,6 +1,7 @@
 #include "shadow/closed_casters.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -35,10 +36,14 @@ void ClosedCasters::update(const Scene& scene, const glm::mat4& view,
                               });
         });
         const glm::mat4 modelView = view * instance.model;
-        // Only an affine placement keeps a closed surface's inside where the box says.
+        // Only an affine placement that keeps a volume a volume keeps a closed surface's inside
+        // where its box says (one that flattens it leaves a sheet, both of whose sides cast).
         const bool affine = modelView[0][3] == 0.0f && modelView[1][3] == 0.0f &&
                             modelView[2][3] == 0.0f && modelView[3][3] == 1.0f;
-        if (shape.closure == Closure::open || !affine) continue;
+        const float det = glm::determinant(glm::mat3(modelView));
+        if (shape.closure == Closure::open || !affine || !(std::abs(det) > 0.0f) ||
+            !std::isfinite(det))
+            continue;
         Caster c;
         c.firstTriangle = draw.firstTriangle[n];
         c.triangleCount = std::uint32_t(instance.mesh->triangles.size());
