@@ -79,12 +79,10 @@ inline glm::vec3 towardLight(const EyeLight& light, glm::vec3 p, float& distance
     return toLight / distance;
 }
 
-// Whether `light` adds a diffuse or specular term at `p` with unit normal `n` (eye space),
-// decided as evaluateLighting decides it: outside a spot's cone, or facing away, it adds none,
-// and a shadow there takes nothing away.
-inline bool lightsDirectly(const EyeLight& light, glm::vec3 p, glm::vec3 n) {
-    float d;
-    const glm::vec3 toLight = towardLight(light, p, d);
+// Whether `light`, in the direction `toLight` (towardLight), adds a diffuse or specular term
+// where the normal is `n` (eye space), decided as evaluateLighting decides it: outside a spot's
+// cone, or facing away, it adds none, and a shadow there takes nothing away.
+inline bool lightsDirectly(const EyeLight& light, glm::vec3 toLight, glm::vec3 n) {
     if (light.spot && glm::dot(-toLight, light.spotDirection) < light.spotCosCutoff) return false;
     return glm::dot(n, toLight) > 0.0f;
 }

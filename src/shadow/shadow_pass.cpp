@@ -53,31 +53,33 @@ void cornersOf(const raster::DrawData& draw, const raster::SetupTriangle& t,
     c.relit = false;
     const glm::uvec3 v = draw.triangles[t.source];
     for (int k = 0; k < 3; ++k) c.corner[k] = draw.eyePosition[v[k]];
-    glm::vec3 facet = glm::cross(c.corner[1] - c.corner[0], c.corner[2] - c.corner[0]);
-    const float area = glm::length(facet);
-    facet = area > 0.0f ? facet / area : glm::vec3(0.0f);
-    if (draw.mirrored[t.source]) facet = -facet;
-    c.facet = facet;
+    // The facet's outward normal, and where flat shading lights the face (raster::faceColor).
+    const shade::FacePoint face =
+        shade::facePoint(c.corner[0], c.corner[1], c.corner[2], draw.mirrored[t.source] != 0, false,
+                         state.flatLighting);
+    c.facet = face.normal;
     const bool fromBehind = t.backFacing && draw.twoSided;
-    c.litDirectly = 0;
-    if (shading == Shading::flat) {
-        // Lit with the facet's own normal (raster::faceColor).
-        for (glm::vec3& n : c.normal) n = fromBehind ? -facet : facet;
-        const shade::FacePoint f =
-            shade::facePoint(c.corner[0], c.corner[1], c.corner[2], draw.mirrored[t.source] != 0,
-                             fromBehind, state.flatLighting);
-        for (std::size_t l = 0; l < lights; ++l)
-            if (shade::lightsDirectly(draw.lighting.lights[l], f.point, f.normal))
-                c.litDirectly |= 1u << l;
-        return;
-    }
     for (int k = 0; k < 3; ++k)
-        c.normal[k] = fromBehind ? -draw.eyeNormal[v[k]] : draw.eyeNormal[v[k]];
-    if (shading == Shading::gouraud)
-        for (std::size_t l = 0; l < lights; ++l)
-            for (int k = 0; k < 3; ++k)
-                if (shade::lightsDirectly(draw.lighting.lights[l], c.corner[k], c.normal[k]))
-                    c.litDirectly |= 1u << l;
+        c.normal[k] = shading == Shading::flat ? (fromBehind ? -c.facet : c.facet)
+                      : fromBehind             ? -draw.eyeNormal[v[k]]
+                                               : draw.eyeNormal[v[k]];
+    c.litDirectly = 0;
+    if (shading == Shading::phong) return;
+    for (std::size_t l = 0; l < lights; ++l) {
+        const shade::EyeLight& light = draw.lighting.lights[l];
+        if (!light.castsShadows) continue;
+        float distance;
+        if (shading == Shading::flat) {
+            if (shade::lightsDirectly(light, shade::towardLight(light, face.point, distance),
+                                      c.normal[0]))
+                c.litDirectly |= 1u << l;
+            continue;
+        }
+        for (int k = 0; k < 3; ++k)
+            if (shade::lightsDirectly(light, shade::towardLight(light, c.corner[k], distance),
+                                      c.normal[k]))
+                c.litDirectly |= 1u << l;
+    }
 }
 
 // A pixel's surface point on its triangle.
@@ -200,14 +202,14 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
                 for (std::size_t l = 0; l < lights; ++l) {
                     const shade::EyeLight& light = draw.lighting.lights[l];
                     if (!light.castsShadows) continue;
+                    float distance;
+                    const glm::vec3 toLight = shade::towardLight(light, s.position, distance);
                     // A light that adds no direct term here has nothing to shadow: phong asks
                     // at the pixel, flat and gouraud of the triangle.
                     if (state.shading == Shading::phong
-                            ? !shade::lightsDirectly(light, s.position, s.shading)
+                            ? !shade::lightsDirectly(light, toLight, s.shading)
                             : !(corners.litDirectly >> l & 1u))
                         continue;
-                    float distance;
-                    const glm::vec3 toLight = shade::towardLight(light, s.position, distance);
                     float f;
                     if (exact) {
                         f = occluders_.occluded(origin, light.position, light.positional) ? 0.0f
