@@ -49,6 +49,13 @@ scenes=(
   "fbx_mirror_gouraud.png|$models/FBX/cubes_with_mirroring_and_pivot.fbx|--azimuth 20 --elevation 30 --two-sided"
   "3ds_flat.png|$models/3DS/fels.3ds|--mode flat --elevation 45"
   "stars_threads.png|$bunny|--threads 1 --mode phong --size 257x129 --fov 60"
+  "bunny_shadow_flat.png|$bunny|--floor --shadows --mode flat --light 1,3,2,0 --size 640x480"
+  "bunny_shadow_gouraud.png|$bunny|--floor --shadows map --light -2,4,1,0 --light 3,2,2,1 --azimuth 40"
+  "bunny_shadow_phong_soft.png|$bunny|--floor --shadows --mode phong --shadow-softness 2.5 --light 6,14,8,1 --material gold"
+  "bunny_shadow_spot.png|$bunny|--floor --shadows --mode phong --light 0,14,8,1 --spot 0,-1,-0.6,35,4 --two-sided"
+  "bunny_shadow_exact.png|$bunny|--floor --shadows exact --mode phong --light 1,3,2,0 --light -6,12,6,1"
+  "spider_shadow_gouraud.png|$models/OBJ/spider.obj|--floor --shadows --shadow-size 1500 --elevation 30 --light 2,5,1,0"
+  "engine_shadow_phong.png|$models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb|--floor --shadows --mode phong --azimuth 30 --elevation 25 --size 960x540"
 )
 
 differ=0
