@@ -336,21 +336,43 @@ raster::RenderTarget ShadowMaps::target(std::size_t k) {
     return t;
 }
 
-float ShadowMaps::reach(int light, glm::vec3 p, glm::vec3 facet, glm::vec3 toLight) const {
+bool ShadowMaps::steady(int light) const {
     const int first = first_[std::size_t(light)];
-    if (first < 0) return 1.0f;
+    return first < 0 || (!cube_[std::size_t(light)] && !maps_[std::size_t(first)].perspective);
+}
+
+MapQuery ShadowMaps::query(int light, glm::vec3 p, glm::vec3 facet, glm::vec3 toLight) const {
+    MapQuery q;
+    const int first = first_[std::size_t(light)];
+    if (first < 0) return q;
     const ShadowMap& m = maps_[std::size_t(
         first + (cube_[std::size_t(light)] ? cubeFace(p - maps_[first].origin) : 0))];
-    if (m.size == 0) return 1.0f;
+    if (m.size == 0) return q;
     const float texel = m.perspective ? m.texel * glm::dot(p - m.origin, m.axis) : m.texel;
     const float c = glm::dot(facet, toLight);
     const float slope =
         c > 0.0f ? std::min(std::sqrt(std::max(0.0f, 1.0f - c * c)) / c, kMaxSlope) : kMaxSlope;
-    const glm::vec3 q = p + facet * (kNormalOffsetTexels * texel) +
-                        toLight * (texel * (kConstantTexels + (kSlopeTexels + softness_) * slope));
-    const glm::vec4 clip = m.eyeToClip * glm::vec4(q, 1.0f);
-    if (!(clip.w > 0.0f)) return 1.0f;
-    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    q.map = &m;
+    q.normalOffset = facet * (kNormalOffsetTexels * texel);
+    q.lightOffset = toLight * (texel * (kConstantTexels + (kSlopeTexels + softness_) * slope));
+    return q;
+}
+
+float ShadowMaps::reach(const MapQuery& query, glm::vec3 p) const {
+    if (!query.map) return 1.0f;
+    const ShadowMap& m = *query.map;
+    const glm::vec3 q = p + query.normalOffset + query.lightOffset;
+    glm::vec3 ndc;
+    if (m.perspective) {
+        const glm::vec4 clip = m.eyeToClip * glm::vec4(q, 1.0f);
+        if (!(clip.w > 0.0f)) return 1.0f;
+        ndc = glm::vec3(clip) / clip.w;
+    } else {
+        // An orthographic map's w is 1 exactly (its bottom row is 0, 0, 0, 1): no division.
+        const glm::mat4& a = m.eyeToClip;
+        ndc =
+            glm::vec3(a[0]) * q.x + glm::vec3(a[1]) * q.y + glm::vec3(a[2]) * q.z + glm::vec3(a[3]);
+    }
     const float x = (ndc.x + 1.0f) * 0.5f * float(m.size);
     const float y = (1.0f - ndc.y) * 0.5f * float(m.size);
     const float z = (ndc.z + 1.0f) * 0.5f;

@@ -43,6 +43,13 @@ struct ShadowMap {
 // the light, the map fitted to what the camera sees).
 int defaultShadowMapSize(int width, int height);
 
+// What a lookup asks of a map besides the point: which map, and the bias that moves the point
+// (a normal offset and a slope-scaled offset toward the light, in the map's texels there).
+struct MapQuery {
+    const ShadowMap* map = nullptr;  // none: the light has no map there, and reaches the point
+    glm::vec3 normalOffset{0.0f}, lightOffset{0.0f};
+};
+
 class ShadowMaps {
   public:
     // Chooses the maps of every light of draw.lighting that casts shadows (of the first
@@ -64,7 +71,15 @@ class ShadowMaps {
     // How much of light `light` reaches the eye-space point p of a surface whose facet has unit
     // normal `facet` (on the side the surface is lit from): 1 lit, 0 in shadow, and between
     // at the edge of a soft shadow. `toLight`: the unit vector from p toward the light.
-    float reach(int light, glm::vec3 p, glm::vec3 facet, glm::vec3 toLight) const;
+    float reach(int light, glm::vec3 p, glm::vec3 facet, glm::vec3 toLight) const {
+        return reach(query(light, p, facet, toLight), p);
+    }
+    // The same in two steps, for a caller that keeps the query: it depends on p only through
+    // which map and texel size p has, so a `steady` light's (one orthographic map) is the same
+    // for every point of a facet.
+    MapQuery query(int light, glm::vec3 p, glm::vec3 facet, glm::vec3 toLight) const;
+    float reach(const MapQuery& query, glm::vec3 p) const;
+    bool steady(int light) const;
 
   private:
     std::vector<ShadowMap> maps_;

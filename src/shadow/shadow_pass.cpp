@@ -37,6 +37,9 @@ struct TriangleCorners {
     bool relit = false;
     shade::LightReach relitReach;
     glm::vec4 relitColor[3];
+    // A steady light's map query, per light (bit i) and side of the facet (0: facet, 1: −facet).
+    std::uint32_t queried[2] = {0, 0};
+    MapQuery query[2][shade::kMaxShadowLights];
 };
 
 bool sameReach(const shade::LightReach& a, const shade::LightReach& b) {
@@ -51,6 +54,7 @@ void cornersOf(const raster::DrawData& draw, const raster::SetupTriangle& t,
     const Shading shading = state.shading;
     c.record = &t;
     c.relit = false;
+    c.queried[0] = c.queried[1] = 0;
     const glm::uvec3 v = draw.triangles[t.source];
     for (int k = 0; k < 3; ++k) c.corner[k] = draw.eyePosition[v[k]];
     // The facet's outward normal, and where flat shading lights the face (raster::faceColor).
@@ -86,8 +90,9 @@ void cornersOf(const raster::DrawData& draw, const raster::SetupTriangle& t,
 struct SurfacePoint {
     glm::vec3 weights;
     glm::vec3 position;
-    glm::vec3 shading;  // the shading normal there (unit; gouraud: not normalized)
+    glm::vec3 shading;  // the shading normal there (flat: unit; not normalized)
     glm::vec3 facet;    // the facet's unit normal, on the shading normal's side
+    bool flipped;       // facet is −TriangleCorners::facet
 };
 
 SurfacePoint surfacePointAt(const TriangleCorners& c, const raster::SetupChunk& chunk, int x, int y,
@@ -103,19 +108,21 @@ SurfacePoint surfacePointAt(const TriangleCorners& c, const raster::SetupChunk& 
     s.position = w.x * c.corner[0] + w.y * c.corner[1] + w.z * c.corner[2];
     if (shading == Shading::flat) {
         s.shading = s.facet = c.normal[0];
+        s.flipped = c.normal[0] != c.facet;
         return s;
     }
+    // Only signs are asked of it (which side of the facet, whether a light faces it): it is
+    // normalized only for a pixel shaded again (unitShading).
     const glm::vec3 n = w.x * c.normal[0] + w.y * c.normal[1] + w.z * c.normal[2];
-    if (shading == Shading::gouraud) {
-        // Only the side of the facet is asked for (the sign needs no unit normal).
-        s.shading = n;
-        s.facet = glm::dot(c.facet, n) < 0.0f ? -c.facet : c.facet;
-        return s;
-    }
-    const float len = glm::length(n);
-    s.shading = len > 0.0f ? n / len : c.facet;
-    s.facet = glm::dot(c.facet, s.shading) < 0.0f ? -c.facet : c.facet;
+    s.shading = n != glm::vec3(0.0f) || shading == Shading::gouraud ? n : c.facet;
+    s.flipped = glm::dot(c.facet, s.shading) < 0.0f;
+    s.facet = s.flipped ? -c.facet : c.facet;
     return s;
+}
+
+// Phong's shading normal at the point, of unit length.
+glm::vec3 unitShading(const SurfacePoint& s) {
+    return s.shading / glm::length(s.shading);
 }
 
 // The pixel's color shaded again with `reach`, as its mode shades it.
@@ -124,7 +131,7 @@ glm::vec4 shadeAgain(const raster::DrawData& draw, const raster::RasterState& st
                      const shade::LightReach& reach) {
     const shade::SurfaceMaterial& material = draw.materials[draw.materialOf[t.source]];
     if (state.shading == Shading::phong)
-        return shade::evaluateLighting(draw.lighting, material, s.position, s.shading, &reach);
+        return shade::evaluateLighting(draw.lighting, material, s.position, unitShading(s), &reach);
     if (!c.relit || !sameReach(c.relitReach, reach)) {
         if (state.shading == Shading::flat) {
             c.relitColor[0] =
@@ -144,25 +151,48 @@ glm::vec4 shadeAgain(const raster::DrawData& draw, const raster::RasterState& st
     return w.x * c.relitColor[0] + w.y * c.relitColor[1] + w.z * c.relitColor[2];
 }
 
-// Asks for what the pixels a little further along the row will read: on a dense mesh nearly
-// every pixel has a triangle of its own, its record and corners anywhere in memory. The record
-// and the triangle's corner indices well ahead, its corners' positions and normals nearer (by
-// then the indices have come).
+// Asks for what pixel i (of a row ending at `end`) will read: on a dense mesh nearly every
+// pixel has a triangle of its own, its record and corners anywhere in memory. The record and
+// the triangle's corner indices well ahead (kFar), its corners' positions and normals nearer
+// (kNear: by then the indices have come). Nothing for a pixel of the triangle before it.
+constexpr std::size_t kFar = 24, kNear = 10;
+
+[[gnu::always_inline]] inline void prefetchRecord(const raster::DrawData& draw,
+                                                  const raster::SurfaceIds& ids, std::size_t i,
+                                                  std::size_t end) {
+    if (i >= end) return;
+    const std::uint32_t triangle = ids.triangle[i];
+    if (triangle == raster::SurfaceIds::kNoSurface || triangle == ids.triangle[i - 1]) return;
+    ids.prefetchRecord(ids.record[i]);
+    __builtin_prefetch(&draw.triangles[triangle]);
+}
+
+[[gnu::always_inline]] inline void prefetchCorners(const raster::DrawData& draw,
+                                                   const raster::SurfaceIds& ids, std::size_t i,
+                                                   std::size_t end) {
+    if (i >= end) return;
+    const std::uint32_t triangle = ids.triangle[i];
+    if (triangle == raster::SurfaceIds::kNoSurface || triangle == ids.triangle[i - 1]) return;
+    const glm::uvec3 v = draw.triangles[triangle];
+    for (int k = 0; k < 3; ++k) {
+        __builtin_prefetch(&draw.eyePosition[v[k]]);
+        if (!draw.eyeNormal.empty()) __builtin_prefetch(&draw.eyeNormal[v[k]]);
+    }
+}
+
+// Pixel i's prefetches, once a run of covered pixels is under way.
 [[gnu::always_inline]] inline void prefetchAhead(const raster::DrawData& draw,
                                                  const raster::SurfaceIds& ids, std::size_t i,
-                                                 int left) {
-    constexpr int kFar = 24, kNear = 10;
-    if (left > kFar && ids.triangle[i + kFar] != raster::SurfaceIds::kNoSurface) {
-        ids.prefetchRecord(ids.record[i + kFar]);
-        __builtin_prefetch(&draw.triangles[ids.triangle[i + kFar]]);
-    }
-    if (left > kNear && ids.triangle[i + kNear] != raster::SurfaceIds::kNoSurface) {
-        const glm::uvec3 v = draw.triangles[ids.triangle[i + kNear]];
-        for (int k = 0; k < 3; ++k) {
-            __builtin_prefetch(&draw.eyePosition[v[k]]);
-            if (!draw.eyeNormal.empty()) __builtin_prefetch(&draw.eyeNormal[v[k]]);
-        }
-    }
+                                                 std::size_t end) {
+    prefetchRecord(draw, ids, i + kFar, end);
+    prefetchCorners(draw, ids, i + kNear, end);
+}
+
+// At the start of a run, what the pixels before it would have asked for.
+void prefetchRunStart(const raster::DrawData& draw, const raster::SurfaceIds& ids, std::size_t i,
+                      std::size_t end) {
+    for (std::size_t k = 1; k <= kNear; ++k) prefetchCorners(draw, ids, i + k, end);
+    for (std::size_t k = kNear + 1; k <= kFar; ++k) prefetchRecord(draw, ids, i + k, end);
 }
 
 }  // namespace
@@ -178,15 +208,42 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
     const bool exact = options.method == ShadowMethod::exact;
     const std::size_t lights =
         std::min<std::size_t>(draw.lighting.lights.size(), shade::kMaxShadowLights);
+    // A steady light's query is asked once per triangle and side (and its slope's root and
+    // division with it), not per pixel.
+    std::uint32_t steady = 0;
+    if (!exact)
+        for (std::size_t l = 0; l < lights; ++l)
+            if (maps_.steady(int(l))) steady |= 1u << l;
+    auto mapQuery = [&](TriangleCorners& c, const SurfacePoint& s, int l, glm::vec3 p,
+                        glm::vec3 toLight) {
+        if (!(steady >> l & 1u)) return maps_.query(l, p, s.facet, toLight);
+        const int side = s.flipped ? 1 : 0;
+        if (!(c.queried[side] >> l & 1u)) {
+            c.query[side][l] = maps_.query(l, p, s.facet, toLight);
+            c.queried[side] |= 1u << l;
+        }
+        return c.query[side][l];
+    };
     // By whole rows: the item buffer and the image are read as the streams they are stored in.
     tbb::parallel_for(tbb::blocked_range<int>(0, target.height, kRows), [&](const auto& band) {
         TriangleCorners corners;
         const int x0 = 0, x1 = target.width;
-        for (int y = band.begin(); y < band.end(); ++y)
+        for (int y = band.begin(); y < band.end(); ++y) {
+            const std::size_t row = std::size_t(y) * target.width, end = row + x1;
+            bool inRun = false;
             for (int x = x0; x < x1; ++x) {
-                const std::size_t i = std::size_t(y) * target.width + x;
-                prefetchAhead(draw, ids, i, x1 - x);
-                if (ids.triangle[i] == raster::SurfaceIds::kNoSurface) continue;
+                const std::size_t i = row + x;
+                // Most of an image may be background: passed over without asking ahead.
+                if (ids.triangle[i] == raster::SurfaceIds::kNoSurface) {
+                    inRun = false;
+                    continue;
+                }
+                if (inRun) {
+                    prefetchAhead(draw, ids, i, end);
+                } else {
+                    prefetchRunStart(draw, ids, i, end);
+                    inRun = true;
+                }
                 const std::uint32_t record = ids.record[i];
                 const raster::SetupTriangle& t = ids.recordAt(record);
                 if (corners.record != &t) cornersOf(draw, t, state, lights, corners);
@@ -215,7 +272,7 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
                         f = occluders_.occluded(origin, light.position, light.positional) ? 0.0f
                                                                                           : 1.0f;
                     } else {
-                        f = maps_.reach(int(l), lifted, s.facet, toLight);
+                        f = maps_.reach(mapQuery(corners, s, int(l), lifted, toLight), lifted);
                     }
                     if (f < 1.0f) reach.dim(int(l), f);
                 }
@@ -226,6 +283,7 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
                 out[1] = raster::toUnorm8(c.g);
                 out[2] = raster::toUnorm8(c.b);
             }
+        }
     });
 }
 
