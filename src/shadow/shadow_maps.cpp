@@ -83,20 +83,21 @@ glm::vec3 upFor(glm::vec3 axis) {
     return std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
 }
 
-// Every vertex's position mapped by `view`: the casters' bounds as the light sees them.
-Bounds casterBounds(const raster::DrawData& draw, const glm::mat4& view) {
+// The largest z of every vertex's position mapped by `view`: how near the light the nearest
+// caster is. (Only that row of the product, summed in the order glm sums a whole one.)
+float nearestCaster(const raster::DrawData& draw, const glm::mat4& view) {
     const auto& eye = draw.eyePosition;
+    const glm::vec4 row(view[0].z, view[1].z, view[2].z, view[3].z);
     return tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, eye.size(), 16384), Bounds{},
-        [&](const tbb::blocked_range<std::size_t>& range, Bounds b) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i)
-                b.add(glm::vec3(view * glm::vec4(eye[i], 1.0f)));
-            return b;
+        tbb::blocked_range<std::size_t>(0, eye.size(), 16384), -inf(),
+        [&](const tbb::blocked_range<std::size_t>& range, float nearest) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                const glm::vec3 p = eye[i];
+                nearest = std::max(nearest, (row.x * p.x + row.y * p.y) + (row.z * p.z + row.w));
+            }
+            return nearest;
         },
-        [](Bounds a, const Bounds& b) {
-            a.add(b);
-            return a;
-        });
+        [](float a, float b) { return std::max(a, b); });
 }
 
 struct ReceiverBounds {
@@ -215,7 +216,6 @@ void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int widt
                 reduceReceivers(draw, depth, width, height, view, ReceiverBounds{},
                                 [](ReceiverBounds& r, glm::vec3 p) { r.b.add(p); });
             if (seen.b.empty()) continue;
-            const Bounds casters = casterBounds(draw, view);
             const glm::vec3 extent = seen.b.max - seen.b.min;
             const float across = std::max({extent.x, extent.y, 1e-6f * glm::length(seen.b.max)});
             // The margin in texels of the map it widens: t = (across + 2·margin·t) / size.
@@ -223,7 +223,7 @@ void ShadowMaps::plan(const raster::DrawData& draw, const float* depth, int widt
             const glm::vec2 center = 0.5f * (glm::vec2(seen.b.min) + glm::vec2(seen.b.max));
             const float half = 0.5f * float(size) * texel;
             // The view looks along −z: nearer the light is larger z.
-            const float nearest = std::max(casters.max.z, seen.b.max.z);
+            const float nearest = std::max(nearestCaster(draw, view), seen.b.max.z);
             const float depthPad = 4.0f * texel + 1e-4f * (nearest - seen.b.min.z);
             ShadowMap m;
             m.light = int(i);
@@ -369,9 +369,10 @@ float ShadowMaps::reach(const MapQuery& query, glm::vec3 p) const {
         ndc = glm::vec3(clip) / clip.w;
     } else {
         // An orthographic map's w is 1 exactly (its bottom row is 0, 0, 0, 1): no division.
+        // (Summed in the order glm sums the product.)
         const glm::mat4& a = m.eyeToClip;
-        ndc =
-            glm::vec3(a[0]) * q.x + glm::vec3(a[1]) * q.y + glm::vec3(a[2]) * q.z + glm::vec3(a[3]);
+        ndc = (glm::vec3(a[0]) * q.x + glm::vec3(a[1]) * q.y) +
+              (glm::vec3(a[2]) * q.z + glm::vec3(a[3]));
     }
     const float x = (ndc.x + 1.0f) * 0.5f * float(m.size);
     const float y = (1.0f - ndc.y) * 0.5f * float(m.size);
