@@ -18,6 +18,29 @@ namespace {
 struct DepthOnly {};
 struct FaceColors {};
 
+// Four lanes of a depth-only span at a time (GCC's vector types: SSE2 on x86-64).
+using Float4 = float __attribute__((vector_size(16)));
+
+// A depth-only span's pixels [first, last] from `first`, four at a time: a shadow map's large
+// triangles (a floor under the model) cover millions of texels. Each lane does the scalar
+// loop's arithmetic in its order, so the depths are the same bits. Returns where it stopped.
+inline std::int64_t depthSpan4(const SetupTriangle& t, int x, float dy, std::int64_t first,
+                               std::int64_t last, float* depth) {
+    const Float4 centers = {0.5f, 1.5f, 2.5f, 3.5f};  // (float(x + i) + k is exact: both < 2^24)
+    const float l1y = t.l1dy * dy, l2y = t.l2dy * dy;
+    std::int64_t i = first;
+    for (; i + 3 <= last; i += 4) {
+        const Float4 dx = (float(x + i) + centers) - t.originX;
+        const Float4 l1 = t.l1dx * dx + l1y, l2 = t.l2dx * dx + l2y;
+        const Float4 z = t.z0 + l1 * t.dz1 + l2 * t.dz2;
+        Float4 stored;
+        std::memcpy(&stored, depth + i, sizeof stored);
+        const Float4 kept = z < stored ? z : stored;  // GL_LESS
+        std::memcpy(depth + i, &kept, sizeof kept);
+    }
+    return i;
+}
+
 // Each of the pass's switches as a compile-time constant of the inner loop.
 template <class Shader, bool kIds, bool kDepthTest, bool kDepthWrite>
 struct Pixels {
@@ -43,7 +66,10 @@ struct Pixels {
             std::uint8_t* rgba = &rgbaBuffer[row * 4];
             float* depth = &depthBuffer[row];
             const float dy = float(s.y) + 0.5f - t.originY;
-            for (std::int64_t i = s.first; i <= s.last; ++i) {
+            std::int64_t i = s.first;
+            if constexpr (std::is_same_v<Shader, DepthOnly> && !kIds && kDepthTest && kDepthWrite)
+                i = depthSpan4(t, s.x, dy, i, s.last, depth);
+            for (; i <= s.last; ++i) {
                 const float dx = float(s.x + i) + 0.5f - t.originX;  // from vertex 0 to the center
                 float l1, l2;
                 screenWeights(t, dx, dy, l1, l2);
