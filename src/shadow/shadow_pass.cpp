@@ -90,7 +90,7 @@ void cornersOf(const raster::DrawData& draw, const raster::SetupTriangle& t,
 struct SurfacePoint {
     glm::vec3 weights;
     glm::vec3 position;
-    glm::vec3 shading;  // the shading normal there (flat: unit; not normalized)
+    glm::vec3 shading;  // the shading normal there, not normalized (flat: the facet's)
     glm::vec3 facet;    // the facet's unit normal, on the shading normal's side
     bool flipped;       // facet is −TriangleCorners::facet
 };
@@ -120,9 +120,10 @@ SurfacePoint surfacePointAt(const TriangleCorners& c, const raster::SetupChunk& 
     return s;
 }
 
-// Phong's shading normal at the point, of unit length.
+// Phong's shading normal at the point, of unit length (the facet's where it has none).
 glm::vec3 unitShading(const SurfacePoint& s) {
-    return s.shading / glm::length(s.shading);
+    const float length = glm::length(s.shading);
+    return length > 0.0f ? s.shading / length : s.facet;
 }
 
 // The pixel's color shaded again with `reach`, as its mode shades it.
