@@ -2,13 +2,17 @@
 // meshes; and clipping.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
+
+#include <tbb/task_arena.h>
 
 #include <glm/trigonometric.hpp>
 
 #include <facet/mesh.hpp>
 #include <facet/render.hpp>
 
+#include "pipeline/surface_pass.hpp"
 #include "raster/clip.hpp"
 #include "raster/coverage.hpp"
 #include "raster/setup.hpp"
@@ -248,6 +252,59 @@ TEST(Clipping, TrivialCases) {
     ASSERT_EQ(raster::clipTriangle({0, 0, 0, 1}, {5, 0, 0, 1}, {0, 0.5f, 0, 1}, 3, 3, polygon),
               raster::ClipResult::clipped);
     for (int i = 0; i < polygon.count; ++i) EXPECT_LE(polygon.vertices[i].clip.x, 3.0f + 1e-6f);
+}
+
+// A depth-only pass draws its small triangles at setup, by an atomic minimum, and bins only the
+// larger ones; a pass with color bins every triangle and draws each tile in submission order.
+// Their depth buffers are the same bits, with one thread or two: many small triangles piled on
+// each other and on large ones, at depths all over the range.
+TEST(DepthOnlyPass, DrawsSmallTrianglesAtSetupIntoTheBufferBinningGives) {
+    constexpr int kSide = 256;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<glm::vec4> clip;
+    std::vector<glm::uvec3> triangles;
+    auto addTriangle = [&](float size) {
+        const float cx = unit(rng) * kSide, cy = unit(rng) * kSide;
+        for (int k = 0; k < 3; ++k) {
+            const float x = cx + (unit(rng) - 0.5f) * size, y = cy + (unit(rng) - 0.5f) * size;
+            clip.push_back(
+                {2.0f * x / kSide - 1.0f, 1.0f - 2.0f * y / kSide, 2.0f * unit(rng) - 1.0f, 1.0f});
+        }
+        const auto v = std::uint32_t(clip.size() - 3);
+        triangles.push_back({v, v + 1, v + 2});
+    };
+    for (int i = 0; i < 40000; ++i) addTriangle(0.5f + 7.0f * unit(rng));
+    for (int i = 0; i < 40; ++i) addTriangle(200.0f);
+    const TestDraw test = drawDataFor(clip, triangles, false, kSide, kSide);
+
+    raster::RasterState state;
+    state.shading = Shading::none;
+    auto depthOf = [&](bool withColor, int threads, std::size_t& records) {
+        std::vector<float> depth(std::size_t(kSide) * kSide);
+        std::vector<std::uint8_t> rgba(depth.size() * 4);
+        raster::RenderTarget target;
+        target.width = target.height = kSide;
+        target.depth = depth.data();
+        target.rgba = withColor ? rgba.data() : nullptr;
+        std::vector<SetupChunk> chunks;
+        tbb::task_arena(threads).execute(
+            [&] { pipeline::runSurfacePass(test.draw, triangles.size(), state, target, chunks); });
+        records = 0;
+        for (const SetupChunk& c : chunks) records += c.triangles.size();
+        return depth;
+    };
+    std::size_t binned, direct1, direct2;
+    const std::vector<float> reference = depthOf(true, 2, binned);
+    for (auto [threads, records] : {std::pair{1, &direct1}, std::pair{2, &direct2}}) {
+        const std::vector<float> depth = depthOf(false, threads, *records);
+        EXPECT_EQ(std::memcmp(depth.data(), reference.data(), depth.size() * sizeof(float)), 0)
+            << threads << " threads";
+    }
+    // The small triangles did go straight to the buffer.
+    EXPECT_GT(binned, 30000u);
+    EXPECT_LT(direct1, 1000u);
+    EXPECT_EQ(direct1, direct2);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "raster/clip.hpp"
+#include "raster/direct_depth.hpp"
 #include "raster/fixed_point.hpp"
 #include "raster/viewport.hpp"
 #include "shade/gl_shading.hpp"
@@ -14,7 +15,7 @@ namespace {
 void setupOne(const DrawData& draw, const RasterState& state, const TileGrid& grid,
               std::uint32_t source, std::uint8_t drop, const WindowVertex (&v)[3],
               const std::array<glm::vec3, 3>* bary, glm::vec4 (&flatCache)[2], bool (&flatDone)[2],
-              SetupChunk& chunk) {
+              const DirectDepth& direct, SetupChunk& chunk) {
     // Twice the signed area in fixed point, y down: negative means counter-clockwise in GL's
     // y-up window, which is GL's front face.
     // The snapped corners, widened: their products need 64 bits.
@@ -74,6 +75,10 @@ void setupOne(const DrawData& draw, const RasterState& state, const TileGrid& gr
     t.z0 = v[0].z;
     t.dz1 = v[1].z - v[0].z;
     t.dz2 = v[2].z - v[0].z;
+    if (drawnDirectly(t, direct)) {
+        drawDepthDirectly(t, direct);
+        return;
+    }
     for (int k = 0; k < 3; ++k) t.invW[k] = v[k].invW;
     t.source = source;
     t.backFacing = backFacing;
@@ -124,7 +129,8 @@ void SetupChunk::reset(std::size_t tileCount) {
 constexpr std::size_t kCornersAhead = 64;
 
 void setupTriangles(const DrawData& draw, const RasterState& state, const TileGrid& grid,
-                    std::size_t begin, std::size_t end, SetupChunk& chunk) {
+                    std::size_t begin, std::size_t end, SetupChunk& chunk,
+                    const DirectDepth& direct) {
     ClipPolygon polygon;
     const bool drops = !draw.dropFaces.empty();
     for (std::size_t t = begin; t < end; ++t) {
@@ -151,7 +157,7 @@ void setupTriangles(const DrawData& draw, const RasterState& state, const TileGr
             if (any & kNoProjection) continue;
             const WindowVertex v[3] = {draw.window[tri.x], draw.window[tri.y], draw.window[tri.z]};
             setupOne(draw, state, grid, std::uint32_t(t), drop, v, nullptr, flatCache, flatDone,
-                     chunk);
+                     direct, chunk);
             continue;
         }
         const ClipResult result = clipTriangle(draw.clip[tri.x], draw.clip[tri.y], draw.clip[tri.z],
@@ -169,7 +175,7 @@ void setupTriangles(const DrawData& draw, const RasterState& state, const TileGr
             const std::array<glm::vec3, 3> bary = {
                 polygon.vertices[0].bary, polygon.vertices[i].bary, polygon.vertices[i + 1].bary};
             setupOne(draw, state, grid, std::uint32_t(t), drop, v, &bary, flatCache, flatDone,
-                     chunk);
+                     direct, chunk);
         }
     }
 }

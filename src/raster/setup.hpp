@@ -70,9 +70,17 @@ inline void screenWeights(const SetupTriangle& t, float dx, float dy, float& l1,
     l2 = t.l2dx * dx + t.l2dy * dy;
 }
 
+// Where a depth-only pass's small triangles are drawn at setup (raster/direct_depth.hpp).
+struct DirectDepth {
+    float* depth = nullptr;  // null: every triangle is binned
+    int width = 0;
+};
+
 // Sets up triangles [begin, end) of `draw` into `chunk`, in order, culled as `state` says (and
-// for flat shading, lit).
+// for flat shading, lit); a depth-only pass's small ones drawn instead, when `direct` has a
+// depth buffer (raster/direct_depth.hpp).
 void setupTriangles(const DrawData& draw, const RasterState& state, const TileGrid& grid,
-                    std::size_t begin, std::size_t end, SetupChunk& chunk);
+                    std::size_t begin, std::size_t end, SetupChunk& chunk,
+                    const DirectDepth& direct = {});
 
 }  // namespace facet::raster
