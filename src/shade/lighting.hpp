@@ -110,11 +110,12 @@ inline glm::vec4 evaluateLighting(const Lighting& lighting, const SurfaceMateria
         }
         glm::vec3 term = m.ambient * light.ambient;  // a_cm·a_cli, not limited by n·L
         const float nDotL = glm::dot(n, toLight);
-        if (nDotL > 0.0f) {
-            // 1 unless a shadow dims the light (1·x is x: unshadowed, the terms are GL's)
-            const float reached = reach && i < kMaxShadowLights && (reach->dimmed >> i & 1u)
-                                      ? reach->fraction[i]
-                                      : 1.0f;
+        // 1 unless a shadow dims the light (1·x is x: unshadowed, the terms are GL's); 0, in
+        // its shadow, where its terms would add 0 (the highlight's power is not taken).
+        const float reached = reach && i < kMaxShadowLights && (reach->dimmed >> i & 1u)
+                                  ? reach->fraction[i]
+                                  : 1.0f;
+        if (nDotL > 0.0f && reached > 0.0f) {
             term += reached * (nDotL * m.diffuse * light.diffuse);  // Lambert: (n⊙L)·d_cm·d_cli
             float highlight;
             if (lighting.specularModel == SpecularModel::blinn) {
