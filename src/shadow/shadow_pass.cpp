@@ -158,12 +158,19 @@ glm::vec4 shadeAgain(const raster::DrawData& draw, const raster::RasterState& st
 // (kNear: by then the indices have come). Nothing for a pixel of the triangle before it.
 constexpr std::size_t kFar = 24, kNear = 10;
 
+// The triangle at pixel i (i > 0) when it is another than the pixel before's, or kNoSurface.
+[[gnu::always_inline]] inline std::uint32_t newTriangleAt(const raster::SurfaceIds& ids,
+                                                          std::size_t i, std::size_t end) {
+    if (i >= end) return raster::SurfaceIds::kNoSurface;
+    const std::uint32_t triangle = ids.triangle[i];
+    return triangle == ids.triangle[i - 1] ? raster::SurfaceIds::kNoSurface : triangle;
+}
+
 [[gnu::always_inline]] inline void prefetchRecord(const raster::DrawData& draw,
                                                   const raster::SurfaceIds& ids, std::size_t i,
                                                   std::size_t end) {
-    if (i >= end) return;
-    const std::uint32_t triangle = ids.triangle[i];
-    if (triangle == raster::SurfaceIds::kNoSurface || triangle == ids.triangle[i - 1]) return;
+    const std::uint32_t triangle = newTriangleAt(ids, i, end);
+    if (triangle == raster::SurfaceIds::kNoSurface) return;
     ids.prefetchRecord(ids.record[i]);
     __builtin_prefetch(&draw.triangles[triangle]);
 }
@@ -171,9 +178,8 @@ constexpr std::size_t kFar = 24, kNear = 10;
 [[gnu::always_inline]] inline void prefetchCorners(const raster::DrawData& draw,
                                                    const raster::SurfaceIds& ids, std::size_t i,
                                                    std::size_t end) {
-    if (i >= end) return;
-    const std::uint32_t triangle = ids.triangle[i];
-    if (triangle == raster::SurfaceIds::kNoSurface || triangle == ids.triangle[i - 1]) return;
+    const std::uint32_t triangle = newTriangleAt(ids, i, end);
+    if (triangle == raster::SurfaceIds::kNoSurface) return;
     const glm::uvec3 v = draw.triangles[triangle];
     for (int k = 0; k < 3; ++k) {
         __builtin_prefetch(&draw.eyePosition[v[k]]);
