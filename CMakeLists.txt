@@ -52,6 +52,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 
 add_library(facet
+  src/blend/a_buffer.cpp
+  src/blend/blend_tile.cpp
   src/geometry/bounds.cpp
   src/geometry/closed_surface.cpp
   src/geometry/edges.cpp
@@ -92,6 +94,7 @@ add_library(facet
   src/memory/huge_pages.cpp
   src/overlay/materials_chart.cpp
   src/overlay/text.cpp
+  src/pipeline/blend_pass.cpp
   src/pipeline/passes.cpp
   src/pipeline/renderer.cpp
   src/pipeline/surface_pass.cpp
@@ -123,6 +126,7 @@ add_executable(facet_cli
   apps/facet/command_info.cpp
   apps/facet/command_materials.cpp
   apps/facet/band_output.cpp
+  apps/facet/blend_flags.cpp
   apps/facet/command_render.cpp
   apps/facet/errors.cpp
   apps/facet/huge_pages.cpp

@@ -25,6 +25,7 @@ endfunction()
 
 facet_test(lighting_test lighting_test.cpp)
 facet_test(raster_test raster_test.cpp)
+facet_test(blend_test blend_test.cpp)
 facet_test(geometry_test geometry_test.cpp)
 facet_test(ply_test ply_test.cpp)
 target_link_libraries(ply_test PRIVATE assimp::assimp)

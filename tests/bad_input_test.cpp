@@ -260,6 +260,22 @@ TEST_F(BadInput, UsageErrors) {
     EXPECT_FALSE(run("frobnicate").exitCode == 0);
 }
 
+TEST_F(BadInput, BlendFlagsThatMeanNothingAreUsageErrors) {
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    expectRenderFails(model, "--opaque: applies to shaded modes", 2, "--mode outline --opaque");
+    expectRenderFails(model, "--alpha-mode: applies to shaded modes", 2,
+                      "--mode wireframe --alpha-mode gl");
+    expectRenderFails(model, "--alpha-mode", 2, "--alpha-mode premultiplied");
+    expectRenderFails(model, "--alpha-mode: has nothing to write with --opaque", 2,
+                      "--opaque --alpha-mode gl");
+    expectRenderFails(model, "--alpha", 2, "--alpha 1.5");
+    expectRenderFails(model, "--alpha", 2, "--alpha nan");
+    EXPECT_EQ(run("render '" + model + "' -o '" + output() +
+                  "' --size 64x48 --material ruby --alpha-mode gl --background 1,1,1,0")
+                  .exitCode,
+              0);
+}
+
 TEST_F(BadInput, ShadowFlagsThatMeanNothingAreUsageErrors) {
     const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
     expectRenderFails(model, "--shadows: needs a shaded mode", 2, "--mode outline --shadows");

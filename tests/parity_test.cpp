@@ -243,6 +243,8 @@ TEST_P(Parity, MatchesOpenGL) {
     applyMode(options, c.mode);
     options.cullBackFaces = c.cull;
     options.background = {0.1f, 0.2f, 0.3f, 1};
+    // The reference draws without GL_BLEND: the translucent library materials (ruby, jade) opaque.
+    options.blending.enabled = false;
     const Frame ours = render(scene, options);
     const Frame theirs = gl().render(referenceScene(scene), options);
     const testing::ImageDifference d = testing::compareRgb(ours, theirs);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "band_output.hpp"
+#include "blend_flags.hpp"
 #include "commands.hpp"
 #include "line_flags.hpp"
 #include "scene_flags.hpp"
@@ -25,6 +26,7 @@ struct RenderFlags {
     CameraFlags camera;
     LineFlags lines;
     ShadowFlags shadows;
+    BlendFlags blending;
     std::optional<float> smoothAngle;
     int repeat = 1;
     std::optional<int> bandRows;
@@ -73,6 +75,7 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     applyLineFlags(command, f.lines, options);
     std::vector<Light> lights = makeLights(command, f.lighting, advice);
     applyShadowFlags(command, f.shadows, options, lights);
+    applyBlendFlags(command, f.blending, options);
     if (format == OutputFormat::svg && options.shading != Shading::none)
         throw UsageError("-o", "'" + f.output +
                                    "': SVG holds line drawings; use --mode wireframe, "
@@ -130,6 +133,7 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     Renderer renderer;
     std::vector<double> renderMs;
     double writeMs = 0;
+    std::size_t blendMerged = 0;  // of the frame written
     for (int i = 0; i < f.repeat; ++i) {
         double ms = 0;
         for (int first = 0; first < options.height; first += bandRows) {
@@ -139,6 +143,7 @@ int runRender(const CLI::App& command, RenderFlags& f) {
             const Frame& band = renderer.render(scene, options);
             ms += millisecondsSince(start);
             if (i + 1 < f.repeat) continue;  // the last frame is the one written
+            blendMerged += band.blendMerged;
             start = Clock::now();
             output.add(band);
             writeMs += millisecondsSince(start);
@@ -167,7 +172,8 @@ int runRender(const CLI::App& command, RenderFlags& f) {
                                 {"threads", renderThreads(options.threads)},
                                 {"frames", n},
                                 {"width", options.width},
-                                {"height", options.height}};
+                                {"height", options.height},
+                                {"blend_merged_pixels", blendMerged}};
         std::cerr << stats.dump() << "\n";
     }
     return 0;
@@ -198,6 +204,7 @@ Run addRenderCommand(CLI::App& app) {
     addMaterialFlags(*command, flags->material);
     addLineFlags(*command, flags->lines);
     addShadowFlags(*command, flags->shadows);
+    addBlendFlags(*command, flags->blending);
     command
         ->add_option("--smooth-angle", flags->smoothAngle,
                      "Recompute normals, averaging only across edges flatter than DEG degrees")

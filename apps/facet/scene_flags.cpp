@@ -190,6 +190,9 @@ void addMaterialFlags(CLI::App& app, MaterialFlags& f) {
     app.add_option("--ke", f.ke, "Emission R,G,B[,A]");
     app.add_option("--shininess", f.shininess, "Shininess exponent in [0, 128]")
         ->check(finiteIn(0.0, 128.0));
+    app.add_option("--alpha", f.alpha,
+                   "Every material's alpha (GL's diffuse alpha), 0 to 1: below 1 translucent")
+        ->check(finiteIn(0.0, 1.0));
 }
 
 void addCameraFlags(CLI::App& app, CameraFlags& f) {
@@ -327,6 +330,7 @@ std::optional<Material> makeMaterial(const MaterialFlags& f, std::vector<Materia
             *colors[i].second = colorOf(parseNumbers(*colors[i].first, 3, 4, names[i]));
         }
         if (f.shininess) m.shininess = *f.shininess;
+        if (f.alpha) m.diffuse.a = *f.alpha;
     };
     if (chosen) {
         apply(*chosen);

@@ -39,6 +39,7 @@ struct MaterialFlags {
     std::string name;
     std::string ka, kd, ks, ke;
     std::optional<float> shininess;
+    std::optional<float> alpha;
 };
 
 struct CameraFlags {

@@ -21,8 +21,8 @@ struct NamedValue {
 };
 
 // Every value of the kind with its name, in the order the documentation lists them. Defined
-// for RenderMode, Shading, FlatLighting, EdgeSet, HiddenStyle, ShadowMethod, SpecularModel and
-// Projection.
+// for RenderMode, Shading, FlatLighting, EdgeSet, HiddenStyle, ShadowMethod, AlphaChannel,
+// SpecularModel and Projection.
 template <class Enum>
 std::span<const NamedValue<Enum>> namedValues();
 

@@ -64,6 +64,25 @@ struct ShadowOptions {
     float softness = 0.0f;  // percentage-closer filtering radius in texels (0: hard)
 };
 
+// What a translucent surface's pixel writes in the alpha channel (its color is always the
+// lecture's C = Cs·As + Cd·(1 − As), composited back to front).
+enum class AlphaChannel {
+    compositing,  // As + Ad·(1 − As): straight alpha of the surface over what lies behind it
+    gl,           // As·As + Ad·(1 − As): glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)
+};
+
+// Surfaces whose material's alpha (GL's diffuse alpha) is below 1 are translucent: each pixel
+// keeps their fragments in front of the opaque surface it shows, sorted by depth (equal depths
+// by submission order), and composites them back to front. Exact for any triangle order and
+// for surfaces that pass through each other; a pixel with more than kBlendLayers of them
+// keeps the nearest kBlendLayers exactly and merges the ones behind (Frame::blendMerged).
+// Translucent surfaces cast no shadow and receive none.
+struct BlendOptions {
+    bool enabled = true;  // false: every surface opaque, as GL draws without GL_BLEND
+    AlphaChannel alphaChannel = AlphaChannel::compositing;
+};
+inline constexpr int kBlendLayers = 16;
+
 // The largest shadow map side, and the widest filter.
 inline constexpr int kMaxShadowMapSize = 16384;
 inline constexpr float kMaxShadowSoftness = 16.0f;
@@ -80,6 +99,7 @@ struct RenderOptions {
     glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
     LineOptions lines;
     ShadowOptions shadows;  // with a shading mode
+    BlendOptions blending;  // with a shading mode
     int threads = 0;        // 0: every core this process may use; more than that are not started
     // Only these rows of the width × height image (count 0: every row). The frame then holds
     // just them, and its polylines, still in the whole image's coordinates, are cut to them:
@@ -140,6 +160,8 @@ struct Frame {
     std::vector<float> depth;        // width * height, 1 where nothing was drawn
     Polylines visibleLines;
     Polylines hiddenLines;  // only with a hidden style
+    // Pixels with more translucent fragments than kBlendLayers, whose farthest were merged.
+    std::size_t blendMerged = 0;
 
     const std::uint8_t* pixel(int x, int y) const {
         return &rgba[(std::size_t(y) * width + x) * 4];

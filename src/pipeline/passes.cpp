@@ -17,6 +17,7 @@ std::vector<Pass> planFrame(const RenderOptions& options) {
     surfaces.state.flatLighting = options.flatLighting;
     surfaces.state.cullBackFaces = options.cullBackFaces;
     surfaces.state.clearColor = options.background;
+    surfaces.state.subset = raster::TriangleSubset::opaque;  // the translucent: the blend pass
     passes.push_back(surfaces);
 
     if (options.drawsShadows()) {
@@ -25,6 +26,15 @@ std::vector<Pass> planFrame(const RenderOptions& options) {
         shadows.target.color = true;
         shadows.state = surfaces.state;  // shades again as the surfaces were shaded
         passes.push_back(shadows);
+    }
+
+    if (options.blending.enabled && options.shading != Shading::none) {
+        Pass blend;
+        blend.kind = PassKind::blend;
+        blend.target.color = true;
+        blend.state = surfaces.state;
+        blend.state.depthWrite = false;
+        passes.push_back(blend);
     }
 
     if (options.drawsLines()) {

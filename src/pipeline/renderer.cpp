@@ -12,6 +12,7 @@
 
 #include "lines/draw_lines.hpp"
 #include "lines/polyline_rows.hpp"
+#include "pipeline/blend_pass.hpp"
 #include "pipeline/passes.hpp"
 #include "pipeline/surface_pass.hpp"
 #include "raster/draw_data.hpp"
@@ -39,6 +40,8 @@ struct Renderer::State {
     lines::LineStage lines;
     shadow::ShadowPass shadows;
     std::vector<raster::SetupChunk> shadowChunks;  // a shadow map's setup output
+    std::vector<raster::SetupChunk> blendChunks;   // the translucent triangles' setup output
+    pipeline::ABuffers aBuffers;                   // per thread, a tile's translucent fragments
     std::unique_ptr<tbb::task_arena> arena;
     int arenaThreads = 0;
 };
@@ -145,6 +148,7 @@ void drawShadows(shadow::ShadowPass& shadows, std::vector<raster::SetupChunk>& m
         shadows.closedCasters().update(scene, scene.camera.viewMatrix(), draw);
         raster::RasterState depthOnly;
         depthOnly.shading = Shading::none;
+        depthOnly.subset = raster::TriangleSubset::opaque;  // translucent surfaces cast none
         // The frame's triangles, seen from each map in turn; the frame's own view back after
         // each (and whatever a pass throws).
         struct Unproject {
@@ -196,6 +200,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     frame.depth.resize(pixels);
     frame.visibleLines.clear();
     frame.hiddenLines.clear();
+    frame.blendMerged = 0;
     const bool ids = std::any_of(passes.begin(), passes.end(),
                                  [](const pipeline::Pass& p) { return p.target.ids; });
     if (ids) {
@@ -234,6 +239,17 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
                     target.depth = frame.depth.data();
                     drawShadows(s.shadows, s.shadowChunks, scene, s.draw, s.ids, options.shadows,
                                 pass.state, target);
+                    break;
+                }
+                case pipeline::PassKind::blend: {
+                    raster::RenderTarget target;
+                    target.width = frame.width;
+                    target.height = frame.height;
+                    target.rgba = frame.rgba.data();
+                    target.depth = frame.depth.data();
+                    frame.blendMerged =
+                        pipeline::runBlendPass(s.draw, pass.state, options.blending.alphaChannel,
+                                               target, s.blendChunks, s.aBuffers);
                     break;
                 }
                 case pipeline::PassKind::lines:

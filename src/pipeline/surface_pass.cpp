@@ -14,21 +14,37 @@ namespace facet::pipeline {
 
 using raster::kTrianglesPerChunk;
 
-void runSurfacePass(const raster::DrawData& draw, std::size_t triangles,
-                    const raster::RasterState& state, const raster::RenderTarget& target,
-                    std::vector<raster::SetupChunk>& chunks) {
+raster::TileGrid tileGridFor(int width, int height) {
     raster::TileGrid grid;
-    grid.width = target.width;
-    grid.height = target.height;
-    grid.columns = (target.width + raster::TileGrid::kTileSize - 1) / raster::TileGrid::kTileSize;
-    grid.rows = (target.height + raster::TileGrid::kTileSize - 1) / raster::TileGrid::kTileSize;
+    grid.width = width;
+    grid.height = height;
+    grid.columns = (width + raster::TileGrid::kTileSize - 1) / raster::TileGrid::kTileSize;
+    grid.rows = (height + raster::TileGrid::kTileSize - 1) / raster::TileGrid::kTileSize;
+    return grid;
+}
 
+void setUpChunks(const raster::DrawData& draw, std::size_t triangles,
+                 const raster::RasterState& state, const raster::TileGrid& grid, bool named,
+                 const raster::DirectDepth& direct, std::vector<raster::SetupChunk>& chunks) {
     const std::size_t chunkCount =
         std::max<std::size_t>(1, (triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
-    if (target.ids && chunkCount > raster::SurfaceIds::kMaxChunks)
+    if (named && chunkCount > raster::SurfaceIds::kMaxChunks)
         throw Error("scene",
                     "too many triangles for a line drawing or shadows (at most " +
                         std::to_string(raster::SurfaceIds::kMaxChunks * kTrianglesPerChunk) + ")");
+    chunks.resize(chunkCount);
+    tbb::parallel_for(std::size_t(0), chunkCount, [&](std::size_t c) {
+        chunks[c].reset(grid.count());
+        const std::size_t begin = c * kTrianglesPerChunk;
+        raster::setupTriangles(draw, state, grid, begin,
+                               std::min(triangles, begin + kTrianglesPerChunk), chunks[c], direct);
+    });
+}
+
+void runSurfacePass(const raster::DrawData& draw, std::size_t triangles,
+                    const raster::RasterState& state, const raster::RenderTarget& target,
+                    std::vector<raster::SetupChunk>& chunks) {
+    const raster::TileGrid grid = tileGridFor(target.width, target.height);
     // Depth alone (a shadow map): the small triangles are drawn at setup, into a buffer
     // cleared before it, and only the larger ones binned.
     raster::DirectDepth direct;
@@ -42,13 +58,7 @@ void runSurfacePass(const raster::DrawData& draw, std::size_t triangles,
             tiles.clear = false;
         }
     }
-    chunks.resize(chunkCount);
-    tbb::parallel_for(std::size_t(0), chunkCount, [&](std::size_t c) {
-        chunks[c].reset(grid.count());
-        const std::size_t begin = c * kTrianglesPerChunk;
-        raster::setupTriangles(draw, state, grid, begin,
-                               std::min(triangles, begin + kTrianglesPerChunk), chunks[c], direct);
-    });
+    setUpChunks(draw, triangles, state, grid, target.ids != nullptr, direct, chunks);
     if (target.ids) target.ids->chunks = &chunks;
     tbb::parallel_for(0, grid.count(), [&](int tile) {
         raster::rasterTile(draw, chunks, grid, tile, tiles, target);

@@ -57,6 +57,10 @@ struct DrawData {
     std::vector<std::uint8_t> mirrored;     // 1 where the instance's transform flips orientation
     // Empty, or per triangle which of its faces setup drops (FaceDrop).
     std::vector<std::uint8_t> dropFaces;
+    // Empty when every surface is opaque; else per triangle 1 where its material is translucent
+    // (alpha below 1): the blend pass draws those, the passes of opaque surfaces skip them
+    // (RasterState::subset).
+    std::vector<std::uint8_t> translucent;
 
     // Per instance: where its vertices and its triangles start in the arrays above (mesh vertex
     // i is vertex firstVertex + i; copies for further materials come after the mesh's own).

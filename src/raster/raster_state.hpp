@@ -22,7 +22,11 @@ struct View {
     int width = 0, height = 0;   // pixels
 };
 
+// Which of the frame's triangles a pass draws (DrawData::translucent).
+enum class TriangleSubset { all, opaque, translucent };
+
 struct RasterState {
+    TriangleSubset subset = TriangleSubset::all;
     Shading shading = Shading::gouraud;  // none: depth (and ids) only
     FlatLighting flatLighting = FlatLighting::provokingVertex;
     bool cullBackFaces = false;  // GL_CULL_FACE with GL_BACK, counter-clockwise front

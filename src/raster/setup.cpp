@@ -133,7 +133,12 @@ void setupTriangles(const DrawData& draw, const RasterState& state, const TileGr
                     const DirectDepth& direct) {
     ClipPolygon polygon;
     const bool drops = !draw.dropFaces.empty();
+    // Translucent triangles are the blend pass's; with none, every triangle is opaque.
+    if (state.subset == TriangleSubset::translucent && draw.translucent.empty()) return;
+    const bool chooses = state.subset != TriangleSubset::all && !draw.translucent.empty();
+    const std::uint8_t wanted = state.subset == TriangleSubset::translucent ? 1 : 0;
     for (std::size_t t = begin; t < end; ++t) {
+        if (chooses && draw.translucent[t] != wanted) continue;
         if (t + kCornersAhead < end &&
             !(drops && draw.dropFaces[t + kCornersAhead] == kDropTriangle)) {
             // The corners of a triangle ahead: a mesh's vertex order may scatter them.

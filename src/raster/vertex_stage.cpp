@@ -1,10 +1,12 @@
 #include "raster/vertex_stage.hpp"
 
+#include <algorithm>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -93,6 +95,28 @@ InstanceVertices assemble(const Instance& instance, std::size_t firstVertex,
     for (std::uint32_t& m : v.material)
         if (m == kUnset) m = firstMaterial;  // a vertex no triangle uses
     return v;
+}
+
+// Which triangles the blend pass draws: those whose material's alpha is below 1 (none when
+// blending is off, or no surface is shaded).
+void markTranslucent(const RenderOptions& options, bool lit, DrawData& draw) {
+    draw.translucent.clear();
+    if (!lit || !options.blending.enabled ||
+        std::none_of(draw.materials.begin(), draw.materials.end(),
+                     [](const shade::SurfaceMaterial& m) { return m.alpha < 1.0f; }))
+        return;
+    draw.translucent.resize(draw.triangles.size());
+    const bool any = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, draw.triangles.size(), 65536), false,
+        [&](const auto& range, bool found) {
+            for (std::size_t t = range.begin(); t != range.end(); ++t) {
+                draw.translucent[t] = draw.materials[draw.materialOf[t]].alpha < 1.0f ? 1 : 0;
+                found |= draw.translucent[t] != 0;
+            }
+            return found;
+        },
+        [](bool a, bool b) { return a || b; });
+    if (!any) draw.translucent.clear();  // a translucent material no triangle has
 }
 
 }  // namespace
@@ -190,6 +214,7 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
                 }
             });
     }
+    markTranslucent(options, lit, draw);
 }
 
 }  // namespace facet::raster

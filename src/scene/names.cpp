@@ -62,4 +62,11 @@ std::span<const NamedValue<Projection>> namedValues() {
     return kValues;
 }
 
+template <>
+std::span<const NamedValue<AlphaChannel>> namedValues() {
+    static constexpr NamedValue<AlphaChannel> kValues[] = {
+        {AlphaChannel::compositing, "compositing"}, {AlphaChannel::gl, "gl"}};
+    return kValues;
+}
+
 }  // namespace facet

@@ -205,8 +205,17 @@ void prefetchRunStart(const raster::DrawData& draw, const raster::SurfaceIds& id
 }  // namespace
 
 void ShadowPass::buildOccluders(const raster::DrawData& draw) {
-    occluders_.build(draw.eyePosition.data(), draw.eyePosition.size(), draw.triangles.data(),
-                     draw.triangles.size());
+    if (draw.translucent.empty()) {
+        occluders_.build(draw.eyePosition.data(), draw.eyePosition.size(), draw.triangles.data(),
+                         draw.triangles.size());
+        return;
+    }
+    // Translucent surfaces cast no shadow: the rays meet only the opaque ones.
+    opaque_.clear();
+    for (std::size_t t = 0; t < draw.triangles.size(); ++t)
+        if (!draw.translucent[t]) opaque_.push_back(draw.triangles[t]);
+    occluders_.build(draw.eyePosition.data(), draw.eyePosition.size(), opaque_.data(),
+                     opaque_.size());
 }
 
 void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds& ids,

@@ -20,7 +20,7 @@ namespace facet::shadow {
 
 class ShadowPass {
   public:
-    // Exact shadows: the frame's triangles, in eye space, as the rays' occluders.
+    // Exact shadows: the frame's opaque triangles, in eye space, as the rays' occluders.
     void buildOccluders(const raster::DrawData& draw);
     ShadowMaps& maps() { return maps_; }
     ClosedCasters& closedCasters() { return closed_; }
@@ -33,6 +33,7 @@ class ShadowPass {
 
   private:
     Occluders occluders_;
+    std::vector<glm::uvec3> opaque_;  // with translucent surfaces, the others
     ShadowMaps maps_;
     ClosedCasters closed_;
 };

@@ -1,0 +1,69 @@
+#include "blend/a_buffer.hpp"
+
+#include <algorithm>
+
+#include <glm/common.hpp>
+
+#include "raster/unorm8.hpp"
+
+namespace facet::blend {
+
+void ABuffer::begin(std::size_t pixels) {
+    layers_.resize(pixels * kBlendLayers);
+    count_.assign(pixels, 0);
+    tail_.resize(pixels);
+}
+
+void ABuffer::keepNearest(std::size_t p, const Layer& f) {
+    // The kept layer composited first is the one to give up, if f is in front of it.
+    Layer* kept = &layers_[p * kBlendLayers];
+    Layer* last = std::min_element(kept, kept + kBlendLayers,
+                                   [](const Layer& a, const Layer& b) { return behind(a, b); });
+    if (behind(*last, f)) {
+        merge(p, *last);
+        *last = f;
+    } else {
+        merge(p, f);
+    }
+}
+
+void ABuffer::merge(std::size_t p, const Layer& f) {
+    Tail& t = tail_[p];
+    if (!(count_[p] & kMerged)) {
+        t = Tail{};
+        count_[p] |= kMerged;
+    }
+    const float a = f.rgba.a;
+    t.weighted += a * glm::vec3(f.rgba);
+    t.alpha += a;
+    t.squared += a * a;
+    t.through *= 1.0f - a;
+}
+
+bool ABuffer::composite(std::size_t p, AlphaChannel alpha, std::uint8_t* rgba8) {
+    const std::uint32_t n = count_[p] & ~kMerged;
+    if (n == 0) return false;
+    glm::vec3 c(rgba8[0] / 255.0f, rgba8[1] / 255.0f, rgba8[2] / 255.0f);
+    float a = rgba8[3] / 255.0f;
+    const Tail& t = tail_[p];
+    if (merged(p) && t.alpha > 0.0f) {
+        // The merged layers as one: their mean color, covering 1 − Π(1 − As) of what is behind.
+        const float covered = 1.0f - t.through;
+        c = t.weighted / t.alpha * covered + c * t.through;
+        a = (alpha == AlphaChannel::gl ? t.squared / t.alpha * covered : covered) + a * t.through;
+    }
+    Layer* layers = &layers_[p * kBlendLayers];
+    std::sort(layers, layers + n, [](const Layer& x, const Layer& y) { return behind(x, y); });
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const glm::vec4 s = layers[i].rgba;
+        c = glm::vec3(s) * s.a + c * (1.0f - s.a);
+        a = (alpha == AlphaChannel::gl ? s.a * s.a : s.a) + a * (1.0f - s.a);
+    }
+    rgba8[0] = raster::toUnorm8(c.r);
+    rgba8[1] = raster::toUnorm8(c.g);
+    rgba8[2] = raster::toUnorm8(c.b);
+    rgba8[3] = raster::toUnorm8(a);
+    return true;
+}
+
+}  // namespace facet::blend

@@ -1,0 +1,70 @@
+// The translucent fragments of one tile, per pixel (an A-buffer, Carpenter 1984, with a bound):
+// each pixel keeps its kBlendLayers nearest fragments exactly and merges any farther ones into
+// one layer behind them. Composited back to front over what the opaque surfaces left, by the
+// lecture's C = Cs·As + Cd·(1 − As). Fragments come in submission order (one thread draws a
+// tile), and equal depths are ordered by it, so the result depends on nothing else.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <facet/render.hpp>
+
+namespace facet::blend {
+
+class ABuffer {
+  public:
+    // Empties it for a tile of `pixels` pixels.
+    void begin(std::size_t pixels);
+
+    // A fragment of pixel p (in the tile) at window depth z, of triangle `order` (its place in
+    // submission), of straight color rgba.
+    void add(std::size_t p, float z, std::uint32_t order, glm::vec4 rgba) {
+        const std::uint32_t n = count_[p] & ~kMerged;
+        if (n < kBlendLayers) {
+            layers_[p * kBlendLayers + n] = {z, order, rgba};
+            ++count_[p];
+            return;
+        }
+        keepNearest(p, {z, order, rgba});
+    }
+
+    // Composites pixel p's fragments over `rgba8` (the opaque surface's or background's color),
+    // writing the result back. False when p has none.
+    bool composite(std::size_t p, AlphaChannel alpha, std::uint8_t* rgba8);
+
+    bool merged(std::size_t p) const { return (count_[p] & kMerged) != 0; }
+
+  private:
+    struct Layer {
+        float z;
+        std::uint32_t order;
+        glm::vec4 rgba;
+    };
+    // What the fragments behind the kept ones leave, merged without their order: their
+    // alpha-weighted mean color, and the light they let through.
+    struct Tail {
+        glm::vec3 weighted{0.0f};  // Σ As·Cs
+        float alpha = 0.0f;        // Σ As
+        float squared = 0.0f;      // Σ As·As (the gl alpha channel's)
+        float through = 1.0f;      // Π (1 − As)
+    };
+    // Whether a is composited before b: farther, or as far and submitted first.
+    static bool behind(const Layer& a, const Layer& b) {
+        return a.z > b.z || (a.z == b.z && a.order < b.order);
+    }
+    void keepNearest(std::size_t p, const Layer& f);
+    void merge(std::size_t p, const Layer& f);
+
+    static constexpr std::uint32_t kMerged = 1u << 31;  // in count_: the pixel has a tail
+
+    std::vector<Layer> layers_;         // kBlendLayers per pixel
+    std::vector<std::uint32_t> count_;  // per pixel, its layers, and kMerged
+    std::vector<Tail> tail_;            // per pixel, set from its first merge on
+};
+
+}  // namespace facet::blend

@@ -1,0 +1,23 @@
+// The blend pass's work on one tile: the translucent triangles binned there rasterized against
+// the opaque surfaces' depth (GL_LESS, no depth written), each fragment shaded as its mode
+// shades it and kept in the tile's A-buffer, then every pixel composited back to front.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <facet/render.hpp>
+
+#include "blend/a_buffer.hpp"
+#include "raster/draw_data.hpp"
+#include "raster/raster_state.hpp"
+#include "raster/setup.hpp"
+
+namespace facet::blend {
+
+// Returns how many of the tile's pixels had more fragments than the A-buffer keeps exactly.
+std::size_t blendTile(const raster::DrawData& draw, const std::vector<raster::SetupChunk>& chunks,
+                      const raster::TileGrid& grid, int tile, const raster::RasterState& state,
+                      AlphaChannel alpha, const raster::RenderTarget& target, ABuffer& fragments);
+
+}  // namespace facet::blend

@@ -1,0 +1,28 @@
+#include "pipeline/blend_pass.hpp"
+
+#include <atomic>
+
+#include <tbb/parallel_for.h>
+
+#include "blend/blend_tile.hpp"
+#include "pipeline/surface_pass.hpp"
+
+namespace facet::pipeline {
+
+std::size_t runBlendPass(const raster::DrawData& draw, const raster::RasterState& state,
+                         AlphaChannel alpha, const raster::RenderTarget& target,
+                         std::vector<raster::SetupChunk>& chunks, ABuffers& buffers) {
+    if (draw.translucent.empty()) return 0;
+    const raster::TileGrid grid = tileGridFor(target.width, target.height);
+    raster::RasterState translucent = state;
+    translucent.subset = raster::TriangleSubset::translucent;
+    setUpChunks(draw, draw.triangles.size(), translucent, grid, false, {}, chunks);
+    std::atomic<std::size_t> merged{0};
+    tbb::parallel_for(0, grid.count(), [&](int tile) {
+        merged +=
+            blend::blendTile(draw, chunks, grid, tile, translucent, alpha, target, buffers.local());
+    });
+    return merged;
+}
+
+}  // namespace facet::pipeline
