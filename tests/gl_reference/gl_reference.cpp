@@ -16,6 +16,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat4x4.hpp>
+
 namespace facet::testing {
 namespace {
 
@@ -73,7 +76,8 @@ void main() {
         }
         c += att * term;
     }
-    gl_FragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
+    // Alpha as fixed-function lighting gives it: the diffuse material's.
+    gl_FragColor = vec4(clamp(c, 0.0, 1.0), clamp(gl_FrontMaterial.diffuse.a, 0.0, 1.0));
 }
 )";
 
@@ -333,7 +337,79 @@ Frame readFrame(const RenderOptions& options) {
 
 }  // namespace
 
-Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
+namespace {
+
+const Material& materialOf(const Instance& instance, std::uint32_t material) {
+    return instance.material ? *instance.material : instance.mesh->materials[material];
+}
+
+void setMaterial(const Material& m) {
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, &m.ambient.x);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &m.diffuse.x);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, &m.specular.x);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, &m.emission.x);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+}
+
+// The Red Book's recipe for translucent surfaces ("3D Blending with the Depth Buffer"): after the
+// opaque ones, the depth buffer read-only, every translucent triangle of the scene drawn from
+// the farthest to the nearest (by its centroid's eye-space depth), blended by
+// glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA).
+void drawTranslucentSorted(const Scene& scene, const RenderOptions& options) {
+    const Camera& cam = scene.camera;
+    const glm::dmat4 view =
+        glm::lookAt(glm::dvec3(cam.eye), glm::dvec3(cam.target), glm::dvec3(cam.up));
+    struct Piece {
+        double depth;  // eye-space z of the centroid (more negative: farther)
+        const Instance* instance;
+        std::uint32_t triangle;
+    };
+    std::vector<Piece> pieces;
+    for (const Instance& instance : scene.instances) {
+        const Mesh& mesh = *instance.mesh;
+        const glm::dmat4 modelView = view * glm::dmat4(instance.model);
+        for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+            const Material& m = materialOf(
+                instance, mesh.triangleMaterials.empty() ? 0 : mesh.triangleMaterials[t]);
+            if (!(m.diffuse.a < 1.0f)) continue;
+            glm::dvec3 centroid(0.0);
+            for (int k = 0; k < 3; ++k)
+                centroid += glm::dvec3(mesh.positions[mesh.triangles[t][k]]);
+            pieces.push_back({(modelView * glm::dvec4(centroid / 3.0, 1.0)).z, &instance, t});
+        }
+    }
+    std::stable_sort(pieces.begin(), pieces.end(),
+                     [](const Piece& a, const Piece& b) { return a.depth < b.depth; });
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    for (const Piece& piece : pieces) {
+        const Instance& instance = *piece.instance;
+        const Mesh& mesh = *instance.mesh;
+        loadModelView(cam, instance);
+        setMaterial(materialOf(
+            instance, mesh.triangleMaterials.empty() ? 0 : mesh.triangleMaterials[piece.triangle]));
+        const glm::uvec3 tri = mesh.triangles[piece.triangle];
+        glm::dvec3 face = glm::cross(glm::dvec3(mesh.positions[tri.y] - mesh.positions[tri.x]),
+                                     glm::dvec3(mesh.positions[tri.z] - mesh.positions[tri.x]));
+        if (glm::length(face) > 0) face = glm::normalize(face);
+        glBegin(GL_TRIANGLES);
+        for (int k = 0; k < 3; ++k) {
+            if (options.shading == Shading::flat)
+                glNormal3d(face.x, face.y, face.z);
+            else
+                glNormal3fv(&mesh.normals[tri[k]].x);
+            glVertex3fv(&mesh.positions[tri[k]].x);
+        }
+        glEnd();
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+}
+
+}  // namespace
+
+Frame GlReference::render(const Scene& scene, const RenderOptions& options, GlBlending blending) {
     State& s = *state_;
     beginFrame(s, options);
     glEnable(GL_DEPTH_TEST);
@@ -413,6 +489,7 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
         glShadeModel(options.shading == Shading::flat ? GL_FLAT : GL_SMOOTH);
     }
 
+    const bool sorted = blending == GlBlending::sortedBackToFront;
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     for (const Instance& instance : scene.instances) {
@@ -424,13 +501,9 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
         glNormalPointer(GL_FLOAT, 0, nullptr);
         if (geometry.indices) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, geometry.indices);
         for (const Uploaded::Range& range : geometry.ranges) {
-            const Material& m =
-                instance.material ? *instance.material : instance.mesh->materials[range.material];
-            glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, &m.ambient.x);
-            glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, &m.diffuse.x);
-            glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, &m.specular.x);
-            glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, &m.emission.x);
-            glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+            const Material& m = materialOf(instance, range.material);
+            if (sorted && m.diffuse.a < 1.0f) continue;  // drawn after, sorted
+            setMaterial(m);
             if (geometry.indices)
                 glDrawElements(GL_TRIANGLES, GLsizei(range.count), GL_UNSIGNED_INT,
                                reinterpret_cast<const void*>(range.first * sizeof(GLuint)));
@@ -442,7 +515,7 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options) {
     }
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
-
+    if (sorted) drawTranslucentSorted(scene, options);
     return readFrame(options);
 }
 

@@ -14,6 +14,11 @@
 
 namespace facet::testing {
 
+enum class GlBlending {
+    off,
+    sortedBackToFront,  // opaque first, then each translucent triangle, farthest first
+};
+
 class GlReference {
   public:
     GlReference();
@@ -24,8 +29,10 @@ class GlReference {
     // The renderer string, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
     std::string renderer() const;
 
-    // RGBA8, rows top to bottom, like facet::Frame.
-    Frame render(const Scene& scene, const RenderOptions& options);
+    // RGBA8, rows top to bottom, like facet::Frame. Translucent materials (diffuse alpha below
+    // 1) drawn opaque, as GL does without GL_BLEND, or blended by the Red Book's recipe.
+    Frame render(const Scene& scene, const RenderOptions& options,
+                 GlBlending blending = GlBlending::off);
 
     // A line drawing the way GL programs make one: every unique edge of each mesh (found here,
     // by position) as GL_LINES of width 1 in options.lines.color over options.background. With

@@ -1,0 +1,97 @@
+// Translucent surfaces against OpenGL (Mesa's llvmpipe): disjoint translucent spheres over an
+// opaque floor, drawn by GL the Red Book's way (the opaque first, then every translucent
+// triangle from the farthest to the nearest, blended, depth read-only), and by facet from its
+// triangles in shuffled orders. Where no two surfaces pass through each other the sorted
+// drawing is the exact composite, so facet's must match it: within 2/255 on 99.5% of the
+// pixels, mean under 0.5/255 (GL rounds to 8 bits after each layer; facet once).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <random>
+
+#include <glm/ext/matrix_transform.hpp>
+
+#include <facet/facet.hpp>
+
+#include "gl_reference.hpp"
+#include "reference_mesh.hpp"
+
+namespace facet {
+namespace {
+
+// A sphere of `material` at `center`, its triangles in the order `rng` shuffles them (no
+// shuffle: none given), and the same sphere as the reference draws it: GL's own normals.
+struct Ball {
+    std::shared_ptr<const Mesh> ours, theirs;
+};
+
+Ball ball(std::mt19937* rng) {
+    Mesh m = makeSphere(4);
+    if (rng) std::shuffle(m.triangles.begin(), m.triangles.end(), *rng);
+    auto ours = std::make_shared<const Mesh>(m);
+    return {ours, testing::withSphereNormals(*ours)};
+}
+
+Light directionalLight(glm::vec3 toward, float strength) {
+    Light l;
+    l.position = glm::vec4(glm::normalize(toward), 0.0f);
+    l.diffuse = l.specular = glm::vec4(glm::vec3(strength), 1.0f);
+    return l;
+}
+
+std::shared_ptr<const Mesh> floorQuad() {
+    auto m = std::make_shared<Mesh>();
+    m->positions = {{-4, -1.2f, -4}, {4, -1.2f, -4}, {4, -1.2f, 4}, {-4, -1.2f, 4}};
+    m->normals.assign(4, {0, 1, 0});
+    m->triangles = {{0, 2, 1}, {0, 3, 2}};
+    m->materials = {*findMaterial("pewter")};
+    return m;
+}
+
+TEST(BlendParity, DisjointTranslucentSpheresMatchOpenGLsSortedBlending) {
+    testing::GlReference gl;
+    std::mt19937 rng(11);
+    const struct {
+        glm::vec3 center;
+        const char* material;
+    } balls[] = {
+        {{-0.7f, 0, -1.5f}, "emerald"}, {{0.6f, 0.1f, 0}, "ruby"}, {{0, -0.4f, 1.6f}, "turquoise"}};
+    for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
+        SCOPED_TRACE(int(shading));
+        Scene ours, theirs;
+        const auto floor = floorQuad();
+        ours.instances.push_back({floor, glm::mat4(1.0f), std::nullopt});
+        theirs.instances.push_back(ours.instances.back());
+        for (const auto& b : balls) {
+            const Ball shuffled = ball(&rng);
+            const glm::mat4 at = glm::translate(glm::mat4(1.0f), b.center);
+            ours.instances.push_back({shuffled.ours, at, findMaterial(b.material)});
+            theirs.instances.push_back({shuffled.theirs, at, findMaterial(b.material)});
+        }
+        for (Scene* s : {&ours, &theirs}) {
+            s->camera.eye = {0.5f, 1.2f, 6};
+            s->camera.target = {0, -0.2f, 0};
+            s->camera.fovY = 45;
+            s->camera.near = 1;
+            s->camera.far = 20;
+            s->lights = {directionalLight({1, 2, 3}, 0.8f), directionalLight({-2, 1, 1}, 0.4f)};
+        }
+        RenderOptions options;
+        options.width = 480;
+        options.height = 360;
+        options.shading = shading;
+        options.background = {0.1f, 0.2f, 0.3f, 1};
+        const Frame a = render(ours, options);
+        const Frame b = gl.render(theirs, options, testing::GlBlending::sortedBackToFront);
+        const testing::ImageDifference d = testing::compareRgb(a, b);
+        EXPECT_GE(d.fractionWithin2, 0.995) << "max " << d.maxAbs << ", over 2/255: " << d.over2;
+        EXPECT_LE(d.meanAbs, 0.5);
+        // And the spheres are translucent there: GL without blending draws another image.
+        const Frame opaque = gl.render(theirs, options);
+        EXPECT_LT(testing::compareRgb(a, opaque).fractionWithin2, 0.9);
+    }
+}
+
+}  // namespace
+}  // namespace facet
