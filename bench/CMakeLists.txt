@@ -12,3 +12,8 @@ target_link_libraries(loop_subdivide PRIVATE facet)
 add_executable(shadow_cost shadow_cost.cpp)
 target_compile_definitions(shadow_cost PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(shadow_cost PRIVATE facet)
+
+# What translucency costs against the same frame drawn opaque, alternated in one process.
+add_executable(blend_cost blend_cost.cpp)
+target_compile_definitions(blend_cost PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(blend_cost PRIVATE facet)

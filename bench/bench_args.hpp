@@ -1,4 +1,5 @@
-// The flags the benchmarks share: how many frames, at what size, which modes and scenes.
+// What the benchmarks share: their flags (how many frames, at what size, which modes and
+// scenes), and the median they report.
 #pragma once
 
 #include <algorithm>
@@ -6,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 namespace facet::bench {
 
@@ -39,6 +41,13 @@ inline bool parseBenchArgs(int argc, char** argv, const char* usage, bool facetO
         }
     }
     return true;
+}
+
+// The median of some frame times.
+inline double median(std::vector<double> ms) {
+    std::sort(ms.begin(), ms.end());
+    const std::size_t n = ms.size();
+    return n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
 }
 
 }  // namespace facet::bench

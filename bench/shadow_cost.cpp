@@ -24,12 +24,6 @@ namespace {
 using namespace facet;
 using Clock = std::chrono::steady_clock;
 
-double median(std::vector<double> ms) {
-    std::sort(ms.begin(), ms.end());
-    const std::size_t n = ms.size();
-    return n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
-}
-
 // The mesh on a floor: a square of side 4 × its bounding radius, under its lowest point.
 Scene onFloor(Mesh mesh, const char* material, float aspect) {
     prepareNormals(mesh, {});
@@ -117,7 +111,8 @@ int main(int argc, char** argv) {
                             std::chrono::duration<double, std::milli>(Clock::now() - start)
                                 .count());
                 }
-            const double off = median(ms[0]), map = median(ms[1]), exact = median(ms[2]);
+            const double off = bench::median(ms[0]), map = bench::median(ms[1]),
+                         exact = bench::median(ms[2]);
             std::printf("%-12s %-8s %9.1f %9.1f %9.1f %8.2fx %8.2fx\n", c.name.c_str(),
                         std::string(nameOf(mode)).c_str(), off, map, exact, map / off, exact / off);
             std::fflush(stdout);
