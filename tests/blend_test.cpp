@@ -173,5 +173,24 @@ TEST(Blending, APixelWithMoreLayersThanKeptExactlyMergesTheFarthestAndSaysSo) {
     expectRgba(at(f, 0, 0), {covered, 0.5f * covered, 0.25f * covered, covered}, "24 layers");
 }
 
+// glTF's alpha modes: MASK draws a surface opaque where its alpha reaches the cutoff and not
+// at all where it does not; OPAQUE ignores the alpha.
+TEST(Blending, MaskedSurfacesAreOpaqueOrNotDrawnAndOpaqueOnesIgnoreTheirAlpha) {
+    Scene s = lookingDown();
+    auto placed = [](float x, Material m) {
+        return Instance{quad(x - 0.5f, x + 0.5f, -0.5f, 0.5f, 0, 0), glm::mat4(1.0f), m};
+    };
+    Material kept = glass({1, 0, 0}, 0.7f), dropped = glass({0, 1, 0}, 0.5f),
+             opaque = glass({0, 0, 1}, 0.5f);
+    kept.alphaMode = dropped.alphaMode = AlphaMode::mask;
+    kept.alphaCutoff = dropped.alphaCutoff = 0.6f;
+    opaque.alphaMode = AlphaMode::opaque;
+    s.instances = {placed(-2, kept), placed(0, dropped), placed(2, opaque)};
+    const Frame f = render(s, optionsFor(Shading::gouraud));
+    expectRgba(at(f, -2, 0), {1, 0, 0, 1}, "masked, over the cutoff");
+    expectRgba(at(f, 0, 0), {0, 0, 0, 0}, "masked, under the cutoff: the background");
+    expectRgba(at(f, 2, 0), {0, 0, 1, 1}, "opaque");
+}
+
 }  // namespace
 }  // namespace facet

@@ -49,8 +49,8 @@ std::string base64(const std::string& bytes) {
 }
 
 // A glTF file of one tetrahedron, its faces counter-clockwise seen from outside, placed by a
-// node with the given scale.
-std::string tetrahedronGltf(const std::string& scale) {
+// node with the given scale, of the material `material` (JSON; none when empty).
+std::string tetrahedronGltf(const std::string& scale, const std::string& material = "") {
     const float positions[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     const std::uint16_t indices[12] = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
     std::string buffer(reinterpret_cast<const char*>(positions), sizeof positions);
@@ -58,7 +58,9 @@ std::string tetrahedronGltf(const std::string& scale) {
     return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
       "nodes": [{"mesh": 0, "scale": )" +
            scale + R"(}],
-      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1)" +
+           std::string(material.empty() ? "" : R"(, "material": 0)") + R"(}]}],)" +
+           (material.empty() ? "" : "\n      \"materials\": [" + material + "],") + R"(
       "buffers": [{"byteLength": 72, "uri": "data:application/octet-stream;base64,)" +
            base64(buffer) + R"("}],
       "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
@@ -312,6 +314,43 @@ TEST_F(Import, GltfTrianglesWithIndicesOutOfRangeAreRefused) {
               100000u);
     EXPECT_EQ(loadMesh(file("tetrahedron.gltf", tetrahedronGltf("[1, 1, 1]"))).triangles.size(),
               4u);
+}
+
+TEST_F(Import, AlphaComesFromMtlDAndTrAndFromGltfsBaseColorAsItsAlphaModeSays) {
+    // MTL: d is the opacity, Tr its complement (1 − d).
+    file("m.mtl", "newmtl d\nKd 1 0 0\nd 0.4\nnewmtl tr\nKd 0 1 0\nTr 0.25\n");
+    const float expected[] = {0.4f, 0.75f};
+    const char* names[] = {"d", "tr"};
+    for (int k = 0; k < 2; ++k) {
+        const Mesh m = loadMesh(file(std::string(names[k]) + ".obj", objWith("m.mtl", names[k])));
+        const Material& used = m.materials.at(m.triangleMaterials.at(0));
+        EXPECT_FLOAT_EQ(used.diffuse.a, expected[k]) << names[k];
+        EXPECT_EQ(used.alphaMode, AlphaMode::blend) << names[k];
+    }
+    // glTF: the base color's alpha, blended, masked at the cutoff, or ignored (OPAQUE, the
+    // default).
+    const struct {
+        const char* material;
+        AlphaMode mode;
+        float cutoff;
+    } cases[] = {
+        {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0, 0, 0.5]}, "alphaMode": "BLEND"})",
+         AlphaMode::blend, 0.5f},
+        {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0, 0, 0.5]}, "alphaMode": "MASK",
+             "alphaCutoff": 0.6})",
+         AlphaMode::mask, 0.6f},
+        {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0, 0, 0.5]}, "alphaMode": "MASK"})",
+         AlphaMode::mask, 0.5f},
+        {R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0, 0, 0.5]}})", AlphaMode::opaque,
+         0.5f},
+    };
+    for (const auto& c : cases) {
+        const Mesh m = loadMesh(file("t.gltf", tetrahedronGltf("[1, 1, 1]", c.material)));
+        const Material& used = m.materials.at(m.triangleMaterials.at(0));
+        EXPECT_FLOAT_EQ(used.diffuse.a, 0.5f) << c.material;
+        EXPECT_EQ(used.alphaMode, c.mode) << c.material;
+        EXPECT_FLOAT_EQ(used.alphaCutoff, c.cutoff) << c.material;
+    }
 }
 
 }  // namespace

@@ -11,6 +11,11 @@
 
 namespace facet {
 
+// How a material's alpha (the diffuse alpha) is taken: as GL blending takes it, or as glTF's
+// alphaMode says (MASK: opaque where it reaches the cutoff, not drawn where it does not;
+// OPAQUE: ignored).
+enum class AlphaMode { blend, mask, opaque };
+
 struct Material {
     std::string name = "default";
     glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};
@@ -18,6 +23,8 @@ struct Material {
     glm::vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};
     glm::vec4 emission{0.0f, 0.0f, 0.0f, 1.0f};
     float shininess = 0.0f;  // GL_SHININESS, in [0, 128]
+    AlphaMode alphaMode = AlphaMode::blend;
+    float alphaCutoff = 0.5f;  // mask: the least alpha drawn
 };
 
 // One row of the classic material library (McReynolds & Blythe, Hill, lightlab.c's slate).

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include <assimp/GltfMaterial.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -26,7 +27,8 @@ glm::vec4 toVec4(const aiColor4D& c) {
 }
 
 // An OBJ/MTL, glTF or 3DS material as a GL one: Ka, Kd, Ks, Ke, Ns (clamped to GL's 0–128),
-// and d (opacity) as the diffuse alpha, which is the alpha GL lighting produces. A file's
+// and d (opacity; Tr is 1 − d) as the diffuse alpha, which is the alpha GL lighting produces,
+// taken as glTF's alphaMode says. A file's
 // specular color with no shininess, or shininess 0 (MTL without Ns or with Ns 0; 3DS, LWO and
 // LWS files that leave it out), is read as no highlight: GL's (N·H)^0 = 1 would light every
 // pixel facing a light with the full specular color (white models where other viewers show
@@ -47,6 +49,17 @@ Material toGlMaterial(const aiMaterial& in) {
     float opacity = 1.0f;
     if (in.Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS && std::isfinite(opacity))
         m.diffuse.a = std::clamp(opacity, 0.0f, 1.0f);
+    // glTF's alphaMode (its default, OPAQUE, ignores the base color's alpha).
+    aiString alphaMode;
+    if (in.Get(AI_MATKEY_GLTF_ALPHAMODE, alphaMode) == AI_SUCCESS) {
+        const std::string mode = alphaMode.C_Str();
+        m.alphaMode = mode == "BLEND"  ? AlphaMode::blend
+                      : mode == "MASK" ? AlphaMode::mask
+                                       : AlphaMode::opaque;
+        float cutoff = 0.5f;
+        if (in.Get(AI_MATKEY_GLTF_ALPHACUTOFF, cutoff) == AI_SUCCESS && std::isfinite(cutoff))
+            m.alphaCutoff = cutoff;
+    }
     m.ambient.a = m.specular.a = m.emission.a = 1.0f;
     for (glm::vec4* v : {&m.ambient, &m.diffuse, &m.specular, &m.emission})
         for (int k = 0; k < 4; ++k)

@@ -46,7 +46,17 @@ SurfaceMaterial makeSurfaceMaterial(const Material& material, const Lighting& li
     m.specular = glm::vec3(material.specular);
     m.emissionAndAmbient = glm::vec3(material.emission) + m.ambient * lighting.sceneAmbient;
     m.shininess = material.shininess;
-    m.alpha = material.diffuse.a;
+    switch (material.alphaMode) {
+        case AlphaMode::blend:
+            m.alpha = material.diffuse.a;
+            break;
+        case AlphaMode::mask:  // (0: drawn translucent, so nothing shows)
+            m.alpha = material.diffuse.a >= material.alphaCutoff ? 1.0f : 0.0f;
+            break;
+        case AlphaMode::opaque:
+            m.alpha = 1.0f;
+            break;
+    }
     return m;
 }
 
