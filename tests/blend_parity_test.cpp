@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <memory>
 #include <random>
 
@@ -90,6 +91,66 @@ TEST(BlendParity, DisjointTranslucentSpheresMatchOpenGLsSortedBlending) {
         // And the spheres are translucent there: GL without blending draws another image.
         const Frame opaque = gl.render(theirs, options);
         EXPECT_LT(testing::compareRgb(a, opaque).fractionWithin2, 0.9);
+    }
+}
+
+// Spheres that pass through each other: no order of triangles composites them right, so GL
+// peels the layers (depth peeling: pass k keeps each pixel's k-th nearest translucent surface)
+// and blends them back to front. facet, from shuffled triangles, must match that: within
+// 2/255 on 99.5% of the pixels, mean under 0.5/255 (measured: 99.999%, 0.11), and on 99% of
+// the pixels where GL's sorted drawing differs from its peeled one (measured: 99.8% of 448).
+TEST(BlendParity, IntersectingTranslucentSpheresMatchOpenGLsDepthPeeling) {
+    testing::GlReference gl;
+    std::mt19937 rng(5);
+    const struct {
+        glm::vec3 center;
+        const char* material;
+    } balls[] = {{{-0.45f, 0, 0}, "emerald"},
+                 {{0.45f, 0.15f, 0.1f}, "ruby"},
+                 {{0, -0.35f, 0.5f}, "turquoise"}};
+    for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
+        SCOPED_TRACE(int(shading));
+        Scene ours, theirs;
+        const auto floor = floorQuad();
+        ours.instances.push_back({floor, glm::mat4(1.0f), std::nullopt});
+        theirs.instances.push_back(ours.instances.back());
+        for (const auto& b : balls) {
+            const Ball shuffled = ball(&rng);
+            const glm::mat4 at = glm::translate(glm::mat4(1.0f), b.center);
+            ours.instances.push_back({shuffled.ours, at, findMaterial(b.material)});
+            theirs.instances.push_back({shuffled.theirs, at, findMaterial(b.material)});
+        }
+        for (Scene* s : {&ours, &theirs}) {
+            s->camera.eye = {0.3f, 1.0f, 5};
+            s->camera.target = {0, -0.1f, 0};
+            s->camera.fovY = 40;
+            s->camera.near = 1;
+            s->camera.far = 20;
+            s->lights = {directionalLight({1, 2, 3}, 0.8f), directionalLight({-2, 1, 1}, 0.4f)};
+        }
+        RenderOptions options;
+        options.width = 480;
+        options.height = 360;
+        options.shading = shading;
+        options.background = {0.1f, 0.2f, 0.3f, 1};
+        const Frame a = render(ours, options);
+        const Frame b = gl.render(theirs, options, testing::GlBlending::depthPeeling);
+        const testing::ImageDifference d = testing::compareRgb(a, b);
+        EXPECT_GE(d.fractionWithin2, 0.995) << "max " << d.maxAbs << ", over 2/255: " << d.over2;
+        EXPECT_LE(d.meanAbs, 0.5);
+        // Where the spheres pass through each other no order of triangles draws them right:
+        // there GL's sorted image is another, and facet's is the peeled one.
+        const Frame sorted = gl.render(theirs, options, testing::GlBlending::sortedBackToFront);
+        std::vector<bool> crossing(b.rgba.size() / 4);
+        std::size_t crossings = 0;
+        for (std::size_t i = 0; i < crossing.size(); ++i)
+            for (int k = 0; k < 3; ++k)
+                if (std::abs(int(b.rgba[4 * i + k]) - int(sorted.rgba[4 * i + k])) > 2)
+                    crossing[i] = true;
+        for (bool c : crossing) crossings += c;
+        EXPECT_GT(crossings, 300u);
+        const testing::ImageDifference there = testing::compareRgb(a, b, &crossing);
+        EXPECT_GE(there.fractionWithin2, 0.99) << crossings << " pixels";
     }
 }
 

@@ -41,7 +41,11 @@ uniform int lightCount;
 uniform bool localViewer;
 uniform bool twoSided;
 uniform bool phongSpecular;  // the lecture's (V.R)^s instead of Blinn's (N.H)^s
+uniform bool peel;           // depth peeling: only what lies behind the layer peeled before
+uniform sampler2D previous;  // that layer's depth
+uniform vec2 size;           // the framebuffer's, in pixels
 void main() {
+    if (peel && gl_FragCoord.z <= texture2D(previous, gl_FragCoord.xy / size).r) discard;
     vec3 n = normalize(eyeNormal);
     if (twoSided && !gl_FrontFacing) n = -n;
     vec3 v = localViewer ? normalize(-eyePosition) : vec3(0.0, 0.0, 1.0);
@@ -78,6 +82,17 @@ void main() {
     }
     // Alpha as fixed-function lighting gives it: the diffuse material's.
     gl_FragColor = vec4(clamp(c, 0.0, 1.0), clamp(gl_FrontMaterial.diffuse.a, 0.0, 1.0));
+}
+)";
+
+// Depth peeling with fixed-function lighting: the lit, interpolated color of what lies behind
+// the layer peeled before.
+const char* kPeelFragmentShader = R"(#version 120
+uniform sampler2D previous;
+uniform vec2 size;
+void main() {
+    if (gl_FragCoord.z <= texture2D(previous, gl_FragCoord.xy / size).r) discard;
+    gl_FragColor = gl_Color;
 }
 )";
 
@@ -210,6 +225,11 @@ struct GlReference::State {
     int width = 0, height = 0;
     GLuint program = 0;
     std::vector<Uploaded> uploaded;  // meshes already in GL buffers
+    // Depth peeling: a framebuffer, two depth textures (this layer's, the one before), a float
+    // color texture per layer, and the fixed-function lighting's peel shader.
+    GLuint peelFramebuffer = 0, peelDepth[2] = {0, 0}, peelProgram = 0;
+    std::vector<GLuint> layers;
+    int peelWidth = 0, peelHeight = 0;
 
     const Uploaded& upload(const std::shared_ptr<const Mesh>& mesh, bool flat) {
         for (const Uploaded& u : uploaded)
@@ -255,6 +275,12 @@ GlReference::~GlReference() {
         if (s.depthBuffer) glDeleteRenderbuffers(1, &s.depthBuffer);
         for (Uploaded& u : s.uploaded) release(u);
         glDeleteProgram(s.program);
+        if (s.peelFramebuffer) {
+            glDeleteFramebuffers(1, &s.peelFramebuffer);
+            glDeleteTextures(2, s.peelDepth);
+            glDeleteTextures(GLsizei(s.layers.size()), s.layers.data());
+            glDeleteProgram(s.peelProgram);
+        }
         eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(s.display, s.context);
     }
@@ -351,19 +377,18 @@ void setMaterial(const Material& m) {
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
 }
 
-// The Red Book's recipe for translucent surfaces ("3D Blending with the Depth Buffer"): after the
-// opaque ones, the depth buffer read-only, every translucent triangle of the scene drawn from
-// the farthest to the nearest (by its centroid's eye-space depth), blended by
-// glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA).
-void drawTranslucentSorted(const Scene& scene, const RenderOptions& options) {
+// A translucent triangle of the scene, and its centroid's eye-space depth (more negative:
+// farther).
+struct Piece {
+    double depth;
+    const Instance* instance;
+    std::uint32_t triangle;
+};
+
+std::vector<Piece> translucentPieces(const Scene& scene) {
     const Camera& cam = scene.camera;
     const glm::dmat4 view =
         glm::lookAt(glm::dvec3(cam.eye), glm::dvec3(cam.target), glm::dvec3(cam.up));
-    struct Piece {
-        double depth;  // eye-space z of the centroid (more negative: farther)
-        const Instance* instance;
-        std::uint32_t triangle;
-    };
     std::vector<Piece> pieces;
     for (const Instance& instance : scene.instances) {
         const Mesh& mesh = *instance.mesh;
@@ -378,15 +403,15 @@ void drawTranslucentSorted(const Scene& scene, const RenderOptions& options) {
             pieces.push_back({(modelView * glm::dvec4(centroid / 3.0, 1.0)).z, &instance, t});
         }
     }
-    std::stable_sort(pieces.begin(), pieces.end(),
-                     [](const Piece& a, const Piece& b) { return a.depth < b.depth; });
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glDepthMask(GL_FALSE);
+    return pieces;
+}
+
+// Each piece in turn, immediate mode, lit by the current state (flat: its face's normal).
+void drawPieces(const Scene& scene, const std::vector<Piece>& pieces, Shading shading) {
     for (const Piece& piece : pieces) {
         const Instance& instance = *piece.instance;
         const Mesh& mesh = *instance.mesh;
-        loadModelView(cam, instance);
+        loadModelView(scene.camera, instance);
         setMaterial(materialOf(
             instance, mesh.triangleMaterials.empty() ? 0 : mesh.triangleMaterials[piece.triangle]));
         const glm::uvec3 tri = mesh.triangles[piece.triangle];
@@ -395,7 +420,7 @@ void drawTranslucentSorted(const Scene& scene, const RenderOptions& options) {
         if (glm::length(face) > 0) face = glm::normalize(face);
         glBegin(GL_TRIANGLES);
         for (int k = 0; k < 3; ++k) {
-            if (options.shading == Shading::flat)
+            if (shading == Shading::flat)
                 glNormal3d(face.x, face.y, face.z);
             else
                 glNormal3fv(&mesh.normals[tri[k]].x);
@@ -403,8 +428,138 @@ void drawTranslucentSorted(const Scene& scene, const RenderOptions& options) {
         }
         glEnd();
     }
+}
+
+// The Red Book's recipe for translucent surfaces ("3D Blending with the Depth Buffer"): after the
+// opaque ones, the depth buffer read-only, every translucent triangle of the scene drawn from
+// the farthest to the nearest (by its centroid's eye-space depth), blended by
+// glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA).
+void drawTranslucentSorted(const Scene& scene, const RenderOptions& options) {
+    std::vector<Piece> pieces = translucentPieces(scene);
+    std::stable_sort(pieces.begin(), pieces.end(),
+                     [](const Piece& a, const Piece& b) { return a.depth < b.depth; });
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    drawPieces(scene, pieces, options.shading);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
+}
+
+GLuint newTexture(GLint format, int width, int height, GLenum dataFormat, GLenum type) {
+    GLuint t = 0;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexImage2D(GL_TEXTURE_2D, 0, format, width, height, 0, dataFormat, type, nullptr);
+    return t;
+}
+
+// Depth peeling (Everitt, "Interactive Order-Independent Transparency", NVIDIA 2001): pass k
+// draws every translucent triangle, in any order, against the opaque surfaces' depth, keeping
+// only what lies behind layer k − 1, so each pass leaves the k-th nearest surface of every
+// pixel; the layers are then blended back to front over the opaque image with
+// glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA). Exact per pixel, for surfaces that pass
+// through each other too. Up to `maxLayers`, fewer when a pass draws nothing.
+void peelTranslucent(GlReference::State& s, const Scene& scene, const RenderOptions& options,
+                     GLuint phongProgram, int maxLayers) {
+    const std::vector<Piece> pieces = translucentPieces(scene);
+    if (pieces.empty()) return;
+    const int w = options.width, h = options.height;
+    if (!s.peelFramebuffer) {
+        glGenFramebuffers(1, &s.peelFramebuffer);
+        s.peelProgram = glCreateProgram();
+        glAttachShader(s.peelProgram, compile(GL_FRAGMENT_SHADER, kPeelFragmentShader));
+        glLinkProgram(s.peelProgram);
+        GLint ok = 0;
+        glGetProgramiv(s.peelProgram, GL_LINK_STATUS, &ok);
+        if (!ok) fail("the peel program does not link");
+    }
+    if (s.peelWidth != w || s.peelHeight != h || int(s.layers.size()) < maxLayers) {
+        if (s.peelDepth[0]) glDeleteTextures(2, s.peelDepth);
+        if (!s.layers.empty()) glDeleteTextures(GLsizei(s.layers.size()), s.layers.data());
+        for (GLuint& d : s.peelDepth)
+            d = newTexture(GL_DEPTH_COMPONENT24, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT);
+        s.layers.assign(std::size_t(maxLayers), 0);
+        for (GLuint& l : s.layers) l = newTexture(GL_RGBA32F, w, h, GL_RGBA, GL_FLOAT);
+        s.peelWidth = w, s.peelHeight = h;
+    }
+    const bool phong = options.shading == Shading::phong;
+    const GLuint program = phong ? phongProgram : s.peelProgram;
+    glUseProgram(program);
+    glUniform1i(glGetUniformLocation(program, "previous"), 0);
+    glUniform2f(glGetUniformLocation(program, "size"), float(w), float(h));
+    if (phong) glUniform1i(glGetUniformLocation(program, "peel"), 1);
+    // "Before the first layer": a depth of 0, behind which everything lies.
+    glBindFramebuffer(GL_FRAMEBUFFER, s.peelFramebuffer);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, s.peelDepth[1], 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s.layers[0], 0);
+    glClearDepth(0.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glClearDepth(1.0);
+    GLuint query = 0;
+    glGenQueries(1, &query);
+    int peeled = 0;
+    for (int k = 0; k < maxLayers; ++k) {
+        const GLuint depth = s.peelDepth[k % 2], before = s.peelDepth[(k + 1) % 2];
+        glBindFramebuffer(GL_FRAMEBUFFER, s.peelFramebuffer);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth, 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s.layers[k], 0);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            fail("the peel framebuffer is incomplete");
+        // This layer's depth starts as the opaque surfaces'.
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, s.framebuffer);
+        glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, s.peelFramebuffer);
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, before);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glBeginQuery(GL_SAMPLES_PASSED, query);
+        drawPieces(scene, pieces, options.shading);
+        glEndQuery(GL_SAMPLES_PASSED);
+        GLuint samples = 0;
+        glGetQueryObjectuiv(query, GL_QUERY_RESULT, &samples);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        if (samples == 0) break;
+        peeled = k + 1;
+    }
+    glDeleteQueries(1, &query);
+    if (phong) glUniform1i(glGetUniformLocation(program, "peel"), 0);  // for the next frame
+    if (peeled == maxLayers) fail("more translucent layers than the reference peels");
+    // The layers over the opaque image, the farthest first.
+    glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
+    glUseProgram(0);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    for (int k = peeled - 1; k >= 0; --k) {
+        glBindTexture(GL_TEXTURE_2D, s.layers[std::size_t(k)]);
+        glBegin(GL_QUADS);
+        glTexCoord2f(0, 0), glVertex2f(-1, -1);
+        glTexCoord2f(1, 0), glVertex2f(1, -1);
+        glTexCoord2f(1, 1), glVertex2f(1, 1);
+        glTexCoord2f(0, 1), glVertex2f(-1, 1);
+        glEnd();
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glDisable(GL_TEXTURE_2D);
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
 }
 
 }  // namespace
@@ -489,7 +644,7 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options, GlBl
         glShadeModel(options.shading == Shading::flat ? GL_FLAT : GL_SMOOTH);
     }
 
-    const bool sorted = blending == GlBlending::sortedBackToFront;
+    const bool sorted = blending != GlBlending::off;  // the translucent drawn after
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     for (const Instance& instance : scene.instances) {
@@ -515,7 +670,8 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options, GlBl
     }
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
-    if (sorted) drawTranslucentSorted(scene, options);
+    if (blending == GlBlending::sortedBackToFront) drawTranslucentSorted(scene, options);
+    if (blending == GlBlending::depthPeeling) peelTranslucent(s, scene, options, s.program, 24);
     return readFrame(options);
 }
 

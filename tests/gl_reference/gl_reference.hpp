@@ -17,6 +17,7 @@ namespace facet::testing {
 enum class GlBlending {
     off,
     sortedBackToFront,  // opaque first, then each translucent triangle, farthest first
+    depthPeeling,  // opaque first, then the translucent layers peeled, composited back to front
 };
 
 class GlReference {
