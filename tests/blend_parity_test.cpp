@@ -50,39 +50,58 @@ std::shared_ptr<const Mesh> floorQuad() {
     return m;
 }
 
+struct Gem {
+    glm::vec3 center;
+    const char* material;
+};
+
+// The scene facet draws (its spheres' triangles shuffled) and the one GL draws (the same
+// shuffles, GL's normals): the floor and three gem spheres seen from `eye`, under two lights.
+struct ScenePair {
+    Scene ours, theirs;
+};
+
+ScenePair gemsOnTheFloor(const Gem (&gems)[3], glm::vec3 eye, glm::vec3 target, float fov,
+                         std::mt19937& rng) {
+    ScenePair p;
+    const auto floor = floorQuad();
+    p.ours.instances.push_back({floor, glm::mat4(1.0f), std::nullopt});
+    p.theirs.instances.push_back(p.ours.instances.back());
+    for (const Gem& g : gems) {
+        const Ball shuffled = ball(&rng);
+        const glm::mat4 at = glm::translate(glm::mat4(1.0f), g.center);
+        p.ours.instances.push_back({shuffled.ours, at, findMaterial(g.material)});
+        p.theirs.instances.push_back({shuffled.theirs, at, findMaterial(g.material)});
+    }
+    for (Scene* s : {&p.ours, &p.theirs}) {
+        s->camera.eye = eye;
+        s->camera.target = target;
+        s->camera.fovY = fov;
+        s->camera.near = 1;
+        s->camera.far = 20;
+        s->lights = {directionalLight({1, 2, 3}, 0.8f), directionalLight({-2, 1, 1}, 0.4f)};
+    }
+    return p;
+}
+
+RenderOptions optionsFor(Shading shading) {
+    RenderOptions options;
+    options.width = 480;
+    options.height = 360;
+    options.shading = shading;
+    options.background = {0.1f, 0.2f, 0.3f, 1};
+    return options;
+}
+
 TEST(BlendParity, DisjointTranslucentSpheresMatchOpenGLsSortedBlending) {
     testing::GlReference gl;
     std::mt19937 rng(11);
-    const struct {
-        glm::vec3 center;
-        const char* material;
-    } balls[] = {
+    const Gem gems[3] = {
         {{-0.7f, 0, -1.5f}, "emerald"}, {{0.6f, 0.1f, 0}, "ruby"}, {{0, -0.4f, 1.6f}, "turquoise"}};
     for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
         SCOPED_TRACE(int(shading));
-        Scene ours, theirs;
-        const auto floor = floorQuad();
-        ours.instances.push_back({floor, glm::mat4(1.0f), std::nullopt});
-        theirs.instances.push_back(ours.instances.back());
-        for (const auto& b : balls) {
-            const Ball shuffled = ball(&rng);
-            const glm::mat4 at = glm::translate(glm::mat4(1.0f), b.center);
-            ours.instances.push_back({shuffled.ours, at, findMaterial(b.material)});
-            theirs.instances.push_back({shuffled.theirs, at, findMaterial(b.material)});
-        }
-        for (Scene* s : {&ours, &theirs}) {
-            s->camera.eye = {0.5f, 1.2f, 6};
-            s->camera.target = {0, -0.2f, 0};
-            s->camera.fovY = 45;
-            s->camera.near = 1;
-            s->camera.far = 20;
-            s->lights = {directionalLight({1, 2, 3}, 0.8f), directionalLight({-2, 1, 1}, 0.4f)};
-        }
-        RenderOptions options;
-        options.width = 480;
-        options.height = 360;
-        options.shading = shading;
-        options.background = {0.1f, 0.2f, 0.3f, 1};
+        const auto [ours, theirs] = gemsOnTheFloor(gems, {0.5f, 1.2f, 6}, {0, -0.2f, 0}, 45, rng);
+        const RenderOptions options = optionsFor(shading);
         const Frame a = render(ours, options);
         const Frame b = gl.render(theirs, options, testing::GlBlending::sortedBackToFront);
         const testing::ImageDifference d = testing::compareRgb(a, b);
@@ -102,37 +121,13 @@ TEST(BlendParity, DisjointTranslucentSpheresMatchOpenGLsSortedBlending) {
 TEST(BlendParity, IntersectingTranslucentSpheresMatchOpenGLsDepthPeeling) {
     testing::GlReference gl;
     std::mt19937 rng(5);
-    const struct {
-        glm::vec3 center;
-        const char* material;
-    } balls[] = {{{-0.45f, 0, 0}, "emerald"},
-                 {{0.45f, 0.15f, 0.1f}, "ruby"},
-                 {{0, -0.35f, 0.5f}, "turquoise"}};
+    const Gem gems[3] = {{{-0.45f, 0, 0}, "emerald"},
+                         {{0.45f, 0.15f, 0.1f}, "ruby"},
+                         {{0, -0.35f, 0.5f}, "turquoise"}};
     for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
         SCOPED_TRACE(int(shading));
-        Scene ours, theirs;
-        const auto floor = floorQuad();
-        ours.instances.push_back({floor, glm::mat4(1.0f), std::nullopt});
-        theirs.instances.push_back(ours.instances.back());
-        for (const auto& b : balls) {
-            const Ball shuffled = ball(&rng);
-            const glm::mat4 at = glm::translate(glm::mat4(1.0f), b.center);
-            ours.instances.push_back({shuffled.ours, at, findMaterial(b.material)});
-            theirs.instances.push_back({shuffled.theirs, at, findMaterial(b.material)});
-        }
-        for (Scene* s : {&ours, &theirs}) {
-            s->camera.eye = {0.3f, 1.0f, 5};
-            s->camera.target = {0, -0.1f, 0};
-            s->camera.fovY = 40;
-            s->camera.near = 1;
-            s->camera.far = 20;
-            s->lights = {directionalLight({1, 2, 3}, 0.8f), directionalLight({-2, 1, 1}, 0.4f)};
-        }
-        RenderOptions options;
-        options.width = 480;
-        options.height = 360;
-        options.shading = shading;
-        options.background = {0.1f, 0.2f, 0.3f, 1};
+        const auto [ours, theirs] = gemsOnTheFloor(gems, {0.3f, 1.0f, 5}, {0, -0.1f, 0}, 40, rng);
+        const RenderOptions options = optionsFor(shading);
         const Frame a = render(ours, options);
         const Frame b = gl.render(theirs, options, testing::GlBlending::depthPeeling);
         const testing::ImageDifference d = testing::compareRgb(a, b);

@@ -65,19 +65,14 @@ std::size_t blendTile(const raster::DrawData& draw, const std::vector<raster::Se
         case Shading::flat:
             gather(draw, chunks, tile, FaceColor{}, x0, y0, x1, y1, target, fragments);
             break;
-        case Shading::gouraud: {
-            const glm::vec4* front = draw.frontColor.data();
-            const shade::GouraudShader shader{front, draw.twoSided ? draw.backColor.data() : front};
-            gather(draw, chunks, tile, shader, x0, y0, x1, y1, target, fragments);
+        case Shading::gouraud:
+            gather(draw, chunks, tile, raster::gouraudShaderOf(draw), x0, y0, x1, y1, target,
+                   fragments);
             break;
-        }
-        case Shading::phong: {
-            const shade::PhongShader shader{draw.eyePosition.data(), draw.eyeNormal.data(),
-                                            draw.materialOf.data(),  draw.materials.data(),
-                                            &draw.lighting,          draw.twoSided};
-            gather(draw, chunks, tile, shader, x0, y0, x1, y1, target, fragments);
+        case Shading::phong:
+            gather(draw, chunks, tile, raster::phongShaderOf(draw), x0, y0, x1, y1, target,
+                   fragments);
             break;
-        }
     }
     std::size_t merged = 0;
     for (int y = y0; y <= y1; ++y)

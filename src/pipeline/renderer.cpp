@@ -211,6 +211,12 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
         return p.kind == pipeline::PassKind::lines;
     });
 
+    // The frame's color and depth, as the passes draw into them.
+    raster::RenderTarget image;
+    image.width = frame.width;
+    image.height = frame.height;
+    image.rgba = frame.rgba.data();
+    image.depth = frame.depth.data();
     s.arena->execute([&] {
         raster::runVertexStage(
             scene, cameraView(scene.camera, options.width, options.height, drawn), options, s.draw);
@@ -220,38 +226,23 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
         for (const pipeline::Pass& pass : passes) {
             switch (pass.kind) {
                 case pipeline::PassKind::surfaces: {
-                    raster::RenderTarget target;
-                    target.width = frame.width;
-                    target.height = frame.height;
-                    target.rgba = pass.target.color ? frame.rgba.data() : nullptr;
-                    target.depth = frame.depth.data();
+                    raster::RenderTarget target = image;
+                    if (!pass.target.color) target.rgba = nullptr;
                     target.ids = pass.target.ids ? &s.ids : nullptr;
                     pipeline::runSurfacePass(s.draw,
                                              pass.drawsTriangles ? s.draw.triangles.size() : 0,
                                              pass.state, target, s.chunks);
                     break;
                 }
-                case pipeline::PassKind::shadows: {
-                    raster::RenderTarget target;
-                    target.width = frame.width;
-                    target.height = frame.height;
-                    target.rgba = frame.rgba.data();
-                    target.depth = frame.depth.data();
+                case pipeline::PassKind::shadows:
                     drawShadows(s.shadows, s.shadowChunks, scene, s.draw, s.ids, options.shadows,
-                                pass.state, target);
+                                pass.state, image);
                     break;
-                }
-                case pipeline::PassKind::blend: {
-                    raster::RenderTarget target;
-                    target.width = frame.width;
-                    target.height = frame.height;
-                    target.rgba = frame.rgba.data();
-                    target.depth = frame.depth.data();
+                case pipeline::PassKind::blend:
                     frame.blendMerged =
                         pipeline::runBlendPass(s.draw, pass.state, options.blending.alphaChannel,
-                                               target, s.blendChunks, s.aBuffers);
+                                               image, s.blendChunks, s.aBuffers);
                     break;
-                }
                 case pipeline::PassKind::lines:
                     s.lines.draw(s.draw, pass.lines,
                                  pass.lines.decidesVisibility ? &s.ids : nullptr, frame);

@@ -20,6 +20,17 @@ inline glm::vec3 perspectiveWeights(const SetupTriangle& t, const SetupChunk& ch
     return p.x * corner[0] + p.y * corner[1] + p.z * corner[2];
 }
 
+// The frame's gouraud and phong shaders, over its per-vertex attributes.
+inline shade::GouraudShader gouraudShaderOf(const DrawData& draw) {
+    const glm::vec4* front = draw.frontColor.data();
+    return {front, draw.twoSided ? draw.backColor.data() : front};
+}
+
+inline shade::PhongShader phongShaderOf(const DrawData& draw) {
+    return {draw.eyePosition.data(), draw.eyeNormal.data(), draw.materialOf.data(),
+            draw.materials.data(),   &draw.lighting,        draw.twoSided};
+}
+
 inline shade::Fragment fragmentOf(const DrawData& draw, const SetupTriangle& t,
                                   const SetupChunk& chunk, float l0, float l1, float l2) {
     return {draw.triangles[t.source], perspectiveWeights(t, chunk, l0, l1, l2), t.source,

@@ -182,19 +182,12 @@ void rasterTile(const DrawData& draw, const std::vector<SetupChunk>& chunks, con
         case Shading::flat:
             rasterWith(draw, chunks, tile, state, FaceColors{}, x0, y0, x1, y1, target);
             break;
-        case Shading::gouraud: {
-            const glm::vec4* front = draw.frontColor.data();
-            const shade::GouraudShader shader{front, draw.twoSided ? draw.backColor.data() : front};
-            rasterWith(draw, chunks, tile, state, shader, x0, y0, x1, y1, target);
+        case Shading::gouraud:
+            rasterWith(draw, chunks, tile, state, gouraudShaderOf(draw), x0, y0, x1, y1, target);
             break;
-        }
-        case Shading::phong: {
-            const shade::PhongShader shader{draw.eyePosition.data(), draw.eyeNormal.data(),
-                                            draw.materialOf.data(),  draw.materials.data(),
-                                            &draw.lighting,          draw.twoSided};
-            rasterWith(draw, chunks, tile, state, shader, x0, y0, x1, y1, target);
+        case Shading::phong:
+            rasterWith(draw, chunks, tile, state, phongShaderOf(draw), x0, y0, x1, y1, target);
             break;
-        }
     }
 }
 
