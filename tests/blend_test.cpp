@@ -171,6 +171,20 @@ TEST(Blending, APixelWithMoreLayersThanKeptExactlyMergesTheFarthestAndSaysSo) {
     EXPECT_EQ(f.blendMerged, std::size_t(50 * 50));  // the quads cover 2 × 2 units
     const float covered = 1.0f - std::pow(0.8f, float(kLayers));
     expectRgba(at(f, 0, 0), {covered, 0.5f * covered, 0.25f * covered, covered}, "24 layers");
+    // Of other colors and alphas, in any order: what is merged is the same set of fragments,
+    // summed in fixed point, so the bytes are the same.
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (Instance& layer : s.instances)
+        layer.material = glass({unit(rng), unit(rng), unit(rng)}, 0.1f + 0.8f * unit(rng));
+    const Frame first = render(s, optionsFor(Shading::flat));
+    for (int run = 0; run < 4; ++run) {
+        std::shuffle(s.instances.begin(), s.instances.end(), rng);
+        const Frame again = render(s, optionsFor(Shading::flat));
+        EXPECT_EQ(again.blendMerged, first.blendMerged);
+        EXPECT_EQ(std::memcmp(again.rgba.data(), first.rgba.data(), first.rgba.size()), 0)
+            << "order " << run;
+    }
 }
 
 // glTF's alpha modes: MASK draws a surface opaque where its alpha reaches the cutoff and not

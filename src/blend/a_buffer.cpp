@@ -1,6 +1,7 @@
 #include "blend/a_buffer.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/common.hpp>
 
@@ -27,17 +28,31 @@ void ABuffer::keepNearest(std::size_t p, const Layer& f) {
     }
 }
 
+namespace {
+
+// The tail's fixed point: 2^-30 steps (a pixel could merge millions of fragments in int64).
+constexpr double kOne = double(1 << 30);
+
+std::int64_t fixed(double x) {
+    return std::llround(x * kOne);
+}
+
+}  // namespace
+
 void ABuffer::merge(std::size_t p, const Layer& f) {
     Tail& t = tail_[p];
     if (!(count_[p] & kMerged)) {
         t = Tail{};
         count_[p] |= kMerged;
     }
-    const float a = f.rgba.a;
-    t.weighted += a * glm::vec3(f.rgba);
-    t.alpha += a;
-    t.squared += a * a;
-    t.through *= 1.0f - a;
+    const double a = f.rgba.a;
+    for (int k = 0; k < 3; ++k) t.weighted[k] += fixed(a * f.rgba[k]);
+    t.alpha += fixed(a);
+    t.squared += fixed(a * a);
+    if (a < 1.0)
+        t.logThrough += fixed(std::log2(1.0 - a));
+    else
+        ++t.opaque;
 }
 
 bool ABuffer::composite(std::size_t p, AlphaChannel alpha, std::uint8_t* rgba8) {
@@ -46,11 +61,16 @@ bool ABuffer::composite(std::size_t p, AlphaChannel alpha, std::uint8_t* rgba8) 
     glm::vec3 c(rgba8[0] / 255.0f, rgba8[1] / 255.0f, rgba8[2] / 255.0f);
     float a = rgba8[3] / 255.0f;
     const Tail& t = tail_[p];
-    if (merged(p) && t.alpha > 0.0f) {
+    if (merged(p) && t.alpha > 0) {
         // The merged layers as one: their mean color, covering 1 − Π(1 − As) of what is behind.
-        const float covered = 1.0f - t.through;
-        c = t.weighted / t.alpha * covered + c * t.through;
-        a = (alpha == AlphaChannel::gl ? t.squared / t.alpha * covered : covered) + a * t.through;
+        const float through = t.opaque ? 0.0f : float(std::exp2(double(t.logThrough) / kOne));
+        const float covered = 1.0f - through;
+        const double sum = double(t.alpha);
+        const glm::vec3 mean(double(t.weighted[0]) / sum, double(t.weighted[1]) / sum,
+                             double(t.weighted[2]) / sum);
+        c = mean * covered + c * through;
+        a = (alpha == AlphaChannel::gl ? float(double(t.squared) / sum) * covered : covered) +
+            a * through;
     }
     Layer* layers = &layers_[p * kBlendLayers];
     std::sort(layers, layers + n, [](const Layer& x, const Layer& y) { return behind(x, y); });

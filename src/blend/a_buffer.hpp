@@ -46,12 +46,14 @@ class ABuffer {
         glm::vec4 rgba;
     };
     // What the fragments behind the kept ones leave, merged without their order: their
-    // alpha-weighted mean color, and the light they let through.
+    // alpha-weighted mean color, and the light they let through. Summed in fixed point, so that
+    // the sums do not depend on the order the fragments came in (the set merged does not).
     struct Tail {
-        glm::vec3 weighted{0.0f};  // Σ As·Cs
-        float alpha = 0.0f;        // Σ As
-        float squared = 0.0f;      // Σ As·As (the gl alpha channel's)
-        float through = 1.0f;      // Π (1 − As)
+        std::int64_t weighted[3] = {0, 0, 0};  // Σ As·Cs
+        std::int64_t alpha = 0;                // Σ As
+        std::int64_t squared = 0;              // Σ As·As (the gl alpha channel's)
+        std::int64_t logThrough = 0;           // Σ log2(1 − As), of those with As < 1
+        std::uint32_t opaque = 0;              // how many have As = 1 (and let nothing through)
     };
     // Whether a is composited before b: farther, or as far and submitted first.
     static bool behind(const Layer& a, const Layer& b) {
