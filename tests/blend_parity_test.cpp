@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <memory>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <glm/ext/matrix_transform.hpp>
 
@@ -17,6 +19,7 @@
 
 #include "gl_reference.hpp"
 #include "reference_mesh.hpp"
+#include "test_scenes.hpp"
 
 namespace facet {
 namespace {
@@ -146,6 +149,59 @@ TEST(BlendParity, IntersectingTranslucentSpheresMatchOpenGLsDepthPeeling) {
         EXPECT_GT(crossings, 300u);
         const testing::ImageDifference there = testing::compareRgb(a, b, &crossing);
         EXPECT_GE(there.fractionWithin2, 0.99) << crossings << " pixels";
+    }
+}
+
+// A real model with glass: Assimp's regr01.obj, a house whose windows are translucent in its MTL
+// (d 0.5), loaded by facet and by the reference's own loader (with its own normals), seen
+// through its windows. facet draws its triangles shuffled, GL peels the layers: the same bars as
+// for the spheres (measured: 99.82–99.996% within 2/255, mean ≤ 0.007). Most of what differs is
+// a side wall's shading, where the two loaders' normals differ and which differs as much with
+// blending off; blending adds at most 0.01% of the pixels to it (measured: 13 pixels, where
+// faces of the windows meet and GL's peeling, which keeps one of two surfaces within a step of
+// its 24-bit depth, drops the other).
+TEST(BlendParity, AHouseWithGlassWindowsMatchesOpenGLsDepthPeeling) {
+    testing::GlReference gl;
+    const std::string path = std::string(ASSIMP_MODELS) + "/OBJ/regr01.obj";
+    Mesh m = loadMesh(path);
+    prepareNormals(m, {});
+    ASSERT_TRUE(std::any_of(m.materials.begin(), m.materials.end(),
+                            [](const Material& x) { return x.diffuse.a == 0.5f; }));
+    std::mt19937 rng(7);
+    std::vector<std::size_t> order(m.triangles.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::shuffle(order.begin(), order.end(), rng);
+    Mesh shuffled = m;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        shuffled.triangles[i] = m.triangles[order[i]];
+        shuffled.triangleMaterials[i] = m.triangleMaterials[order[i]];
+    }
+    const float aspect = 4.0f / 3.0f;
+    Scene ours = testing::framedScene(std::make_shared<const Mesh>(shuffled), 200, 15, aspect);
+    Scene theirs = testing::framedScene(testing::loadReferenceMesh(path), 200, 15, aspect);
+    for (Scene* s : {&ours, &theirs}) {
+        // The house stands on z: the orbit turned from about y to about z.
+        const glm::vec3 d = s->camera.eye - s->camera.target;
+        s->camera.eye = s->camera.target + glm::vec3(d.x, -d.z, d.y);
+        s->camera.up = {0, 0, 1};
+        s->lights = {directionalLight({-1, -2, 3}, 0.8f), directionalLight({2, -1, 1}, 0.3f)};
+    }
+    for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
+        SCOPED_TRACE(int(shading));
+        RenderOptions options = optionsFor(shading);
+        options.width = 640, options.height = 480;
+        const Frame a = render(ours, options);
+        const Frame b = gl.render(theirs, options, testing::GlBlending::depthPeeling);
+        const testing::ImageDifference d = testing::compareRgb(a, b);
+        EXPECT_GE(d.fractionWithin2, 0.995) << "max " << d.maxAbs << ", over 2/255: " << d.over2;
+        EXPECT_LE(d.meanAbs, 0.5);
+        RenderOptions unblended = options;
+        unblended.blending.enabled = false;
+        const Frame opaque = gl.render(theirs, options);
+        const std::size_t normals = testing::compareRgb(render(ours, unblended), opaque).over2;
+        EXPECT_LE(d.over2, normals + 31) << normals << " without blending";
+        // The windows are translucent there: GL without blending draws another image.
+        EXPECT_GT(testing::compareRgb(a, opaque).over2, 1000u);
     }
 }
 

@@ -1,5 +1,6 @@
 // Translucent surfaces: composited back to front per pixel, whatever order their triangles come
-// in, exact where they pass through each other, and bounded where too many pile up.
+// in, exact where they pass through each other, bounded where too many pile up, and the lines
+// drawn among them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -105,6 +106,81 @@ TEST(Blending, SurfacesThatPassThroughEachOtherCompositeBackToFrontAtEveryPixel)
     }
 }
 
+// Lines among translucent surfaces (--edges): black borders 3 px wide over an opaque green wall
+// (z = −3) and an opaque blue post (z = −2, |y| ≤ 1/2), and a red sheet of alpha 1/2 over the
+// left half (x ≤ 0) that leans toward the viewer away from its right border, z = −1 − x/2. By
+// hand, a line's pixels within a pixel of it covered wholly, and the line under what is in front:
+//   the post's top border right of the sheet: black, (0, 0, 0, 1);
+//   the same border under the sheet: 1/2·R + 1/2·black = (1/2, 0, 0), alpha 1/2 + 1/2 = 1;
+//   the sheet's own right border, half a pixel inside the sheet, where the sheet is nearer than
+//   the border by 0.01 (a line is not hidden by its own face): black;
+//   a pixel and a half inside (coverage 1/2): the line over the sheet over the wall,
+//   1/2·black + 1/2·(1/2·R + 1/2·G) = (1/4, 1/4, 0); the sheet over the line would give
+//   (1/2, 1/4, 0).
+TEST(Blending, LinesAreDrawnUnderTheTranslucentSurfacesInFrontOfThem) {
+    Scene s = lookingDown();
+    s.instances.push_back(
+        {quad(-3.5f, 3.5f, -3.5f, 3.5f, -3, 0), glm::mat4(1.0f), glass({0, 1, 0}, 1)});
+    s.instances.push_back({quad(-3, 3, -0.5f, 0.5f, -2, 0), glm::mat4(1.0f), glass({0, 0, 1}, 1)});
+    s.instances.push_back(
+        {quad(-3.5f, 0, -3, 3, -1, -0.5f), glm::mat4(1.0f), glass({1, 0, 0}, 0.5f)});
+    for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
+        SCOPED_TRACE(int(shading));
+        RenderOptions o = optionsFor(shading);
+        o.lines.edges = EdgeSet::feature;
+        o.lines.width = 3;
+        const Frame f = render(s, o);
+        expectRgba(at(f, 2, 0.5f), {0, 0, 0, 1}, "the post's border, no sheet in front");
+        expectRgba(at(f, -2, 0.5f), {0.5f, 0, 0, 1}, "the post's border under the sheet");
+        expectRgba(at(f, -2, 0), {0.5f, 0, 0.5f, 1}, "the sheet over the post");
+        expectRgba(at(f, -0.02f, 2), {0, 0, 0, 1}, "the sheet's border, on the sheet");
+        expectRgba(at(f, -0.06f, 2), {0.25f, 0.25f, 0, 1}, "the border's edge, over the sheet");
+        // Any thread count, the same bytes.
+        o.threads = 1;
+        EXPECT_TRUE(render(s, o).rgba == f.rgba);
+    }
+}
+
+// A closed translucent box shows its back: the edges of its back faces are drawn (an opaque
+// box's are hidden without a test), under its front faces. Emission-only red, alpha 1/2, over a
+// white wall, feature edges black and 3 px wide. By hand, through the box: back face, then the
+// front one, 1/2·R + 1/2·(1/2·R + 1/2·W) = (1, 1/4, 1/4); on a back edge between them:
+// 1/2·R + 1/2·black = (1/2, 0, 0).
+TEST(Blending, TheBackEdgesOfATranslucentClosedBoxAreDrawnUnderItsFront) {
+    Scene s = lookingDown();
+    s.instances.push_back(
+        {quad(-3.5f, 3.5f, -3.5f, 3.5f, -5, 0), glm::mat4(1.0f), glass({1, 1, 1}, 1)});
+    auto box = std::make_shared<Mesh>();
+    for (int k = 0; k < 8; ++k)
+        box->positions.push_back(
+            {k & 1 ? 1.0f : -1.0f, k & 2 ? 1.0f : -1.0f, k & 4 ? 1.0f : -1.0f});
+    // Counter-clockwise seen from outside.
+    box->triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                      {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+    const glm::mat4 turn = glm::rotate(glm::rotate(glm::mat4(1.0f), 0.6f, glm::vec3(1, 0, 0)), 0.7f,
+                                       glm::vec3(0, 1, 0));
+    s.instances.push_back({box, turn, glass({1, 0, 0}, 0.5f)});
+    // The corner farthest from the eye (on −z): its three faces face away, and the middle of
+    // each of its edges lies inside the outline, 13 to 16 px from any front edge.
+    int far = 0;
+    for (int k = 1; k < 8; ++k)
+        if ((turn * glm::vec4(box->positions[k], 1)).z <
+            (turn * glm::vec4(box->positions[far], 1)).z)
+            far = k;
+    RenderOptions o = optionsFor(Shading::flat);
+    o.lines.edges = EdgeSet::feature;
+    o.lines.width = 3;
+    const Frame f = render(s, o);
+    for (int axis : {1, 2, 4}) {
+        const glm::vec3 middle =
+            glm::vec3(turn * glm::vec4(box->positions[far] + 0.5f * (box->positions[far ^ axis] -
+                                                                     box->positions[far]),
+                                       1));
+        expectRgba(at(f, middle.x, middle.y), {0.5f, 0, 0, 1}, "a back edge, under the front");
+    }
+    expectRgba(at(f, 0.4f, -0.8f), {1, 0.25f, 0.25f, 1}, "through the box, 12 px from any edge");
+}
+
 // Two translucent spheres through each other, and an opaque one among them, lit: any order of
 // the triangles, and any thread count, the same bytes.
 TEST(Blending, SameBytesForAnyOrderOfTheTrianglesAndAnyThreadCount) {
@@ -132,7 +208,7 @@ TEST(Blending, SameBytesForAnyOrderOfTheTrianglesAndAnyThreadCount) {
     o.height = 120;
     o.shading = Shading::phong;
     o.background = {0.2f, 0.3f, 0.4f, 0.5f};
-    std::vector<std::uint8_t> first;
+    std::vector<std::uint8_t> first, firstLined;
     std::mt19937 rng(3);
     for (int run = 0; run < 6; ++run) {
         Mesh shuffled = all;
@@ -148,12 +224,21 @@ TEST(Blending, SameBytesForAnyOrderOfTheTrianglesAndAnyThreadCount) {
         s.instances = {{std::make_shared<Mesh>(shuffled), glm::mat4(1.0f), std::nullopt}};
         o.threads = run % 2 + 1;
         const Frame f = render(s, o);
+        // And with the feature lines among them (solid: dashes follow the chaining).
+        RenderOptions lined = o;
+        lined.lines.edges = EdgeSet::feature;
+        lined.lines.width = 1.5f;
+        const Frame g = render(s, lined);
         if (run == 0) {
             first = f.rgba;
+            firstLined = g.rgba;
+            EXPECT_NE(first, firstLined);
             continue;
         }
         EXPECT_EQ(std::memcmp(f.rgba.data(), first.data(), first.size()), 0)
             << "order " << run << ", " << o.threads << " threads";
+        EXPECT_EQ(std::memcmp(g.rgba.data(), firstLined.data(), firstLined.size()), 0)
+            << "with lines, order " << run << ", " << o.threads << " threads";
     }
 }
 

@@ -55,11 +55,18 @@ void ABuffer::merge(std::size_t p, const Layer& f) {
         ++t.opaque;
 }
 
-bool ABuffer::composite(std::size_t p, AlphaChannel alpha, std::uint8_t* rgba8) {
+bool ABuffer::composite(std::size_t p, AlphaChannel alpha, std::uint8_t* rgba8,
+                        const glm::vec4& line) {
     const std::uint32_t n = count_[p] & ~kMerged;
-    if (n == 0) return false;
+    const bool lined = line.a > 0.0f;
+    if (n == 0 && !lined) return false;
     glm::vec3 c(rgba8[0] / 255.0f, rgba8[1] / 255.0f, rgba8[2] / 255.0f);
     float a = rgba8[3] / 255.0f;
+    // Premultiplied over: the lines' alpha is their coverage, whichever the alpha channel.
+    auto drawLine = [&] {
+        c = glm::vec3(line) + c * (1.0f - line.a);
+        a = line.a + a * (1.0f - line.a);
+    };
     const Tail& t = tail_[p];
     if (merged(p) && t.alpha > 0) {
         // The merged layers as one: their mean color, covering 1 − Π(1 − As) of what is behind.
@@ -72,13 +79,23 @@ bool ABuffer::composite(std::size_t p, AlphaChannel alpha, std::uint8_t* rgba8) 
         a = (alpha == AlphaChannel::gl ? float(double(t.squared) / sum) * covered : covered) +
             a * through;
     }
-    Layer* layers = &layers_[p * kBlendLayers];
-    std::sort(layers, layers + n, [](const Layer& x, const Layer& y) { return behind(x, y); });
+    // Their places sorted, by insertion (a pixel has a few), the layers left where they are.
+    const Layer* layers = &layers_[p * kBlendLayers];
+    std::uint8_t order[kBlendLayers];
     for (std::uint32_t i = 0; i < n; ++i) {
-        const glm::vec4 s = layers[i].rgba;
+        std::uint32_t j = i;
+        for (; j > 0 && behind(layers[i], layers[order[j - 1]]); --j) order[j] = order[j - 1];
+        order[j] = std::uint8_t(i);
+    }
+    bool lineDrawn = !lined;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const Layer& layer = layers[order[i]];
+        if (!lineDrawn && layer.overLine) drawLine(), lineDrawn = true;
+        const glm::vec4 s = layer.rgba;
         c = glm::vec3(s) * s.a + c * (1.0f - s.a);
         a = (alpha == AlphaChannel::gl ? s.a * s.a : s.a) + a * (1.0f - s.a);
     }
+    if (!lineDrawn) drawLine();
     rgba8[0] = raster::toUnorm8(c.r);
     rgba8[1] = raster::toUnorm8(c.g);
     rgba8[2] = raster::toUnorm8(c.b);

@@ -22,20 +22,25 @@ class ABuffer {
     void begin(std::size_t pixels);
 
     // A fragment of pixel p (in the tile) at window depth z, of triangle `order` (its place in
-    // submission), of straight color rgba.
-    void add(std::size_t p, float z, std::uint32_t order, glm::vec4 rgba) {
+    // submission), of straight color rgba; `overLine`: in front of the pixel's lines, if any.
+    void add(std::size_t p, float z, std::uint32_t order, glm::vec4 rgba, bool overLine) {
         const std::uint32_t n = count_[p] & ~kMerged;
         if (n < kBlendLayers) {
-            layers_[p * kBlendLayers + n] = {z, order, rgba};
+            // Field by field: a layer built whole and copied in stalls on the partial stores.
+            Layer& layer = layers_[p * kBlendLayers + n];
+            layer.z = z, layer.order = order, layer.rgba = rgba, layer.overLine = overLine;
             ++count_[p];
             return;
         }
-        keepNearest(p, {z, order, rgba});
+        keepNearest(p, {z, order, rgba, overLine});
     }
 
     // Composites pixel p's fragments over `rgba8` (the opaque surface's or background's color),
-    // writing the result back. False when p has none.
-    bool composite(std::size_t p, AlphaChannel alpha, std::uint8_t* rgba8);
+    // writing the result back; with `line` (the pixel's lines, premultiplied, raster::LineLayer),
+    // the lines go in front of the fragments behind them and under the first that is over them
+    // (and in front of any merged tail). False when there is nothing to composite.
+    bool composite(std::size_t p, AlphaChannel alpha, std::uint8_t* rgba8,
+                   const glm::vec4& line = glm::vec4(0.0f));
 
     bool merged(std::size_t p) const { return (count_[p] & kMerged) != 0; }
 
@@ -44,6 +49,7 @@ class ABuffer {
         float z;
         std::uint32_t order;
         glm::vec4 rgba;
+        bool overLine;
     };
     // What the fragments behind the kept ones leave, merged without their order: their
     // alpha-weighted mean color, and the light they let through. Summed in fixed point, so that

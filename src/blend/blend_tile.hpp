@@ -10,14 +10,26 @@
 
 #include "blend/a_buffer.hpp"
 #include "raster/draw_data.hpp"
+#include "raster/line_layer.hpp"
 #include "raster/raster_state.hpp"
 #include "raster/setup.hpp"
 
 namespace facet::blend {
 
-// Returns how many of the tile's pixels had more fragments than the A-buffer keeps exactly.
+// The frame's lines, when they were drawn into a layer (raster/line_layer.hpp), and how far
+// from its edge a line may cover a pixel center (half its width and half a pixel), and half a
+// pixel more.
+struct TileLines {
+    raster::LineLayer* layer = nullptr;
+    float reach = 0.0f;
+};
+
+// Returns how many of the tile's pixels had more fragments than the A-buffer keeps exactly. With
+// lines, composites them too, each pixel's under the fragments over it (and empties the layer
+// over the tile).
 std::size_t blendTile(const raster::DrawData& draw, const std::vector<raster::SetupChunk>& chunks,
                       const raster::TileGrid& grid, int tile, const raster::RasterState& state,
-                      AlphaChannel alpha, const raster::RenderTarget& target, ABuffer& fragments);
+                      AlphaChannel alpha, const raster::RenderTarget& target,
+                      const TileLines& lines, ABuffer& fragments);
 
 }  // namespace facet::blend

@@ -3,8 +3,9 @@
 namespace facet::lines {
 
 void chainRuns(const RunBlocks& runs, bool visible, std::uint32_t keyCount, ChainScratch& scratch,
-               Polylines& out) {
+               Polylines& out, std::vector<float>* depth) {
     out.clear();
+    if (depth) depth->clear();
     std::vector<const Run*>& chosen = scratch.chosen;
     chosen.clear();
     for (const std::vector<Run>& block : runs)
@@ -19,6 +20,10 @@ void chainRuns(const RunBlocks& runs, bool visible, std::uint32_t keyCount, Chai
     auto point = [&](std::uint32_t ref) {
         const Run& run = *chosen[ref >> 1];
         return (ref & 1) ? run.b : run.a;
+    };
+    auto append = [&](std::uint32_t ref) {
+        out.points.push_back(point(ref));
+        if (depth) depth->push_back((ref & 1) ? chosen[ref >> 1]->zb : chosen[ref >> 1]->za);
     };
 
     // The run ends at each key (counting sort: keys are vertex indices), refs ascending.
@@ -45,7 +50,7 @@ void chainRuns(const RunBlocks& runs, bool visible, std::uint32_t keyCount, Chai
         return UINT32_MAX;
     };
 
-    std::vector<glm::vec2>& backward = scratch.backward;
+    std::vector<std::uint32_t>& backward = scratch.backward;
     for (std::uint32_t first = 0; first < 2 * n; first += 2) {
         if (used[first >> 1]) continue;
         used[first >> 1] = 1;
@@ -56,18 +61,18 @@ void chainRuns(const RunBlocks& runs, bool visible, std::uint32_t keyCount, Chai
             if (next == UINT32_MAX) break;
             used[next >> 1] = 1;
             ref = next ^ 1;  // leave the joined run by its other end
-            backward.push_back(point(ref));
+            backward.push_back(ref);
         }
         out.offsets.push_back(std::uint32_t(out.points.size()));
-        out.points.insert(out.points.end(), backward.rbegin(), backward.rend());
-        out.points.push_back(point(first));
-        out.points.push_back(point(first | 1));
+        for (auto ref = backward.rbegin(); ref != backward.rend(); ++ref) append(*ref);
+        append(first);
+        append(first | 1);
         for (std::uint32_t ref = first | 1;;) {
             const std::uint32_t next = nextAt(ref);
             if (next == UINT32_MAX) break;
             used[next >> 1] = 1;
             ref = next ^ 1;
-            out.points.push_back(point(ref));
+            append(ref);
         }
     }
     if (n > 0) out.offsets.push_back(std::uint32_t(out.points.size()));

@@ -16,12 +16,12 @@ struct ChainScratch {
     std::vector<const Run*> chosen;
     std::vector<std::uint32_t> start, at, fill;
     std::vector<std::uint8_t> used;
-    std::vector<glm::vec2> backward;
+    std::vector<std::uint32_t> backward;  // run ends, walking back from a run
 };
 
 // Chains the runs whose `visible` equals `visible`; shared ends are keys below `keyCount`. The
-// same runs always give the same polylines.
+// same runs always give the same polylines. With `depth`, also each point's window depth.
 void chainRuns(const RunBlocks& runs, bool visible, std::uint32_t keyCount, ChainScratch& scratch,
-               Polylines& out);
+               Polylines& out, std::vector<float>* depth = nullptr);
 
 }  // namespace facet::lines

@@ -9,12 +9,15 @@
 namespace facet::lines {
 
 std::vector<std::uint8_t> closedPiecesSeenWhole(const MeshEdges& edges, const TriangleViews& views,
+                                                const std::vector<std::uint8_t>& translucent,
                                                 std::uint32_t firstTriangle) {
     std::vector<std::uint8_t> whole(edges.closedPiece);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, edges.piece.size(), 16384),
                       [&](const auto& range) {
                           for (std::size_t f = range.begin(); f != range.end(); ++f) {
-                              if (views.flags[firstTriangle + f] & TriangleViews::kBeforeNear)
+                              const std::size_t t = firstTriangle + f;
+                              if ((views.flags[t] & TriangleViews::kBeforeNear) &&
+                                  (translucent.empty() || !translucent[t]))
                                   continue;
                               // Idempotent stores of 0 from any thread.
                               std::atomic_ref<std::uint8_t>(whole[edges.piece[f]])

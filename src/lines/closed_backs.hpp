@@ -13,9 +13,11 @@
 
 namespace facet::lines {
 
-// For each piece of the instance's mesh: 1 when it is closed and every vertex lies in front of
-// the near plane, so that the eye is outside it and nothing has cut it open.
+// For each piece of the instance's mesh: 1 when it is closed, every vertex lies in front of the
+// near plane and no face is translucent (DrawData::translucent, empty when none is), so that the
+// eye is outside it, nothing has cut it open and nothing shows what is behind its front faces.
 std::vector<std::uint8_t> closedPiecesSeenWhole(const MeshEdges& edges, const TriangleViews& views,
+                                                const std::vector<std::uint8_t>& translucent,
                                                 std::uint32_t firstTriangle);
 
 // Sets kUnseenBack for each face of the instance that lies on a piece seen whole and whose

@@ -51,7 +51,7 @@ void LineStage::prepare(const Scene& scene, const LinePassState& pass, raster::D
         if (!visibility) continue;
         const MeshEdges& edges = lines.cached->edges;
         const std::vector<std::uint8_t> seenWhole =
-            closedPiecesSeenWhole(edges, views_, draw.firstTriangle[n]);
+            closedPiecesSeenWhole(edges, views_, draw.translucent, draw.firstTriangle[n]);
         markUnseenBackFaces(mesh, edges, seenWhole, draw.firstTriangle[n], views_,
                             surfacesUnseen ? &draw.dropFaces : nullptr);
     }
@@ -59,7 +59,7 @@ void LineStage::prepare(const Scene& scene, const LinePassState& pass, raster::D
 }
 
 void LineStage::draw(const raster::DrawData& draw, const LinePassState& pass,
-                     const raster::SurfaceIds* ids, Frame& frame) {
+                     const raster::SurfaceIds* ids, Frame& frame, raster::LineLayer* layer) {
     const LineOptions& style = pass.style;
     const bool visibility = ids != nullptr;
     const bool keepHidden = visibility && style.hidden != HiddenStyle::off;
@@ -81,20 +81,26 @@ void LineStage::draw(const raster::DrawData& draw, const LinePassState& pass,
     frame.visibleLines.clear();
     frame.hiddenLines.clear();
     if (style.polylines) chainRuns(runs_, true, keys, chain_, frame.visibleLines);
+    // Dashes drawn into a layer take the depth of their points.
+    std::vector<float>& hiddenDepth = lineScratch_.polylineDepth;
+    hiddenDepth.clear();
     if (keepHidden && (style.polylines || dashed))
-        chainRuns(runs_, false, keys, chain_, frame.hiddenLines);
+        chainRuns(runs_, false, keys, chain_, frame.hiddenLines,
+                  dashed && layer ? &hiddenDepth : nullptr);
 
     if (style.drawInImage) {
+        const LineTarget target{frame, layer};
+        if (layer) layer->begin(frame.width, frame.height);
         if (keepHidden) {
             const Stroke hidden = dashed ? dashedStroke(style) : faintStroke(style);
             if (dashed) {
-                strokeSegments(frame.hiddenLines, hidden, segments_);
-                drawSegments(segments_, style.width, hidden.color, frame, lineScratch_);
+                strokeSegments(frame.hiddenLines, hiddenDepth, hidden, segments_);
+                drawSegments(segments_, style.width, hidden.color, target, lineScratch_);
             } else {
-                drawRuns(runs_, false, style.width, hidden.color, frame, lineScratch_);
+                drawRuns(runs_, false, style.width, hidden.color, target, lineScratch_);
             }
         }
-        drawRuns(runs_, true, style.width, style.color, frame, lineScratch_);
+        drawRuns(runs_, true, style.width, style.color, target, lineScratch_);
     }
     if (!style.polylines) frame.hiddenLines.clear();  // chained for the dashes only
 }

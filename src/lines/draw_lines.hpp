@@ -14,6 +14,7 @@
 #include "lines/triangle_views.hpp"
 #include "lines/visibility.hpp"
 #include "raster/draw_data.hpp"
+#include "raster/line_layer.hpp"
 #include "raster/surface_ids.hpp"
 
 namespace facet::lines {
@@ -34,8 +35,10 @@ class LineStage {
     // from outside in draw.dropFaces, so that setup skips them.
     void prepare(const Scene& scene, const LinePassState& pass, raster::DrawData& draw);
     // After: `ids` holds the surfaces when visibility is decided (null for the wire frame).
+    // With `layer` (the frame has translucent surfaces), the lines are drawn there, for the
+    // blend pass to composite among them, rather than over the image.
     void draw(const raster::DrawData& draw, const LinePassState& pass,
-              const raster::SurfaceIds* ids, Frame& frame);
+              const raster::SurfaceIds* ids, Frame& frame, raster::LineLayer* layer = nullptr);
 
   private:
     EdgeCache cache_;

@@ -361,8 +361,7 @@ class LineJudge {
     // The line's runs: its pieces' or stretches' states, merged.
     void emitRuns(const ProjectedLine& cut) {
         if (cut.pieceCount == 0)
-            addRun(out_, glm::vec2(float(cut.p0.x), float(cut.p0.y)),
-                   glm::vec2(float(cut.p1.x), float(cut.p1.y)), cut.keyA, cut.keyB, cut.visible);
+            addRun(out_, cut.p0, cut.p1, cut.keyA, cut.keyB, cut.visible);
         else if (cut.stretchCount == 0)
             addPieceRuns(cut, &states_[cut.firstPiece], cut.pieceCount, keepHidden_, pieces_, out_);
         else

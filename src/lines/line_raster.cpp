@@ -14,16 +14,19 @@ constexpr std::size_t kSegmentsPerSlice = 16384;  // segments binned by one task
 
 }  // namespace
 
-void strokeSegments(const Polylines& lines, const Stroke& stroke, std::vector<Segment>& out) {
+void strokeSegments(const Polylines& lines, const std::vector<float>& depth, const Stroke& stroke,
+                    std::vector<Segment>& out) {
     out.clear();
     const bool dashed = stroke.dash > 0.0f && stroke.gap > 0.0f;
     const float period = stroke.dash + stroke.gap;
+    const bool deep = depth.size() == lines.points.size();
     for (std::size_t l = 0; l < lines.count(); ++l) {
         float along = 0.0f;  // length drawn so far along this polyline, for the dash phase
         for (std::uint32_t i = lines.offsets[l]; i + 1 < lines.offsets[l + 1]; ++i) {
             const glm::vec2 a = lines.points[i], b = lines.points[i + 1];
+            const float za = deep ? depth[i] : 1.0f, zb = deep ? depth[i + 1] : 1.0f;
             if (!dashed) {
-                out.push_back({a, b});
+                out.push_back({a, b, za, zb});
                 continue;
             }
             const float length = glm::distance(a, b);
@@ -33,9 +36,10 @@ void strokeSegments(const Polylines& lines, const Stroke& stroke, std::vector<Se
             for (; s < along + length; s += period) {
                 const float from = std::max(s, along),
                             to = std::min(s + stroke.dash, along + length);
+                const float u = (from - along) / length, v = (to - along) / length;
                 if (from < to)
-                    out.push_back({a + (b - a) * ((from - along) / length),
-                                   a + (b - a) * ((to - along) / length)});
+                    out.push_back(
+                        {a + (b - a) * u, a + (b - a) * v, za + (zb - za) * u, za + (zb - za) * v});
             }
             along += length;
         }
@@ -58,7 +62,9 @@ namespace {
 // Draws the segments that forEachIn(slice, visit) visits, slice by slice (in parallel).
 template <class ForEachIn>
 void drawSliced(std::size_t slices, const ForEachIn& forEachIn, float lineWidth,
-                const glm::vec4& color, Frame& frame, LineScratch& scratch) {
+                const glm::vec4& color, LineTarget target, LineScratch& scratch) {
+    Frame& frame = target.frame;
+    raster::LineLayer* layer = target.layer;
     const int width = frame.width, height = frame.height;
     const float radius = 0.5f * lineWidth, limit = radius + 0.5f;
     // Segments binned into bands of rows, each band drawn by one task: no pixel is shared
@@ -98,29 +104,48 @@ void drawSliced(std::size_t slices, const ForEachIn& forEachIn, float lineWidth,
         // Zero when made, and put back to zero where written: most of a band's rows are empty.
         std::vector<float>& coverage = scratch.bandRows.local();
         if (coverage.size() != stride * kBandRows) coverage.assign(stride * kBandRows, 0.0f);
+        float* depth = nullptr;  // the segments' depths, drawing into a layer (as coverage)
+        if (layer) {
+            std::vector<float>& depths = scratch.bandDepths.local();
+            if (depths.size() != stride * kBandRows)
+                depths.assign(stride * kBandRows, raster::LineLayer::kNoLine);
+            depth = depths.data();
+        }
         RowSpan touched[kBandRows];
         std::fill(touched, touched + kBandRows, RowSpan{width, -1});
         for (const std::vector<std::vector<Segment>>& buckets : scratch.bandBuckets) {
             const std::vector<Segment>& bucket = buckets[band];
             if (!bucket.empty())
                 coverBand(bucket.data(), bucket.size(), radius, width, stride, rowBegin, rowEnd,
-                          coverage.data(), touched);
+                          coverage.data(), touched, depth);
         }
         for (int y = rowBegin; y < rowEnd; ++y) {
             const RowSpan span = touched[y - rowBegin];
             if (span.first > span.last) continue;
-            float* row = &coverage[std::size_t(y - rowBegin) * stride];
-            std::uint8_t* out = &frame.rgba[std::size_t(y) * width * 4];
+            const std::size_t offset = std::size_t(y - rowBegin) * stride;
+            float* row = &coverage[offset];
+            const std::size_t pixel = std::size_t(y) * width;
             for (int x = span.first; x <= std::min(span.last, width - 1); ++x) {
                 const float a = std::min(1.0f, row[x]) * opacity;
                 if (a <= 0.0f) continue;
+                if (layer) {
+                    glm::vec4& held = layer->color[pixel + x];
+                    held = glm::vec4(src[0] * a, src[1] * a, src[2] * a, a) + held * (1.0f - a);
+                    float& nearest = layer->depth[pixel + x];
+                    nearest = std::min(nearest, depth[offset + x]);
+                    continue;
+                }
+                std::uint8_t* out = &frame.rgba[(pixel + x) * 4];
                 for (int k = 0; k < 4; ++k) {
                     const float c = k < 3 ? src[k] : 1.0f;
-                    out[4 * x + k] = std::uint8_t(
-                        std::lrint(255.0f * (c * a) + float(out[4 * x + k]) * (1.0f - a)));
+                    out[k] =
+                        std::uint8_t(std::lrint(255.0f * (c * a) + float(out[k]) * (1.0f - a)));
                 }
             }
             std::fill(row + span.first, row + span.last + 1, 0.0f);
+            if (depth)
+                std::fill(depth + offset + span.first, depth + offset + span.last + 1,
+                          raster::LineLayer::kNoLine);
         }
     });
 }
@@ -128,22 +153,22 @@ void drawSliced(std::size_t slices, const ForEachIn& forEachIn, float lineWidth,
 }  // namespace
 
 void drawSegments(const std::vector<Segment>& segments, float lineWidth, const glm::vec4& color,
-                  Frame& frame, LineScratch& scratch) {
+                  LineTarget target, LineScratch& scratch) {
     const std::size_t slices = (segments.size() + kSegmentsPerSlice - 1) / kSegmentsPerSlice;
     auto forEachIn = [&](std::size_t slice, auto&& visit) {
         const std::size_t end = std::min(segments.size(), (slice + 1) * kSegmentsPerSlice);
         for (std::size_t i = slice * kSegmentsPerSlice; i < end; ++i) visit(segments[i]);
     };
-    drawSliced(slices, forEachIn, lineWidth, color, frame, scratch);
+    drawSliced(slices, forEachIn, lineWidth, color, target, scratch);
 }
 
 void drawRuns(const RunBlocks& runs, bool visible, float lineWidth, const glm::vec4& color,
-              Frame& frame, LineScratch& scratch) {
+              LineTarget target, LineScratch& scratch) {
     auto forEachIn = [&](std::size_t block, auto&& visit) {
         for (const Run& run : runs[block])
-            if (run.visible == visible) visit(Segment{run.a, run.b});
+            if (run.visible == visible) visit(Segment{run.a, run.b, run.za, run.zb});
     };
-    drawSliced(runs.size(), forEachIn, lineWidth, color, frame, scratch);
+    drawSliced(runs.size(), forEachIn, lineWidth, color, target, scratch);
 }
 
 }  // namespace facet::lines

@@ -17,6 +17,7 @@
 
 #include "lines/segment_coverage.hpp"
 #include "lines/visibility.hpp"
+#include "raster/line_layer.hpp"
 
 namespace facet::lines {
 
@@ -35,18 +36,30 @@ Stroke faintStroke(const LineOptions& options);
 struct LineScratch {
     tbb::enumerable_thread_specific<std::vector<std::vector<Segment>>> bandBuckets;  // per band
     tbb::enumerable_thread_specific<std::vector<float>> bandRows;
+    tbb::enumerable_thread_specific<std::vector<float>> bandDepths;  // drawing into a layer
+    std::vector<float> polylineDepth;  // the chained points' window depths, for dashes
 };
 
 // The segments to draw for polylines in a stroke: each segment, or with a dash pattern its
 // dashes, the pattern starting over at each polyline (as SVG's stroke-dasharray does).
-void strokeSegments(const Polylines& lines, const Stroke& stroke, std::vector<Segment>& out);
+// `depth`: each point's window depth (or empty: depth 1 throughout).
+void strokeSegments(const Polylines& lines, const std::vector<float>& depth, const Stroke& stroke,
+                    std::vector<Segment>& out);
 
-// Draws the segments, `lineWidth` pixels wide, over the frame by coverage:
-// C = Cs·a + Cd·(1 − a), a = coverage·As.
+// Where lines are drawn: over the frame's image, or (the frame having translucent surfaces)
+// into a layer of their own that the blend pass composites.
+struct LineTarget {
+    Frame& frame;
+    raster::LineLayer* layer = nullptr;
+};
+
+// Draws the segments, `lineWidth` pixels wide, over the target by coverage:
+// C = Cs·a + Cd·(1 − a), a = coverage·As (in a layer, over what earlier strokes left there,
+// each pixel keeping the least depth of the segments that cover it).
 void drawSegments(const std::vector<Segment>& segments, float lineWidth, const glm::vec4& color,
-                  Frame& frame, LineScratch& scratch);
+                  LineTarget target, LineScratch& scratch);
 // The same for the runs whose `visible` equals `visible` (solid lines need no chaining).
 void drawRuns(const RunBlocks& runs, bool visible, float lineWidth, const glm::vec4& color,
-              Frame& frame, LineScratch& scratch);
+              LineTarget target, LineScratch& scratch);
 
 }  // namespace facet::lines

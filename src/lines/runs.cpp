@@ -26,15 +26,13 @@ void addStretchRuns(const WindowLine& line, Stretch* stretches, std::size_t coun
         if (stretches[k].second < 0)
             stretches[k].second = k + 1 < count ? stretches[k + 1].second : 1;
 
-    const glm::vec2 b(float(line.p1.x), float(line.p1.y));
     double start = 0.0;
-    glm::vec2 from(float(line.p0.x), float(line.p0.y));
+    raster::WindowPoint from = line.p0;
     for (std::size_t k = 0; k < count; ++k) {
         if (k + 1 < count && stretches[k + 1].second == stretches[k].second) continue;
         const double end = stretches[k].first;
         const bool atEnd = end >= 1.0;
-        const raster::WindowPoint p = pointOf(line, end);
-        const glm::vec2 to = atEnd ? b : glm::vec2(float(p.x), float(p.y));
+        const raster::WindowPoint to = atEnd ? line.p1 : pointOf(line, end);
         const bool visible = stretches[k].second == kVisible;
         if (visible || keepHidden)
             addRun(out, from, to, start == 0.0 ? line.keyA : kUniqueEnd,

@@ -15,9 +15,11 @@ namespace facet::lines {
 
 inline constexpr std::uint32_t kUniqueEnd = UINT32_MAX;
 
-// A straight stretch of one line, all visible or all hidden, in image coordinates.
+// A straight stretch of one line, all visible or all hidden, in image coordinates, with the
+// window depth at its ends (linear in between, as depth is along a projected line).
 struct Run {
     glm::vec2 a, b;
+    float za, zb;
     std::uint32_t keyA,
         keyB;  // the line's end (a vertex) where the run reaches it, else kUniqueEnd
     bool visible;
@@ -27,10 +29,13 @@ struct Run {
 using RunBlocks = std::vector<std::vector<Run>>;
 
 // Field by field: a Run built whole and copied in stalls on the partial stores.
-inline void addRun(std::vector<Run>& out, glm::vec2 a, glm::vec2 b, std::uint32_t keyA,
-                   std::uint32_t keyB, bool visible) {
+inline void addRun(std::vector<Run>& out, const raster::WindowPoint& a,
+                   const raster::WindowPoint& b, std::uint32_t keyA, std::uint32_t keyB,
+                   bool visible) {
     Run& run = out.emplace_back();
-    run.a = a, run.b = b, run.keyA = keyA, run.keyB = keyB, run.visible = visible;
+    run.a = glm::vec2(float(a.x), float(a.y)), run.b = glm::vec2(float(b.x), float(b.y));
+    run.za = float(a.z), run.zb = float(b.z);
+    run.keyA = keyA, run.keyB = keyB, run.visible = visible;
 }
 
 // A line in the window, clipped: its ends, and the ends' keys (a vertex where the end is one,
@@ -54,9 +59,7 @@ using Stretch = std::pair<double, int>;
 // run outside the image are).
 inline void addWholeRun(const WindowLine& line, int state, bool keepHidden, std::vector<Run>& out) {
     if (state != kHidden || keepHidden)
-        addRun(out, glm::vec2(float(line.p0.x), float(line.p0.y)),
-               glm::vec2(float(line.p1.x), float(line.p1.y)), line.keyA, line.keyB,
-               state != kHidden);
+        addRun(out, line.p0, line.p1, line.keyA, line.keyB, state != kHidden);
 }
 
 // Appends the runs of a line judged as `count` stretches in order, the last ending at 1. The

@@ -13,14 +13,20 @@ HWY_BEFORE_NAMESPACE();
 namespace facet::lines::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// Coverage of the pixels whose centers lie at (apX, apY) from the segment's start, a to a + ab,
-// by a line `radius` wide on either side: the overlap of each pixel's unit extent across the
-// line with the line, from the distance to the segment's nearest point.
+// For pixel centers at (apX, apY) from the segment's start, a to a + ab: the parameter of the
+// segment's point nearest each (0 at a, 1 at a + ab).
 template <class D, class V>
-V CoverageAt(D d, V apX, V apY, V abX, V abY, V invLen2, V radius) {
-    const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+V NearestAlong(D d, V apX, V apY, V abX, V abY, V invLen2) {
     const V along = hn::Mul(hn::Add(hn::Mul(apX, abX), hn::Mul(apY, abY)), invLen2);
-    const V t = hn::Min(hn::Max(along, zero), one);
+    return hn::Min(hn::Max(along, hn::Zero(d)), hn::Set(d, 1.0f));
+}
+
+// Coverage of those pixels, whose nearest points lie at t, by a line `radius` wide on either
+// side: the overlap of each pixel's unit extent across the line with the line, from the
+// distance to the nearest point.
+template <class D, class V>
+V CoverageAt(D d, V apX, V apY, V abX, V abY, V t, V radius) {
+    const V zero = hn::Zero(d);
     const V dX = hn::Sub(apX, hn::Mul(t, abX));
     const V dY = hn::Sub(apY, hn::Mul(t, abY));
     const V distance = hn::Sqrt(hn::Add(hn::Mul(dX, dX), hn::Mul(dY, dY)));
@@ -56,7 +62,8 @@ void Cover4x4(D d, const Segment& s, float radius, int x0, int y0, float* rows, 
     for (int first = 0; first < 4; first += kRowsPerVector) {
         const auto apY = hn::Sub(hn::Add(hn::Set(d, float(y0)), hn::Load(d, kRow + 4 * first)),
                                  hn::Set(d, s.a.y));
-        const auto covered = CoverageAt(d, apX, apY, abX, abY, invLen2, vRadius);
+        const auto covered = CoverageAt(d, apX, apY, abX, abY,
+                                        NearestAlong(d, apX, apY, abX, abY, invLen2), vRadius);
         float* row[4];
         for (int r = 0; r < kRowsPerVector; ++r) row[r] = rows + (first + r) * stride + x0;
         if constexpr (kLanes == 16) {
@@ -85,7 +92,8 @@ void Cover4x4(D d, const Segment& s, float radius, int x0, int y0, float* rows, 
 #endif
 
 void CoverBand(const Segment* segments, std::size_t count, float radius, int width,
-               std::size_t stride, int rowBegin, int rowEnd, float* coverage, RowSpan* touched) {
+               std::size_t stride, int rowBegin, int rowEnd, float* coverage, RowSpan* touched,
+               float* depth) {
     const hn::ScalableTag<float> d;
     const int lanes = int(hn::Lanes(d));
     const float limit = radius + 0.5f;  // farthest a covered pixel's center can be
@@ -103,18 +111,27 @@ void CoverBand(const Segment* segments, std::size_t count, float radius, int wid
         const float invAbY = level ? 0.0f : 1.0f / ab.y;
         const int y0 = std::max(rowBegin, int(std::ceil(std::min(s.a.y, s.b.y) - limit - 0.5f)));
         const int y1 = std::min(rowEnd - 1, int(std::floor(std::max(s.a.y, s.b.y) + limit - 0.5f)));
-        // Distances from a row of pixel centers (x, x + 1, …) to the segment, to coverage.
+        const auto za = hn::Set(d, s.za), dz = hn::Set(d, s.zb - s.za);
+        // Distances from a row of pixel centers (x, x + 1, …) to the segment, to coverage (and
+        // depth, in the rows `depth` lays out as `coverage`).
         auto cover = [&](float* row, int x, decltype(hn::Zero(d)) apY) {
             const auto apX = hn::Sub(hn::Add(hn::Set(d, float(x)), laneCenters), aX);
-            const auto covered = CoverageAt(d, apX, apY, abX, abY, invLen2, vRadius);
+            const auto t = NearestAlong(d, apX, apY, abX, abY, invLen2);
+            const auto covered = CoverageAt(d, apX, apY, abX, abY, t, vRadius);
             hn::StoreU(hn::Max(hn::LoadU(d, row + x), covered), d, row + x);
+            if (!depth) return;
+            float* nearest = depth + (row - coverage) + x;
+            const auto held = hn::LoadU(d, nearest);
+            const auto z = hn::MulAdd(t, dz, za);
+            hn::StoreU(hn::IfThenElse(hn::Gt(covered, hn::Zero(d)), hn::Min(held, z), held), d,
+                       nearest);
         };
         const int boxX0 = std::max(0, int(std::ceil(std::min(s.a.x, s.b.x) - limit - 0.5f)));
         const int boxX1 =
             std::min(width - 1, int(std::floor(std::max(s.a.x, s.b.x) + limit - 0.5f)));
         if (boxX0 > boxX1) continue;  // beside the image (its width reaches in no further)
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
-        if (boxX1 - boxX0 < 4 && y0 <= y1 && y1 - y0 < 4 && y0 + 4 <= rowEnd) {
+        if (!depth && boxX1 - boxX0 < 4 && y0 <= y1 && y1 - y0 < 4 && y0 + 4 <= rowEnd) {
             Cover4x4(hn::ScalableTag<float>(), s, radius, boxX0, y0,
                      coverage + std::size_t(y0 - rowBegin) * stride, stride,
                      touched + (y0 - rowBegin));
@@ -179,9 +196,10 @@ std::size_t coverageRowPadding() {
 }
 
 void coverBand(const Segment* segments, std::size_t count, float radius, int width,
-               std::size_t stride, int rowBegin, int rowEnd, float* coverage, RowSpan* touched) {
+               std::size_t stride, int rowBegin, int rowEnd, float* coverage, RowSpan* touched,
+               float* depth) {
     HWY_DYNAMIC_DISPATCH(CoverBand)
-    (segments, count, radius, width, stride, rowBegin, rowEnd, coverage, touched);
+    (segments, count, radius, width, stride, rowBegin, rowEnd, coverage, touched, depth);
 }
 
 }  // namespace facet::lines

@@ -12,6 +12,7 @@
 
 #include "blend/a_buffer.hpp"
 #include "raster/draw_data.hpp"
+#include "raster/line_layer.hpp"
 #include "raster/raster_state.hpp"
 #include "raster/setup.hpp"
 
@@ -19,9 +20,12 @@ namespace facet::pipeline {
 
 using ABuffers = tbb::enumerable_thread_specific<blend::ABuffer>;
 
-// Returns how many pixels had more translucent fragments than are kept exactly.
+// Returns how many pixels had more translucent fragments than are kept exactly. `lines`: the
+// frame's lines, `lineWidth` pixels wide, when they were drawn into a layer (null when not),
+// composited among the fragments and emptied.
 std::size_t runBlendPass(const raster::DrawData& draw, const raster::RasterState& state,
                          AlphaChannel alpha, const raster::RenderTarget& target,
+                         raster::LineLayer* lines, float lineWidth,
                          std::vector<raster::SetupChunk>& chunks, ABuffers& buffers);
 
 }  // namespace facet::pipeline

@@ -28,15 +28,8 @@ std::vector<Pass> planFrame(const RenderOptions& options) {
         passes.push_back(shadows);
     }
 
-    if (options.blending.enabled && options.shading != Shading::none) {
-        Pass blend;
-        blend.kind = PassKind::blend;
-        blend.target.color = true;
-        blend.state = surfaces.state;
-        blend.state.depthWrite = false;
-        passes.push_back(blend);
-    }
-
+    // Lines before the translucent surfaces: with any in the frame, they are drawn into a layer
+    // the blend pass composites among them (raster/line_layer.hpp), else over the image.
     if (options.drawsLines()) {
         Pass lines;
         lines.kind = PassKind::lines;
@@ -47,6 +40,15 @@ std::vector<Pass> planFrame(const RenderOptions& options) {
         lines.lines.cullBackFaces = options.cullBackFaces;
         passes.push_back(lines);
     }
+    if (options.blending.enabled && options.shading != Shading::none) {
+        Pass blend;
+        blend.kind = PassKind::blend;
+        blend.target.color = true;
+        blend.state = surfaces.state;
+        blend.state.depthWrite = false;
+        passes.push_back(blend);
+    }
+
     return passes;
 }
 

@@ -2,14 +2,15 @@
 // pbrt's one place that sequences the work). planFrame says which passes a frame has;
 // Renderer::render (pipeline/renderer.cpp) runs them in order. A frame today is
 //
-//     surfaces → shadows → blend → lines
+//     surfaces → shadows → lines → blend
 //
 // The shadow pass, with shadows asked for, runs its own depth-only surface passes, one per
 // shadow map, fitted to the points the surfaces pass left in view (shadow/shadow_maps.hpp), then
 // shades again what the lights do not reach (shadow/shadow_pass.hpp). The surfaces pass draws
 // only the opaque surfaces; the blend pass composites the translucent ones over the image
-// (pipeline/blend_pass.hpp). None of them needs the rasterizer changed: a pass hands it a
-// raster::View, RasterState and RenderTarget.
+// (pipeline/blend_pass.hpp), and with them the lines, which the line pass drew into a layer of
+// their own when the frame has translucent surfaces (raster/line_layer.hpp). None of them needs the
+// rasterizer changed: a pass hands it a raster::View, RasterState and RenderTarget.
 #pragma once
 
 #include <vector>
@@ -24,8 +25,8 @@ namespace facet::pipeline {
 enum class PassKind {
     surfaces,  // rasterize the triangles into depth, and color and/or ids as the target says
     shadows,   // find what each light does not reach, by maps or rays, and shade that again
-    blend,     // composite the translucent surfaces' fragments over the image, back to front
     lines,     // choose edges, judge them against the ids, draw them or hand them back as vectors
+    blend,     // composite the translucent surfaces' fragments over the image, back to front
 };
 
 // Where a pass looks from. (A shadow map will look from a light.)

@@ -16,6 +16,7 @@
 #include "pipeline/passes.hpp"
 #include "pipeline/surface_pass.hpp"
 #include "raster/draw_data.hpp"
+#include "raster/line_layer.hpp"
 #include "raster/setup.hpp"
 #include "raster/surface_ids.hpp"
 #include "raster/vertex_stage.hpp"
@@ -42,6 +43,7 @@ struct Renderer::State {
     std::vector<raster::SetupChunk> shadowChunks;  // a shadow map's setup output
     std::vector<raster::SetupChunk> blendChunks;   // the translucent triangles' setup output
     pipeline::ABuffers aBuffers;                   // per thread, a tile's translucent fragments
+    raster::LineLayer lineLayer;                   // the lines, with translucent surfaces
     std::unique_ptr<tbb::task_arena> arena;
     int arenaThreads = 0;
 };
@@ -210,6 +212,9 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     const auto linePass = std::find_if(passes.begin(), passes.end(), [](const pipeline::Pass& p) {
         return p.kind == pipeline::PassKind::lines;
     });
+    const bool blends = std::any_of(passes.begin(), passes.end(), [](const pipeline::Pass& p) {
+        return p.kind == pipeline::PassKind::blend;
+    });
 
     // The frame's color and depth, as the passes draw into them.
     raster::RenderTarget image;
@@ -238,14 +243,19 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
                     drawShadows(s.shadows, s.shadowChunks, scene, s.draw, s.ids, options.shadows,
                                 pass.state, image);
                     break;
-                case pipeline::PassKind::blend:
-                    frame.blendMerged =
-                        pipeline::runBlendPass(s.draw, pass.state, options.blending.alphaChannel,
-                                               image, s.blendChunks, s.aBuffers);
-                    break;
-                case pipeline::PassKind::lines:
+                case pipeline::PassKind::lines: {
+                    // Under the translucent surfaces in front of them: drawn apart, for the
+                    // blend pass to composite.
+                    const bool apart = blends && !s.draw.translucent.empty();
                     s.lines.draw(s.draw, pass.lines,
-                                 pass.lines.decidesVisibility ? &s.ids : nullptr, frame);
+                                 pass.lines.decidesVisibility ? &s.ids : nullptr, frame,
+                                 apart ? &s.lineLayer : nullptr);
+                    break;
+                }
+                case pipeline::PassKind::blend:
+                    frame.blendMerged = pipeline::runBlendPass(
+                        s.draw, pass.state, options.blending.alphaChannel, image, &s.lineLayer,
+                        options.lines.width, s.blendChunks, s.aBuffers);
                     break;
             }
         }

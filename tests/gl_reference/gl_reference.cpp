@@ -45,7 +45,8 @@ uniform bool peel;           // depth peeling: only what lies behind the layer p
 uniform sampler2D previous;  // that layer's depth
 uniform vec2 size;           // the framebuffer's, in pixels
 void main() {
-    if (peel && gl_FragCoord.z <= texture2D(previous, gl_FragCoord.xy / size).r) discard;
+    if (peel && gl_FragCoord.z <= texture2D(previous, gl_FragCoord.xy / size).r + 1.0 / 16777215.0)
+        discard;
     vec3 n = normalize(eyeNormal);
     if (twoSided && !gl_FrontFacing) n = -n;
     vec3 v = localViewer ? normalize(-eyePosition) : vec3(0.0, 0.0, 1.0);
@@ -86,12 +87,15 @@ void main() {
 )";
 
 // Depth peeling with fixed-function lighting: the lit, interpolated color of what lies behind
-// the layer peeled before.
+// the layer peeled before. That layer's depth was stored in 24 bits, rounded: a fragment within
+// a step of it is the same surface (else it could be peeled again and again), so only what lies
+// more than a step behind is kept (the phong shader's test is the same).
 const char* kPeelFragmentShader = R"(#version 120
 uniform sampler2D previous;
 uniform vec2 size;
 void main() {
-    if (gl_FragCoord.z <= texture2D(previous, gl_FragCoord.xy / size).r) discard;
+    if (gl_FragCoord.z <= texture2D(previous, gl_FragCoord.xy / size).r + 1.0 / 16777215.0)
+        discard;
     gl_FragColor = gl_Color;
 }
 )";

@@ -33,6 +33,9 @@ Material glMaterialOf(const aiMaterial& in) {
     unsigned count = 1;
     if (aiGetMaterialFloatArray(&in, AI_MATKEY_SHININESS, &value, &count) == AI_SUCCESS)
         m.shininess = std::min(std::max(float(value), 0.0f), 128.0f);
+    // As the README documents: a file's specular color without a shininess above 0 is no
+    // highlight (GL's (N·H)^0 = 1 would light every pixel facing a light with all of it).
+    if (!(m.shininess > 0.0f)) m.specular = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     count = 1;
     if (aiGetMaterialFloatArray(&in, AI_MATKEY_OPACITY, &value, &count) == AI_SUCCESS)
         m.diffuse.a = std::min(std::max(float(value), 0.0f), 1.0f);
