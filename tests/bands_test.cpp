@@ -85,6 +85,8 @@ struct Case {
     RenderMode mode;
     HiddenStyle hidden = HiddenStyle::off;
     float lineWidth = 1.0f;
+    EdgeSet shadedEdges = EdgeSet::none;  // edges over a shaded mode
+    const char* material = nullptr;       // over the bunny's own
 };
 
 class Bands : public ::testing::TestWithParam<Case> {};
@@ -102,7 +104,8 @@ TEST_P(Bands, PutTogetherShowWhatTheWholeFrameShows) {
     RenderOptions options = testing::lineDrawingOptions(c.mode, kWidth, kHeight);
     options.lines.hidden = c.hidden;
     options.lines.width = c.lineWidth;
-    if (!isLineMode(c.mode)) options.lines.edges = EdgeSet::none;
+    if (!isLineMode(c.mode)) options.lines.edges = c.shadedEdges;
+    if (c.material) scene.instances[0].material = findMaterial(c.material);
     const Frame whole = render(scene, options);
     for (int bandRows : {1, 23, 64}) {
         SCOPED_TRACE("bands of " + std::to_string(bandRows) + " rows");
@@ -140,7 +143,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"outline", RenderMode::outline},
                       Case{"outline_wide", RenderMode::outline, HiddenStyle::off, 3.5f},
                       Case{"hidden_faint", RenderMode::hiddenLine, HiddenStyle::faint},
-                      Case{"hidden_dashed", RenderMode::outline, HiddenStyle::dashed}),
+                      Case{"hidden_dashed", RenderMode::outline, HiddenStyle::dashed},
+                      // Lines among translucent surfaces, composited by the blend pass.
+                      Case{"translucent_edges", RenderMode::phong, HiddenStyle::off, 2.0f,
+                           EdgeSet::all, "emerald"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Bands, PolylinesOfTheBandsHoldTheWholeDrawingOnce) {

@@ -15,7 +15,7 @@ void ABuffer::begin(std::size_t pixels) {
     tail_.resize(pixels);
 }
 
-void ABuffer::keepNearest(std::size_t p, const Layer& f) {
+void ABuffer::keepNearest(std::size_t p, const Layer& f, bool overLine) {
     // The kept layer composited first is the one to give up, if f is in front of it.
     Layer* kept = &layers_[p * kBlendLayers];
     Layer* last = std::min_element(kept, kept + kBlendLayers,
@@ -23,6 +23,8 @@ void ABuffer::keepNearest(std::size_t p, const Layer& f) {
     if (behind(*last, f)) {
         merge(p, *last);
         *last = f;
+        const std::uint32_t bit = overLineBit(std::uint32_t(last - kept));
+        count_[p] = overLine ? count_[p] | bit : count_[p] & ~bit;
     } else {
         merge(p, f);
     }
@@ -57,7 +59,7 @@ void ABuffer::merge(std::size_t p, const Layer& f) {
 
 bool ABuffer::composite(std::size_t p, AlphaChannel alpha, std::uint8_t* rgba8,
                         const glm::vec4& line) {
-    const std::uint32_t n = count_[p] & ~kMerged;
+    const std::uint32_t n = count_[p] & kCount;
     const bool lined = line.a > 0.0f;
     if (n == 0 && !lined) return false;
     glm::vec3 c(rgba8[0] / 255.0f, rgba8[1] / 255.0f, rgba8[2] / 255.0f);
@@ -79,7 +81,8 @@ bool ABuffer::composite(std::size_t p, AlphaChannel alpha, std::uint8_t* rgba8,
         a = (alpha == AlphaChannel::gl ? float(double(t.squared) / sum) * covered : covered) +
             a * through;
     }
-    // Their places sorted, by insertion (a pixel has a few), the layers left where they are.
+    // Their places sorted, by insertion (a pixel has a few), the layers left where they are
+    // (their places also name their bits in count_).
     const Layer* layers = &layers_[p * kBlendLayers];
     std::uint8_t order[kBlendLayers];
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -90,7 +93,7 @@ bool ABuffer::composite(std::size_t p, AlphaChannel alpha, std::uint8_t* rgba8,
     bool lineDrawn = !lined;
     for (std::uint32_t i = 0; i < n; ++i) {
         const Layer& layer = layers[order[i]];
-        if (!lineDrawn && layer.overLine) drawLine(), lineDrawn = true;
+        if (!lineDrawn && (count_[p] & overLineBit(order[i]))) drawLine(), lineDrawn = true;
         const glm::vec4 s = layer.rgba;
         c = glm::vec3(s) * s.a + c * (1.0f - s.a);
         a = (alpha == AlphaChannel::gl ? s.a * s.a : s.a) + a * (1.0f - s.a);

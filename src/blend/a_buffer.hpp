@@ -24,15 +24,13 @@ class ABuffer {
     // A fragment of pixel p (in the tile) at window depth z, of triangle `order` (its place in
     // submission), of straight color rgba; `overLine`: in front of the pixel's lines, if any.
     void add(std::size_t p, float z, std::uint32_t order, glm::vec4 rgba, bool overLine) {
-        const std::uint32_t n = count_[p] & ~kMerged;
+        const std::uint32_t n = count_[p] & kCount;
         if (n < kBlendLayers) {
-            // Field by field: a layer built whole and copied in stalls on the partial stores.
-            Layer& layer = layers_[p * kBlendLayers + n];
-            layer.z = z, layer.order = order, layer.rgba = rgba, layer.overLine = overLine;
-            ++count_[p];
+            layers_[p * kBlendLayers + n] = {z, order, rgba};
+            count_[p] += 1 | (overLine ? overLineBit(n) : 0);
             return;
         }
-        keepNearest(p, {z, order, rgba, overLine});
+        keepNearest(p, {z, order, rgba}, overLine);
     }
 
     // Composites pixel p's fragments over `rgba8` (the opaque surface's or background's color),
@@ -49,7 +47,6 @@ class ABuffer {
         float z;
         std::uint32_t order;
         glm::vec4 rgba;
-        bool overLine;
     };
     // What the fragments behind the kept ones leave, merged without their order: their
     // alpha-weighted mean color, and the light they let through. Summed in fixed point, so that
@@ -65,13 +62,18 @@ class ABuffer {
     static bool behind(const Layer& a, const Layer& b) {
         return a.z > b.z || (a.z == b.z && a.order < b.order);
     }
-    void keepNearest(std::size_t p, const Layer& f);
+    void keepNearest(std::size_t p, const Layer& f, bool overLine);
     void merge(std::size_t p, const Layer& f);
 
-    static constexpr std::uint32_t kMerged = 1u << 31;  // in count_: the pixel has a tail
+    // A pixel's count_: how many layers it keeps, which of them lie over its lines (a bit per
+    // place), and whether it has a tail.
+    static constexpr std::uint32_t kCount = 0xff;
+    static constexpr std::uint32_t overLineBit(std::uint32_t place) { return 1u << (8 + place); }
+    static constexpr std::uint32_t kMerged = 1u << 31;
+    static_assert(kBlendLayers <= 16);
 
     std::vector<Layer> layers_;         // kBlendLayers per pixel
-    std::vector<std::uint32_t> count_;  // per pixel, its layers, and kMerged
+    std::vector<std::uint32_t> count_;  // per pixel
     std::vector<Tail> tail_;            // per pixel, set from its first merge on
 };
 
