@@ -74,7 +74,10 @@ std::size_t blendTile(const raster::DrawData& draw, const std::vector<raster::Se
     const bool triangles =
         std::any_of(chunks.begin(), chunks.end(),
                     [&](const raster::SetupChunk& c) { return !c.bins[tile].empty(); });
-    if (!triangles && !lines.layer) return 0;  // nothing translucent here
+    if (!triangles && !(lines.layer && std::any_of(&lines.layer->rows[std::size_t(y0)],
+                                                   &lines.layer->rows[std::size_t(y1)] + 1,
+                                                   [](std::uint8_t r) { return r != 0; })))
+        return 0;  // nothing translucent here, and no line
     fragments.begin(std::size_t(tileWidth) * (y1 - y0 + 1));
     switch (triangles ? state.shading : Shading::none) {
         case Shading::none:  // (only lines to composite)
@@ -92,14 +95,17 @@ std::size_t blendTile(const raster::DrawData& draw, const std::vector<raster::Se
             break;
     }
     std::size_t merged = 0;
-    for (int y = y0; y <= y1; ++y)
+    for (int y = y0; y <= y1; ++y) {
+        const bool lined = lines.layer && lines.layer->rows[std::size_t(y)];
+        if (!lined && !triangles) continue;
         for (int x = x0; x <= x1; ++x) {
             const std::size_t p = std::size_t(y - y0) * tileWidth + (x - x0);
             const std::size_t at = std::size_t(y) * target.width + x;
-            const glm::vec4 line = lines.layer ? lines.layer->take(at) : glm::vec4(0.0f);
+            const glm::vec4 line = lined ? lines.layer->take(at) : glm::vec4(0.0f);
             if (!fragments.composite(p, alpha, &target.rgba[at * 4], line)) continue;
             if (fragments.merged(p)) ++merged;
         }
+    }
     return merged;
 }
 

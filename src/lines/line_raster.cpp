@@ -122,6 +122,7 @@ void drawSliced(std::size_t slices, const ForEachIn& forEachIn, float lineWidth,
         for (int y = rowBegin; y < rowEnd; ++y) {
             const RowSpan span = touched[y - rowBegin];
             if (span.first > span.last) continue;
+            if (layer) layer->rows[std::size_t(y)] = 1;
             const std::size_t offset = std::size_t(y - rowBegin) * stride;
             float* row = &coverage[offset];
             const std::size_t pixel = std::size_t(y) * width;

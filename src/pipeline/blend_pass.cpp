@@ -1,5 +1,6 @@
 #include "pipeline/blend_pass.hpp"
 
+#include <algorithm>
 #include <atomic>
 
 #include <tbb/parallel_for.h>
@@ -25,7 +26,10 @@ std::size_t runBlendPass(const raster::DrawData& draw, const raster::RasterState
         merged += blend::blendTile(draw, chunks, grid, tile, translucent, alpha, target, tileLines,
                                    buffers.local());
     });
-    if (tileLines.layer) tileLines.layer->drawn = false;  // every pixel taken
+    if (tileLines.layer) {  // every pixel taken
+        std::fill(tileLines.layer->rows.begin(), tileLines.layer->rows.end(), 0);
+        tileLines.layer->drawn = false;
+    }
     return merged;
 }
 
