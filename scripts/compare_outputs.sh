@@ -56,6 +56,9 @@ scenes=(
   "bunny_shadow_exact.png|$bunny|--floor --shadows exact --mode phong --light 1,3,2,0 --light -6,12,6,1"
   "spider_shadow_gouraud.png|$models/OBJ/spider.obj|--floor --shadows --shadow-size 1500 --elevation 30 --light 2,5,1,0"
   "engine_shadow_phong.png|$models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb|--floor --shadows --mode phong --azimuth 30 --elevation 25 --size 960x540"
+  "glass_lines_dashed.png|$here/data/cube_in_glass.obj|--mode phong --edges feature --hidden dashed --line-width 1.5 --elevation 20"
+  "glass_all_edges_gl_alpha.png|$here/data/cube_in_glass.obj|--mode gouraud --edges all --alpha-mode gl --background 0,0,0,0 --azimuth 60"
+  "house_windows_flat.png|$models/OBJ/regr01.obj|--mode flat --up 0,0,1 --azimuth 200 --elevation 15 --edges feature"
 )
 
 differ=0
