@@ -16,9 +16,9 @@
 
 namespace facet::blend {
 
-// The frame's lines, when they were drawn into a layer (raster/line_layer.hpp), and how far
-// from its edge a line may cover a pixel center (half its width and half a pixel), and half a
-// pixel more.
+// The frame's lines, when they were drawn into a layer (raster/line_layer.hpp), and their reach:
+// how far from a line the center of a pixel it covers may lie (half its width and half a
+// pixel), and half a pixel more.
 struct TileLines {
     raster::LineLayer* layer = nullptr;
     float reach = 0.0f;

@@ -19,12 +19,12 @@ void strokeSegments(const Polylines& lines, const std::vector<float>& depth, con
     out.clear();
     const bool dashed = stroke.dash > 0.0f && stroke.gap > 0.0f;
     const float period = stroke.dash + stroke.gap;
-    const bool deep = depth.size() == lines.points.size();
+    const bool hasDepth = depth.size() == lines.points.size();
     for (std::size_t l = 0; l < lines.count(); ++l) {
         float along = 0.0f;  // length drawn so far along this polyline, for the dash phase
         for (std::uint32_t i = lines.offsets[l]; i + 1 < lines.offsets[l + 1]; ++i) {
             const glm::vec2 a = lines.points[i], b = lines.points[i + 1];
-            const float za = deep ? depth[i] : 1.0f, zb = deep ? depth[i + 1] : 1.0f;
+            const float za = hasDepth ? depth[i] : 1.0f, zb = hasDepth ? depth[i + 1] : 1.0f;
             if (!dashed) {
                 out.push_back({a, b, za, zb});
                 continue;
