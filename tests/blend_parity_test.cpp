@@ -96,6 +96,14 @@ RenderOptions optionsFor(Shading shading) {
     return options;
 }
 
+// The bars: within 2/255 on 99.5% of the pixels, mean under 0.5/255.
+testing::ImageDifference expectWithinTheBars(const Frame& ours, const Frame& theirs) {
+    const testing::ImageDifference d = testing::compareRgb(ours, theirs);
+    EXPECT_GE(d.fractionWithin2, 0.995) << "max " << d.maxAbs << ", over 2/255: " << d.over2;
+    EXPECT_LE(d.meanAbs, 0.5);
+    return d;
+}
+
 TEST(BlendParity, DisjointTranslucentSpheresMatchOpenGLsSortedBlending) {
     testing::GlReference gl;
     std::mt19937 rng(11);
@@ -107,9 +115,7 @@ TEST(BlendParity, DisjointTranslucentSpheresMatchOpenGLsSortedBlending) {
         const RenderOptions options = optionsFor(shading);
         const Frame a = render(ours, options);
         const Frame b = gl.render(theirs, options, testing::GlBlending::sortedBackToFront);
-        const testing::ImageDifference d = testing::compareRgb(a, b);
-        EXPECT_GE(d.fractionWithin2, 0.995) << "max " << d.maxAbs << ", over 2/255: " << d.over2;
-        EXPECT_LE(d.meanAbs, 0.5);
+        expectWithinTheBars(a, b);
         // And the spheres are translucent there: GL without blending draws another image.
         const Frame opaque = gl.render(theirs, options);
         EXPECT_LT(testing::compareRgb(a, opaque).fractionWithin2, 0.9);
@@ -133,9 +139,7 @@ TEST(BlendParity, IntersectingTranslucentSpheresMatchOpenGLsDepthPeeling) {
         const RenderOptions options = optionsFor(shading);
         const Frame a = render(ours, options);
         const Frame b = gl.render(theirs, options, testing::GlBlending::depthPeeling);
-        const testing::ImageDifference d = testing::compareRgb(a, b);
-        EXPECT_GE(d.fractionWithin2, 0.995) << "max " << d.maxAbs << ", over 2/255: " << d.over2;
-        EXPECT_LE(d.meanAbs, 0.5);
+        expectWithinTheBars(a, b);
         // Where the spheres pass through each other no order of triangles draws them right:
         // there GL's sorted image is another, and facet's is the peeled one.
         const Frame sorted = gl.render(theirs, options, testing::GlBlending::sortedBackToFront);
@@ -192,9 +196,7 @@ TEST(BlendParity, AHouseWithGlassWindowsMatchesOpenGLsDepthPeeling) {
         options.width = 640, options.height = 480;
         const Frame a = render(ours, options);
         const Frame b = gl.render(theirs, options, testing::GlBlending::depthPeeling);
-        const testing::ImageDifference d = testing::compareRgb(a, b);
-        EXPECT_GE(d.fractionWithin2, 0.995) << "max " << d.maxAbs << ", over 2/255: " << d.over2;
-        EXPECT_LE(d.meanAbs, 0.5);
+        const testing::ImageDifference d = expectWithinTheBars(a, b);
         RenderOptions unblended = options;
         unblended.blending.enabled = false;
         const Frame opaque = gl.render(theirs, options);
