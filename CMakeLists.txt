@@ -49,7 +49,9 @@ find_package(nlohmann_json REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(hwy REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # the tests' PNG decoder
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+find_package(ZLIB REQUIRED)
 
 add_library(facet
   src/blend/a_buffer.cpp
@@ -70,6 +72,7 @@ add_library(facet
   src/io/obj_guard.cpp
   src/io/off_reader.cpp
   src/io/ply_reader.cpp
+  src/io/png_rows.cpp
   src/io/png_writer.cpp
   src/io/svg_writer.cpp
   src/lines/chain.cpp
@@ -118,7 +121,7 @@ target_include_directories(facet PUBLIC include ${CMAKE_BINARY_DIR}/include PRIV
 # same results) instead of calls into libm, once per pixel channel and vertex.
 target_compile_options(facet PRIVATE -Wall -Wextra -fno-math-errno)
 target_compile_definitions(facet PRIVATE FACET_FONT_PATH="${FACET_FONT_PATH}")
-target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::SPNG Freetype::Freetype
+target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::DEFLATE ZLIB::ZLIB Freetype::Freetype
                       nlohmann_json::nlohmann_json)
 
 add_executable(facet_cli

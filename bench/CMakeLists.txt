@@ -17,3 +17,8 @@ target_link_libraries(shadow_cost PRIVATE facet)
 add_executable(blend_cost blend_cost.cpp)
 target_compile_definitions(blend_cost PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(blend_cost PRIVATE facet)
+
+# What writing a frame as PNG costs, against the libspng + zlib encoder facet had before.
+add_executable(png_cost png_cost.cpp)
+target_compile_definitions(png_cost PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(png_cost PRIVATE facet PkgConfig::SPNG)

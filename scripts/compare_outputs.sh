@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Renders a fixed set of scenes with two builds of facet and compares the files byte for byte:
-# the check that a change meant to move code (not to change images) moved nothing. The scenes
+# Renders a fixed set of scenes with two builds of facet and compares the files byte for byte
+# (PNGs, when their bytes differ, by their decoded pixels): the check that a change meant to
+# move code (not to change images) moved nothing. The scenes
 # are not the test suite's: other models, views, modes and flags, PNG and SVG.
 #
 #   bash scripts/compare_outputs.sh OLD_FACET NEW_FACET [WORK_DIR]
 #
-# Prints one line per scene (same / DIFFERENT / both refused alike) and exits 1 if any differ.
+# Prints one line per scene (same / same pixels / DIFFERENT / both refused alike) and exits 1 if
+# any differ.
 # By hand, not in CI: the old build is whatever you compare against (e.g. the commit before).
 set -uo pipefail
 if [ $# -lt 2 ]; then
@@ -61,6 +63,9 @@ scenes=(
   "house_windows_flat.png|$models/OBJ/regr01.obj|--mode flat --up 0,0,1 --azimuth 200 --elevation 15 --edges feature"
 )
 
+# PNGs compare by their pixels (encoders may filter and compress them differently).
+g++ -O2 -o "$work/png_same_pixels" "$here/scripts/png_same_pixels.cpp" $(pkg-config --cflags --libs spng) || exit 2
+
 differ=0
 for scene in "${scenes[@]}"; do
   IFS='|' read -r name model flags <<<"$scene"
@@ -79,6 +84,8 @@ for scene in "${scenes[@]}"; do
     fi
   elif cmp -s "$work/old/$name" "$work/new/$name"; then
     echo "same           $name"
+  elif [[ $name == *.png ]] && "$work/png_same_pixels" "$work/old/$name" "$work/new/$name"; then
+    echo "same pixels    $name"
   else
     echo "DIFFERENT      $name"
     differ=1

@@ -3,7 +3,9 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  libglm-dev libassimp-dev libspng-dev libcli11-dev nlohmann-json3-dev libtbb-dev
+  libglm-dev libassimp-dev libcli11-dev nlohmann-json3-dev libtbb-dev
+  # PNG: libdeflate for whole images, zlib for images streamed in bands (libspng decodes)
+  libdeflate-dev zlib1g-dev libspng-dev
   libfreetype-dev fonts-dejavu-core libhwy-dev
   # exact shadows: Intel Embree 3
   libembree-dev

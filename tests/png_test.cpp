@@ -2,6 +2,7 @@
 // whether encoded at once or streamed band by band into a file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -9,6 +10,7 @@
 #include <random>
 
 #include <spng.h>
+#include <zlib.h>
 
 #include <facet/facet.hpp>
 
@@ -51,6 +53,84 @@ TEST(Png, DecodesToTheSamePixelsAtEveryLevel) {
                 ASSERT_EQ(rgb[3 * p + k], frame.rgba[4 * p + k]) << "level " << level;
     }
     EXPECT_THROW(encodePng(frame, false, 10), Error);
+}
+
+// The filter type of each row of a PNG (its first byte, once the IDAT chunks are inflated by
+// zlib): whether the encoder chooses among all five.
+std::vector<int> filterTypesOf(const std::vector<std::uint8_t>& png, std::size_t rowBytes) {
+    std::vector<std::uint8_t> zlibStream;
+    for (std::size_t at = 8; at + 12 <= png.size();) {
+        const std::size_t length = std::size_t(png[at]) << 24 | std::size_t(png[at + 1]) << 16 |
+                                   std::size_t(png[at + 2]) << 8 | png[at + 3];
+        if (std::equal(&png[at + 4], &png[at + 8], "IDAT"))
+            zlibStream.insert(zlibStream.end(), &png[at + 8], &png[at + 8] + length);
+        at += 12 + length;
+    }
+    std::vector<std::uint8_t> rows(1 << 20);
+    uLongf size = uLongf(rows.size());
+    EXPECT_EQ(uncompress(rows.data(), &size, zlibStream.data(), uLong(zlibStream.size())), Z_OK);
+    std::vector<int> types;
+    for (std::size_t at = 0; at < size; at += rowBytes + 1) types.push_back(rows[at]);
+    return types;
+}
+
+// Paeth's predictor as the PNG specification (§9.4) writes it, ties to a, then b.
+int paethPredictor(int a, int b, int c) {
+    const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+    if (pa <= pb && pa <= pc) return a;
+    return pb <= pc ? b : c;
+}
+
+// Rows that each of the five filters suits best (by the least sum of magnitudes, as libpng
+// chooses): random bytes (None), a horizontal ramp (Sub), a row repeating the one above (Up),
+// the mean of the left and the above (Average), and Paeth's prediction itself over a row of
+// small random numbers, where its ties (b and c as near) are many. Every filter is chosen, and
+// libspng decodes the pixels back.
+TEST(Png, ChoosesEachRowsFilterAndDecodesBack) {
+    Frame frame;
+    frame.width = 64;
+    frame.height = 42;
+    frame.rgba.resize(std::size_t(frame.width) * frame.height * 4);
+    std::mt19937 rng(9);
+    for (int y = 0; y < frame.height; ++y)
+        for (int x = 0; x < frame.width; ++x)
+            for (int k = 0; k < 4; ++k) {
+                std::uint8_t& v = frame.rgba[(std::size_t(y) * frame.width + x) * 4 + k];
+                const int above = y > 0 ? frame.pixel(x, y - 1)[k] : 0;
+                const int left = x > 0 ? frame.pixel(x - 1, y)[k] : 0;
+                const int aboveLeft = x > 0 && y > 0 ? frame.pixel(x - 1, y - 1)[k] : 0;
+                switch (y % 7) {
+                    case 0:
+                        v = std::uint8_t(rng());
+                        break;
+                    case 1:
+                        v = std::uint8_t(7 * x + 50 * k);
+                        break;
+                    case 2:
+                        v = std::uint8_t(above);
+                        break;
+                    case 3:
+                        v = std::uint8_t((above + left) / 2 + x % 2);
+                        break;
+                    case 4:
+                        v = std::uint8_t(3 * x + 5 * y + 20 * k);
+                        break;
+                    case 5:
+                        v = std::uint8_t(rng() % 21);
+                        break;
+                    case 6:
+                        v = std::uint8_t(x == 0 ? rng() % 21
+                                                : paethPredictor(left, above, aboveLeft));
+                        break;
+                }
+            }
+    const std::vector<std::uint8_t> png = encodePng(frame, true);
+    const std::vector<int> types = filterTypesOf(png, std::size_t(frame.width) * 4);
+    ASSERT_EQ(types.size(), std::size_t(frame.height));
+    for (int type = 0; type < 5; ++type)
+        EXPECT_NE(std::count(types.begin(), types.end(), type), 0) << "filter " << type;
+    spng_ihdr header{};
+    EXPECT_EQ(decode(png, SPNG_FMT_RGBA8, header), frame.rgba);
 }
 
 TEST(Png, ARenderedFramesAlphaSurvivesEncoding) {
@@ -118,14 +198,19 @@ TEST(PngStream, BandsStreamedIntoAFileDecodeToTheWholeFrame) {
                 png.finish();
                 file.commit();
             }
-            // The same bytes as the frame encoded at once: one encoder, fed row by row.
-            EXPECT_EQ(fileBytes(kStreamed), encodePng(frame, alpha, 6))
-                << "bands of " << rows << (alpha ? " rows, RGBA" : " rows, RGB");
+            // In one band, the same bytes as the frame encoded at once; in more (compressed
+            // by another deflate), the same pixels.
+            if (rows == frame.height)
+                EXPECT_EQ(fileBytes(kStreamed), encodePng(frame, alpha, 6))
+                    << (alpha ? "RGBA" : "RGB");
             spng_ihdr header{};
             const std::vector<std::uint8_t> rgba =
                 decode(fileBytes(kStreamed), SPNG_FMT_RGBA8, header);
-            if (alpha) EXPECT_EQ(rgba, frame.rgba);
             EXPECT_EQ(header.height, 47u);
+            for (std::size_t i = 0; i < rgba.size(); ++i)
+                ASSERT_EQ(rgba[i], alpha || i % 4 != 3 ? frame.rgba[i] : 255)
+                    << "bands of " << rows << (alpha ? " rows, RGBA" : " rows, RGB") << ", byte "
+                    << i;
         }
     }
     std::filesystem::remove(kStreamed);

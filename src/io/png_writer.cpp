@@ -1,109 +1,198 @@
-// PNG through libspng: a frame at once (encodePng), or an image band by band (PngStream).
+// PNG written around two compressors. A whole frame (encodePng, and PngStream when the image
+// comes in one band) is compressed at once by libdeflate, which for the same size takes a third
+// of zlib's time; an image too large to hold comes band by band through zlib's streaming deflate.
+// Each row's filter is chosen by the least sum of magnitudes (io/png_rows.hpp), the rows of a
+// band filtered in parallel. The chunks (PNG specification §5) are written here: the signature,
+// IHDR, the compressed rows as IDAT, IEND, each with its CRC-32.
 #include <facet/error.hpp>
 #include <facet/io.hpp>
 
 #include <algorithm>
-#include <exception>
+#include <cstring>
 #include <memory>
 
-#include <spng.h>
+#include <libdeflate.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <zlib.h>
+
+#include "io/png_rows.hpp"
 
 namespace facet {
 namespace {
 
-using Context = std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)>;
+using Bytes = std::vector<std::uint8_t>;
 
-// An encoder with facet's settings, its header set; the output is the caller's to choose.
-Context makeEncoder(int width, int height, bool withAlpha, int compressionLevel) {
-    if (compressionLevel < 0 || compressionLevel > 9)
+// IDAT chunks of at most this many bytes (any size up to 2^31 − 1 is valid; decoders that read
+// a chunk at once are spared a huge one).
+constexpr std::size_t kIdatBytes = std::size_t(1) << 20;
+
+void validateLevel(int level) {
+    if (level < 0 || level > 9)
         throw Error("PNG compression level", "the compression level must lie in 0 to 9");
-    Context ctx(spng_ctx_new(SPNG_CTX_ENCODER), spng_ctx_free);
-    if (!ctx) throw Error("PNG", "cannot create an encoder");
-    // One filter for every row instead of libspng's default of trying all five per row: on
-    // rendered images (flat backgrounds, smooth shading) the Sub filter alone gave a file 4%
-    // smaller in 60% of the time (1920×1080 bunny: 230 kB in 83 ms against 240 kB in 138 ms).
-    spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_SUB);
-    spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, compressionLevel);
-    spng_ihdr header{};
-    header.width = std::uint32_t(width);
-    header.height = std::uint32_t(height);
-    header.bit_depth = 8;
-    header.color_type = withAlpha ? SPNG_COLOR_TYPE_TRUECOLOR_ALPHA : SPNG_COLOR_TYPE_TRUECOLOR;
-    spng_set_ihdr(ctx.get(), &header);
-    return ctx;
 }
 
-// RGBA pixels as the PNG holds them: as they are, or without alpha.
-void packPixels(const std::uint8_t* rgba, std::size_t pixels, bool withAlpha, std::uint8_t* out) {
-    if (withAlpha) {
-        std::copy(rgba, rgba + 4 * pixels, out);
-        return;
-    }
-    for (std::size_t i = 0; i < pixels; ++i)
-        for (int k = 0; k < 3; ++k) out[3 * i + k] = rgba[4 * i + k];
+void appendBigEndian(Bytes& out, std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) out.push_back(std::uint8_t(v >> shift));
 }
 
-Error encodingFailed(int err) {
-    return Error("PNG", std::string("encoding failed: ") + spng_strerror(err));
+// A chunk: its length, type, data and the CRC-32 of type and data.
+void appendChunk(Bytes& out, const char (&type)[5], const std::uint8_t* data, std::size_t size) {
+    appendBigEndian(out, std::uint32_t(size));
+    const std::size_t typeAt = out.size();
+    out.insert(out.end(), type, type + 4);
+    if (size > 0) out.insert(out.end(), data, data + size);
+    appendBigEndian(out, std::uint32_t(libdeflate_crc32(0, &out[typeAt], size + 4)));
+}
+
+// The signature and the header: 8-bit RGB or RGBA, deflate, the five filters, no interlace.
+Bytes signatureAndHeader(int width, int height, bool withAlpha) {
+    Bytes out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    Bytes header;
+    appendBigEndian(header, std::uint32_t(width));
+    appendBigEndian(header, std::uint32_t(height));
+    header.insert(header.end(), {8, std::uint8_t(withAlpha ? 6 : 2), 0, 0, 0});
+    appendChunk(out, "IHDR", header.data(), header.size());
+    return out;
+}
+
+void appendIdat(Bytes& out, const std::uint8_t* compressed, std::size_t size) {
+    for (std::size_t at = 0; at < size; at += kIdatBytes)
+        appendChunk(out, "IDAT", compressed + at, std::min(kIdatBytes, size - at));
+}
+
+void appendEnd(Bytes& out) {
+    appendChunk(out, "IEND", nullptr, 0);
+}
+
+// A row of the frame as the PNG holds it: RGBA as it is, or RGB.
+const std::uint8_t* packRow(const Frame& frame, int y, bool withAlpha, std::uint8_t* rgb) {
+    const std::uint8_t* rgba = frame.pixel(0, y);
+    if (withAlpha) return rgba;
+    for (int x = 0; x < frame.width; ++x)
+        for (int k = 0; k < 3; ++k) rgb[3 * x + k] = rgba[4 * x + k];
+    return rgb;
+}
+
+// Each thread's room for packing and filtering rows.
+struct RowRoom {
+    Bytes packed[2];  // a row and the one above it, RGB
+    io::RowFilterScratch filters;
+};
+
+// Bytes not cleared when made: a frame's rows and their compressed form are written over
+// whole, and clearing them first cost a pass over fresh pages.
+struct RawBytes {
+    std::unique_ptr<std::uint8_t[]> data;
+    std::size_t size = 0;
+    explicit RawBytes(std::size_t n) : data(new std::uint8_t[n]), size(n) {}
+};
+
+// The band's rows filtered, each after its filter's type byte, in parallel. `above`: the row
+// before the band, packed (empty for the image's first).
+RawBytes filterBand(const Frame& band, bool withAlpha, const Bytes& above) {
+    const std::size_t bytes = std::size_t(band.width) * (withAlpha ? 4 : 3);
+    RawBytes filtered((bytes + 1) * std::size_t(band.height));
+    tbb::enumerable_thread_specific<RowRoom> rooms;
+    tbb::parallel_for(tbb::blocked_range<int>(0, band.height, 16), [&](const auto& range) {
+        RowRoom& room = rooms.local();
+        for (Bytes& b : room.packed) b.resize(bytes);
+        // Rows packed into the two buffers in turn, the one above always in the other.
+        const std::uint8_t* previous = above.empty() ? nullptr : above.data();
+        if (range.begin() > 0)
+            previous = packRow(band, range.begin() - 1, withAlpha, room.packed[1].data());
+        int next = 0;
+        for (int y = range.begin(); y < range.end(); ++y, next ^= 1) {
+            const std::uint8_t* row = packRow(band, y, withAlpha, room.packed[next].data());
+            io::filterRow(row, previous, bytes, withAlpha ? 4 : 3,
+                          &filtered.data[std::size_t(y) * (bytes + 1)], room.filters);
+            previous = row;
+        }
+    });
+    return filtered;
+}
+
+// Appends the whole image after its header: its rows filtered and compressed at once by
+// libdeflate (whose level 0 stores, as zlib's does) as IDAT chunks, and IEND.
+void appendWholeImage(Bytes& out, const Frame& frame, bool withAlpha, int level) {
+    const RawBytes filtered = filterBand(frame, withAlpha, {});
+    struct Compressor {
+        libdeflate_compressor* c;
+        ~Compressor() { libdeflate_free_compressor(c); }
+    } compressor{libdeflate_alloc_compressor(level)};
+    if (!compressor.c) throw Error("PNG", "cannot create a compressor");
+    RawBytes compressed(libdeflate_zlib_compress_bound(compressor.c, filtered.size));
+    const std::size_t size = libdeflate_zlib_compress(
+        compressor.c, filtered.data.get(), filtered.size, compressed.data.get(), compressed.size);
+    if (size == 0) throw Error("PNG", "compression failed");
+    out.reserve(out.size() + size + (size / kIdatBytes + 2) * 12);
+    appendIdat(out, compressed.data.get(), size);
+    appendEnd(out);
 }
 
 }  // namespace
 
 std::vector<std::uint8_t> encodePng(const Frame& frame, bool withAlpha, int compressionLevel) {
-    Context ctx = makeEncoder(frame.width, frame.height, withAlpha, compressionLevel);
-    spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
-    const std::size_t pixels = std::size_t(frame.width) * frame.height;
-    std::vector<std::uint8_t> packed;
-    const void* image = frame.rgba.data();
-    std::size_t size = frame.rgba.size();
-    if (!withAlpha) {
-        packed.resize(pixels * 3);
-        packPixels(frame.rgba.data(), pixels, false, packed.data());
-        image = packed.data();
-        size = packed.size();
-    }
-    if (int err = spng_encode_image(ctx.get(), image, size, SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE))
-        throw encodingFailed(err);
-    int err = 0;
-    std::size_t length = 0;
-    void* buffer = spng_get_png_buffer(ctx.get(), &length, &err);
-    if (!buffer) throw encodingFailed(err);
-    std::vector<std::uint8_t> bytes(static_cast<std::uint8_t*>(buffer),
-                                    static_cast<std::uint8_t*>(buffer) + length);
-    free(buffer);
-    return bytes;
+    validateLevel(compressionLevel);
+    validateImageSize(frame.width, frame.height);
+    Bytes out = signatureAndHeader(frame.width, frame.height, withAlpha);
+    appendWholeImage(out, frame, withAlpha, compressionLevel);
+    return out;
 }
 
+// The image's rows as zlib streams them, band after band, and the chunks written as they fill.
 struct PngStream::Encoder {
-    Context ctx{nullptr, spng_ctx_free};
     OutputFile* out = nullptr;
-    std::exception_ptr failure;  // what writing threw, inside libspng's callback
+    int level = 6;
+    bool streaming = false;  // deflate (zlib) begun: the image comes in more than one band
+    z_stream zlib{};
+    Bytes compressed = Bytes(kIdatBytes);
 
-    static int write(spng_ctx*, void* user, void* bytes, std::size_t length) {
-        auto* self = static_cast<Encoder*>(user);
-        try {
-            self->out->write(bytes, length);
-            return 0;
-        } catch (...) {
-            self->failure = std::current_exception();
-            return SPNG_IO_ERROR;
+    ~Encoder() {
+        if (streaming) deflateEnd(&zlib);
+    }
+
+    void begin() {
+        if (deflateInit(&zlib, level) != Z_OK) throw Error("PNG", "cannot create a compressor");
+        streaming = true;
+        zlib.next_out = compressed.data();
+        zlib.avail_out = uInt(compressed.size());
+    }
+
+    // Compresses `size` bytes (and with `finish` ends the stream), each full buffer of output
+    // written as an IDAT chunk.
+    void deflate(const std::uint8_t* bytes, std::size_t size, bool finish) {
+        zlib.next_in = const_cast<Bytef*>(bytes);
+        zlib.avail_in = uInt(size);  // a band's rows: bands hold 16.8 megapixels, under 4 GiB
+        int rc = Z_OK;
+        do {
+            if (zlib.avail_out == 0) writeIdat(compressed.size());
+            rc = ::deflate(&zlib, finish ? Z_FINISH : Z_NO_FLUSH);
+            if (rc == Z_STREAM_ERROR) throw Error("PNG", "compression failed");
+        } while (finish ? rc != Z_STREAM_END : zlib.avail_in > 0);
+        if (finish) writeIdat(compressed.size() - zlib.avail_out);
+    }
+
+    // The buffer's first `size` bytes as a chunk, and the buffer free again.
+    void writeIdat(std::size_t size) {
+        if (size > 0) {
+            Bytes chunk;
+            appendChunk(chunk, "IDAT", compressed.data(), size);
+            out->write(chunk.data(), chunk.size());
         }
+        zlib.next_out = compressed.data();
+        zlib.avail_out = uInt(compressed.size());
     }
 };
 
 PngStream::PngStream(OutputFile& out, int width, int height, bool withAlpha, int compressionLevel)
-    : encoder_(std::make_unique<Encoder>()),
-      width_(width),
-      height_(height),
-      withAlpha_(withAlpha),
-      row_(std::size_t(width) * (withAlpha ? 4 : 3)) {
+    : encoder_(std::make_unique<Encoder>()), width_(width), height_(height), withAlpha_(withAlpha) {
+    validateLevel(compressionLevel);
     validateImageSize(width, height);
-    encoder_->ctx = makeEncoder(width, height, withAlpha, compressionLevel);
     encoder_->out = &out;
-    spng_set_png_stream(encoder_->ctx.get(), &Encoder::write, encoder_.get());
-    if (int err = spng_encode_image(encoder_->ctx.get(), nullptr, 0, SPNG_FMT_PNG,
-                                    SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE))
-        throw encodingFailed(err);
+    encoder_->level = compressionLevel;
+    const Bytes head = signatureAndHeader(width, height, withAlpha);
+    out.write(head.data(), head.size());
 }
 
 PngStream::~PngStream() = default;
@@ -114,14 +203,28 @@ void PngStream::addRows(const Frame& band) {
                                std::to_string(band.firstRow + band.height - 1) +
                                " do not follow row " + std::to_string(rowsDone_ - 1) + " of a " +
                                std::to_string(width_) + "x" + std::to_string(height_) + " image");
-    for (int y = 0; y < band.height; ++y) {
-        packPixels(band.pixel(0, y), std::size_t(width_), withAlpha_, row_.data());
-        const int err = spng_encode_row(encoder_->ctx.get(), row_.data(), row_.size());
-        if (encoder_->failure) std::rethrow_exception(encoder_->failure);
-        // The last row ends the image (and, with SPNG_ENCODE_FINALIZE, the file).
-        if (err && !(err == SPNG_EOI && rowsDone_ + y == height_ - 1)) throw encodingFailed(err);
+    if (band.height == 0) return;
+    Encoder& e = *encoder_;
+    if (rowsDone_ == 0 && band.height == height_) {
+        // The image at once: as encodePng compresses it.
+        Bytes body;
+        appendWholeImage(body, band, withAlpha_, e.level);
+        e.out->write(body.data(), body.size());
+        rowsDone_ = height_;
+        return;
     }
+    if (!e.streaming) e.begin();
+    const RawBytes filtered = filterBand(band, withAlpha_, row_);
+    row_.resize(std::size_t(width_) * (withAlpha_ ? 4 : 3));
+    const std::uint8_t* last = packRow(band, band.height - 1, withAlpha_, row_.data());
+    if (last != row_.data()) std::memcpy(row_.data(), last, row_.size());
     rowsDone_ += band.height;
+    e.deflate(filtered.data.get(), filtered.size, rowsDone_ == height_);
+    if (rowsDone_ == height_) {
+        Bytes end;
+        appendEnd(end);
+        e.out->write(end.data(), end.size());
+    }
 }
 
 void PngStream::finish() {

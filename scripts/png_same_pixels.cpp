@@ -1,0 +1,41 @@
+// Whether two PNG files hold the same image: the same size and the same RGBA pixels once
+// decoded by libspng (their bytes may differ: filters and compression are the encoder's choice).
+// Exit 0 when they do, 1 when not, 2 when one cannot be read. Built and run by
+// scripts/compare_outputs.sh.
+#include <spng.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <vector>
+
+namespace {
+
+bool decode(const char* path, std::vector<unsigned char>& pixels, spng_ihdr& header) {
+    std::ifstream in(path, std::ios::binary);
+    const std::vector<char> bytes{std::istreambuf_iterator<char>(in), {}};
+    std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(0), spng_ctx_free);
+    std::size_t size = 0;
+    if (bytes.empty() || spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size()) ||
+        spng_get_ihdr(ctx.get(), &header) ||
+        spng_decoded_image_size(ctx.get(), SPNG_FMT_RGBA8, &size))
+        return false;
+    pixels.resize(size);
+    return spng_decode_image(ctx.get(), pixels.data(), size, SPNG_FMT_RGBA8, 0) == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: png_same_pixels A.png B.png\n");
+        return 2;
+    }
+    std::vector<unsigned char> a, b;
+    spng_ihdr ha{}, hb{};
+    if (!decode(argv[1], a, ha) || !decode(argv[2], b, hb)) return 2;
+    const bool same =
+        ha.width == hb.width && ha.height == hb.height && ha.color_type == hb.color_type && a == b;
+    return same ? 0 : 1;
+}
