@@ -69,6 +69,7 @@ add_library(facet
   src/io/gltf_counts.cpp
   src/io/import_assimp.cpp
   src/io/load_mesh.cpp
+  src/io/mapped_file.cpp
   src/io/obj_guard.cpp
   src/io/off_reader.cpp
   src/io/ply_reader.cpp

@@ -138,6 +138,38 @@ TEST(Ply, FloatFaceIndicesOutOfRangeAreErrors) {
     }
 }
 
+// Binary faces, read three 32-bit indices at a time: a negative one (as int) or one past the
+// vertices is named as the ASCII reader names it; a list longer than the file is refused.
+TEST(Ply, BinaryFaceIndicesOutOfRangeAreErrors) {
+    const std::string good = squareAndTriangle("binary_little_endian");
+    // The triangle's corners (1, 4, 2) are the file's last 12 bytes.
+    auto withCorner = [&](std::int32_t v) {
+        std::string file = good;
+        std::memcpy(&file[file.size() - 8], &v, 4);
+        return file;
+    };
+    for (const auto& [index, said] :
+         {std::pair<std::int32_t, std::string>{-1, "face 1 refers to vertex -1"},
+          {-2147483647, "face 1 refers to vertex -2147483647"},
+          {5, "vertex 5 of 5"}}) {
+        try {
+            loadMesh(writeTemp("binary_index.ply", withCorner(index)));
+            ADD_FAILURE() << "no error for index " << index;
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(said), std::string::npos) << e.what();
+        }
+    }
+    std::string longList = good;
+    longList[longList.size() - 13] = char(200);  // the triangle's count: 200 corners
+    try {
+        loadMesh(writeTemp("long_list.ply", longList));
+        ADD_FAILURE() << "no error for a list past the file's end";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("more than the file holds"), std::string::npos)
+            << e.what();
+    }
+}
+
 // Triangles as rotation-independent triples of corner positions, for comparing two readers.
 std::vector<std::array<float, 9>> triangleSet(const std::vector<glm::vec3>& p,
                                               const std::vector<glm::uvec3>& t) {

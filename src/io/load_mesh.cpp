@@ -26,25 +26,42 @@ bool startsWithPly(const std::string& path) {
     return in && std::string_view(magic, 3) == "ply" && (magic[3] == '\n' || magic[3] == '\r');
 }
 
-// Skips triangles with a non-finite corner and vertices no triangle uses.
-void finish(const std::string& path, Mesh& mesh, const LoadOptions& options, LoadReport& report) {
-    std::size_t skipped = 0;
-    std::vector<glm::uvec3> triangles;
-    std::vector<std::uint32_t> materials;
-    triangles.reserve(mesh.triangles.size());
-    materials.reserve(mesh.triangles.size());
+// Drops the triangles with a non-finite corner, in place; returns how many.
+std::size_t dropNonFinite(Mesh& mesh) {
+    if (mesh.triangleMaterials.size() != mesh.triangles.size())
+        mesh.triangleMaterials.assign(mesh.triangles.size(), 0);
+    if (std::all_of(mesh.positions.begin(), mesh.positions.end(), finite)) return 0;
+    std::size_t kept = 0;
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const glm::uvec3 tri = mesh.triangles[t];
         if (!finite(mesh.positions[tri.x]) || !finite(mesh.positions[tri.y]) ||
-            !finite(mesh.positions[tri.z])) {
-            ++skipped;
+            !finite(mesh.positions[tri.z]))
             continue;
-        }
-        triangles.push_back(tri);
-        materials.push_back(mesh.triangleMaterials.empty() ? 0 : mesh.triangleMaterials[t]);
+        mesh.triangles[kept] = tri;
+        mesh.triangleMaterials[kept] = mesh.triangleMaterials[t];
+        ++kept;
     }
-    mesh.triangles = std::move(triangles);
-    mesh.triangleMaterials = std::move(materials);
+    const std::size_t skipped = mesh.triangles.size() - kept;
+    mesh.triangles.resize(kept);
+    mesh.triangleMaterials.resize(kept);
+    return skipped;
+}
+
+// Whether the triangles use every vertex and number them in the order they first use them (as
+// most writers leave a mesh): then the renumbering below changes nothing.
+bool inFirstUseOrder(const Mesh& mesh) {
+    std::uint32_t next = 0;
+    for (const glm::uvec3& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) {
+            if (t[k] > next) return false;
+            if (t[k] == next) ++next;
+        }
+    return next == mesh.positions.size();
+}
+
+// Skips triangles with a non-finite corner and vertices no triangle uses.
+void finish(const std::string& path, Mesh& mesh, const LoadOptions& options, LoadReport& report) {
+    const std::size_t skipped = dropNonFinite(mesh);
     report.skippedTriangles = skipped;
     if (skipped > 0)
         report.warnings.push_back("skipped " + std::to_string(skipped) +
@@ -71,7 +88,9 @@ void finish(const std::string& path, Mesh& mesh, const LoadOptions& options, Loa
                 "the file's normals point against its faces' winding; turned them round");
         }
     }
-    // Drop positions no triangle uses (they would only widen the bounds).
+    // Drop positions no triangle uses (they would only widen the bounds), numbering the rest in
+    // the order the triangles first use them.
+    if (inFirstUseOrder(mesh)) return;
     std::vector<std::uint32_t> remap(mesh.positions.size(), UINT32_MAX);
     std::vector<glm::vec3> positions, normals;
     for (glm::uvec3& t : mesh.triangles)

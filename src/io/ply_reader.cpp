@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "io/importers.hpp"
+#include "io/mapped_file.hpp"
 #include "io/polygon_fans.hpp"
 
 namespace facet::io {
@@ -87,6 +88,10 @@ class Body {
         : path_(path), bytes_(bytes), encoding_(encoding), line_(headerLines + 1) {}
 
     std::size_t remaining() const { return bytes_.size() - at_; }
+    // The bytes from where reading stands (binary readers that walk them themselves), and
+    // moving past n of them (at most remaining()).
+    const char* here() const { return bytes_.data() + at_; }
+    void skip(std::size_t n) { at_ += n; }
 
     double read(Scalar type, const char* what) {
         return encoding_ == Encoding::ascii ? readText(type, what) : readBinary(type, what);
@@ -192,15 +197,15 @@ struct Header {
     std::vector<std::string> warnings;
 };
 
-Header parseHeader(const std::string& path, const std::string& bytes) {
+Header parseHeader(const std::string& path, std::string_view bytes) {
     Header h;
     std::size_t at = 0;
     bool sawFormat = false;
     for (;;) {
         const std::size_t newline = bytes.find('\n', at);
-        if (newline == std::string::npos)
+        if (newline == std::string_view::npos)
             throw Error(path, "the PLY header has no end_header line (truncated?)");
-        std::string line = bytes.substr(at, newline - at);
+        std::string line(bytes.substr(at, newline - at));
         at = newline + 1;
         ++h.lines;
         if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -286,16 +291,99 @@ int indexOf(const Element& e, const char* name) {
     return -1;
 }
 
+// A binary value of type T at `at`, in the file's byte order.
+template <class T>
+inline T valueAt(const char* at, bool swap) {
+    unsigned char raw[sizeof(T)];
+    std::memcpy(raw, at, sizeof raw);
+    if (swap)
+        for (std::size_t i = 0; i < sizeof raw / 2; ++i) std::swap(raw[i], raw[sizeof raw - 1 - i]);
+    T v;
+    std::memcpy(&v, raw, sizeof v);
+    return v;
+}
+
+// A binary scalar at `at`, in the file's byte order, as a double (every PLY type converts exactly).
+inline double scalarAt(const char* at, Scalar type, bool swap) {
+    switch (type) {
+        case Scalar::i8:
+            return valueAt<std::int8_t>(at, swap);
+        case Scalar::u8:
+            return valueAt<std::uint8_t>(at, swap);
+        case Scalar::i16:
+            return valueAt<std::int16_t>(at, swap);
+        case Scalar::u16:
+            return valueAt<std::uint16_t>(at, swap);
+        case Scalar::i32:
+            return valueAt<std::int32_t>(at, swap);
+        case Scalar::u32:
+            return valueAt<std::uint32_t>(at, swap);
+        case Scalar::f32:
+            return valueAt<float>(at, swap);
+        case Scalar::f64:
+            return valueAt<double>(at, swap);
+    }
+    return 0;
+}
+
+[[noreturn, gnu::cold, gnu::noinline]] void badCorner(const std::string& path, double v,
+                                                      std::uint64_t face) {
+    throw Error(path, "face " + std::to_string(face) + " refers to vertex " + numberText(v));
+}
+
+// A corner's index, read as a double: whole, and within uint32 (tested before the cast, which
+// NaN or 1e30 would make undefined).
+inline std::uint32_t cornerIndex(const std::string& path, double v, std::uint64_t face) {
+    if (!(v >= 0 && v <= double(UINT32_MAX) && v == std::floor(v))) badCorner(path, v, face);
+    return std::uint32_t(v);
+}
+
+// Binary elements whose properties are all scalars are records of one size: the wanted
+// properties are read at their offsets, the rest skipped whole (the value-by-value reader's
+// work per property, a tenth of the time for a million vertices).
+bool isRecord(const Element& e) {
+    for (const Property& p : e.properties)
+        if (p.isList) return false;
+    return true;
+}
+
+// Reads e.count records of e from `bytes` (as many as there are, checked by the caller): for
+// each, the properties `wanted` names (indices into e.properties, −1 for none) into values[k],
+// then emit(values). Returns the bytes read.
+template <class Emit>
+std::size_t readRecords(const Element& e, const char* bytes, bool swap, const int (&wanted)[6],
+                        Emit&& emit) {
+    std::size_t stride = 0, offsets[6] = {};
+    Scalar types[6] = {};
+    for (std::size_t i = 0; i < e.properties.size(); ++i) {
+        for (int k = 0; k < 6; ++k)
+            if (wanted[k] == int(i)) offsets[k] = stride, types[k] = e.properties[i].type;
+        stride += sizeOf(e.properties[i].type);
+    }
+    bool floats = true;  // every wanted property a float, as nearly every file has them
+    for (int k = 0; k < 6; ++k) floats &= wanted[k] < 0 || types[k] == Scalar::f32;
+    for (std::uint64_t n = 0; n < e.count; ++n) {
+        const char* record = bytes + n * stride;
+        double values[6] = {0, 0, 0, 0, 0, 0};
+        for (int k = 0; k < 6; ++k)
+            if (wanted[k] >= 0)
+                values[k] = floats ? valueAt<float>(record + offsets[k], swap)
+                                   : scalarAt(record + offsets[k], types[k], swap);
+        emit(values);
+    }
+    return std::size_t(e.count) * stride;
+}
+
 }  // namespace
 
 Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& report) {
-    std::ifstream in(path, std::ios::binary);
-    std::string bytes(std::size_t(fileSize), '\0');
-    if (!in.read(bytes.data(), std::streamsize(bytes.size()))) throw Error(path, "cannot be read");
+    const MappedFile file(path, fileSize);
+    const std::string_view bytes = file.bytes();
     const Header header = parseHeader(path, bytes);
     report.warnings.insert(report.warnings.end(), header.warnings.begin(), header.warnings.end());
-    Body body(path, std::string_view(bytes).substr(header.bodyOffset), header.encoding,
-              header.lines);
+    Body body(path, bytes.substr(header.bodyOffset), header.encoding, header.lines);
+    const bool swap =
+        (header.encoding == Encoding::bigEndian) == (std::endian::native == std::endian::little);
 
     Mesh mesh;
     mesh.materials = {Material{}};
@@ -332,6 +420,59 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
         if (e.properties.empty()) continue;
         const std::string what = e.name + " element";
         std::vector<std::uint32_t> polygon;
+        auto cornerOf = [&](double v, std::uint64_t face) { return cornerIndex(path, v, face); };
+        if (header.encoding != Encoding::ascii && isRecord(e)) {
+            // Records of one size (the count was checked against the bytes left above).
+            const int wanted[6] = {x, y, z, nx, ny, nz};
+            body.skip(readRecords(e, body.here(), swap, wanted, [&](const double(&v)[6]) {
+                if (!isVertex) return;
+                mesh.positions.emplace_back(v[0], v[1], v[2]);
+                if (nx >= 0) mesh.normals.emplace_back(v[3], v[4], v[5]);
+            }));
+            continue;
+        }
+        if (header.encoding != Encoding::ascii && isFace && e.properties.size() == 1) {
+            // Faces that are only their corner list: a count, then the indices.
+            const Property& list = e.properties[0];
+            const std::size_t countBytes = sizeOf(list.countType), itemBytes = sizeOf(list.type);
+            for (std::uint64_t n = 0; n < e.count; ++n) {
+                if (body.remaining() < countBytes)
+                    body.fail("the file ends in the middle of " + what + " (truncated)");
+                const double count = scalarAt(body.here(), list.countType, swap);
+                body.skip(countBytes);
+                if (!(count >= 0 && count <= double(body.remaining() / itemBytes)))
+                    body.fail(count >= 0 && count <= double(body.remaining() / itemBytes + 1)
+                                  ? "the file ends in the middle of " + what + " (truncated)"
+                                  : e.name + " " + std::to_string(n) + " has a list of " +
+                                        numberText(count) + " entries, more than the file holds");
+                const char* items = body.here();
+                const std::size_t corners = std::size_t(count);
+                body.skip(corners * itemBytes);
+                if (corners == 3 && (list.type == Scalar::i32 || list.type == Scalar::u32)) {
+                    // The common face: three 32-bit indices, checked without a double.
+                    std::uint32_t c[3];
+                    for (int k = 0; k < 3; ++k) c[k] = valueAt<std::uint32_t>(items + 4 * k, swap);
+                    if (list.type == Scalar::i32)
+                        for (int k = 0; k < 3; ++k)
+                            if (c[k] >> 31) cornerIndex(path, double(std::int32_t(c[k])), n);
+                    mesh.triangles.push_back({c[0], c[1], c[2]});
+                    continue;
+                }
+                if (corners == 3) {
+                    mesh.triangles.push_back(
+                        {cornerOf(scalarAt(items, list.type, swap), n),
+                         cornerOf(scalarAt(items + itemBytes, list.type, swap), n),
+                         cornerOf(scalarAt(items + 2 * itemBytes, list.type, swap), n)});
+                    continue;
+                }
+                polygon.clear();
+                for (std::size_t k = 0; k < corners; ++k)
+                    polygon.push_back(
+                        cornerOf(scalarAt(items + k * itemBytes, list.type, swap), n));
+                fans.add(polygon, mesh.triangles);
+            }
+            continue;
+        }
         for (std::uint64_t n = 0; n < e.count; ++n) {
             double values[6] = {0, 0, 0, 0, 0, 0};
             for (std::size_t pi = 0; pi < e.properties.size(); ++pi) {
@@ -363,13 +504,7 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
                 polygon.clear();
                 for (std::uint64_t k = 0; k < std::uint64_t(count); ++k) {
                     const double v = body.read(p.type, what.c_str());
-                    if (!keep) continue;
-                    // (a float index: tested before the cast, which NaN or 1e30 would make
-                    // undefined)
-                    if (!(v >= 0 && v <= double(UINT32_MAX) && v == std::floor(v)))
-                        throw Error(path, "face " + std::to_string(n) + " refers to vertex " +
-                                              numberText(v));
-                    polygon.push_back(std::uint32_t(v));
+                    if (keep) polygon.push_back(cornerOf(v, n));
                 }
                 if (keep) fans.add(polygon, mesh.triangles);
             }
