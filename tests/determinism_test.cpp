@@ -3,7 +3,10 @@
 // maximum, which no order changes.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <memory>
+
+#include <tbb/task_arena.h>
 
 #include <facet/facet.hpp>
 
@@ -52,7 +55,30 @@ TEST(Determinism, OneTwoAndSevenThreadsGiveIdenticalBytes) {
         std::size_t drawn = 0;
         for (float z : one.depth) drawn += z < 1.0f;
         if (mode != RenderMode::wireframe) EXPECT_GT(drawn, one.depth.size() / 10);
-        if (isLineMode(mode) || mode == RenderMode::phong) EXPECT_GT(one.visibleLines.count(), 100u);
+        if (isLineMode(mode) || mode == RenderMode::phong)
+            EXPECT_GT(one.visibleLines.count(), 100u);
+    }
+}
+
+// Normals summed in parallel (each task its own range of vertices, every face in order) are the
+// bits one thread sums, and so is the weld: the 121k-triangle engine, welded and smoothed in
+// arenas of 1, 2 and 7 threads.
+TEST(Determinism, NormalsAreTheSameBitsForAnyThreadCount) {
+    const Mesh loaded = loadMesh(std::string(ASSIMP_MODELS) +
+                                 "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb");
+    std::vector<Mesh> prepared;
+    for (int threads : {1, 2, 7}) {
+        Mesh m = loaded;
+        tbb::task_arena(threads).execute([&] { prepareNormals(m, {true, 180.0f}); });
+        prepared.push_back(std::move(m));
+    }
+    ASSERT_FALSE(prepared[0].normals.empty());
+    for (std::size_t k = 1; k < prepared.size(); ++k) {
+        EXPECT_TRUE(prepared[k].positions == prepared[0].positions);
+        EXPECT_TRUE(prepared[k].triangles == prepared[0].triangles);
+        EXPECT_EQ(std::memcmp(prepared[k].normals.data(), prepared[0].normals.data(),
+                              prepared[0].normals.size() * sizeof(glm::vec3)),
+                  0);
     }
 }
 

@@ -350,9 +350,10 @@ Camera makeCamera(const CameraFlags& f, const Scene& scene, float aspect) {
     request.azimuthDeg = f.azimuth;
     request.elevationDeg = f.elevation;
     // Not asked for a view: the default one, unless it would see the model edge-on.
-    if (!f.viewGiven) avoidEdgeOnView(request, scene.bounds());
-    const glm::vec3 target = f.target.empty() ? scene.bounds().center()
-                                              : vec3Of(parseNumbers(f.target, 3, 3, "--target"));
+    const Bounds bounds = scene.bounds();
+    if (!f.viewGiven) avoidEdgeOnView(request, bounds);
+    const glm::vec3 target =
+        f.target.empty() ? bounds.center() : vec3Of(parseNumbers(f.target, 3, 3, "--target"));
     // The sphere around the target that holds the model: framed whole, or hugged by near and far.
     try {
         aimCamera(camera, scene.boundingSphere(target), request, aspect);

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -27,12 +29,25 @@ glm::vec3 normalizedOrZero(glm::vec3 v) {
 }
 
 void smoothEverywhere(Mesh& mesh) {
-    mesh.normals.assign(mesh.positions.size(), glm::vec3(0.0f));
-    for (const glm::uvec3& t : mesh.triangles) {
-        glm::vec3 n = areaWeightedNormal(mesh, t);
-        for (int k = 0; k < 3; ++k) mesh.normals[t[k]] += n;
-    }
-    for (glm::vec3& n : mesh.normals) n = normalizedOrZero(n);
+    const std::size_t vertices = mesh.positions.size();
+    mesh.normals.assign(vertices, glm::vec3(0.0f));
+    // The vertices split into ranges, one task each, every task walking all the triangles and
+    // adding to its own vertices only: each vertex's faces are summed in the triangles' order,
+    // the same bits as one pass gives, for any number of ranges.
+    const std::size_t parts = std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+    tbb::parallel_for(std::size_t(0), parts, [&](std::size_t part) {
+        const std::uint32_t low = std::uint32_t(vertices * part / parts);
+        const std::uint32_t size = std::uint32_t(vertices * (part + 1) / parts) - low;
+        for (const glm::uvec3& t : mesh.triangles) {
+            const bool mine[3] = {t.x - low < size, t.y - low < size, t.z - low < size};
+            if (!(mine[0] || mine[1] || mine[2])) continue;
+            const glm::vec3 n = areaWeightedNormal(mesh, t);
+            for (int k = 0; k < 3; ++k)
+                if (mine[k]) mesh.normals[t[k]] += n;
+        }
+        for (std::uint32_t v = low; v < low + size; ++v)
+            mesh.normals[v] = normalizedOrZero(mesh.normals[v]);
+    });
 }
 
 // Union-find over the corners of the faces around one vertex.

@@ -52,6 +52,14 @@ std::vector<std::uint32_t> firstAtSamePosition(const std::vector<glm::vec3>& pos
 
 void weldPositions(Mesh& mesh) {
     const std::vector<std::uint32_t> first = firstAtSamePosition(mesh.positions);
+    mesh.normals.clear();
+    // No two vertices at one position (most indexed files): nothing to merge.
+    bool shared = false;
+    for (std::size_t i = 0; i < first.size() && !shared; ++i) shared = first[i] != i;
+    if (!shared) {
+        for (glm::vec3& p : mesh.positions) p += glm::vec3(0.0f);  // −0 as 0, as merged below
+        return;
+    }
     std::vector<std::uint32_t> remap(mesh.positions.size());
     std::vector<glm::vec3> welded;
     welded.reserve(mesh.positions.size());
