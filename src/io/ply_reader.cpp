@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string_view>
@@ -339,8 +338,8 @@ inline std::uint32_t cornerIndex(const std::string& path, double v, std::uint64_
 }
 
 // Binary elements whose properties are all scalars are records of one size: the wanted
-// properties are read at their offsets, the rest skipped whole (the value-by-value reader's
-// work per property, a tenth of the time for a million vertices).
+// properties are read at their offsets and the rest skipped whole, with none of the
+// value-by-value reader's work per property.
 bool isRecord(const Element& e) {
     for (const Property& p : e.properties)
         if (p.isList) return false;
