@@ -419,7 +419,6 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
         if (e.properties.empty()) continue;
         const std::string what = e.name + " element";
         std::vector<std::uint32_t> polygon;
-        auto cornerOf = [&](double v, std::uint64_t face) { return cornerIndex(path, v, face); };
         if (header.encoding != Encoding::ascii && isRecord(e)) {
             // Records of one size (the count was checked against the bytes left above).
             const int wanted[6] = {x, y, z, nx, ny, nz};
@@ -457,17 +456,10 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
                     mesh.triangles.push_back({c[0], c[1], c[2]});
                     continue;
                 }
-                if (corners == 3) {
-                    mesh.triangles.push_back(
-                        {cornerOf(scalarAt(items, list.type, swap), n),
-                         cornerOf(scalarAt(items + itemBytes, list.type, swap), n),
-                         cornerOf(scalarAt(items + 2 * itemBytes, list.type, swap), n)});
-                    continue;
-                }
                 polygon.clear();
                 for (std::size_t k = 0; k < corners; ++k)
                     polygon.push_back(
-                        cornerOf(scalarAt(items + k * itemBytes, list.type, swap), n));
+                        cornerIndex(path, scalarAt(items + k * itemBytes, list.type, swap), n));
                 fans.add(polygon, mesh.triangles);
             }
             continue;
@@ -503,7 +495,7 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
                 polygon.clear();
                 for (std::uint64_t k = 0; k < std::uint64_t(count); ++k) {
                     const double v = body.read(p.type, what.c_str());
-                    if (keep) polygon.push_back(cornerOf(v, n));
+                    if (keep) polygon.push_back(cornerIndex(path, v, n));
                 }
                 if (keep) fans.add(polygon, mesh.triangles);
             }
