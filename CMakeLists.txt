@@ -113,6 +113,7 @@ add_library(facet
   src/scene/names.cpp
   src/scene/render_modes.cpp
   src/scene/scene.cpp
+  src/shade/light_fragments.cpp
   src/shade/lighting.cpp
 )
 # The version header, made from project()'s VERSION: the one place the version is written.

@@ -84,8 +84,13 @@ for scene in "${scenes[@]}"; do
     fi
   elif cmp -s "$work/old/$name" "$work/new/$name"; then
     echo "same           $name"
-  elif [[ $name == *.png ]] && "$work/png_same_pixels" "$work/old/$name" "$work/new/$name"; then
-    echo "same pixels    $name"
+  elif [[ $name == *.png ]]; then
+    if how=$("$work/png_same_pixels" "$work/old/$name" "$work/new/$name"); then
+      echo "same pixels    $name"
+    else
+      echo "DIFFERENT      $name: $how"
+      differ=1
+    fi
   else
     echo "DIFFERENT      $name"
     differ=1

@@ -1,10 +1,12 @@
 // Whether two PNG files hold the same image: the same size and the same RGBA pixels once
 // decoded by libspng (their bytes may differ: filters and compression are the encoder's choice).
-// Exit 0 when they do, 1 when not, 2 when one cannot be read. Built and run by
-// scripts/compare_outputs.sh.
+// Exit 0 when they do, 1 when not (printing how many pixels differ and by at most how much), 2
+// when one cannot be read. Built and run by scripts/compare_outputs.sh.
 #include <spng.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -35,7 +37,20 @@ int main(int argc, char** argv) {
     std::vector<unsigned char> a, b;
     spng_ihdr ha{}, hb{};
     if (!decode(argv[1], a, ha) || !decode(argv[2], b, hb)) return 2;
-    const bool same =
-        ha.width == hb.width && ha.height == hb.height && ha.color_type == hb.color_type && a == b;
-    return same ? 0 : 1;
+    if (ha.width != hb.width || ha.height != hb.height) {
+        std::printf("sizes differ: %ux%u against %ux%u\n", ha.width, ha.height, hb.width,
+                    hb.height);
+        return 1;
+    }
+    std::size_t differing = 0;
+    int largest = 0;
+    for (std::size_t i = 0; i < a.size(); i += 4) {
+        int most = 0;
+        for (std::size_t k = 0; k < 4; ++k) most = std::max(most, std::abs(a[i + k] - b[i + k]));
+        differing += most > 0;
+        largest = std::max(largest, most);
+    }
+    if (differing == 0) return 0;
+    std::printf("%zu of %zu pixels differ, by at most %d/255\n", differing, a.size() / 4, largest);
+    return 1;
 }

@@ -16,10 +16,11 @@ target_link_libraries(gl_reference PUBLIC facet PRIVATE OpenGL::EGL OpenGL::GL P
                       assimp::assimp)
 
 function(facet_test name)
-  add_executable(${name} ${ARGN})
+  add_executable(${name} ${ARGN} simd_target.cpp)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE ${FACET_TEST_DEFINITIONS})
-  target_link_libraries(${name} PRIVATE facet gl_reference GTest::gtest GTest::gtest_main TBB::tbb)
+  target_link_libraries(${name} PRIVATE facet gl_reference GTest::gtest GTest::gtest_main TBB::tbb
+                        hwy::hwy)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${FACET_TEST_PROPERTIES})
 endfunction()
 
@@ -58,3 +59,18 @@ add_dependencies(bad_input_test facet_cli)
 facet_test(cli_test cli_test.cpp)
 add_dependencies(cli_test facet_cli)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json PkgConfig::SPNG)
+
+# The tests of what SIMD computes, again with each instruction set the dispatch can pick forced
+# (tests/simd_target.cpp): pixels must not depend on which one this machine has. Once, in the
+# plain build (the sanitizers check memory, not arithmetic; this is already the slowest part).
+if(NOT FACET_SANITIZE AND NOT FACET_TSAN)
+  foreach(target AVX3 AVX2 SSE4 SSSE3 SCALAR)
+    foreach(binary parity_test blend_parity_test line_parity_test lines_test raster_test
+                   bands_test determinism_test)
+      add_test(NAME simd_${target}.${binary} COMMAND ${binary})
+      set_tests_properties(simd_${target}.${binary} PROPERTIES
+                           ENVIRONMENT FACET_TEST_SIMD_TARGET=${target} SKIP_RETURN_CODE 77
+                           TIMEOUT 600)
+    endforeach()
+  endforeach()
+endif()

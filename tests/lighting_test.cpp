@@ -2,11 +2,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <hwy/targets.h>
 
 #include <glm/trigonometric.hpp>
 
 #include <facet/material.hpp>
 
+#include "shade/fragment.hpp"
+#include "shade/light_fragments.hpp"
 #include "shade/lighting.hpp"
 
 namespace facet {
@@ -179,6 +186,114 @@ TEST(Lighting, WorldSpaceLightFollowsTheView) {
     light.position = {1, 0, 0, 0};
     const shade::Lighting lighting = shade::makeLighting({light}, {}, view);
     EXPECT_NEAR(litColor(lighting, Material{}, {0, 0, -2}, {0, 0, 1}).r, 0.84f, kTolerance);
+}
+
+// Runs `check` once with every SIMD target this build has code for and this CPU runs forced
+// as the one the dispatch picks (AVX-512, AVX2, SSE4, SSSE3 and the scalar fallback on x86),
+// then gives the dispatch back its free choice.
+template <class Check>
+void onEverySimdTarget(Check&& check) {
+    const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
+    ASSERT_GE(targets.size(), 2u) << "a build with SIMD code for one target only";
+    for (const std::int64_t target : targets) {
+        hwy::SetSupportedTargetsForTest(target);
+        SCOPED_TRACE(hwy::TargetName(target));
+        check();
+    }
+    hwy::SetSupportedTargetsForTest(0);
+}
+
+// The brass highlight worked out above, through the lanes: every fragment of the block at one
+// corner of a triangle (weights 1, 0, 0), each target's lanes alike.
+TEST(LightFragments, BrassBlinnHighlightOnEverySimdTarget) {
+    Light light;
+    light.position = {0, 1, 1, 0};
+    const shade::Lighting lighting = lightingWith(light);
+    const shade::SurfaceMaterial brass = shade::makeSurfaceMaterial(library("brass"), lighting);
+    shade::PhongCorners corners;
+    corners.position[0] = {0, 0, -3}, corners.position[1] = {1, 0, -3};
+    corners.position[2] = {0, 1, -3};
+    // the corners' normals lean apart; the first is the hand computation's (0, 0, 1) twice over
+    // (renormalized)
+    corners.normal[0] = {0, 0, 2}, corners.normal[1] = {1, 0, 0}, corners.normal[2] = {0, 1, 0};
+    onEverySimdTarget([&] {
+        shade::FragmentBlock block;
+        const std::size_t count = 37;  // not a multiple of any target's lanes
+        for (std::size_t i = 0; i < count; ++i)
+            block.w0[i] = 1.0f, block.w1[i] = 0.0f, block.w2[i] = 0.0f;
+        shade::lightFragments(lighting, brass, corners, block, count);
+        for (std::size_t i = 0; i < count; ++i) {
+            EXPECT_NEAR(block.r[i], 0.72668065f, kTolerance) << i;
+            EXPECT_NEAR(block.g[i], 0.55016387f, kTolerance) << i;
+            EXPECT_NEAR(block.b[i], 0.17463879f, kTolerance) << i;
+        }
+    });
+}
+
+// Lit in lanes, fragments get the colors PhongShader gives them one at a time, within the
+// rounding of the highlight's power (exp·log against std::pow), on every target: point lights
+// with attenuation, spots, directional lights, both viewers and highlight models, shininess 0,
+// fractional and high, two-sided flips.
+TEST(LightFragments, AgreeWithThePhongShaderOnEverySimdTarget) {
+    std::mt19937 random(14);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f), weight(0.0f, 1.0f);
+    auto direction = [&] {
+        glm::vec3 v;
+        do v = {unit(random), unit(random), unit(random)};
+        while (glm::length(v) < 0.1f);
+        return glm::normalize(v);
+    };
+    for (int scene = 0; scene < 24; ++scene) {
+        std::vector<Light> lights(1 + scene % 3);
+        for (std::size_t k = 0; k < lights.size(); ++k) {
+            Light& l = lights[k];
+            const bool positional = (scene + k) % 2 == 0;
+            l.position = glm::vec4(direction() * (positional ? 4.0f : 1.0f), positional);
+            l.ambient = {0.1f, 0.05f, 0.2f, 1};
+            l.diffuse = {weight(random), weight(random), weight(random), 1};
+            if (positional) l.linearAttenuation = 0.1f, l.quadraticAttenuation = 0.02f;
+            if (scene % 4 == 1) {
+                l.spotDirection = -glm::vec3(l.position);
+                l.spotCutoff = 40.0f, l.spotExponent = 3.5f;
+            }
+        }
+        LightModel model;
+        model.localViewer = scene % 2 == 1;
+        model.specular = scene % 3 == 2 ? SpecularModel::phong : SpecularModel::blinn;
+        const shade::Lighting lighting = shade::makeLighting(lights, model, glm::mat4(1.0f));
+        Material material = library(scene % 2 ? "gold" : "pewter");
+        material.shininess = std::vector<float>{0.0f, 0.6f, 10.0f, 128.0f}[scene % 4];
+        const shade::SurfaceMaterial surface = shade::makeSurfaceMaterial(material, lighting);
+
+        shade::PhongCorners corners;
+        for (int k = 0; k < 3; ++k) {
+            corners.position[k] = direction() + glm::vec3(0, 0, -3);
+            corners.normal[k] = direction();
+        }
+        corners.flip = scene % 5 == 0;
+        const std::uint32_t material0 = 0;
+        const shade::PhongShader shader{corners.position, corners.normal, &material0,
+                                        &surface,         &lighting,      true};
+        shade::FragmentBlock block;
+        const std::size_t count = shade::FragmentBlock::kCapacity - scene;
+        std::vector<glm::vec4> expected(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            glm::vec3 w(weight(random), weight(random), weight(random));
+            w /= w.x + w.y + w.z;
+            block.w0[i] = w.x, block.w1[i] = w.y, block.w2[i] = w.z;
+            expected[i] = shader.shade({{0, 1, 2}, w, 0, corners.flip});
+        }
+        SCOPED_TRACE("scene " + std::to_string(scene));
+        onEverySimdTarget([&] {
+            shade::FragmentBlock lit = block;
+            shade::lightFragments(lighting, surface, corners, lit, count);
+            for (std::size_t i = 0; i < count; ++i) {
+                EXPECT_NEAR(lit.r[i], expected[i].r, kTolerance) << i;
+                EXPECT_NEAR(lit.g[i], expected[i].g, kTolerance) << i;
+                EXPECT_NEAR(lit.b[i], expected[i].b, kTolerance) << i;
+            }
+        });
+    }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "raster/interpolation.hpp"
 #include "raster/unorm8.hpp"
 #include "shade/fragment.hpp"
+#include "shade/light_fragments.hpp"
 
 namespace facet::raster {
 namespace {
@@ -17,6 +18,7 @@ namespace {
 // (flat shading, lit at setup), or a shader of interpolated attributes.
 struct DepthOnly {};
 struct FaceColors {};
+struct Nothing {};  // what other shaders keep where phong keeps its fragments
 
 // Four lanes of a depth-only span at a time (GCC's vector types: SSE2 on x86-64).
 using Float4 = float __attribute__((vector_size(16)));
@@ -41,9 +43,19 @@ inline std::int64_t depthSpan4(const SetupTriangle& t, int x, float dy, std::int
     return i;
 }
 
+// Phong lights the depth-tested fragments of spans at least this wide together, in SIMD lanes
+// (shade/light_fragments.hpp); narrower ones, most of a dense mesh's, one at a time. Measured at
+// 1080p (median frame, 2 threads), widths from 3, 5 and 8: the reduced bunny 4.35, 4.45 and 5.0 ms
+// (9.9 one at a time), a 1.3M-triangle sphere 65.5 ms with each (63.7).
+constexpr std::int64_t kLitInLanesFrom = 3;
+static_assert(shade::FragmentBlock::kCapacity >= std::size_t(TileGrid::kTileSize),
+              "a span is at most a tile's row");
+
 // Each of the pass's switches as a compile-time constant of the inner loop.
 template <class Shader, bool kIds, bool kDepthTest, bool kDepthWrite>
 struct Pixels {
+    static constexpr bool kPhong = std::is_same_v<Shader, shade::PhongShader>;
+
     // Every covered pixel of the triangle inside [x0, x1] × [y0, y1] is depth-tested and shaded.
     static void draw(const DrawData& draw, const SetupChunk& chunk, const SetupTriangle& t,
                      std::uint32_t record, const Shader& shader, int x0, int y0, int x1, int y1,
@@ -61,40 +73,87 @@ struct Pixels {
             const glm::vec4& c = chunk.flatColors[std::size_t(&t - chunk.triangles.data())];
             face[0] = toUnorm8(c.r), face[1] = toUnorm8(c.g), face[2] = toUnorm8(c.b);
         }
+        // Phong in lanes: the span's passing fragments, and the triangle's corners (read once
+        // a span is wide enough: most records of a dense mesh never are).
+        std::conditional_t<kPhong, shade::FragmentBlock, Nothing> block;
+        std::uint8_t* litPixels[kPhong ? shade::FragmentBlock::kCapacity : 1];
+        shade::PhongCorners corners;
+        bool haveCorners = false;
+
         forEachSpan(t, x0, y0, x1, y1, [&](const Span& s) {
             const std::size_t row = std::size_t(s.y) * width + s.x;
             std::uint8_t* rgba = &rgbaBuffer[row * 4];
             float* depth = &depthBuffer[row];
             const float dy = float(s.y) + 0.5f - t.originY;
-            std::int64_t i = s.first;
-            if constexpr (std::is_same_v<Shader, DepthOnly> && !kIds && kDepthTest && kDepthWrite)
-                i = depthSpan4(t, s.x, dy, i, s.last, depth);
-            for (; i <= s.last; ++i) {
-                const float dx = float(s.x + i) + 0.5f - t.originX;  // from vertex 0 to the center
-                float l1, l2;
-                screenWeights(t, dx, dy, l1, l2);
-                const float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;  // window z is linear on screen
-                if constexpr (kDepthTest)
-                    if (!(z < depth[i])) continue;  // GL_LESS
-                if constexpr (kDepthWrite) depth[i] = z;
-                if constexpr (kIds) {
-                    triangleIds[row + i] = t.source;
-                    recordIds[row + i] = record;
+            // The span's pixels, each shaded as it passes, or with kInLanes gathered for
+            // lightFragments.
+            auto pixels = [&]<bool kInLanes>() {
+                std::int64_t i = s.first;
+                std::size_t lit = 0;
+                if constexpr (std::is_same_v<Shader, DepthOnly> && !kIds && kDepthTest &&
+                              kDepthWrite)
+                    i = depthSpan4(t, s.x, dy, i, s.last, depth);
+                for (; i <= s.last; ++i) {
+                    const float dx = float(s.x + i) + 0.5f - t.originX;  // vertex 0 to center
+                    float l1, l2;
+                    screenWeights(t, dx, dy, l1, l2);
+                    const float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;  // linear on screen
+                    if constexpr (kDepthTest)
+                        if (!(z < depth[i])) continue;  // GL_LESS
+                    if constexpr (kDepthWrite) depth[i] = z;
+                    if constexpr (kIds) {
+                        triangleIds[row + i] = t.source;
+                        recordIds[row + i] = record;
+                    }
+                    std::uint8_t* out = rgba + i * 4;
+                    if constexpr (kInLanes) {
+                        const glm::vec3 w = perspectiveWeights(t, chunk, 1.0f - l1 - l2, l1, l2);
+                        block.w0[lit] = w.x, block.w1[lit] = w.y, block.w2[lit] = w.z;
+                        litPixels[lit++] = out;
+                    } else if constexpr (std::is_same_v<Shader, FaceColors>) {
+                        out[0] = face[0], out[1] = face[1], out[2] = face[2];
+                        out[3] = 255;  // surfaces are opaque until blending is asked for
+                    } else if constexpr (!std::is_same_v<Shader, DepthOnly>) {
+                        const glm::vec4 color =
+                            shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
+                        out[0] = toUnorm8(color.r);
+                        out[1] = toUnorm8(color.g);
+                        out[2] = toUnorm8(color.b);
+                        out[3] = 255;
+                    }
                 }
-                std::uint8_t* out = rgba + i * 4;
-                if constexpr (std::is_same_v<Shader, FaceColors>) {
-                    out[0] = face[0], out[1] = face[1], out[2] = face[2];
-                    out[3] = 255;  // surfaces are opaque until blending is asked for
-                } else if constexpr (!std::is_same_v<Shader, DepthOnly>) {
-                    const glm::vec4 color =
-                        shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
-                    out[0] = toUnorm8(color.r);
-                    out[1] = toUnorm8(color.g);
-                    out[2] = toUnorm8(color.b);
-                    out[3] = 255;
+                if constexpr (kInLanes) {
+                    if (lit == 0) return;
+                    if (!haveCorners) corners = cornersOf(draw, t, shader), haveCorners = true;
+                    shade::lightFragments(*shader.lighting,
+                                          shader.materials[shader.materialOf[t.source]], corners,
+                                          block, lit);
+                    for (std::size_t k = 0; k < lit; ++k) {
+                        std::uint8_t* out = litPixels[k];
+                        out[0] = toUnorm8(block.r[k]);
+                        out[1] = toUnorm8(block.g[k]);
+                        out[2] = toUnorm8(block.b[k]);
+                        out[3] = 255;
+                    }
                 }
-            }
+            };
+            if constexpr (kPhong)
+                if (s.last - s.first + 1 >= kLitInLanesFrom)
+                    return pixels.template operator()<true>();
+            pixels.template operator()<false>();
         });
+    }
+
+    static shade::PhongCorners cornersOf(const DrawData& draw, const SetupTriangle& t,
+                                         const shade::PhongShader& shader) {
+        shade::PhongCorners corners;
+        const glm::uvec3 v = draw.triangles[t.source];
+        for (int k = 0; k < 3; ++k) {
+            corners.position[k] = shader.eyePosition[v[k]];
+            corners.normal[k] = shader.eyeNormal[v[k]];
+        }
+        corners.flip = t.backFacing && shader.twoSided;
+        return corners;
     }
 };
 

@@ -1,0 +1,37 @@
+// Phong shading a run of fragments of one triangle at once, in SIMD lanes: the per-pixel lighting
+// that dominates a phong frame of a model larger than its triangles (72% of the reduced bunny's
+// 1080p frame when lit one fragment at a time). Each lane does PhongShader::shade's arithmetic in
+// its order, so the colors are evaluateLighting's but for the rounding of the highlight's power
+// (exp·log in lanes instead of std::pow: within a few 1e-7, far below a step of 8-bit color).
+#pragma once
+
+#include <cstddef>
+
+#include <glm/vec3.hpp>
+
+#include "shade/lighting.hpp"
+
+namespace facet::shade {
+
+// The fragments of a run: their perspective-correct weights of the triangle's three corners in
+// and their lit colors out, one array per component (what lanes load and store). Room for
+// kCapacity of them, a whole row of a tile.
+struct FragmentBlock {
+    static constexpr std::size_t kCapacity = 64;
+    alignas(64) float w0[kCapacity], w1[kCapacity], w2[kCapacity];
+    alignas(64) float r[kCapacity], g[kCapacity], b[kCapacity];
+};
+
+// A triangle's corners as phong interpolates them: eye-space positions and unit normals, the
+// normal reversed after renormalizing when `flip` (a back face under two-sided lighting).
+struct PhongCorners {
+    glm::vec3 position[3], normal[3];
+    bool flip = false;
+};
+
+// Colors of fragments [0, count) of `block` (count ≤ kCapacity), lit as PhongShader lights them
+// (no shadows: a frame with shadows lights its fragments one at a time). Clamped to [0, 1].
+void lightFragments(const Lighting& lighting, const SurfaceMaterial& material,
+                    const PhongCorners& corners, FragmentBlock& block, std::size_t count);
+
+}  // namespace facet::shade
