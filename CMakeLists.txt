@@ -104,6 +104,7 @@ add_library(facet
   src/pipeline/surface_pass.cpp
   src/raster/clip.cpp
   src/raster/setup.cpp
+  src/raster/span_lanes.cpp
   src/raster/surface_ids.cpp
   src/raster/tile_raster.cpp
   src/raster/vertex_stage.cpp

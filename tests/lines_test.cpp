@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include <spng.h>
+#include <unistd.h>
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/ext/scalar_constants.hpp>
 #include <glm/geometric.hpp>
@@ -538,8 +539,11 @@ TEST(LineModes, EdgesOverShadingSitOnTheSurface) {
 // ---------------------------------------------------------------------------------------------
 // SVG
 
+// (with the process's id: ctest runs this binary more than once at a time, once per SIMD target)
 std::string temporaryPath(const std::string& name) {
-    return (std::filesystem::temp_directory_path() / ("facet-lines-" + name)).string();
+    return (std::filesystem::temp_directory_path() /
+            ("facet-lines-" + std::to_string(getpid()) + "-" + name))
+        .string();
 }
 
 int run(const std::string& command) {

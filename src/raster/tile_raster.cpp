@@ -1,12 +1,14 @@
 #include "raster/tile_raster.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <type_traits>
 
 #include "raster/coverage.hpp"
 #include "raster/interpolation.hpp"
+#include "raster/span_lanes.hpp"
 #include "raster/unorm8.hpp"
 #include "shade/fragment.hpp"
 #include "shade/light_fragments.hpp"
@@ -48,6 +50,10 @@ inline std::int64_t depthSpan4(const SetupTriangle& t, int x, float dy, std::int
 // 1080p (median frame, 2 threads), widths from 3, 5 and 8: the reduced bunny 4.35, 4.45 and 5.0 ms
 // (9.9 one at a time), a 1.3M-triangle sphere 65.5 ms with each (63.7).
 constexpr std::int64_t kLitInLanesFrom = 3;
+// Gouraud draws spans at least this wide whole in lanes (raster/span_lanes.hpp), unless the
+// record was cut by clipping or ids are asked for. The reduced bunny's frame: 2.39, 2.36 and 2.44
+// ms from 2, 4 and 8 (3.3 one pixel at a time); a 1.3M-triangle sphere's within 2% of before.
+constexpr std::int64_t kGouraudInLanesFrom = 4;
 static_assert(shade::FragmentBlock::kCapacity >= std::size_t(TileGrid::kTileSize),
               "a span is at most a tile's row");
 
@@ -55,6 +61,7 @@ static_assert(shade::FragmentBlock::kCapacity >= std::size_t(TileGrid::kTileSize
 template <class Shader, bool kIds, bool kDepthTest, bool kDepthWrite>
 struct Pixels {
     static constexpr bool kPhong = std::is_same_v<Shader, shade::PhongShader>;
+    static constexpr bool kGouraud = std::is_same_v<Shader, shade::GouraudShader>;
 
     // Every covered pixel of the triangle inside [x0, x1] × [y0, y1] is depth-tested and shaded.
     static void draw(const DrawData& draw, const SetupChunk& chunk, const SetupTriangle& t,
@@ -78,6 +85,7 @@ struct Pixels {
         std::conditional_t<kPhong, shade::FragmentBlock, Nothing> block;
         std::uint8_t* litPixels[kPhong ? shade::FragmentBlock::kCapacity : 1];
         shade::PhongCorners corners;
+        std::array<glm::vec4, 3> cornerColors;  // gouraud in lanes: the corners' lit colors
         bool haveCorners = false;
 
         forEachSpan(t, x0, y0, x1, y1, [&](const Span& s) {
@@ -140,8 +148,22 @@ struct Pixels {
             if constexpr (kPhong)
                 if (s.last - s.first + 1 >= kLitInLanesFrom)
                     return pixels.template operator()<true>();
+            if constexpr (kGouraud && !kIds)
+                if (t.baryIndex < 0 && s.last - s.first + 1 >= kGouraudInLanesFrom) {
+                    if (!haveCorners)
+                        cornerColors = cornerColorsOf(draw, t, shader), haveCorners = true;
+                    return gouraudSpan(t, cornerColors.data(), s.x, dy, s.first, s.last, kDepthTest,
+                                       kDepthWrite, depth, rgba);
+                }
             pixels.template operator()<false>();
         });
+    }
+
+    static std::array<glm::vec4, 3> cornerColorsOf(const DrawData& draw, const SetupTriangle& t,
+                                                   const shade::GouraudShader& shader) {
+        const glm::vec4* colors = t.backFacing ? shader.back : shader.front;
+        const glm::uvec3 v = draw.triangles[t.source];
+        return {colors[v.x], colors[v.y], colors[v.z]};
     }
 
     static shade::PhongCorners cornersOf(const DrawData& draw, const SetupTriangle& t,
