@@ -37,9 +37,13 @@ void GouraudSpan(const SetupTriangle& t, const glm::vec4* colors, int x, float d
 
     for (std::int64_t i = first; i <= last; i += std::int64_t(lanes)) {
         const std::size_t count = std::min<std::size_t>(lanes, std::size_t(last - i + 1));
+        const auto inSpan = hn::FirstN(d, count);
         float* depthAt = depth + i;
         std::uint32_t* rgbaAt = pixels + i;
-        if (count < lanes) {
+        // AVX2 and AVX-512 load and store a part of a vector without touching the rest; before
+        // them, the last vector of a span goes through the tail buffers.
+        constexpr bool kMasked = HWY_TARGET <= HWY_AVX2;
+        if (!kMasked && count < lanes) {
             std::memcpy(depthTail, depthAt, count * sizeof(float));
             std::memcpy(rgbaTail, rgbaAt, count * sizeof(std::uint32_t));
             depthAt = depthTail, rgbaAt = rgbaTail;
@@ -49,10 +53,15 @@ void GouraudSpan(const SetupTriangle& t, const glm::vec4* colors, int x, float d
         const V l1 = hn::Add(hn::Mul(l1dx, dx), l1y);
         const V l2 = hn::Add(hn::Mul(l2dx, dx), l2y);
         const V z = hn::Add(hn::Add(z0, hn::Mul(l1, dz1)), hn::Mul(l2, dz2));
-        const V stored = hn::LoadU(d, depthAt);
-        auto pass = hn::FirstN(d, count);
+        const V stored = kMasked ? hn::MaskedLoad(inSpan, d, depthAt) : hn::LoadU(d, depthAt);
+        auto pass = inSpan;
         if (depthTest) pass = hn::And(pass, hn::Lt(z, stored));  // GL_LESS
-        if (depthWrite) hn::StoreU(hn::IfThenElse(pass, z, stored), d, depthAt);
+        if (depthWrite) {
+            if constexpr (kMasked)
+                hn::BlendedStore(z, pass, d, depthAt);
+            else
+                hn::StoreU(hn::IfThenElse(pass, z, stored), d, depthAt);
+        }
         // The perspective-correct weights (perspectiveWeights): l/w, over their sum.
         const V p0 = hn::Mul(hn::Sub(hn::Sub(one, l1), l2), invW0);
         const V p1 = hn::Mul(l1, invW1), p2 = hn::Mul(l2, invW2);
@@ -67,6 +76,10 @@ void GouraudSpan(const SetupTriangle& t, const glm::vec4* colors, int x, float d
         };
         const VU color = hn::Or(hn::Or(channel(0), hn::ShiftLeft<8>(channel(1))),
                                 hn::Or(hn::ShiftLeft<16>(channel(2)), opaque));
+        if constexpr (kMasked) {
+            hn::BlendedStore(color, hn::RebindMask(du, pass), du, rgbaAt);
+            continue;
+        }
         const VU old = hn::LoadU(du, rgbaAt);
         hn::StoreU(hn::IfThenElse(hn::RebindMask(du, pass), color, old), du, rgbaAt);
         if (count < lanes) {
