@@ -124,6 +124,10 @@ target_include_directories(facet PUBLIC include ${CMAKE_BINARY_DIR}/include PRIV
 # same results) instead of calls into libm, once per pixel channel and vertex.
 target_compile_options(facet PRIVATE -Wall -Wextra -fno-math-errno)
 target_compile_definitions(facet PRIVATE FACET_FONT_PATH="${FACET_FONT_PATH}")
+# The SIMD lanes do the scalar code's arithmetic in its order, for the same bits; GCC would
+# otherwise fuse their multiplies and adds on the targets that have FMA (AVX2, AVX-512).
+set_source_files_properties(src/raster/span_lanes.cpp src/shade/light_fragments.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::DEFLATE ZLIB::ZLIB Freetype::Freetype
                       nlohmann_json::nlohmann_json)
 

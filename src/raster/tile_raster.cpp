@@ -22,38 +22,16 @@ struct DepthOnly {};
 struct FaceColors {};
 struct Nothing {};  // what other shaders keep where phong keeps its fragments
 
-// Four lanes of a depth-only span at a time (GCC's vector types: SSE2 on x86-64).
-using Float4 = float __attribute__((vector_size(16)));
-
-// A depth-only span's pixels [first, last] from `first`, four at a time: a shadow map's large
-// triangles (a floor under the model) cover millions of texels. Each lane does the scalar
-// loop's arithmetic in its order, so the depths are the same bits. Returns where it stopped.
-inline std::int64_t depthSpan4(const SetupTriangle& t, int x, float dy, std::int64_t first,
-                               std::int64_t last, float* depth) {
-    const Float4 centers = {0.5f, 1.5f, 2.5f, 3.5f};  // (float(x + i) + k is exact: both < 2^24)
-    const float l1y = t.l1dy * dy, l2y = t.l2dy * dy;
-    std::int64_t i = first;
-    for (; i + 3 <= last; i += 4) {
-        const Float4 dx = (float(x + i) + centers) - t.originX;
-        const Float4 l1 = t.l1dx * dx + l1y, l2 = t.l2dx * dx + l2y;
-        const Float4 z = t.z0 + l1 * t.dz1 + l2 * t.dz2;
-        Float4 stored;
-        std::memcpy(&stored, depth + i, sizeof stored);
-        const Float4 kept = z < stored ? z : stored;  // GL_LESS
-        std::memcpy(depth + i, &kept, sizeof kept);
-    }
-    return i;
-}
-
 // Phong lights the depth-tested fragments of spans at least this wide together, in SIMD lanes
 // (shade/light_fragments.hpp); narrower ones, most of a dense mesh's, one at a time. Measured at
 // 1080p (median frame, 2 threads), widths from 3, 5 and 8: the reduced bunny 4.35, 4.45 and 5.0 ms
 // (9.9 one at a time), a 1.3M-triangle sphere 65.5 ms with each (63.7).
 constexpr std::int64_t kLitInLanesFrom = 3;
-// Gouraud draws spans at least this wide whole in lanes (raster/span_lanes.hpp), unless the
-// record was cut by clipping or ids are asked for. The reduced bunny's frame: 2.39, 2.36 and 2.44
-// ms from 2, 4 and 8 (3.3 one pixel at a time); a 1.3M-triangle sphere's within 2% of before.
-constexpr std::int64_t kGouraudInLanesFrom = 4;
+// Spans at least this wide of depth-only, flat and gouraud records are drawn whole in lanes
+// (raster/span_lanes.hpp; gouraud's unless clipping cut the record). The reduced bunny's gouraud
+// frame: 2.39, 2.36 and 2.44 ms from 2, 4 and 8 (3.3 one pixel at a time); a 1.3M-triangle
+// sphere's within 2% of before.
+constexpr std::int64_t kSpanInLanesFrom = 4;
 static_assert(shade::FragmentBlock::kCapacity >= std::size_t(TileGrid::kTileSize),
               "a span is at most a tile's row");
 
@@ -85,8 +63,31 @@ struct Pixels {
         std::conditional_t<kPhong, shade::FragmentBlock, Nothing> block;
         std::uint8_t* litPixels[kPhong ? shade::FragmentBlock::kCapacity : 1];
         shade::PhongCorners corners;
-        std::array<glm::vec4, 3> cornerColors;  // gouraud in lanes: the corners' lit colors
         bool haveCorners = false;
+        // The other shaders' spans in lanes: what stays the same along the record.
+        std::array<glm::vec4, 3> cornerColors;  // gouraud: the corners' lit colors (read once
+                                                // a span is wide enough, as phong's corners)
+        auto spanOf = [&](const Span& s, float dy, std::size_t row, float* depth,
+                          std::uint8_t* rgba) {
+            SpanPixels span;
+            span.x = s.x, span.dy = dy, span.first = s.first, span.last = s.last;
+            span.depthTest = kDepthTest, span.depthWrite = kDepthWrite;
+            span.depth = depth;
+            if constexpr (!std::is_same_v<Shader, DepthOnly>) span.rgba = rgba;
+            if constexpr (kGouraud) {
+                if (!haveCorners)
+                    cornerColors = cornerColorsOf(draw, t, shader), haveCorners = true;
+                span.colors = cornerColors.data();
+            }
+            std::memcpy(&span.color, face, 3);
+            span.color |= 0xFF000000u;  // (face's bytes in memory order, then alpha)
+            if constexpr (kIds) {
+                span.triangleIds = triangleIds + row;
+                span.recordIds = recordIds + row;
+                span.triangle = t.source, span.record = record;
+            }
+            return span;
+        };
 
         forEachSpan(t, x0, y0, x1, y1, [&](const Span& s) {
             const std::size_t row = std::size_t(s.y) * width + s.x;
@@ -96,12 +97,8 @@ struct Pixels {
             // The span's pixels, each shaded as it passes, or with kInLanes gathered for
             // lightFragments.
             auto pixels = [&]<bool kInLanes>() {
-                std::int64_t i = s.first;
                 std::size_t lit = 0;
-                if constexpr (std::is_same_v<Shader, DepthOnly> && !kIds && kDepthTest &&
-                              kDepthWrite)
-                    i = depthSpan4(t, s.x, dy, i, s.last, depth);
-                for (; i <= s.last; ++i) {
+                for (std::int64_t i = s.first; i <= s.last; ++i) {
                     const float dx = float(s.x + i) + 0.5f - t.originX;  // vertex 0 to center
                     float l1, l2;
                     screenWeights(t, dx, dy, l1, l2);
@@ -148,13 +145,9 @@ struct Pixels {
             if constexpr (kPhong)
                 if (s.last - s.first + 1 >= kLitInLanesFrom)
                     return pixels.template operator()<true>();
-            if constexpr (kGouraud && !kIds)
-                if (t.baryIndex < 0 && s.last - s.first + 1 >= kGouraudInLanesFrom) {
-                    if (!haveCorners)
-                        cornerColors = cornerColorsOf(draw, t, shader), haveCorners = true;
-                    return gouraudSpan(t, cornerColors.data(), s.x, dy, s.first, s.last, kDepthTest,
-                                       kDepthWrite, depth, rgba);
-                }
+            if constexpr (!kPhong)
+                if (s.last - s.first + 1 >= kSpanInLanesFrom && (!kGouraud || t.baryIndex < 0))
+                    return drawSpan(t, spanOf(s, dy, row, depth, rgba));
             pixels.template operator()<false>();
         });
     }
