@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-// Compiled once per SIMD target; drawSpan() dispatches to the best the CPU runs.
+// Compiled once per SIMD target; the functions of the header dispatch to the best the CPU runs.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "raster/span_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -12,6 +12,21 @@
 HWY_BEFORE_NAMESPACE();
 namespace facet::raster::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
+
+// One span, as the functions of the header describe it.
+struct SpanPixels {
+    int x = 0;
+    float dy = 0.0f;
+    std::int64_t first = 0, last = -1;
+    bool depthTest = true, depthWrite = true;
+    float* depth = nullptr;
+    std::uint8_t* rgba = nullptr;       // null: no color
+    const glm::vec4* colors = nullptr;  // the corners' colors to interpolate, or null: `color`
+    std::uint32_t color = 0;
+    std::uint32_t* triangleIds = nullptr;  // null: no ids
+    std::uint32_t* recordIds = nullptr;
+    std::uint32_t triangle = 0, record = 0;
+};
 
 // AVX2 and AVX-512 load and store a part of a vector without touching the rest; before them, a
 // span's last, partial vector goes through buffers of a whole one.
@@ -101,11 +116,37 @@ void Draw(const SetupTriangle& t, const SpanPixels& s) {
     }
 }
 
-void DrawSpan(const SetupTriangle& t, const SpanPixels& s) {
-    const bool ids = s.triangleIds != nullptr;
-    if (!s.rgba) return ids ? Draw<false, false, true>(t, s) : Draw<false, false, false>(t, s);
-    if (s.colors) return ids ? Draw<true, true, true>(t, s) : Draw<true, true, false>(t, s);
-    return ids ? Draw<true, false, true>(t, s) : Draw<true, false, false>(t, s);
+void GouraudSpan(const SetupTriangle& t, const glm::vec4* colors, int x, float dy,
+                 std::int64_t first, std::int64_t last, bool depthTest, bool depthWrite,
+                 float* depth, std::uint8_t* rgba) {
+    SpanPixels s;
+    s.x = x, s.dy = dy, s.first = first, s.last = last;
+    s.depthTest = depthTest, s.depthWrite = depthWrite, s.depth = depth;
+    s.rgba = rgba, s.colors = colors;
+    Draw<true, true, false>(t, s);
+}
+
+void FlatSpan(const SetupTriangle& t, std::uint32_t color, int x, float dy, std::int64_t first,
+              std::int64_t last, bool depthTest, bool depthWrite, float* depth,
+              std::uint8_t* rgba) {
+    SpanPixels s;
+    s.x = x, s.dy = dy, s.first = first, s.last = last;
+    s.depthTest = depthTest, s.depthWrite = depthWrite, s.depth = depth;
+    s.rgba = rgba, s.color = color;
+    Draw<true, false, false>(t, s);
+}
+
+void DepthSpan(const SetupTriangle& t, int x, float dy, std::int64_t first, std::int64_t last,
+               bool depthTest, bool depthWrite, float* depth, std::uint32_t* triangleIds,
+               std::uint32_t* recordIds, std::uint32_t triangle, std::uint32_t record) {
+    SpanPixels s;
+    s.x = x, s.dy = dy, s.first = first, s.last = last;
+    s.depthTest = depthTest, s.depthWrite = depthWrite, s.depth = depth;
+    s.triangleIds = triangleIds, s.recordIds = recordIds, s.triangle = triangle, s.record = record;
+    if (triangleIds)
+        Draw<false, false, true>(t, s);
+    else
+        Draw<false, false, false>(t, s);
 }
 
 }  // namespace facet::raster::HWY_NAMESPACE
@@ -114,10 +155,29 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace facet::raster {
 
-HWY_EXPORT(DrawSpan);
+HWY_EXPORT(GouraudSpan);
+HWY_EXPORT(FlatSpan);
+HWY_EXPORT(DepthSpan);
 
-void drawSpan(const SetupTriangle& t, const SpanPixels& span) {
-    HWY_DYNAMIC_DISPATCH(DrawSpan)(t, span);
+void gouraudSpan(const SetupTriangle& t, const glm::vec4* colors, int x, float dy,
+                 std::int64_t first, std::int64_t last, bool depthTest, bool depthWrite,
+                 float* depth, std::uint8_t* rgba) {
+    HWY_DYNAMIC_DISPATCH(GouraudSpan)
+    (t, colors, x, dy, first, last, depthTest, depthWrite, depth, rgba);
+}
+
+void flatSpan(const SetupTriangle& t, std::uint32_t color, int x, float dy, std::int64_t first,
+              std::int64_t last, bool depthTest, bool depthWrite, float* depth,
+              std::uint8_t* rgba) {
+    HWY_DYNAMIC_DISPATCH(FlatSpan)
+    (t, color, x, dy, first, last, depthTest, depthWrite, depth, rgba);
+}
+
+void depthSpan(const SetupTriangle& t, int x, float dy, std::int64_t first, std::int64_t last,
+               bool depthTest, bool depthWrite, float* depth, std::uint32_t* triangleIds,
+               std::uint32_t* recordIds, std::uint32_t triangle, std::uint32_t record) {
+    HWY_DYNAMIC_DISPATCH(DepthSpan)
+    (t, x, dy, first, last, depthTest, depthWrite, depth, triangleIds, recordIds, triangle, record);
 }
 
 }  // namespace facet::raster

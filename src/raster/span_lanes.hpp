@@ -12,24 +12,27 @@
 
 namespace facet::raster {
 
-// Pixels [first, last] of a row of a record: pixel 0 is column x, and the row's centers lie dy
-// below the record's origin. Every pointer is at pixel 0 of the span's row.
-struct SpanPixels {
-    int x = 0;
-    float dy = 0.0f;
-    std::int64_t first = 0, last = -1;
-    bool depthTest = true, depthWrite = true;  // GL_LESS
-    float* depth = nullptr;
-    std::uint8_t* rgba = nullptr;          // null: no color (a depth and ids pass)
-    const glm::vec4* colors = nullptr;     // the three corners' colors to interpolate, or null:
-    std::uint32_t color = 0;               // every pixel this RGBA8 (in memory order)
-    std::uint32_t* triangleIds = nullptr;  // null: no ids
-    std::uint32_t* recordIds = nullptr;
-    std::uint32_t triangle = 0, record = 0;
-};
+// Each draws pixels [first, last] of a row of record `t`: pixel 0 is column x, the row's
+// centers lie dy below the record's origin, and every pointer is at pixel 0 of the span's row.
+// Depth-tested (GL_LESS) when `depthTest`, written when `depthWrite`; colors are written with
+// alpha 255, as the surfaces' pass writes them. (Everything by value, in registers: a struct
+// built by the caller and read at once by the callee costs a store-forwarding stall or two a
+// span, measured as 1.4× the reduced bunny's frame.)
 
-// Draws the span's pixels of `t`, which clipping did not cut (t.baryIndex < 0: its weights are
-// the corners' own). Colors are written with alpha 255, as the surfaces' pass writes them.
-void drawSpan(const SetupTriangle& t, const SpanPixels& span);
+// Gouraud: the color interpolated from the three corners' `colors`, perspective-correct, for a
+// record clipping did not cut (t.baryIndex < 0: its weights are the corners' own).
+void gouraudSpan(const SetupTriangle& t, const glm::vec4* colors, int x, float dy,
+                 std::int64_t first, std::int64_t last, bool depthTest, bool depthWrite,
+                 float* depth, std::uint8_t* rgba);
+
+// Flat: every pixel `color`, RGBA8 in memory order.
+void flatSpan(const SetupTriangle& t, std::uint32_t color, int x, float dy, std::int64_t first,
+              std::int64_t last, bool depthTest, bool depthWrite, float* depth, std::uint8_t* rgba);
+
+// Depth only, and where `triangleIds` is not null the ids `triangle` and `record` stored in it
+// and in `recordIds`.
+void depthSpan(const SetupTriangle& t, int x, float dy, std::int64_t first, std::int64_t last,
+               bool depthTest, bool depthWrite, float* depth, std::uint32_t* triangleIds,
+               std::uint32_t* recordIds, std::uint32_t triangle, std::uint32_t record);
 
 }  // namespace facet::raster

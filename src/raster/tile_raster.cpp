@@ -29,8 +29,8 @@ struct Nothing {};  // what other shaders keep where phong keeps its fragments
 constexpr std::int64_t kLitInLanesFrom = 3;
 // Spans at least this wide of depth-only, flat and gouraud records are drawn whole in lanes
 // (raster/span_lanes.hpp; gouraud's unless clipping cut the record). The reduced bunny's gouraud
-// frame: 2.39, 2.36 and 2.44 ms from 2, 4 and 8 (3.3 one pixel at a time); a 1.3M-triangle
-// sphere's within 2% of before.
+// frame, when its partial vectors still went through buffers: 2.39, 2.36 and 2.44 ms from 2, 4
+// and 8 (3.3 one pixel at a time); a 1.3M-triangle sphere's within 2% of before.
 constexpr std::int64_t kSpanInLanesFrom = 4;
 static_assert(shade::FragmentBlock::kCapacity >= std::size_t(TileGrid::kTileSize),
               "a span is at most a tile's row");
@@ -65,28 +65,25 @@ struct Pixels {
         shade::PhongCorners corners;
         bool haveCorners = false;
         // The other shaders' spans in lanes: what stays the same along the record.
-        std::array<glm::vec4, 3> cornerColors;  // gouraud: the corners' lit colors (read once
-                                                // a span is wide enough, as phong's corners)
-        auto spanOf = [&](const Span& s, float dy, std::size_t row, float* depth,
-                          std::uint8_t* rgba) {
-            SpanPixels span;
-            span.x = s.x, span.dy = dy, span.first = s.first, span.last = s.last;
-            span.depthTest = kDepthTest, span.depthWrite = kDepthWrite;
-            span.depth = depth;
-            if constexpr (!std::is_same_v<Shader, DepthOnly>) span.rgba = rgba;
+        std::array<glm::vec4, 3> cornerColors;  // gouraud: the corners' lit colors
+        bool haveColors = false;
+        const std::uint32_t faceRgba = std::uint32_t(face[0]) | std::uint32_t(face[1]) << 8 |
+                                       std::uint32_t(face[2]) << 16 | 0xFF000000u;  // in memory
+        // Draws span s whole in lanes.
+        auto inLanes = [&](const Span& s, float dy, std::size_t row, float* depth,
+                           std::uint8_t* rgba) {
             if constexpr (kGouraud) {
-                if (!haveCorners)
-                    cornerColors = cornerColorsOf(draw, t, shader), haveCorners = true;
-                span.colors = cornerColors.data();
+                if (!haveColors) cornerColors = cornerColorsOf(draw, t, shader), haveColors = true;
+                gouraudSpan(t, cornerColors.data(), s.x, dy, s.first, s.last, kDepthTest,
+                            kDepthWrite, depth, rgba);
+            } else if constexpr (std::is_same_v<Shader, FaceColors>) {
+                flatSpan(t, faceRgba, s.x, dy, s.first, s.last, kDepthTest, kDepthWrite, depth,
+                         rgba);
+            } else {
+                depthSpan(t, s.x, dy, s.first, s.last, kDepthTest, kDepthWrite, depth,
+                          kIds ? triangleIds + row : nullptr, kIds ? recordIds + row : nullptr,
+                          t.source, record);
             }
-            std::memcpy(&span.color, face, 3);
-            span.color |= 0xFF000000u;  // (face's bytes in memory order, then alpha)
-            if constexpr (kIds) {
-                span.triangleIds = triangleIds + row;
-                span.recordIds = recordIds + row;
-                span.triangle = t.source, span.record = record;
-            }
-            return span;
         };
 
         forEachSpan(t, x0, y0, x1, y1, [&](const Span& s) {
@@ -145,9 +142,10 @@ struct Pixels {
             if constexpr (kPhong)
                 if (s.last - s.first + 1 >= kLitInLanesFrom)
                     return pixels.template operator()<true>();
-            if constexpr (!kPhong)
+            // (ids in lanes only with depth: a line drawing's visibility pass)
+            if constexpr (!kPhong && (std::is_same_v<Shader, DepthOnly> || !kIds))
                 if (s.last - s.first + 1 >= kSpanInLanesFrom && (!kGouraud || t.baryIndex < 0))
-                    return drawSpan(t, spanOf(s, dy, row, depth, rgba));
+                    return inLanes(s, dy, row, depth, rgba);
             pixels.template operator()<false>();
         });
     }
