@@ -8,10 +8,10 @@
 
 namespace facet::lines {
 
-std::vector<std::uint8_t> closedPiecesSeenWhole(const MeshEdges& edges, const TriangleViews& views,
-                                                const std::vector<std::uint8_t>& translucent,
-                                                std::uint32_t firstTriangle) {
-    std::vector<std::uint8_t> whole(edges.closedPiece);
+void closedPiecesSeenWhole(const MeshEdges& edges, const TriangleViews& views,
+                           const std::vector<std::uint8_t>& translucent,
+                           std::uint32_t firstTriangle, std::vector<std::uint8_t>& whole) {
+    whole.assign(edges.closedPiece.begin(), edges.closedPiece.end());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, edges.piece.size(), 16384),
                       [&](const auto& range) {
                           for (std::size_t f = range.begin(); f != range.end(); ++f) {
@@ -24,7 +24,6 @@ std::vector<std::uint8_t> closedPiecesSeenWhole(const MeshEdges& edges, const Tr
                                   .store(0, std::memory_order_relaxed);
                           }
                       });
-    return whole;
 }
 
 void markUnseenBackFaces(const Mesh& mesh, const MeshEdges& edges,

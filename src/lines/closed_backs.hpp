@@ -16,9 +16,10 @@ namespace facet::lines {
 // For each piece of the instance's mesh: 1 when it is closed, every vertex lies in front of the
 // near plane and no face is translucent (DrawData::translucent, empty when none is), so that the
 // eye is outside it, nothing has cut it open and nothing shows what is behind its front faces.
-std::vector<std::uint8_t> closedPiecesSeenWhole(const MeshEdges& edges, const TriangleViews& views,
-                                                const std::vector<std::uint8_t>& translucent,
-                                                std::uint32_t firstTriangle);
+// (Into `whole`, whose array is reused.)
+void closedPiecesSeenWhole(const MeshEdges& edges, const TriangleViews& views,
+                           const std::vector<std::uint8_t>& translucent,
+                           std::uint32_t firstTriangle, std::vector<std::uint8_t>& whole);
 
 // Sets kUnseenBack for each face of the instance that lies on a piece seen whole and whose
 // outside (by the piece's volume, MeshEdges::insideOut) is not toward the viewer; with `hidden`

@@ -50,9 +50,8 @@ void LineStage::prepare(const Scene& scene, const LinePassState& pass, raster::D
         lines.cached = &cache_.get(scene.instances[n].mesh, pass.style.creaseAngleDeg);
         if (!visibility) continue;
         const MeshEdges& edges = lines.cached->edges;
-        const std::vector<std::uint8_t> seenWhole =
-            closedPiecesSeenWhole(edges, views_, draw.translucent, draw.firstTriangle[n]);
-        markUnseenBackFaces(mesh, edges, seenWhole, draw.firstTriangle[n], views_,
+        closedPiecesSeenWhole(edges, views_, draw.translucent, draw.firstTriangle[n], seenWhole_);
+        markUnseenBackFaces(mesh, edges, seenWhole_, draw.firstTriangle[n], views_,
                             surfacesUnseen ? &draw.dropFaces : nullptr);
     }
     cache_.dropUnused();
@@ -73,19 +72,19 @@ void LineStage::draw(const raster::DrawData& draw, const LinePassState& pass,
                 views_, items_);
     if (style.intersections && visibility) collectIntersections(draw, items_);
 
-    decideVisibility(items_, draw, frame, ids, keepHidden, marginOf(style), runs_);
+    decideVisibility(items_, draw, frame, ids, keepHidden, marginOf(style), visibility_);
     // Chained only for those who take the vectors, and for dashes, whose pattern runs along
     // whole polylines; solid lines are drawn from the runs as they are.
     const bool dashed = style.drawInImage && keepHidden && style.hidden == HiddenStyle::dashed;
     const std::uint32_t keys = std::uint32_t(draw.clip.size());
     frame.visibleLines.clear();
     frame.hiddenLines.clear();
-    if (style.polylines) chainRuns(runs_, true, keys, chain_, frame.visibleLines);
+    if (style.polylines) chainRuns(visibility_.runs, true, keys, chain_, frame.visibleLines);
     // Dashes drawn into a layer take the depth of their points.
     std::vector<float>& hiddenDepth = lineScratch_.polylineDepth;
     hiddenDepth.clear();
     if (keepHidden && (style.polylines || dashed))
-        chainRuns(runs_, false, keys, chain_, frame.hiddenLines,
+        chainRuns(visibility_.runs, false, keys, chain_, frame.hiddenLines,
                   dashed && layer ? &hiddenDepth : nullptr);
 
     if (style.drawInImage) {
@@ -97,10 +96,10 @@ void LineStage::draw(const raster::DrawData& draw, const LinePassState& pass,
                 strokeSegments(frame.hiddenLines, hiddenDepth, hidden, segments_);
                 drawSegments(segments_, style.width, hidden.color, target, lineScratch_);
             } else {
-                drawRuns(runs_, false, style.width, hidden.color, target, lineScratch_);
+                drawRuns(visibility_.runs, false, style.width, hidden.color, target, lineScratch_);
             }
         }
-        drawRuns(runs_, true, style.width, style.color, target, lineScratch_);
+        drawRuns(visibility_.runs, true, style.width, style.color, target, lineScratch_);
     }
     if (!style.polylines) frame.hiddenLines.clear();  // chained for the dashes only
 }

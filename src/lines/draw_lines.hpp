@@ -44,7 +44,8 @@ class LineStage {
     EdgeCache cache_;
     LineItems items_;
     TriangleViews views_;
-    RunBlocks runs_;
+    VisibilityWork visibility_;
+    std::vector<std::uint8_t> seenWhole_;  // per piece of the mesh at hand
     ChainScratch chain_;
     std::vector<Segment> segments_;
     LineScratch lineScratch_;

@@ -1,5 +1,7 @@
 #include "lines/line_judge.hpp"
 
+#include <memory>
+
 #include <algorithm>
 #include <cmath>
 
@@ -73,6 +75,32 @@ struct Query {
 };
 inline constexpr std::uint32_t kFirstOfLine = 1u << 4;
 
+}  // namespace
+
+// A thread's batch: a task is as small as a mesh, and growing these afresh for each of a CAD
+// model's hundreds of parts cost more than judging them.
+struct JudgeBatches::Batch {
+    // Short lines' pieces waiting for the owner test, by lane (kPendingRoom each).
+    struct Pending {
+        std::vector<double> px, py;
+        std::vector<std::uint32_t> first, second;  // the line's first two faces
+        std::vector<std::uint32_t> line;           // the line, in the batch
+        std::vector<std::int32_t> state;
+        std::vector<std::int32_t> asked;  // the pieces the owner test leaves asked
+    };
+    Pending pending;
+    std::vector<ProjectedLine> cuts;
+    std::vector<std::int8_t> states;
+    std::vector<Query> queries;
+    std::vector<Stretch> stretches;  // long lines'
+    std::vector<Stretch> pieces;     // the short line being emitted
+};
+
+JudgeBatches::JudgeBatches() = default;
+JudgeBatches::~JudgeBatches() = default;
+
+namespace {
+
 // Lines are judged in batches, in three passes, so that the memory each one reads is asked for
 // before it is needed: (1) clip and project each line and cut it into pieces; a short line's
 // pieces wait in a block that the owner test settles many at once (owner_test.hpp: the pieces
@@ -82,7 +110,7 @@ inline constexpr std::uint32_t kFirstOfLine = 1u << 4;
 // line order.
 class LineJudge {
   public:
-    LineJudge(const JudgeContext& c, std::vector<Run>& out)
+    LineJudge(const JudgeContext& c, std::vector<Run>& out, JudgeBatches::Batch& batch)
         : draw_(c.draw),
           lines_(c.lines),
           ids_(c.ids),
@@ -91,13 +119,20 @@ class LineJudge {
           guardX_(c.guardX),
           guardY_(c.guardY),
           keepHidden_(c.keepHidden),
-          out_(out) {
-        if (pending_.px.size() < kPendingRoom) {
-            pending_.px.resize(kPendingRoom), pending_.py.resize(kPendingRoom);
-            pending_.first.resize(kPendingRoom), pending_.second.resize(kPendingRoom);
-            pending_.line.resize(kPendingRoom), pending_.state.resize(kPendingRoom);
-            pending_.asked.resize(kPendingRoom);
-        }
+          out_(out),
+          batch_(batch) {}
+
+    // Makes a batch's room: for a batch and a long line more, at once (grown as tasks come, a
+    // batch would allocate again in whichever later frame first hands its thread a larger one).
+    static void makeRoom(JudgeBatches::Batch& b) {
+        JudgeBatches::Batch::Pending& p = b.pending;
+        p.px.resize(kPendingRoom), p.py.resize(kPendingRoom);
+        p.first.resize(kPendingRoom), p.second.resize(kPendingRoom);
+        p.line.resize(kPendingRoom), p.state.resize(kPendingRoom);
+        p.asked.resize(kPendingRoom);
+        b.cuts.reserve(kBatchPieces);
+        b.states.reserve(kBatchRoom), b.queries.reserve(kBatchRoom);
+        b.stretches.reserve(kBatchRoom), b.pieces.reserve(kBatchRoom);
     }
 
     // The line from end a to end b, lying on triangles ownerBase + owners[k].
@@ -130,6 +165,7 @@ class LineJudge {
 
   private:
     static constexpr std::size_t kBatchPieces = 4096;
+    static constexpr std::size_t kBatchRoom = 4 * kBatchPieces;
     static constexpr std::size_t kRecordsAhead = 8;  // queries
     static constexpr int kQueuedUpTo = 8;            // pieces
     static constexpr std::size_t kPendingPieces = 512;
@@ -375,27 +411,8 @@ class LineJudge {
     double guardX_, guardY_;
     bool keepHidden_;
     std::vector<Run>& out_;
-    // Short lines' pieces waiting for the owner test, by lane (kPendingRoom each).
-    struct Pending {
-        std::vector<double> px, py;
-        std::vector<std::uint32_t> first, second;  // the line's first two faces
-        std::vector<std::uint32_t> line;           // the line, in the batch
-        std::vector<std::int32_t> state;
-        std::vector<std::int32_t> asked;  // the pieces the owner test leaves asked
-    };
-    // The batch, in memory each thread keeps: a task is as small as a mesh, and growing these
-    // afresh for each of a CAD model's hundreds of parts cost more than judging them.
-    struct Batch {
-        Pending pending;
-        std::vector<ProjectedLine> cuts;
-        std::vector<std::int8_t> states;
-        std::vector<Query> queries;
-        std::vector<Stretch> stretches;  // long lines'
-        std::vector<Stretch> pieces;     // the short line being emitted
-    };
-    static inline thread_local Batch batch_;
-    // (the thread_local once, here: each use checks it is made)
-    Pending& pending_ = batch_.pending;
+    JudgeBatches::Batch& batch_;
+    JudgeBatches::Batch::Pending& pending_ = batch_.pending;
     std::vector<ProjectedLine>& cuts_ = batch_.cuts;
     std::size_t pendingCount_ = 0;  // pieces pending
     std::vector<std::int8_t>& states_ = batch_.states;
@@ -406,9 +423,17 @@ class LineJudge {
 
 }  // namespace
 
-void judgeLines(const JudgeContext& context, const LineTask& task, std::vector<Run>& out) {
+void JudgeBatches::makeFor(std::size_t threads) {
+    while (batches_.size() < threads) {
+        batches_.push_back(std::make_unique<Batch>());
+        LineJudge::makeRoom(*batches_.back());
+    }
+}
+
+void judgeLines(const JudgeContext& context, const LineTask& task, std::vector<Run>& out,
+                JudgeBatches::Batch& batch) {
     const raster::DrawData& draw = context.draw;
-    LineJudge judge(context, out);
+    LineJudge judge(context, out, batch);
     for (std::size_t i = task.begin; i < task.end; ++i) {
         if (task.mesh) {
             // Ask for the window positions of the ends of a line a little ahead.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "lines/line_items.hpp"
@@ -29,7 +30,23 @@ struct LineTask {
     std::size_t begin, end;
 };
 
-// Appends the task's runs to `out`, in line order.
-void judgeLines(const JudgeContext& context, const LineTask& task, std::vector<Run>& out);
+// The working memory of judging: a batch for each thread of the arena, kept from frame to frame
+// (made by each thread as it first judges, a thread would allocate in whichever frame first
+// hands it a task).
+class JudgeBatches {
+  public:
+    struct Batch;
+    JudgeBatches();
+    ~JudgeBatches();
+    void makeFor(std::size_t threads);  // a batch for threads 0 … threads − 1
+    Batch& operator[](std::size_t thread) { return *batches_[thread]; }
+
+  private:
+    std::vector<std::unique_ptr<Batch>> batches_;
+};
+
+// Appends the task's runs to `out`, in line order, with `batch` (the judging thread's).
+void judgeLines(const JudgeContext& context, const LineTask& task, std::vector<Run>& out,
+                JudgeBatches::Batch& batch);
 
 }  // namespace facet::lines

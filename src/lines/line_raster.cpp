@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <glm/geometric.hpp>
 
 namespace facet::lines {
@@ -68,26 +69,32 @@ void drawSliced(std::size_t slices, const ForEachIn& forEachIn, float lineWidth,
     const int width = frame.width, height = frame.height;
     const float radius = 0.5f * lineWidth, limit = radius + 0.5f;
     // Segments binned into bands of rows, each band drawn by one task: no pixel is shared
-    // between tasks, and the maximum makes the order within a band irrelevant. Each thread
-    // bins the slices it takes into buckets of its own, in one pass (their room kept between
-    // frames).
+    // between tasks, and the maximum makes the order within a band irrelevant. The slices are
+    // binned in groups of consecutive ones, each group by one task into buckets of its own, in
+    // one pass (their room kept between frames: the same groups, the same sizes). 16 groups a
+    // thread: the 1.3M sphere's wire frame 54.7 ms with 1 a thread, 51.7 with 16, 51.2 binned
+    // by thread (whose buckets grew in whichever frame a thread first took more).
     const std::size_t bands = std::size_t(height + kBandRows - 1) / kBandRows;
+    const std::size_t threads = std::size_t(tbb::this_task_arena::max_concurrency());
+    const std::size_t groups = std::min(slices, 16 * threads);
+    scratch.bandBuckets.resize(groups);
     for (std::vector<std::vector<Segment>>& buckets : scratch.bandBuckets) {
         buckets.resize(bands);
         for (std::vector<Segment>& bucket : buckets) bucket.clear();
     }
-    tbb::parallel_for(std::size_t(0), slices, [&](std::size_t slice) {
-        std::vector<std::vector<Segment>>& buckets = scratch.bandBuckets.local();
-        buckets.resize(bands);
-        forEachIn(slice, [&](const Segment& s) {
-            const float top = std::min(s.a.y, s.b.y) - limit;
-            const float bottom = std::max(s.a.y, s.b.y) + limit;
-            if (!(bottom >= 0.0f && top < float(height))) return;  // off the image
-            const std::size_t first = top > 0.0f ? std::size_t(top) / kBandRows : 0;
-            const std::size_t last =
-                std::min(bands - 1, std::size_t(std::min(bottom, float(height))) / kBandRows);
-            for (std::size_t band = first; band <= last; ++band) buckets[band].push_back(s);
-        });
+    tbb::parallel_for(std::size_t(0), groups, [&](std::size_t group) {
+        std::vector<std::vector<Segment>>& buckets = scratch.bandBuckets[group];
+        for (std::size_t slice = group * slices / groups; slice < (group + 1) * slices / groups;
+             ++slice)
+            forEachIn(slice, [&](const Segment& s) {
+                const float top = std::min(s.a.y, s.b.y) - limit;
+                const float bottom = std::max(s.a.y, s.b.y) + limit;
+                if (!(bottom >= 0.0f && top < float(height))) return;  // off the image
+                const std::size_t first = top > 0.0f ? std::size_t(top) / kBandRows : 0;
+                const std::size_t last =
+                    std::min(bands - 1, std::size_t(std::min(bottom, float(height))) / kBandRows);
+                for (std::size_t band = first; band <= last; ++band) buckets[band].push_back(s);
+            });
     });
 
     // Each band's coverage in a few rows of its thread's own, then blended over the frame.
@@ -95,6 +102,15 @@ void drawSliced(std::size_t slices, const ForEachIn& forEachIn, float lineWidth,
                           std::clamp(color.b, 0.0f, 1.0f)};
     const float opacity = std::clamp(color.a, 0.0f, 1.0f);
     const std::size_t stride = std::size_t(width) + coverageRowPadding();
+    // Every thread's rows made at once (by the first thread to draw a band, they would be made
+    // in whichever frame first hands a thread one).
+    auto makeRows = [&](std::vector<std::vector<float>>& rows, float value) {
+        rows.resize(threads);
+        for (std::vector<float>& r : rows)
+            if (r.size() != stride * kBandRows) r.assign(stride * kBandRows, value);
+    };
+    makeRows(scratch.bandRows, 0.0f);
+    if (layer) makeRows(scratch.bandDepths, raster::LineLayer::kNoLine);
     tbb::parallel_for(std::size_t(0), bands, [&](std::size_t band) {
         const int rowBegin = int(band) * kBandRows, rowEnd = std::min(height, rowBegin + kBandRows);
         bool any = false;
@@ -102,15 +118,9 @@ void drawSliced(std::size_t slices, const ForEachIn& forEachIn, float lineWidth,
             any |= !buckets[band].empty();
         if (!any) return;
         // Zero when made, and put back to zero where written: most of a band's rows are empty.
-        std::vector<float>& coverage = scratch.bandRows.local();
-        if (coverage.size() != stride * kBandRows) coverage.assign(stride * kBandRows, 0.0f);
-        float* depth = nullptr;  // the segments' depths, drawing into a layer (as coverage)
-        if (layer) {
-            std::vector<float>& depths = scratch.bandDepths.local();
-            if (depths.size() != stride * kBandRows)
-                depths.assign(stride * kBandRows, raster::LineLayer::kNoLine);
-            depth = depths.data();
-        }
+        const std::size_t thread = std::size_t(tbb::this_task_arena::current_thread_index());
+        std::vector<float>& coverage = scratch.bandRows[thread];
+        float* depth = layer ? scratch.bandDepths[thread].data() : nullptr;  // as coverage
         RowSpan touched[kBandRows];
         std::fill(touched, touched + kBandRows, RowSpan{width, -1});
         for (const std::vector<std::vector<Segment>>& buckets : scratch.bandBuckets) {

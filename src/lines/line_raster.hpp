@@ -8,8 +8,6 @@
 #include <cstdint>
 #include <vector>
 
-#include <tbb/enumerable_thread_specific.h>
-
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
@@ -33,11 +31,13 @@ Stroke dashedStroke(const LineOptions& options);
 Stroke faintStroke(const LineOptions& options);
 
 // Work areas kept between frames.
+// Kept from frame to frame, each part sized by what the frame is (not by which thread happened
+// to take which task), so that a frame like the last allocates nothing.
 struct LineScratch {
-    tbb::enumerable_thread_specific<std::vector<std::vector<Segment>>> bandBuckets;  // per band
-    tbb::enumerable_thread_specific<std::vector<float>> bandRows;
-    tbb::enumerable_thread_specific<std::vector<float>> bandDepths;  // drawing into a layer
-    std::vector<float> polylineDepth;  // the chained points' window depths, for dashes
+    std::vector<std::vector<std::vector<Segment>>> bandBuckets;  // per group of slices, per band
+    std::vector<std::vector<float>> bandRows;    // per thread of the arena (its index)
+    std::vector<std::vector<float>> bandDepths;  // likewise, drawing into a layer
+    std::vector<float> polylineDepth;            // the chained points' window depths, for dashes
 };
 
 // The segments to draw for polylines in a stroke: each segment, or with a dash pattern its

@@ -29,16 +29,26 @@
 #include <facet/render.hpp>
 
 #include "lines/line_items.hpp"
+#include "lines/line_judge.hpp"
 #include "lines/runs.hpp"
 #include "raster/draw_data.hpp"
 #include "raster/surface_ids.hpp"
 
 namespace facet::lines {
 
-// Decides which parts of every item are visible and hands them back as runs. Without `ids`
-// (wire frame) every line is visible. `margin` (pixels) keeps lines just outside the image,
-// whose width reaches in.
+// The work of deciding, kept from frame to frame (no allocation a frame): the tasks the lines
+// are cut into, each task's runs, and each thread's batch.
+struct VisibilityWork {
+    std::vector<LineTask> tasks;
+    RunBlocks runs;
+    JudgeBatches batches;
+};
+
+// Decides which parts of every item are visible and hands them back as runs (work.runs).
+// Without `ids` (wire frame) every line is visible. `margin` (pixels) keeps lines just outside
+// the image, whose width reaches in.
 void decideVisibility(const LineItems& lines, const raster::DrawData& draw, const Frame& frame,
-                      const raster::SurfaceIds* ids, bool keepHidden, float margin, RunBlocks& out);
+                      const raster::SurfaceIds* ids, bool keepHidden, float margin,
+                      VisibilityWork& work);
 
 }  // namespace facet::lines

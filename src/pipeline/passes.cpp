@@ -2,8 +2,8 @@
 
 namespace facet::pipeline {
 
-std::vector<Pass> planFrame(const RenderOptions& options) {
-    std::vector<Pass> passes;
+FramePlan planFrame(const RenderOptions& options) {
+    FramePlan passes;
 
     // The surfaces: shaded where they are seen; depth only, with the item buffer, where only
     // the lines judged against them are; cleared only, for a wire frame over nothing.
@@ -18,14 +18,14 @@ std::vector<Pass> planFrame(const RenderOptions& options) {
     surfaces.state.cullBackFaces = options.cullBackFaces;
     surfaces.state.clearColor = options.background;
     surfaces.state.subset = raster::TriangleSubset::opaque;  // the translucent: the blend pass
-    passes.push_back(surfaces);
+    passes.add(surfaces);
 
     if (options.drawsShadows()) {
         Pass shadows;
         shadows.kind = PassKind::shadows;
         shadows.target.color = true;
         shadows.state = surfaces.state;  // shades again as the surfaces were shaded
-        passes.push_back(shadows);
+        passes.add(shadows);
     }
 
     // Lines before the translucent surfaces: with any in the frame, they are drawn into a layer
@@ -38,7 +38,7 @@ std::vector<Pass> planFrame(const RenderOptions& options) {
         lines.lines.decidesVisibility = options.decidesVisibility();
         lines.lines.surfacesUnseen = options.shading == Shading::none;
         lines.lines.cullBackFaces = options.cullBackFaces;
-        passes.push_back(lines);
+        passes.add(lines);
     }
     if (options.blending.enabled && options.shading != Shading::none) {
         Pass blend;
@@ -46,7 +46,7 @@ std::vector<Pass> planFrame(const RenderOptions& options) {
         blend.target.color = true;
         blend.state = surfaces.state;
         blend.state.depthWrite = false;
-        passes.push_back(blend);
+        passes.add(blend);
     }
 
     return passes;

@@ -13,7 +13,8 @@
 // rasterizer changed: a pass hands it a raster::View, RasterState and RenderTarget.
 #pragma once
 
-#include <vector>
+#include <array>
+#include <cstddef>
 
 #include <facet/render.hpp>
 
@@ -48,6 +49,15 @@ struct Pass {
 };
 
 // The passes that draw what `options` ask for, in order.
-std::vector<Pass> planFrame(const RenderOptions& options);
+// A frame's passes in order: at most one of each kind, held in place (no allocation a frame).
+struct FramePlan {
+    std::array<Pass, 4> passes;
+    std::size_t count = 0;
+    void add(const Pass& pass) { passes[count++] = pass; }
+    const Pass* begin() const { return passes.data(); }
+    const Pass* end() const { return passes.data() + count; }
+};
+
+FramePlan planFrame(const RenderOptions& options);
 
 }  // namespace facet::pipeline

@@ -183,7 +183,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
                                            std::to_string(i + 1) + " has castsShadows set");
     const RenderOptions::Rows rows = rowsToRender(options);
     const RenderOptions::Rows drawn = rowsDrawn(options, rows);
-    const std::vector<pipeline::Pass> passes = pipeline::planFrame(options);
+    const pipeline::FramePlan passes = pipeline::planFrame(options);
 
     State& s = *state_;
     const int threads = renderThreads(options.threads);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -65,6 +66,16 @@ struct DrawData {
     // Per instance: where its vertices and its triangles start in the arrays above (mesh vertex
     // i is vertex firstVertex + i; copies for further materials come after the mesh's own).
     std::vector<std::uint32_t> firstVertex, firstTriangle;
+
+    // The vertex stage's working arrays per instance, kept so that a frame like the last
+    // allocates nothing. Gouraud lights a vertex with one material, so a vertex used by
+    // triangles of several materials gets a copy for each further material: which material
+    // each mesh vertex is lit with, and the copies (the mesh vertex each repeats, its material).
+    struct InstanceVertices {
+        std::vector<std::uint32_t> material;
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> copies;
+    };
+    std::vector<InstanceVertices> instanceVertices;
 
     std::vector<shade::SurfaceMaterial> materials;
     shade::Lighting lighting;

@@ -28,20 +28,17 @@ glm::vec3 normalizedOrZero(glm::vec3 v) {
     return len > 0.0f ? v / len : glm::vec3(0.0f);
 }
 
-// One instance's share of the frame's vertex arrays. Gouraud lights a vertex with one
-// material, so a vertex used by triangles of several materials gets a copy for each further
-// material (`copies`: the mesh vertex each copy repeats, and its material).
-struct InstanceVertices {
-    std::size_t first = 0;                // where its vertices start in the frame's arrays
-    std::vector<std::uint32_t> material;  // per mesh vertex (gouraud only)
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> copies;
-    std::size_t count(const Mesh& mesh) const { return mesh.positions.size() + copies.size(); }
-};
+using InstanceVertices = DrawData::InstanceVertices;
+
+// How many vertices an instance of `mesh` has in the frame: its own and the copies.
+std::size_t vertexCountOf(const Mesh& mesh, const InstanceVertices& v) {
+    return mesh.positions.size() + v.copies.size();
+}
 
 // Appends the instance's materials to the frame and writes its triangles from firstTriangle on;
-// for gouraud, decides which material each vertex is lit with.
-InstanceVertices assemble(const Instance& instance, std::size_t firstVertex,
-                          std::size_t firstTriangle, bool mirrored, bool gouraud, DrawData& draw) {
+// for gouraud, decides which material each vertex is lit with (into v).
+void assemble(const Instance& instance, std::size_t firstVertex, std::size_t firstTriangle,
+              bool mirrored, bool gouraud, DrawData& draw, InstanceVertices& v) {
     const Mesh& mesh = *instance.mesh;
     const std::uint32_t firstMaterial = std::uint32_t(draw.materials.size());
     if (instance.material) {
@@ -55,8 +52,8 @@ InstanceVertices assemble(const Instance& instance, std::size_t firstVertex,
     // No per-triangle materials: every triangle has the first (or only) one.
     const bool oneMaterial = instance.material || mesh.triangleMaterials.empty();
 
-    InstanceVertices v;
-    v.first = firstVertex;
+    v.material.clear();
+    v.copies.clear();
     std::fill_n(draw.mirrored.begin() + firstTriangle, mesh.triangles.size(), mirrored ? 1 : 0);
     if (!gouraud || oneMaterial) {
         // No vertex is lit with two materials: nothing to copy, every triangle on its own.
@@ -71,7 +68,7 @@ InstanceVertices assemble(const Instance& instance, std::size_t firstVertex,
                                                   : firstMaterial + mesh.triangleMaterials[t];
                               }
                           });
-        return v;
+        return;
     }
     constexpr std::uint32_t kUnset = UINT32_MAX;
     v.material.assign(mesh.positions.size(), kUnset);
@@ -94,7 +91,6 @@ InstanceVertices assemble(const Instance& instance, std::size_t firstVertex,
     }
     for (std::uint32_t& m : v.material)
         if (m == kUnset) m = firstMaterial;  // a vertex no triangle uses
-    return v;
 }
 
 // Which triangles the blend pass draws: those whose material's alpha is below 1 (none when
@@ -132,7 +128,7 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
 
     draw.projection = projection;
     draw.twoSided = scene.lightModel.twoSided;
-    draw.lighting = shade::makeLighting(scene.lights, scene.lightModel, view);
+    shade::makeLighting(scene.lights, scene.lightModel, view, draw.lighting);
     draw.materials.clear();
     // Sized once for every instance (the same size as last frame's touches nothing), then
     // filled instance by instance.
@@ -147,7 +143,7 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     draw.firstTriangle.clear();
 
     // Assembly first, so that the vertex arrays can be sized once.
-    std::vector<InstanceVertices> instances;
+    draw.instanceVertices.resize(scene.instances.size());
     std::size_t vertexCount = 0, trianglesBefore = 0;
     for (const Instance& instance : scene.instances) {
         if (!instance.mesh) throw Error("scene", "an instance has no mesh");
@@ -161,10 +157,10 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
         const bool mirrored = glm::determinant(glm::mat3(view * instance.model)) < 0.0f;
         draw.firstVertex.push_back(std::uint32_t(vertexCount));
         draw.firstTriangle.push_back(std::uint32_t(trianglesBefore));
-        instances.push_back(
-            assemble(instance, vertexCount, trianglesBefore, mirrored, gouraud, draw));
+        InstanceVertices& v = draw.instanceVertices[draw.firstVertex.size() - 1];
+        assemble(instance, vertexCount, trianglesBefore, mirrored, gouraud, draw, v);
         trianglesBefore += mesh.triangles.size();
-        vertexCount += instances.back().count(mesh);
+        vertexCount += vertexCountOf(mesh, v);
     }
     draw.clip.resize(vertexCount);
     draw.eyePosition.resize(eyePositions ? vertexCount : 0);
@@ -179,7 +175,8 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
 
     for (std::size_t n = 0; n < scene.instances.size(); ++n) {
         const Instance& instance = scene.instances[n];
-        const InstanceVertices& iv = instances[n];
+        const InstanceVertices& iv = draw.instanceVertices[n];
+        const std::size_t first = draw.firstVertex[n];
         const Mesh& mesh = *instance.mesh;
         const glm::mat4 modelView = view * instance.model;
         const glm::mat4 mvp = projection * modelView;
@@ -187,12 +184,12 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
         const bool haveNormals = mesh.normals.size() == mesh.positions.size();
         const std::size_t meshVertices = mesh.positions.size();
         tbb::parallel_for(
-            tbb::blocked_range<std::size_t>(0, iv.count(mesh), kVertexGrain),
+            tbb::blocked_range<std::size_t>(0, vertexCountOf(mesh, iv), kVertexGrain),
             [&](const tbb::blocked_range<std::size_t>& range) {
                 for (std::size_t i = range.begin(); i != range.end(); ++i) {
                     const bool copy = i >= meshVertices;
                     const std::size_t source = copy ? iv.copies[i - meshVertices].first : i;
-                    const std::size_t out = iv.first + i;
+                    const std::size_t out = first + i;
                     const glm::vec4 p(mesh.positions[source], 1.0f);
                     draw.clip[out] = mvp * p;
                     draw.outcode[out] = projectVertex(draw.clip[out], draw.guardX, draw.guardY,

@@ -7,16 +7,17 @@ namespace facet::shade {
 Lighting makeLighting(const std::vector<Light>& lights, const LightModel& model,
                       const glm::mat4& view) {
     Lighting lighting;
+    makeLighting(lights, model, view, lighting);
+    return lighting;
+}
+
+void makeLighting(const std::vector<Light>& lights, const LightModel& model, const glm::mat4& view,
+                  Lighting& lighting) {
     lighting.sceneAmbient = glm::vec3(model.ambient);
     lighting.localViewer = model.localViewer;
     lighting.specularModel = model.specular;
-    std::vector<Light> used = lights;
-    if (used.empty()) {
-        Light headlight;  // GL's LIGHT0: position (0,0,1,0) in eye space, white
-        headlight.eyeSpace = true;
-        used.push_back(headlight);
-    }
-    for (const Light& light : used) {
+    lighting.lights.clear();
+    auto add = [&](const Light& light) {
         const glm::mat4 toEye = light.eyeSpace ? glm::mat4(1.0f) : view;
         EyeLight e;
         const glm::vec4 p = toEye * light.position;
@@ -35,8 +36,13 @@ Lighting makeLighting(const std::vector<Light>& lights, const LightModel& model,
         e.k2 = light.quadraticAttenuation;
         e.castsShadows = light.castsShadows;
         lighting.lights.push_back(e);
+    };
+    if (lights.empty()) {
+        Light headlight;  // GL's LIGHT0: position (0,0,1,0) in eye space, white
+        headlight.eyeSpace = true;
+        add(headlight);
     }
-    return lighting;
+    for (const Light& light : lights) add(light);
 }
 
 SurfaceMaterial makeSurfaceMaterial(const Material& material, const Lighting& lighting) {

@@ -68,6 +68,9 @@ struct Lighting {
 // at the call. No lights means GL's default LIGHT0: white, directional, from the viewer.
 Lighting makeLighting(const std::vector<Light>& lights, const LightModel& model,
                       const glm::mat4& view);
+// The same into `lighting`, whose arrays are reused (a renderer's frames allocate nothing).
+void makeLighting(const std::vector<Light>& lights, const LightModel& model, const glm::mat4& view,
+                  Lighting& lighting);
 
 SurfaceMaterial makeSurfaceMaterial(const Material& material, const Lighting& lighting);
 
@@ -112,9 +115,8 @@ inline glm::vec4 evaluateLighting(const Lighting& lighting, const SurfaceMateria
         const float nDotL = glm::dot(n, toLight);
         // 1 unless a shadow dims the light (1·x is x: unshadowed, the terms are GL's); 0, in
         // its shadow, where its terms would add 0 (the highlight's power is not taken).
-        const float reached = reach && i < kMaxShadowLights && (reach->dimmed >> i & 1u)
-                                  ? reach->fraction[i]
-                                  : 1.0f;
+        const float reached =
+            reach && i < kMaxShadowLights && (reach->dimmed >> i & 1u) ? reach->fraction[i] : 1.0f;
         if (nDotL > 0.0f && reached > 0.0f) {
             term += reached * (nDotL * m.diffuse * light.diffuse);  // Lambert: (n⊙L)·d_cm·d_cli
             float highlight;
