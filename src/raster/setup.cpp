@@ -8,13 +8,13 @@
 #include "raster/fixed_point.hpp"
 #include "raster/viewport.hpp"
 #include "shade/gl_shading.hpp"
+#include "shade/light_fragments.hpp"
 
 namespace facet::raster {
 namespace {
 
-void setupOne(const DrawData& draw, const RasterState& state, const TileGrid& grid,
-              std::uint32_t source, std::uint8_t drop, const WindowVertex (&v)[3],
-              const std::array<glm::vec3, 3>* bary, glm::vec4 (&flatCache)[2], bool (&flatDone)[2],
+void setupOne(const RasterState& state, const TileGrid& grid, std::uint32_t source,
+              std::uint8_t drop, const WindowVertex (&v)[3], const std::array<glm::vec3, 3>* bary,
               const DirectDepth& direct, SetupChunk& chunk) {
     // Twice the signed area in fixed point, y down: negative means counter-clockwise in GL's
     // y-up window, which is GL's front face.
@@ -87,20 +87,46 @@ void setupOne(const DrawData& draw, const RasterState& state, const TileGrid& gr
         t.baryIndex = std::int32_t(chunk.barycentrics.size());
         chunk.barycentrics.push_back(*bary);
     }
-    if (state.shading == Shading::flat) {
-        const int side = backFacing ? 1 : 0;
-        if (!flatDone[side])
-            flatCache[side] = faceColor(draw, state.flatLighting, source, backFacing),
-            flatDone[side] = true;
-        chunk.flatColors.push_back(flatCache[side]);
-    }
-
     const std::uint32_t index = std::uint32_t(chunk.triangles.size());
     chunk.triangles.push_back(t);
     const int tx0 = t.minX / TileGrid::kTileSize, tx1 = t.maxX / TileGrid::kTileSize;
     const int ty0 = t.minY / TileGrid::kTileSize, ty1 = t.maxY / TileGrid::kTileSize;
     for (int ty = ty0; ty <= ty1; ++ty)
         for (int tx = tx0; tx <= tx1; ++tx) chunk.bins[ty * grid.columns + tx].push_back(index);
+}
+
+// Flat shading's color of each of the chunk's records, the faces lit a block at a time in
+// SIMD lanes (shade/light_fragments.hpp), each block of one material: as faceColor lights them.
+void lightFaces(const DrawData& draw, FlatLighting at, SetupChunk& chunk) {
+    const std::size_t count = chunk.triangles.size();
+    chunk.flatColors.resize(count);
+    shade::PointBlock block;
+    std::size_t first = 0, filled = 0;  // the block holds records [first, first + filled)
+    std::uint32_t material = 0;
+    auto light = [&] {
+        const shade::SurfaceMaterial& m = draw.materials[material];
+        shade::lightPoints(draw.lighting, m, block, filled);
+        const float alpha = std::clamp(m.alpha, 0.0f, 1.0f);
+        for (std::size_t k = 0; k < filled; ++k)
+            chunk.flatColors[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
+        first += filled, filled = 0;
+    };
+    for (std::size_t i = 0; i < count; ++i) {
+        const SetupTriangle& t = chunk.triangles[i];
+        const std::uint32_t m = draw.materialOf[t.source];
+        if (filled == shade::PointBlock::kCapacity || (filled > 0 && m != material)) light();
+        material = m;
+        const glm::uvec3 tri = draw.triangles[t.source];
+        const shade::FacePoint face = shade::facePoint(
+            draw.eyePosition[tri.x], draw.eyePosition[tri.y], draw.eyePosition[tri.z],
+            draw.mirrored[t.source] != 0, t.backFacing && draw.twoSided, at);
+        block.px[filled] = face.point.x, block.py[filled] = face.point.y;
+        block.pz[filled] = face.point.z;
+        block.nx[filled] = face.normal.x, block.ny[filled] = face.normal.y;
+        block.nz[filled] = face.normal.z;
+        ++filled;
+    }
+    if (filled > 0) light();
 }
 
 }  // namespace
@@ -151,8 +177,6 @@ void setupTriangles(const DrawData& draw, const RasterState& state, const TileGr
         const std::uint8_t drop = drops ? draw.dropFaces[t] : std::uint8_t(kKeepFaces);
         if (drop == kDropTriangle) continue;
         const glm::uvec3 tri = draw.triangles[t];
-        glm::vec4 flatCache[2];
-        bool flatDone[2] = {false, false};
         // The vertex stage classified every vertex against the planes: most triangles need
         // neither clipping nor their own viewport transform.
         const std::uint32_t all = draw.outcode[tri.x] & draw.outcode[tri.y] & draw.outcode[tri.z];
@@ -161,8 +185,7 @@ void setupTriangles(const DrawData& draw, const RasterState& state, const TileGr
         if (!(any & kClipPlanes)) {
             if (any & kNoProjection) continue;
             const WindowVertex v[3] = {draw.window[tri.x], draw.window[tri.y], draw.window[tri.z]};
-            setupOne(draw, state, grid, std::uint32_t(t), drop, v, nullptr, flatCache, flatDone,
-                     direct, chunk);
+            setupOne(state, grid, std::uint32_t(t), drop, v, nullptr, direct, chunk);
             continue;
         }
         const ClipResult result = clipTriangle(draw.clip[tri.x], draw.clip[tri.y], draw.clip[tri.z],
@@ -179,10 +202,10 @@ void setupTriangles(const DrawData& draw, const RasterState& state, const TileGr
             const WindowVertex v[3] = {window[0], window[i], window[i + 1]};
             const std::array<glm::vec3, 3> bary = {
                 polygon.vertices[0].bary, polygon.vertices[i].bary, polygon.vertices[i + 1].bary};
-            setupOne(draw, state, grid, std::uint32_t(t), drop, v, &bary, flatCache, flatDone,
-                     direct, chunk);
+            setupOne(state, grid, std::uint32_t(t), drop, v, &bary, direct, chunk);
         }
     }
+    if (state.shading == Shading::flat) lightFaces(draw, state.flatLighting, chunk);
 }
 
 }  // namespace facet::raster

@@ -47,11 +47,80 @@ V Power(D d, V x, float s) {
     return hn::IfThenElseZero(positive, hn::Exp(d, hn::Mul(hn::Set(d, s), hn::Log(d, safe))));
 }
 
+// The lit color of lanes at eye-space points p with unit normals n, clamped to [0, 1]:
+// evaluateLighting's arithmetic in its order.
+template <class D, class V = hn::Vec<D>>
+Vec3<V> LitColor(D d, const Lighting& lighting, const SurfaceMaterial& m, const Vec3<V>& p,
+                 const Vec3<V>& n) {
+    const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+    Vec3<V> c = Broadcast(d, m.emissionAndAmbient);
+    Vec3<V> toEye{zero, zero, one};
+    if (lighting.localViewer) {
+        const Vec3<V> back{hn::Neg(p.x), hn::Neg(p.y), hn::Neg(p.z)};
+        toEye = Scaled(back, hn::Div(one, hn::Sqrt(Dot(back, back))));  // glm::normalize
+    }
+    for (const EyeLight& light : lighting.lights) {
+        Vec3<V> toLight = Broadcast(d, light.position);
+        V attenuation = one;
+        if (light.positional) {
+            toLight = {hn::Sub(toLight.x, p.x), hn::Sub(toLight.y, p.y), hn::Sub(toLight.z, p.z)};
+            const V distance = hn::Sqrt(Dot(toLight, toLight));
+            toLight = {hn::Div(toLight.x, distance), hn::Div(toLight.y, distance),
+                       hn::Div(toLight.z, distance)};
+            attenuation = hn::Div(
+                one, hn::Add(hn::Set(d, light.k0),
+                             hn::Mul(distance, hn::Add(hn::Set(d, light.k1),
+                                                       hn::Mul(distance, hn::Set(d, light.k2))))));
+        }
+        auto inCone = hn::Eq(zero, zero);
+        if (light.spot) {
+            const Vec3<V> from{hn::Neg(toLight.x), hn::Neg(toLight.y), hn::Neg(toLight.z)};
+            const V cosAngle = Dot(from, Broadcast(d, light.spotDirection));
+            inCone = hn::Ge(cosAngle, hn::Set(d, light.spotCosCutoff));
+            attenuation =
+                hn::Mul(attenuation, Power(d, hn::Max(cosAngle, zero), light.spotExponent));
+        }
+        const glm::vec3 ambient = m.ambient * light.ambient;
+        Vec3<V> term = Broadcast(d, ambient);
+        const V nDotL = Dot(n, toLight);
+        const auto lit = hn::Gt(nDotL, zero);
+        V highlight;
+        if (lighting.specularModel == SpecularModel::blinn) {
+            const Vec3<V> half{hn::Add(toLight.x, toEye.x), hn::Add(toLight.y, toEye.y),
+                               hn::Add(toLight.z, toEye.z)};
+            highlight = Dot(n, Scaled(half, hn::Div(one, hn::Sqrt(Dot(half, half)))));
+        } else {
+            const V twice = hn::Mul(hn::Set(d, 2.0f), nDotL);
+            const Vec3<V> reflected{hn::Sub(hn::Mul(twice, n.x), toLight.x),
+                                    hn::Sub(hn::Mul(twice, n.y), toLight.y),
+                                    hn::Sub(hn::Mul(twice, n.z), toLight.z)};
+            highlight = Dot(toEye, reflected);
+        }
+        const V power = Power(d, hn::Max(highlight, zero), m.shininess);
+        // term += (n·L)·d_cm·d_cli, then += power·s_cm·s_cli, where n·L > 0
+        auto add = [&](V& t, V scale, float material, float lightColor) {
+            const V product = hn::Mul(hn::Mul(scale, hn::Set(d, material)), hn::Set(d, lightColor));
+            t = hn::IfThenElse(lit, hn::Add(t, product), t);
+        };
+        add(term.x, nDotL, m.diffuse.x, light.diffuse.x);
+        add(term.y, nDotL, m.diffuse.y, light.diffuse.y);
+        add(term.z, nDotL, m.diffuse.z, light.diffuse.z);
+        add(term.x, power, m.specular.x, light.specular.x);
+        add(term.y, power, m.specular.y, light.specular.y);
+        add(term.z, power, m.specular.z, light.specular.z);
+        c = {hn::IfThenElse(inCone, hn::Add(c.x, hn::Mul(attenuation, term.x)), c.x),
+             hn::IfThenElse(inCone, hn::Add(c.y, hn::Mul(attenuation, term.y)), c.y),
+             hn::IfThenElse(inCone, hn::Add(c.z, hn::Mul(attenuation, term.z)), c.z)};
+    }
+    return {hn::Min(hn::Max(c.x, zero), one), hn::Min(hn::Max(c.y, zero), one),
+            hn::Min(hn::Max(c.z, zero), one)};
+}
+
 void LightFragments(const Lighting& lighting, const SurfaceMaterial& m, const PhongCorners& corners,
                     FragmentBlock& block, std::size_t count) {
     const hn::ScalableTag<float> d;
     using V = hn::Vec<decltype(d)>;
-    const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+    const V zero = hn::Zero(d);
     const Vec3<V> p0 = Broadcast(d, corners.position[0]), p1 = Broadcast(d, corners.position[1]),
                   p2 = Broadcast(d, corners.position[2]);
     const Vec3<V> n0 = Broadcast(d, corners.normal[0]), n1 = Broadcast(d, corners.normal[1]),
@@ -59,10 +128,10 @@ void LightFragments(const Lighting& lighting, const SurfaceMaterial& m, const Ph
     // w0·a + w1·b + w2·c, summed in glm's order
     auto interpolate = [&](V w0, V w1, V w2, const Vec3<V>& a, const Vec3<V>& b,
                            const Vec3<V>& c) -> Vec3<V> {
-        auto one = [&](V ka, V kb, V kc) {
+        auto sum = [&](V ka, V kb, V kc) {
             return hn::Add(hn::Add(hn::Mul(w0, ka), hn::Mul(w1, kb)), hn::Mul(w2, kc));
         };
-        return {one(a.x, b.x, c.x), one(a.y, b.y, c.y), one(a.z, b.z, c.z)};
+        return {sum(a.x, b.x, c.x), sum(a.y, b.y, c.y), sum(a.z, b.z, c.z)};
     };
     const std::size_t lanes = hn::Lanes(d);
     for (std::size_t i = 0; i < count; i += lanes) {
@@ -77,71 +146,26 @@ void LightFragments(const Lighting& lighting, const SurfaceMaterial& m, const Ph
              hn::IfThenElse(nonzero, hn::Div(n.z, len), n.z)};
         if (corners.flip) n = {hn::Neg(n.x), hn::Neg(n.y), hn::Neg(n.z)};
 
-        Vec3<V> c = Broadcast(d, m.emissionAndAmbient);
-        Vec3<V> toEye{zero, zero, one};
-        if (lighting.localViewer) {
-            const Vec3<V> back{hn::Neg(p.x), hn::Neg(p.y), hn::Neg(p.z)};
-            toEye = Scaled(back, hn::Div(one, hn::Sqrt(Dot(back, back))));  // glm::normalize
-        }
-        for (const EyeLight& light : lighting.lights) {
-            Vec3<V> toLight = Broadcast(d, light.position);
-            V attenuation = one;
-            if (light.positional) {
-                toLight = {hn::Sub(toLight.x, p.x), hn::Sub(toLight.y, p.y),
-                           hn::Sub(toLight.z, p.z)};
-                const V distance = hn::Sqrt(Dot(toLight, toLight));
-                toLight = {hn::Div(toLight.x, distance), hn::Div(toLight.y, distance),
-                           hn::Div(toLight.z, distance)};
-                attenuation = hn::Div(
-                    one,
-                    hn::Add(hn::Set(d, light.k0),
-                            hn::Mul(distance, hn::Add(hn::Set(d, light.k1),
-                                                      hn::Mul(distance, hn::Set(d, light.k2))))));
-            }
-            auto inCone = hn::Eq(zero, zero);
-            if (light.spot) {
-                const Vec3<V> from{hn::Neg(toLight.x), hn::Neg(toLight.y), hn::Neg(toLight.z)};
-                const V cosAngle = Dot(from, Broadcast(d, light.spotDirection));
-                inCone = hn::Ge(cosAngle, hn::Set(d, light.spotCosCutoff));
-                attenuation =
-                    hn::Mul(attenuation, Power(d, hn::Max(cosAngle, zero), light.spotExponent));
-            }
-            const glm::vec3 ambient = m.ambient * light.ambient;
-            Vec3<V> term = Broadcast(d, ambient);
-            const V nDotL = Dot(n, toLight);
-            const auto lit = hn::Gt(nDotL, zero);
-            V highlight;
-            if (lighting.specularModel == SpecularModel::blinn) {
-                const Vec3<V> half{hn::Add(toLight.x, toEye.x), hn::Add(toLight.y, toEye.y),
-                                   hn::Add(toLight.z, toEye.z)};
-                highlight = Dot(n, Scaled(half, hn::Div(one, hn::Sqrt(Dot(half, half)))));
-            } else {
-                const V twice = hn::Mul(hn::Set(d, 2.0f), nDotL);
-                const Vec3<V> reflected{hn::Sub(hn::Mul(twice, n.x), toLight.x),
-                                        hn::Sub(hn::Mul(twice, n.y), toLight.y),
-                                        hn::Sub(hn::Mul(twice, n.z), toLight.z)};
-                highlight = Dot(toEye, reflected);
-            }
-            const V power = Power(d, hn::Max(highlight, zero), m.shininess);
-            // term += (n·L)·d_cm·d_cli, then += power·s_cm·s_cli, where n·L > 0
-            auto add = [&](V& t, V scale, float material, float lightColor) {
-                const V product =
-                    hn::Mul(hn::Mul(scale, hn::Set(d, material)), hn::Set(d, lightColor));
-                t = hn::IfThenElse(lit, hn::Add(t, product), t);
-            };
-            add(term.x, nDotL, m.diffuse.x, light.diffuse.x);
-            add(term.y, nDotL, m.diffuse.y, light.diffuse.y);
-            add(term.z, nDotL, m.diffuse.z, light.diffuse.z);
-            add(term.x, power, m.specular.x, light.specular.x);
-            add(term.y, power, m.specular.y, light.specular.y);
-            add(term.z, power, m.specular.z, light.specular.z);
-            c = {hn::IfThenElse(inCone, hn::Add(c.x, hn::Mul(attenuation, term.x)), c.x),
-                 hn::IfThenElse(inCone, hn::Add(c.y, hn::Mul(attenuation, term.y)), c.y),
-                 hn::IfThenElse(inCone, hn::Add(c.z, hn::Mul(attenuation, term.z)), c.z)};
-        }
-        hn::Store(hn::Min(hn::Max(c.x, zero), one), d, block.r + i);
-        hn::Store(hn::Min(hn::Max(c.y, zero), one), d, block.g + i);
-        hn::Store(hn::Min(hn::Max(c.z, zero), one), d, block.b + i);
+        const Vec3<V> c = LitColor(d, lighting, m, p, n);
+        hn::Store(c.x, d, block.r + i);
+        hn::Store(c.y, d, block.g + i);
+        hn::Store(c.z, d, block.b + i);
+    }
+}
+
+void LightPoints(const Lighting& lighting, const SurfaceMaterial& m, PointBlock& block,
+                 std::size_t count) {
+    const hn::ScalableTag<float> d;
+    using V = hn::Vec<decltype(d)>;
+    for (std::size_t i = 0; i < count; i += hn::Lanes(d)) {
+        const Vec3<V> p{hn::Load(d, block.px + i), hn::Load(d, block.py + i),
+                        hn::Load(d, block.pz + i)};
+        const Vec3<V> n{hn::Load(d, block.nx + i), hn::Load(d, block.ny + i),
+                        hn::Load(d, block.nz + i)};
+        const Vec3<V> c = LitColor(d, lighting, m, p, n);
+        hn::Store(c.x, d, block.r + i);
+        hn::Store(c.y, d, block.g + i);
+        hn::Store(c.z, d, block.b + i);
     }
 }
 
@@ -152,10 +176,16 @@ HWY_AFTER_NAMESPACE();
 namespace facet::shade {
 
 HWY_EXPORT(LightFragments);
+HWY_EXPORT(LightPoints);
 
 void lightFragments(const Lighting& lighting, const SurfaceMaterial& material,
                     const PhongCorners& corners, FragmentBlock& block, std::size_t count) {
     HWY_DYNAMIC_DISPATCH(LightFragments)(lighting, material, corners, block, count);
+}
+
+void lightPoints(const Lighting& lighting, const SurfaceMaterial& material, PointBlock& block,
+                 std::size_t count) {
+    HWY_DYNAMIC_DISPATCH(LightPoints)(lighting, material, block, count);
 }
 
 }  // namespace facet::shade

@@ -1,8 +1,9 @@
-// Phong shading a run of fragments of one triangle at once, in SIMD lanes: the per-pixel lighting
-// that dominates a phong frame of a model larger than its triangles (72% of the reduced bunny's
-// 1080p frame when lit one fragment at a time). Each lane does PhongShader::shade's arithmetic in
-// its order, so the colors are evaluateLighting's but for the rounding of the highlight's power
-// (exp·log in lanes instead of std::pow: within a few 1e-7, far below a step of 8-bit color).
+// Lighting in SIMD lanes. Phong shading a run of fragments of one triangle at once: the per-pixel
+// lighting that dominates a phong frame of a model larger than its triangles (72% of the reduced
+// bunny's 1080p frame when lit one fragment at a time). Each lane does PhongShader::shade's
+// arithmetic in its order, so the colors are evaluateLighting's but for the rounding of the
+// highlight's power (exp·log in lanes instead of std::pow: within a few 1e-7, far below a step of
+// 8-bit color). And flat shading's faces, a block of them at a time.
 #pragma once
 
 #include <cstddef>
@@ -33,5 +34,18 @@ struct PhongCorners {
 // (no shadows: a frame with shadows lights its fragments one at a time). Clamped to [0, 1].
 void lightFragments(const Lighting& lighting, const SurfaceMaterial& material,
                     const PhongCorners& corners, FragmentBlock& block, std::size_t count);
+
+// Points with their unit normals (eye space) in, their lit colors out: flat shading's faces.
+struct PointBlock {
+    static constexpr std::size_t kCapacity = 64;
+    alignas(64) float px[kCapacity], py[kCapacity], pz[kCapacity];
+    alignas(64) float nx[kCapacity], ny[kCapacity], nz[kCapacity];
+    alignas(64) float r[kCapacity], g[kCapacity], b[kCapacity];
+};
+
+// Colors of points [0, count) of `block` (count ≤ kCapacity), as evaluateLighting lights them
+// (no shadows). Clamped to [0, 1].
+void lightPoints(const Lighting& lighting, const SurfaceMaterial& material, PointBlock& block,
+                 std::size_t count);
 
 }  // namespace facet::shade
