@@ -16,7 +16,7 @@
 
 #include "raster/clip.hpp"
 #include "raster/fixed_point.hpp"
-#include "shade/gl_shading.hpp"
+#include "shade/light_fragments.hpp"
 
 namespace facet::raster {
 namespace {
@@ -91,6 +91,45 @@ void assemble(const Instance& instance, std::size_t firstVertex, std::size_t fir
     }
     for (std::uint32_t& m : v.material)
         if (m == kUnset) m = firstMaterial;  // a vertex no triangle uses
+}
+
+// GL_SMOOTH's colors of vertices [begin, end) of the frame (two-sided: also lit with −normal),
+// lit a block at a time in SIMD lanes (shade/light_fragments.hpp), each block of one material
+// (materialOf(vertex)): evaluateLighting's colors at each with its normal, and the back's with
+// the normal reversed.
+template <class MaterialOf>
+void lightVertices(DrawData& draw, std::size_t begin, std::size_t end,
+                   const MaterialOf& materialOf) {
+    shade::PointBlock block;
+    std::size_t first = begin, filled = 0;  // the block holds vertices [first, first + filled)
+    std::uint32_t material = 0;
+    auto light = [&] {
+        const shade::SurfaceMaterial& m = draw.materials[material];
+        const float alpha = std::clamp(m.alpha, 0.0f, 1.0f);
+        shade::lightPoints(draw.lighting, m, block, filled);
+        for (std::size_t k = 0; k < filled; ++k)
+            draw.frontColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
+        if (draw.twoSided) {
+            for (std::size_t k = 0; k < filled; ++k) {
+                block.nx[k] = -block.nx[k], block.ny[k] = -block.ny[k];
+                block.nz[k] = -block.nz[k];
+            }
+            shade::lightPoints(draw.lighting, m, block, filled);
+            for (std::size_t k = 0; k < filled; ++k)
+                draw.backColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
+        }
+        first += filled, filled = 0;
+    };
+    for (std::size_t v = begin; v < end; ++v) {
+        const std::uint32_t m = materialOf(v);
+        if (filled == shade::PointBlock::kCapacity || (filled > 0 && m != material)) light();
+        material = m;
+        const glm::vec3 p = draw.eyePosition[v], n = draw.eyeNormal[v];
+        block.px[filled] = p.x, block.py[filled] = p.y, block.pz[filled] = p.z;
+        block.nx[filled] = n.x, block.ny[filled] = n.y, block.nz[filled] = n.z;
+        ++filled;
+    }
+    if (filled > 0) light();
 }
 
 // Which triangles the blend pass draws: those whose material's alpha is below 1 (none when
@@ -202,13 +241,12 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
                     draw.eyeNormal[out] =
                         haveNormals ? normalizedOrZero(normalMatrix * mesh.normals[source])
                                     : glm::vec3(0);
-                    if (!gouraud) continue;
-                    const shade::SurfaceMaterial& m =
-                        draw.materials[copy ? iv.copies[i - meshVertices].second : iv.material[i]];
-                    shade::lightVertex(draw.lighting, m, draw.eyePosition[out], draw.eyeNormal[out],
-                                       draw.frontColor[out],
-                                       draw.twoSided ? &draw.backColor[out] : nullptr);
                 }
+                if (!gouraud) return;
+                lightVertices(draw, first + range.begin(), first + range.end(), [&](std::size_t i) {
+                    i -= first;
+                    return i >= meshVertices ? iv.copies[i - meshVertices].second : iv.material[i];
+                });
             });
     }
     markTranslucent(options, lit, draw);

@@ -1,6 +1,6 @@
-// Where GL's fixed function evaluates the lighting equation (shade/lighting.hpp): at each vertex
-// for GL_SMOOTH (gouraud), once per face for GL_FLAT. (Phong evaluates it per fragment:
-// shade/fragment.hpp.)
+// Where GL's fixed function evaluates the lighting equation (shade/lighting.hpp) for GL_FLAT:
+// once per face, at a point of its own. (GL_SMOOTH lights vertices, a block at a time in lanes:
+// raster/vertex_stage.cpp; phong lights fragments: shade/fragment.hpp.)
 #pragma once
 
 #include <glm/geometric.hpp>
@@ -12,14 +12,6 @@
 #include "shade/lighting.hpp"
 
 namespace facet::shade {
-
-// A vertex at p with unit normal n (eye space), lit with its material: its front, and with
-// two-sided lighting (`back` not null) its back, with the normal reversed.
-inline void lightVertex(const Lighting& lighting, const SurfaceMaterial& material, glm::vec3 p,
-                        glm::vec3 n, glm::vec4& front, glm::vec4* back) {
-    front = evaluateLighting(lighting, material, p, n);
-    if (back) *back = evaluateLighting(lighting, material, p, -n);
-}
 
 // Where GL_FLAT lights the triangle p0 p1 p2 (eye space, wound counter-clockwise toward its
 // outside unless `mirrored`: a mirroring transform turns the eye-space winding around, the
