@@ -6,9 +6,10 @@
 // fill (hidden-line; also the yardstick for outline, which GL has no way to draw).
 //
 //   compare_llvmpipe [--frames N] [--size WxH] [--modes shaded|lines|all|MODE] [--scene NAME]
-//                    [--facet-only]
+//                    [--threads N] [--facet-only]
 // MODE is one of flat, gouraud, phong, wire, hidden, outline; --scene keeps the scenes whose
-// name contains NAME; --facet-only skips GL (to profile facet).
+// name contains NAME; --threads N gives facet N threads and llvmpipe N (LP_NUM_THREADS, unless
+// it is set); --facet-only skips GL (to profile facet).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -73,8 +74,9 @@ int main(int argc, char** argv) {
     bench::BenchArgs args;
     if (!bench::parseBenchArgs(argc, argv,
                                "compare_llvmpipe [--frames N] [--size WxH] "
-                               "[--modes shaded|lines|all|MODE] [--scene NAME] [--facet-only]",
-                               true, args))
+                               "[--modes shaded|lines|all|MODE] [--scene NAME] [--threads N] "
+                               "[--facet-only]",
+                               true, args, true))
         return 2;
     const int frames = args.frames, width = args.width, height = args.height;
     const std::string& modes = args.modes;
@@ -122,11 +124,15 @@ int main(int argc, char** argv) {
         return 2;
     }
 
+    // (read by llvmpipe when the context is made)
+    if (args.threads > 0) setenv("LP_NUM_THREADS", std::to_string(args.threads).c_str(), 0);
     testing::GlReference gl;
     const char* lpThreads = std::getenv("LP_NUM_THREADS");
-    std::printf("# %s, %u hardware threads; facet: all of them; %s, LP_NUM_THREADS=%s\n",
-                cpuName().c_str(), std::thread::hardware_concurrency(), gl.renderer().c_str(),
-                lpThreads ? lpThreads : "(default)");
+    const std::string facetThreads =
+        args.threads > 0 ? std::to_string(args.threads) : std::string("all of them");
+    std::printf("# %s, %u hardware threads; facet: %s; %s, LP_NUM_THREADS=%s\n",
+                cpuName().c_str(), std::thread::hardware_concurrency(), facetThreads.c_str(),
+                gl.renderer().c_str(), lpThreads ? lpThreads : "(default)");
     std::printf(
         "# %dx%d, %d frames each after one warm-up, alternating facet and GL; times in ms\n", width,
         height, frames);
@@ -138,6 +144,7 @@ int main(int argc, char** argv) {
             RenderOptions options;
             options.width = width;
             options.height = height;
+            options.threads = args.threads;
             applyMode(options, mode);
             auto glFrame = [&] {
                 if (facetOnly) return;
