@@ -91,10 +91,9 @@ struct Pixels {
             std::uint8_t* rgba = &rgbaBuffer[row * 4];
             float* depth = &depthBuffer[row];
             const float dy = float(s.y) + 0.5f - t.originY;
-            // The span's pixels, each shaded as it passes, or with kInLanes gathered for
-            // lightFragments.
-            auto pixels = [&]<bool kInLanes>() {
-                std::size_t lit = 0;
+            // Calls passed(i, l1, l2, out) for each of the span's pixels that passes the depth
+            // test, once its depth and ids are written (l1, l2: its screen-space weights).
+            auto forEachPassing = [&](auto&& passed) {
                 for (std::int64_t i = s.first; i <= s.last; ++i) {
                     const float dx = float(s.x + i) + 0.5f - t.originX;  // vertex 0 to center
                     float l1, l2;
@@ -107,24 +106,18 @@ struct Pixels {
                         triangleIds[row + i] = t.source;
                         recordIds[row + i] = record;
                     }
-                    std::uint8_t* out = rgba + i * 4;
-                    if constexpr (kInLanes) {
+                    passed(l1, l2, rgba + i * 4);
+                }
+            };
+            if constexpr (kPhong) {
+                if (s.last - s.first + 1 >= kLitInLanesFrom) {
+                    // The passing fragments gathered, then lit together.
+                    std::size_t lit = 0;
+                    forEachPassing([&](float l1, float l2, std::uint8_t* out) {
                         const glm::vec3 w = perspectiveWeights(t, chunk, 1.0f - l1 - l2, l1, l2);
                         block.w0[lit] = w.x, block.w1[lit] = w.y, block.w2[lit] = w.z;
                         litPixels[lit++] = out;
-                    } else if constexpr (std::is_same_v<Shader, FaceColors>) {
-                        out[0] = face[0], out[1] = face[1], out[2] = face[2];
-                        out[3] = 255;  // surfaces are opaque until blending is asked for
-                    } else if constexpr (!std::is_same_v<Shader, DepthOnly>) {
-                        const glm::vec4 color =
-                            shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
-                        out[0] = toUnorm8(color.r);
-                        out[1] = toUnorm8(color.g);
-                        out[2] = toUnorm8(color.b);
-                        out[3] = 255;
-                    }
-                }
-                if constexpr (kInLanes) {
+                    });
                     if (lit == 0) return;
                     if (!haveCorners) corners = cornersOf(draw, t, shader), haveCorners = true;
                     shade::lightFragments(*shader.lighting,
@@ -137,16 +130,27 @@ struct Pixels {
                         out[2] = toUnorm8(block.b[k]);
                         out[3] = 255;
                     }
+                    return;
                 }
-            };
-            if constexpr (kPhong)
-                if (s.last - s.first + 1 >= kLitInLanesFrom)
-                    return pixels.template operator()<true>();
+            }
             // (ids in lanes only with depth: a line drawing's visibility pass)
             if constexpr (!kPhong && (std::is_same_v<Shader, DepthOnly> || !kIds))
                 if (s.last - s.first + 1 >= kSpanInLanesFrom && (!kGouraud || t.baryIndex < 0))
                     return inLanes(s, dy, row, depth, rgba);
-            pixels.template operator()<false>();
+            // Each pixel shaded as it passes.
+            forEachPassing([&](float l1, float l2, std::uint8_t* out) {
+                if constexpr (std::is_same_v<Shader, FaceColors>) {
+                    out[0] = face[0], out[1] = face[1], out[2] = face[2];
+                    out[3] = 255;  // surfaces are opaque until blending is asked for
+                } else if constexpr (!std::is_same_v<Shader, DepthOnly>) {
+                    const glm::vec4 color =
+                        shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
+                    out[0] = toUnorm8(color.r);
+                    out[1] = toUnorm8(color.g);
+                    out[2] = toUnorm8(color.b);
+                    out[3] = 255;
+                }
+            });
         });
     }
 
