@@ -98,35 +98,27 @@ void setupOne(const RasterState& state, const TileGrid& grid, std::uint32_t sour
 // Flat shading's color of each of the chunk's records, the faces lit a block at a time in
 // SIMD lanes (shade/light_fragments.hpp), each block of one material: as faceColor lights them.
 void lightFaces(const DrawData& draw, FlatLighting at, SetupChunk& chunk) {
-    const std::size_t count = chunk.triangles.size();
-    chunk.flatColors.resize(count);
-    shade::PointBlock block;
-    std::size_t first = 0, filled = 0;  // the block holds records [first, first + filled)
-    std::uint32_t material = 0;
-    auto light = [&] {
-        const shade::SurfaceMaterial& m = draw.materials[material];
-        shade::lightPoints(draw.lighting, m, block, filled);
-        const float alpha = std::clamp(m.alpha, 0.0f, 1.0f);
-        for (std::size_t k = 0; k < filled; ++k)
-            chunk.flatColors[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
-        first += filled, filled = 0;
-    };
-    for (std::size_t i = 0; i < count; ++i) {
-        const SetupTriangle& t = chunk.triangles[i];
-        const std::uint32_t m = draw.materialOf[t.source];
-        if (filled == shade::PointBlock::kCapacity || (filled > 0 && m != material)) light();
-        material = m;
-        const glm::uvec3 tri = draw.triangles[t.source];
-        const shade::FacePoint face = shade::facePoint(
-            draw.eyePosition[tri.x], draw.eyePosition[tri.y], draw.eyePosition[tri.z],
-            draw.mirrored[t.source] != 0, t.backFacing && draw.twoSided, at);
-        block.px[filled] = face.point.x, block.py[filled] = face.point.y;
-        block.pz[filled] = face.point.z;
-        block.nx[filled] = face.normal.x, block.ny[filled] = face.normal.y;
-        block.nz[filled] = face.normal.z;
-        ++filled;
-    }
-    if (filled > 0) light();
+    chunk.flatColors.resize(chunk.triangles.size());
+    shade::inMaterialBlocks(
+        0, chunk.triangles.size(),
+        [&](std::size_t i) { return draw.materialOf[chunk.triangles[i].source]; },
+        [&](std::size_t i, shade::PointBlock& block, std::size_t k) {
+            const SetupTriangle& t = chunk.triangles[i];
+            const glm::uvec3 tri = draw.triangles[t.source];
+            const shade::FacePoint face = shade::facePoint(
+                draw.eyePosition[tri.x], draw.eyePosition[tri.y], draw.eyePosition[tri.z],
+                draw.mirrored[t.source] != 0, t.backFacing && draw.twoSided, at);
+            block.px[k] = face.point.x, block.py[k] = face.point.y, block.pz[k] = face.point.z;
+            block.nx[k] = face.normal.x, block.ny[k] = face.normal.y, block.nz[k] = face.normal.z;
+        },
+        [&](std::size_t first, std::size_t count, std::uint32_t material,
+            shade::PointBlock& block) {
+            const shade::SurfaceMaterial& m = draw.materials[material];
+            shade::lightPoints(draw.lighting, m, block, count);
+            const float alpha = std::clamp(m.alpha, 0.0f, 1.0f);
+            for (std::size_t k = 0; k < count; ++k)
+                chunk.flatColors[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
+        });
 }
 
 }  // namespace

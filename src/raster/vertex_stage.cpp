@@ -100,36 +100,27 @@ void assemble(const Instance& instance, std::size_t firstVertex, std::size_t fir
 template <class MaterialOf>
 void lightVertices(DrawData& draw, std::size_t begin, std::size_t end,
                    const MaterialOf& materialOf) {
-    shade::PointBlock block;
-    std::size_t first = begin, filled = 0;  // the block holds vertices [first, first + filled)
-    std::uint32_t material = 0;
-    auto light = [&] {
-        const shade::SurfaceMaterial& m = draw.materials[material];
-        const float alpha = std::clamp(m.alpha, 0.0f, 1.0f);
-        shade::lightPoints(draw.lighting, m, block, filled);
-        for (std::size_t k = 0; k < filled; ++k)
-            draw.frontColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
-        if (draw.twoSided) {
-            for (std::size_t k = 0; k < filled; ++k) {
-                block.nx[k] = -block.nx[k], block.ny[k] = -block.ny[k];
-                block.nz[k] = -block.nz[k];
-            }
-            shade::lightPoints(draw.lighting, m, block, filled);
-            for (std::size_t k = 0; k < filled; ++k)
+    shade::inMaterialBlocks(
+        begin, end, materialOf,
+        [&](std::size_t v, shade::PointBlock& block, std::size_t k) {
+            const glm::vec3 p = draw.eyePosition[v], n = draw.eyeNormal[v];
+            block.px[k] = p.x, block.py[k] = p.y, block.pz[k] = p.z;
+            block.nx[k] = n.x, block.ny[k] = n.y, block.nz[k] = n.z;
+        },
+        [&](std::size_t first, std::size_t count, std::uint32_t material,
+            shade::PointBlock& block) {
+            const shade::SurfaceMaterial& m = draw.materials[material];
+            const float alpha = std::clamp(m.alpha, 0.0f, 1.0f);
+            shade::lightPoints(draw.lighting, m, block, count);
+            for (std::size_t k = 0; k < count; ++k)
+                draw.frontColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
+            if (!draw.twoSided) return;
+            for (std::size_t k = 0; k < count; ++k)
+                block.nx[k] = -block.nx[k], block.ny[k] = -block.ny[k], block.nz[k] = -block.nz[k];
+            shade::lightPoints(draw.lighting, m, block, count);
+            for (std::size_t k = 0; k < count; ++k)
                 draw.backColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
-        }
-        first += filled, filled = 0;
-    };
-    for (std::size_t v = begin; v < end; ++v) {
-        const std::uint32_t m = materialOf(v);
-        if (filled == shade::PointBlock::kCapacity || (filled > 0 && m != material)) light();
-        material = m;
-        const glm::vec3 p = draw.eyePosition[v], n = draw.eyeNormal[v];
-        block.px[filled] = p.x, block.py[filled] = p.y, block.pz[filled] = p.z;
-        block.nx[filled] = n.x, block.ny[filled] = n.y, block.nz[filled] = n.z;
-        ++filled;
-    }
-    if (filled > 0) light();
+        });
 }
 
 // Which triangles the blend pass draws: those whose material's alpha is below 1 (none when

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include <glm/vec3.hpp>
 
@@ -47,5 +48,26 @@ struct PointBlock {
 // (no shadows). Clamped to [0, 1].
 void lightPoints(const Lighting& lighting, const SurfaceMaterial& material, PointBlock& block,
                  std::size_t count);
+
+// Items [begin, end) (faces, vertices) gathered into blocks for lightPoints, each block of one
+// material: place(i, block, k) puts item i's point and normal at k, and lit(first, count,
+// material, block) lights a full block (items first … first + count − 1) and takes its colors.
+template <class MaterialOf, class Place, class Lit>
+void inMaterialBlocks(std::size_t begin, std::size_t end, const MaterialOf& materialOf,
+                      const Place& place, const Lit& lit) {
+    PointBlock block;
+    std::size_t first = begin, filled = 0;  // the block holds items [first, first + filled)
+    std::uint32_t material = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t m = materialOf(i);
+        if (filled == PointBlock::kCapacity || (filled > 0 && m != material)) {
+            lit(first, filled, material, block);
+            first += filled, filled = 0;
+        }
+        material = m;
+        place(i, block, filled++);
+    }
+    if (filled > 0) lit(first, filled, material, block);
+}
 
 }  // namespace facet::shade
