@@ -73,6 +73,7 @@ add_library(facet
   src/io/obj_guard.cpp
   src/io/off_reader.cpp
   src/io/ply_reader.cpp
+  src/io/deflate_join.cpp
   src/io/png_rows.cpp
   src/io/png_writer.cpp
   src/io/svg_writer.cpp

@@ -9,6 +9,7 @@
 #include <memory>
 #include <random>
 
+#include <libdeflate.h>
 #include <spng.h>
 #include <zlib.h>
 
@@ -57,7 +58,8 @@ TEST(Png, DecodesToTheSamePixelsAtEveryLevel) {
 
 // The filter type of each row of a PNG (its first byte, once the IDAT chunks are inflated by
 // zlib): whether the encoder chooses among all five.
-std::vector<int> filterTypesOf(const std::vector<std::uint8_t>& png, std::size_t rowBytes) {
+// The PNG's zlib stream: its IDAT chunks' data one after another.
+std::vector<std::uint8_t> zlibStreamOf(const std::vector<std::uint8_t>& png) {
     std::vector<std::uint8_t> zlibStream;
     for (std::size_t at = 8; at + 12 <= png.size();) {
         const std::size_t length = std::size_t(png[at]) << 24 | std::size_t(png[at + 1]) << 16 |
@@ -66,12 +68,59 @@ std::vector<int> filterTypesOf(const std::vector<std::uint8_t>& png, std::size_t
             zlibStream.insert(zlibStream.end(), &png[at + 8], &png[at + 8] + length);
         at += 12 + length;
     }
-    std::vector<std::uint8_t> rows(1 << 20);
+    return zlibStream;
+}
+
+// The PNG's filtered rows, inflated by zlib.
+std::vector<std::uint8_t> filteredRowsOf(const std::vector<std::uint8_t>& png) {
+    const std::vector<std::uint8_t> zlibStream = zlibStreamOf(png);
+    std::vector<std::uint8_t> rows(1 << 23);
     uLongf size = uLongf(rows.size());
     EXPECT_EQ(uncompress(rows.data(), &size, zlibStream.data(), uLong(zlibStream.size())), Z_OK);
+    rows.resize(size);
+    return rows;
+}
+
+std::vector<int> filterTypesOf(const std::vector<std::uint8_t>& png, std::size_t rowBytes) {
+    const std::vector<std::uint8_t> rows = filteredRowsOf(png);
     std::vector<int> types;
-    for (std::size_t at = 0; at < size; at += rowBytes + 1) types.push_back(rows[at]);
+    for (std::size_t at = 0; at < rows.size(); at += rowBytes + 1) types.push_back(rows[at]);
     return types;
+}
+
+// A frame large enough to be compressed in stripes, in parallel, and the stripes' streams joined
+// (io/deflate_join.hpp): a render-like image of flat background, gradients and noise decodes to
+// its pixels at every level, and hardly larger than compressed whole.
+TEST(Png, AFrameCompressedInStripesDecodesToItsPixels) {
+    Frame frame;
+    frame.width = 1920;
+    frame.height = 1080;
+    frame.rgba.assign(std::size_t(frame.width) * frame.height * 4, 255);
+    std::mt19937 rng(11);
+    for (int y = 200; y < 900; ++y)
+        for (int x = 300 + y % 50; x < 1500; ++x)
+            for (int k = 0; k < 3; ++k)
+                frame.rgba[(std::size_t(y) * frame.width + x) * 4 + k] =
+                    std::uint8_t(y % 3 == 0 ? rng() % 8 + x / 8 : (x + 2 * y) / 11 + 40 * k);
+    for (int level : {0, 1, 6}) {
+        spng_ihdr header{};
+        const std::vector<std::uint8_t> png = encodePng(frame, false, level);
+        const std::vector<std::uint8_t> rgb = decode(png, SPNG_FMT_RGB8, header);
+        ASSERT_EQ(rgb.size(), frame.rgba.size() / 4 * 3);
+        for (std::size_t p = 0; p < rgb.size() / 3; ++p)
+            for (int k = 0; k < 3; ++k)
+                ASSERT_EQ(rgb[3 * p + k], frame.rgba[4 * p + k]) << "level " << level;
+        if (level != 6) continue;
+        // Against the same rows compressed whole by libdeflate: the stripes' separate starts
+        // cost little (0.2% on a rendered frame).
+        const std::vector<std::uint8_t> rows = filteredRowsOf(png);
+        libdeflate_compressor* compressor = libdeflate_alloc_compressor(6);
+        std::vector<std::uint8_t> whole(libdeflate_zlib_compress_bound(compressor, rows.size()));
+        const std::size_t wholeSize = libdeflate_zlib_compress(compressor, rows.data(), rows.size(),
+                                                               whole.data(), whole.size());
+        libdeflate_free_compressor(compressor);
+        EXPECT_LE(double(zlibStreamOf(png).size()), 1.005 * double(wholeSize));
+    }
 }
 
 // Paeth's predictor as the PNG specification (§9.4) writes it, ties to a, then b.

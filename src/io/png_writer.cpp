@@ -14,8 +14,10 @@
 #include <libdeflate.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <zlib.h>
 
+#include "io/deflate_join.hpp"
 #include "io/png_rows.hpp"
 
 namespace facet {
@@ -85,6 +87,7 @@ struct RowRoom {
 struct RawBytes {
     std::unique_ptr<std::uint8_t[]> data;
     std::size_t size = 0;
+    RawBytes() = default;
     explicit RawBytes(std::size_t n) : data(new std::uint8_t[n]), size(n) {}
 };
 
@@ -112,21 +115,87 @@ RawBytes filterBand(const Frame& band, bool withAlpha, const Bytes& above) {
     return filtered;
 }
 
-// Appends the whole image after its header: its rows filtered and compressed at once by
-// libdeflate (whose level 0 stores, as zlib's does) as IDAT chunks, and IEND.
+// A whole image's filtered rows are compressed in stripes, in parallel, each by libdeflate on its
+// own, and the streams joined into one (io/deflate_join.hpp). A stripe has at least this many
+// bytes, and there are at most 4 a thread, so that a stripe of background does not leave a
+// thread idle while another compresses the model. Each stripe begins without the others' bytes to
+// refer to: a 1080p frame (6.2 MB) in 8 stripes is 0.2% larger than in one, and libdeflate's
+// time grows with its input alone (18.0 ms at level 6 whole, 18.3 in 8 stripes, one thread).
+constexpr std::size_t kStripeBytes = std::size_t(1) << 19;
+
+// libdeflate's compressor at a level, freed with it.
+struct Compressor {
+    libdeflate_compressor* c;
+    explicit Compressor(int level) : c(libdeflate_alloc_compressor(level)) {
+        if (!c) throw Error("PNG", "cannot create a compressor");
+    }
+    Compressor(const Compressor&) = delete;
+    Compressor& operator=(const Compressor&) = delete;
+    ~Compressor() { libdeflate_free_compressor(c); }
+};
+
+// The zlib stream's two header bytes (RFC 1950 §2.2): deflate with a 32 KiB window, and the
+// level told as libdeflate tells it.
+void appendZlibHeader(Bytes& out, int level) {
+    const unsigned flevel = level < 2 ? 0 : level < 6 ? 1 : level == 6 ? 2 : 3;
+    unsigned header = 0x78u << 8 | flevel << 6;
+    header += 31 - header % 31;
+    out.push_back(std::uint8_t(header >> 8));
+    out.push_back(std::uint8_t(header));
+}
+
+// `size` bytes as one zlib stream, compressed in stripes in parallel.
+Bytes zlibCompressInStripes(const std::uint8_t* data, std::size_t size, int level) {
+    const std::size_t stripes = std::clamp<std::size_t>(
+        size / kStripeBytes, 1, std::size_t(4 * tbb::this_task_arena::max_concurrency()));
+    struct Stripe {
+        std::size_t begin = 0, end = 0;
+        RawBytes deflated;  // its first `written` bytes
+        std::size_t written = 0;
+        io::DeflateEnds ends;  // where its final block is, for a stripe that another follows
+        std::uint32_t adler = 1;
+    };
+    std::vector<Stripe> parts(stripes);
+    tbb::parallel_for(std::size_t(0), stripes, [&](std::size_t i) {
+        Stripe& part = parts[i];
+        part.begin = size * i / stripes;
+        part.end = size * (i + 1) / stripes;
+        const std::size_t n = part.end - part.begin;
+        Compressor compressor(level);
+        part.deflated = RawBytes(libdeflate_deflate_compress_bound(compressor.c, n));
+        part.written = libdeflate_deflate_compress(compressor.c, data + part.begin, n,
+                                                   part.deflated.data.get(), part.deflated.size);
+        if (part.written == 0) throw Error("PNG", "compression failed");
+        if (i + 1 < stripes)
+            part.ends = io::findDeflateEnds(part.deflated.data.get(), part.written);
+        part.adler = std::uint32_t(libdeflate_adler32(1, data + part.begin, n));
+    });
+    std::size_t total = 2 + 4;
+    for (const Stripe& part : parts) total += part.written + 5;
+    Bytes out;
+    out.reserve(total);
+    appendZlibHeader(out, level);
+    std::uint32_t adler = 1;
+    for (std::size_t i = 0; i < stripes; ++i) {
+        const Stripe& part = parts[i];
+        const std::uint8_t* deflated = part.deflated.data.get();
+        if (i + 1 < stripes)
+            io::appendJoinable(out, deflated, part.ends);
+        else
+            out.insert(out.end(), deflated, deflated + part.written);
+        adler = std::uint32_t(adler32_combine(adler, part.adler, z_off_t(part.end - part.begin)));
+    }
+    appendBigEndian(out, adler);
+    return out;
+}
+
+// Appends the whole image after its header: its rows filtered and compressed (libdeflate's level
+// 0 stores, as zlib's does) as IDAT chunks, and IEND.
 void appendWholeImage(Bytes& out, const Frame& frame, bool withAlpha, int level) {
     const RawBytes filtered = filterBand(frame, withAlpha, {});
-    struct Compressor {
-        libdeflate_compressor* c;
-        ~Compressor() { libdeflate_free_compressor(c); }
-    } compressor{libdeflate_alloc_compressor(level)};
-    if (!compressor.c) throw Error("PNG", "cannot create a compressor");
-    RawBytes compressed(libdeflate_zlib_compress_bound(compressor.c, filtered.size));
-    const std::size_t size = libdeflate_zlib_compress(
-        compressor.c, filtered.data.get(), filtered.size, compressed.data.get(), compressed.size);
-    if (size == 0) throw Error("PNG", "compression failed");
-    out.reserve(out.size() + size + (size / kIdatBytes + 2) * 12);
-    appendIdat(out, compressed.data.get(), size);
+    const Bytes compressed = zlibCompressInStripes(filtered.data.get(), filtered.size, level);
+    out.reserve(out.size() + compressed.size() + (compressed.size() / kIdatBytes + 2) * 12);
+    appendIdat(out, compressed.data(), compressed.size());
     appendEnd(out);
 }
 
