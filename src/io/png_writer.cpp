@@ -91,26 +91,32 @@ struct RawBytes {
     explicit RawBytes(std::size_t n) : data(new std::uint8_t[n]), size(n) {}
 };
 
-// The band's rows filtered, each after its filter's type byte, in parallel. `above`: the row
-// before the band, packed (empty for the image's first).
+// Rows [begin, end) of the band filtered into `filtered` (the band's rows, each after its
+// filter's type byte). `above`: the row before the band, packed (null for the image's first).
+void filterRows(const Frame& band, bool withAlpha, const std::uint8_t* above, int begin, int end,
+                std::uint8_t* filtered, RowRoom& room) {
+    const std::size_t bytes = std::size_t(band.width) * (withAlpha ? 4 : 3);
+    for (Bytes& b : room.packed) b.resize(bytes);
+    // Rows packed into the two buffers in turn, the one above always in the other.
+    const std::uint8_t* previous = above;
+    if (begin > 0) previous = packRow(band, begin - 1, withAlpha, room.packed[1].data());
+    int next = 0;
+    for (int y = begin; y < end; ++y, next ^= 1) {
+        const std::uint8_t* row = packRow(band, y, withAlpha, room.packed[next].data());
+        io::filterRow(row, previous, bytes, withAlpha ? 4 : 3,
+                      &filtered[std::size_t(y) * (bytes + 1)], room.filters);
+        previous = row;
+    }
+}
+
+// The band's rows filtered, in parallel.
 RawBytes filterBand(const Frame& band, bool withAlpha, const Bytes& above) {
     const std::size_t bytes = std::size_t(band.width) * (withAlpha ? 4 : 3);
     RawBytes filtered((bytes + 1) * std::size_t(band.height));
     tbb::enumerable_thread_specific<RowRoom> rooms;
     tbb::parallel_for(tbb::blocked_range<int>(0, band.height, 16), [&](const auto& range) {
-        RowRoom& room = rooms.local();
-        for (Bytes& b : room.packed) b.resize(bytes);
-        // Rows packed into the two buffers in turn, the one above always in the other.
-        const std::uint8_t* previous = above.empty() ? nullptr : above.data();
-        if (range.begin() > 0)
-            previous = packRow(band, range.begin() - 1, withAlpha, room.packed[1].data());
-        int next = 0;
-        for (int y = range.begin(); y < range.end(); ++y, next ^= 1) {
-            const std::uint8_t* row = packRow(band, y, withAlpha, room.packed[next].data());
-            io::filterRow(row, previous, bytes, withAlpha ? 4 : 3,
-                          &filtered.data[std::size_t(y) * (bytes + 1)], room.filters);
-            previous = row;
-        }
+        filterRows(band, withAlpha, above.empty() ? nullptr : above.data(), range.begin(),
+                   range.end(), filtered.data.get(), rooms.local());
     });
     return filtered;
 }
@@ -144,31 +150,37 @@ void appendZlibHeader(Bytes& out, int level) {
     out.push_back(std::uint8_t(header));
 }
 
-// `size` bytes as one zlib stream, compressed in stripes in parallel.
-Bytes zlibCompressInStripes(const std::uint8_t* data, std::size_t size, int level) {
-    const std::size_t stripes = std::clamp<std::size_t>(
-        size / kStripeBytes, 1, std::size_t(4 * tbb::this_task_arena::max_concurrency()));
+// The whole image's rows filtered and compressed as one zlib stream, a stripe of rows a task.
+Bytes compressInStripes(const Frame& frame, bool withAlpha, int level) {
+    const std::size_t rowBytes = std::size_t(frame.width) * (withAlpha ? 4 : 3) + 1;
+    const std::size_t size = rowBytes * std::size_t(frame.height);
+    const std::size_t stripes =
+        std::clamp<std::size_t>(std::min(size / kStripeBytes, std::size_t(frame.height)), 1,
+                                std::size_t(4 * tbb::this_task_arena::max_concurrency()));
     struct Stripe {
-        std::size_t begin = 0, end = 0;
         RawBytes deflated;  // its first `written` bytes
-        std::size_t written = 0;
+        std::size_t written = 0, size = 0;
         io::DeflateEnds ends;  // where its final block is, for a stripe that another follows
         std::uint32_t adler = 1;
     };
     std::vector<Stripe> parts(stripes);
+    RawBytes filtered(size);
+    tbb::enumerable_thread_specific<RowRoom> rooms;
     tbb::parallel_for(std::size_t(0), stripes, [&](std::size_t i) {
         Stripe& part = parts[i];
-        part.begin = size * i / stripes;
-        part.end = size * (i + 1) / stripes;
-        const std::size_t n = part.end - part.begin;
+        const int begin = int(std::size_t(frame.height) * i / stripes);
+        const int end = int(std::size_t(frame.height) * (i + 1) / stripes);
+        filterRows(frame, withAlpha, nullptr, begin, end, filtered.data.get(), rooms.local());
+        const std::uint8_t* rows = filtered.data.get() + std::size_t(begin) * rowBytes;
+        part.size = std::size_t(end - begin) * rowBytes;
         Compressor compressor(level);
-        part.deflated = RawBytes(libdeflate_deflate_compress_bound(compressor.c, n));
-        part.written = libdeflate_deflate_compress(compressor.c, data + part.begin, n,
+        part.deflated = RawBytes(libdeflate_deflate_compress_bound(compressor.c, part.size));
+        part.written = libdeflate_deflate_compress(compressor.c, rows, part.size,
                                                    part.deflated.data.get(), part.deflated.size);
         if (part.written == 0) throw Error("PNG", "compression failed");
         if (i + 1 < stripes)
             part.ends = io::findDeflateEnds(part.deflated.data.get(), part.written);
-        part.adler = std::uint32_t(libdeflate_adler32(1, data + part.begin, n));
+        part.adler = std::uint32_t(libdeflate_adler32(1, rows, part.size));
     });
     std::size_t total = 2 + 4;
     for (const Stripe& part : parts) total += part.written + 5;
@@ -183,7 +195,7 @@ Bytes zlibCompressInStripes(const std::uint8_t* data, std::size_t size, int leve
             io::appendJoinable(out, deflated, part.ends);
         else
             out.insert(out.end(), deflated, deflated + part.written);
-        adler = std::uint32_t(adler32_combine(adler, part.adler, z_off_t(part.end - part.begin)));
+        adler = std::uint32_t(adler32_combine(adler, part.adler, z_off_t(part.size)));
     }
     appendBigEndian(out, adler);
     return out;
@@ -192,8 +204,7 @@ Bytes zlibCompressInStripes(const std::uint8_t* data, std::size_t size, int leve
 // Appends the whole image after its header: its rows filtered and compressed (libdeflate's level
 // 0 stores, as zlib's does) as IDAT chunks, and IEND.
 void appendWholeImage(Bytes& out, const Frame& frame, bool withAlpha, int level) {
-    const RawBytes filtered = filterBand(frame, withAlpha, {});
-    const Bytes compressed = zlibCompressInStripes(filtered.data.get(), filtered.size, level);
+    const Bytes compressed = compressInStripes(frame, withAlpha, level);
     out.reserve(out.size() + compressed.size() + (compressed.size() / kIdatBytes + 2) * 12);
     appendIdat(out, compressed.data(), compressed.size());
     appendEnd(out);
