@@ -59,6 +59,7 @@ add_library(facet
   src/geometry/bounds.cpp
   src/geometry/closed_surface.cpp
   src/geometry/edges.cpp
+  src/geometry/mesh_parts.cpp
   src/geometry/normals.cpp
   src/geometry/orientation.cpp
   src/geometry/sphere.cpp
@@ -100,6 +101,7 @@ add_library(facet
   src/overlay/materials_chart.cpp
   src/overlay/text.cpp
   src/pipeline/blend_pass.cpp
+  src/pipeline/hidden_back_faces.cpp
   src/pipeline/passes.cpp
   src/pipeline/renderer.cpp
   src/pipeline/surface_pass.cpp

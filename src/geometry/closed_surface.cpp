@@ -6,6 +6,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
+#include "geometry/mesh_parts.hpp"
 #include "geometry/volume_sums.hpp"
 
 namespace facet {
@@ -49,6 +50,19 @@ struct Sums {
     }
 };
 
+// The directed edges' sums by vertex index: an ordered pair's hash, with two multipliers, as
+// addEdge hashes positions, but of the two indices alone.
+struct IndexSums {
+    std::uint64_t h1 = 0, h2 = 0;
+
+    void addEdge(std::uint32_t a, std::uint32_t b) {
+        const std::uint64_t ab = std::uint64_t(a) << 32 | b, ba = std::uint64_t(b) << 32 | a;
+        h1 += mix(ab) - mix(ba);
+        h2 += mix(ab ^ 0x632be59bd9b4e019ull) - mix(ba ^ 0x632be59bd9b4e019ull);
+    }
+    void add(const IndexSums& o) { h1 += o.h1, h2 += o.h2; }
+};
+
 }  // namespace
 
 Closure closureOf(const Mesh& mesh) {
@@ -78,6 +92,40 @@ Closure closureOf(const Mesh& mesh) {
         });
     if (sums.h1 != 0 || sums.h2 != 0) return Closure::open;
     const int sign = sums.volume.sign(half);
+    return sign > 0 ? Closure::outward : sign < 0 ? Closure::inward : Closure::open;
+}
+
+Closure solidClosureOf(const Mesh& mesh) {
+    if (mesh.triangles.empty()) return Closure::open;
+    const Bounds bounds = computeBounds(mesh);
+    const glm::dvec3 center = 0.5 * (glm::dvec3(bounds.min) + glm::dvec3(bounds.max));
+    const glm::dvec3 half = 0.5 * (glm::dvec3(bounds.max) - glm::dvec3(bounds.min));
+    if (!std::isfinite(half.x + half.y + half.z)) return Closure::open;
+    // By vertex index, with a third of the hashing that positions take (1M triangles: 33 ms on
+    // two threads by positions): a mesh whose faces share vertices by index (most solids) is
+    // closed when its directed edges cancel by index, and so is each of its parts by index.
+    const IndexSums sums = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 16384), IndexSums{},
+        [&](const tbb::blocked_range<std::size_t>& range, IndexSums s) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                const glm::uvec3 t = mesh.triangles[i];
+                s.addEdge(t.x, t.y), s.addEdge(t.y, t.z), s.addEdge(t.z, t.x);
+            }
+            return s;
+        },
+        [](IndexSums x, const IndexSums& y) {
+            x.add(y);
+            return x;
+        });
+    if (sums.h1 != 0 || sums.h2 != 0) return Closure::open;
+    const std::vector<VolumeSums> parts = partVolumes(mesh, partsOf(mesh, PartsBy::index), center);
+    int sign = 0;
+    for (const VolumeSums& part : parts) {
+        if (part.area == 0) continue;  // vertices no triangle uses, or only flat ones
+        const int s = part.sign(half);
+        if (s == 0 || (sign != 0 && s != sign)) return Closure::open;
+        sign = s;
+    }
     return sign > 0 ? Closure::outward : sign < 0 ? Closure::inward : Closure::open;
 }
 

@@ -22,4 +22,11 @@ enum class Closure : std::uint8_t {
 // closed surface; for an open one they vanish by a coincidence of about 2^-128.
 Closure closureOf(const Mesh& mesh);
 
+// Outward or inward only when the mesh is closed by its vertex indices (its faces share vertices
+// rather than repeat them: most solids; what closureOf would say too, in a third of the time)
+// and every part of it (geometry/mesh_parts.hpp) winds that way: a closed mesh may hold a part
+// wound inside out beside a larger one wound outward, or a closed sheet of no volume, and a
+// camera outside sees their back faces.
+Closure solidClosureOf(const Mesh& mesh);
+
 }  // namespace facet

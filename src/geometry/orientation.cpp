@@ -17,7 +17,7 @@
 #include <tbb/parallel_reduce.h>
 #include <glm/geometric.hpp>
 
-#include "geometry/disjoint_sets.hpp"
+#include "geometry/mesh_parts.hpp"
 #include "geometry/volume_sums.hpp"
 
 namespace facet {
@@ -49,33 +49,18 @@ std::size_t orientClosedParts(Mesh& mesh) {
         });
     if (whole.sign(half) > 0) return 0;
 
-    // Vertices at one position are one (files split them at seams, or repeat every corner).
-    const std::vector<std::uint32_t> first = firstAtSamePosition(mesh.positions);
-    DisjointSets parts(mesh.positions.size());
-    for (std::size_t v = 0; v < first.size(); ++v) parts.join(std::uint32_t(v), first[v]);
-    for (const glm::uvec3& t : mesh.triangles) parts.join(t.x, t.y), parts.join(t.x, t.z);
-    // Dense part numbers, so that the sums below are a short array.
-    std::vector<std::uint32_t> partOf(mesh.positions.size());
-    std::uint32_t partCount = 0;
-    for (std::size_t v = 0; v < partOf.size(); ++v) {
-        const std::uint32_t root = parts.find(std::uint32_t(v));
-        partOf[v] = root == v ? partCount++ : partOf[root];  // (a root is its part's lowest)
-    }
-    std::vector<VolumeSums> sums(partCount);
-    for (const glm::uvec3& t : mesh.triangles) {
-        const auto [a, b, c] = corners(t);
-        sums[partOf[t.x]].add(a, b, c);
-    }
-    std::vector<std::uint8_t> insideOut(partCount, 0);
+    const MeshParts parts = partsOf(mesh);
+    const std::vector<VolumeSums> sums = partVolumes(mesh, parts, center);
+    std::vector<std::uint8_t> insideOut(parts.count, 0);
     bool any = false;
-    for (std::uint32_t p = 0; p < partCount; ++p) {
+    for (std::uint32_t p = 0; p < parts.count; ++p) {
         insideOut[p] = sums[p].sign(half) < 0;
         any |= insideOut[p] != 0;
     }
     if (!any) return 0;
     std::size_t turned = 0;
     for (glm::uvec3& t : mesh.triangles)
-        if (insideOut[partOf[t.x]]) std::swap(t.y, t.z), ++turned;
+        if (insideOut[parts.partOf[t.x]]) std::swap(t.y, t.z), ++turned;
     return turned;
 }
 

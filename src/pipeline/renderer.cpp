@@ -13,6 +13,7 @@
 #include "lines/draw_lines.hpp"
 #include "lines/polyline_rows.hpp"
 #include "pipeline/blend_pass.hpp"
+#include "pipeline/hidden_back_faces.hpp"
 #include "pipeline/passes.hpp"
 #include "pipeline/surface_pass.hpp"
 #include "raster/draw_data.hpp"
@@ -38,6 +39,7 @@ struct Renderer::State {
     std::vector<raster::SetupChunk> chunks;
     std::shared_ptr<Frame> frame;  // shared with whoever keeps it (keepFrame)
     raster::SurfaceIds ids;
+    pipeline::HiddenBackFaces hiddenBackFaces;
     lines::LineStage lines;
     shadow::ShadowPass shadows;
     std::vector<raster::SetupChunk> shadowChunks;  // a shadow map's setup output
@@ -223,8 +225,9 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     image.rgba = frame.rgba.data();
     image.depth = frame.depth.data();
     s.arena->execute([&] {
-        raster::runVertexStage(
-            scene, cameraView(scene.camera, options.width, options.height, drawn), options, s.draw);
+        const raster::View camera = cameraView(scene.camera, options.width, options.height, drawn);
+        raster::runVertexStage(scene, camera, options, s.draw);
+        s.hiddenBackFaces.mark(scene, camera.view, s.draw);
         // Before any surface is set up: a line drawing's surface pass skips the back faces of
         // closed pieces, which the line pass finds along with each mesh's edges.
         if (linePass != passes.end()) s.lines.prepare(scene, linePass->lines, s.draw);
