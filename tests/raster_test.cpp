@@ -307,5 +307,53 @@ TEST(DepthOnlyPass, DrawsSmallTrianglesAtSetupIntoTheBufferBinningGives) {
     EXPECT_EQ(direct1, direct2);
 }
 
+// A surface pass sets up and draws a large mesh a batch of triangles at a time: every batch
+// draws over what the ones before it left (cleared once, at the start), in submission order.
+// Depth ties go to the triangle drawn first (GL_LESS), so the expected image follows from the
+// order alone: triangle 0 covers all 8×8 pixels in red at depth ½; then 3 batches' worth of
+// green triangles at the same depth, which must all lose; one in the second batch (white,
+// nearer) covers the top half and one at the very end (blue, nearest) the left half.
+TEST(SurfacePass, BatchesDrawInOrderOverOneClear) {
+    constexpr int kSide = 8;
+    const std::vector<glm::vec4> clip = {
+        {-1, -1, 0, 1},      {3, -1, 0, 1},      {-1, 3, 0, 1},      // the whole view, z = 0
+        {-1, -1, 0, 1},      {3, -1, 0, 1},      {-1, 3, 0, 1},      // again, for the greens
+        {-1, 0, -0.5f, 1},   {3, 0, -0.5f, 1},   {-1, 4, -0.5f, 1},  // y ≥ 0: the image's top half
+        {-3, -1, -0.75f, 1}, {0, -1, -0.75f, 1}, {0, 3, -0.75f, 1}};  // x ≤ 0: left half
+    const glm::vec4 red(1, 0, 0, 1), green(0, 1, 0, 1), white(1), blue(0, 0, 1, 1);
+    std::vector<glm::uvec3> triangles(1, {0, 1, 2});
+    // At one thread a batch is 8 chunks of 16384 triangles; three batches and a part.
+    const std::size_t greens = 3 * 8 * raster::kTrianglesPerChunk + 1000;
+    triangles.resize(1 + greens, {3, 4, 5});
+    triangles[greens / 3 + 5] = {6, 7, 8};  // in the second batch
+    triangles.push_back({9, 10, 11});
+    TestDraw test = drawDataFor(clip, triangles, false, kSide, kSide);
+    test.draw.frontColor.assign(
+        {red, red, red, green, green, green, white, white, white, blue, blue, blue});
+    test.draw.backColor = test.draw.frontColor;
+
+    raster::RasterState state;
+    state.shading = Shading::gouraud;
+    state.clearColor = {0.5f, 0.5f, 0.5f, 1.0f};
+    std::vector<float> depth(kSide * kSide);
+    std::vector<std::uint8_t> rgba(depth.size() * 4);
+    raster::RenderTarget target;
+    target.width = target.height = kSide;
+    target.depth = depth.data();
+    target.rgba = rgba.data();
+    std::vector<SetupChunk> chunks;
+    tbb::task_arena(1).execute(
+        [&] { pipeline::runSurfacePass(test.draw, triangles.size(), state, target, chunks); });
+    EXPECT_LE(chunks.size(), 8u);  // the setup output of one batch, not of the mesh
+    for (int y = 0; y < kSide; ++y)
+        for (int x = 0; x < kSide; ++x) {
+            const std::uint8_t* p = &rgba[4 * std::size_t(y * kSide + x)];
+            const glm::vec4 want = x < kSide / 2 ? blue : y < kSide / 2 ? white : red;
+            EXPECT_EQ(p[0], want.r * 255) << x << "," << y;
+            EXPECT_EQ(p[1], want.g * 255) << x << "," << y;
+            EXPECT_EQ(p[2], want.b * 255) << x << "," << y;
+        }
+}
+
 }  // namespace
 }  // namespace facet

@@ -18,7 +18,8 @@ std::size_t runBlendPass(const raster::DrawData& draw, const raster::RasterState
     const raster::TileGrid grid = tileGridFor(target.width, target.height);
     raster::RasterState translucent = state;
     translucent.subset = raster::TriangleSubset::translucent;
-    setUpChunks(draw, draw.triangles.size(), translucent, grid, false, {}, chunks);
+    chunks.resize(chunkCountFor(draw.triangles.size()));
+    setUpChunks(draw, 0, draw.triangles.size(), translucent, grid, {}, chunks);
     const blend::TileLines tileLines{lines && lines->drawn ? lines : nullptr,
                                      0.5f * lineWidth + 1.0f};
     std::atomic<std::size_t> merged{0};

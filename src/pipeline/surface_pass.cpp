@@ -4,6 +4,7 @@
 #include <string>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <facet/error.hpp>
 
@@ -23,23 +24,47 @@ raster::TileGrid tileGridFor(int width, int height) {
     return grid;
 }
 
-void setUpChunks(const raster::DrawData& draw, std::size_t triangles,
-                 const raster::RasterState& state, const raster::TileGrid& grid, bool named,
-                 const raster::DirectDepth& direct, std::vector<raster::SetupChunk>& chunks) {
-    const std::size_t chunkCount =
-        std::max<std::size_t>(1, (triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
-    if (named && chunkCount > raster::SurfaceIds::kMaxChunks)
-        throw Error("scene",
-                    "too many triangles for a line drawing or shadows (at most " +
-                        std::to_string(raster::SurfaceIds::kMaxChunks * kTrianglesPerChunk) + ")");
-    chunks.resize(chunkCount);
-    tbb::parallel_for(std::size_t(0), chunkCount, [&](std::size_t c) {
+std::size_t chunkCountFor(std::size_t triangles) {
+    return std::max<std::size_t>(1, (triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
+}
+
+void setUpChunks(const raster::DrawData& draw, std::size_t begin, std::size_t end,
+                 const raster::RasterState& state, const raster::TileGrid& grid,
+                 const raster::DirectDepth& direct, std::span<raster::SetupChunk> chunks) {
+    tbb::parallel_for(std::size_t(0), chunks.size(), [&](std::size_t c) {
         chunks[c].reset(grid.count());
-        const std::size_t begin = c * kTrianglesPerChunk;
-        raster::setupTriangles(draw, state, grid, begin,
-                               std::min(triangles, begin + kTrianglesPerChunk), chunks[c], direct);
+        const std::size_t first = begin + c * kTrianglesPerChunk;
+        raster::setupTriangles(draw, state, grid, std::min(end, first),
+                               std::min(end, first + kTrianglesPerChunk), chunks[c], direct);
     });
 }
+
+namespace {
+
+// Triangles set up at a time when no item buffer names their records. A batch's records are
+// spent once its tiles are drawn, and the next batch sets up into the same memory: a large
+// mesh's first frame touches a few megabytes of fresh pages, not its whole setup output (128 MB
+// for 1M triangles, which the kernel zeroes page by page: most of that frame), and the setup
+// output stays bounded. Each batch more walks every tile once more, and threads wait at each
+// phase's end for the slowest chunk or tile. Measured on a closed 1M-triangle sphere at
+// 1920x1080, 2 threads, medians of 3 alternated runs against one batch: 8 chunks a thread,
+// flat 27.1 ms (27.9), gouraud 35.4 (34.9), phong 49.5 (46.7), the first frame 84.5 (90),
+// peak memory 164 MB (256); 16 a thread, phong 47.5 (46.8) and 195 MB. Setting up the next
+// batch while this one's tiles were drawn (parallel_invoke) balanced the phases but made
+// phong's frames 60% slower on this Xeon, for reasons not found yet.
+std::size_t trianglesPerBatch() {
+    return 8 * std::size_t(tbb::this_task_arena::max_concurrency()) * kTrianglesPerChunk;
+}
+
+void drawTiles(const raster::DrawData& draw, std::span<const raster::SetupChunk> chunks,
+               const raster::TileGrid& grid, const raster::RasterState& state,
+               const raster::RenderTarget& target) {
+    tbb::parallel_for(0, grid.count(), [&](int tile) {
+        raster::rasterTile(draw, chunks, grid, tile, state, target);
+    });
+}
+
+}  // namespace
 
 void runSurfacePass(const raster::DrawData& draw, std::size_t triangles,
                     const raster::RasterState& state, const raster::RenderTarget& target,
@@ -58,11 +83,29 @@ void runSurfacePass(const raster::DrawData& draw, std::size_t triangles,
             tiles.clear = false;
         }
     }
-    setUpChunks(draw, triangles, state, grid, target.ids != nullptr, direct, chunks);
-    if (target.ids) target.ids->chunks = &chunks;
-    tbb::parallel_for(0, grid.count(), [&](int tile) {
-        raster::rasterTile(draw, chunks, grid, tile, tiles, target);
-    });
+    if (target.ids) {  // the item buffer names records of every chunk: all set up at once, kept
+        const std::size_t count = chunkCountFor(triangles);
+        if (count > raster::SurfaceIds::kMaxChunks)
+            throw Error("scene",
+                        "too many triangles for a line drawing or shadows (at most " +
+                            std::to_string(raster::SurfaceIds::kMaxChunks * kTrianglesPerChunk) +
+                            ")");
+        chunks.resize(count);
+        setUpChunks(draw, 0, triangles, state, grid, direct, chunks);
+        target.ids->chunks = &chunks;
+        drawTiles(draw, chunks, grid, tiles, target);
+        return;
+    }
+    const std::size_t perBatch = trianglesPerBatch();
+    chunks.resize(chunkCountFor(std::min(triangles, perBatch)));
+    for (std::size_t begin = 0;; begin += perBatch) {
+        const std::size_t end = std::min(triangles, begin + perBatch);
+        const std::span batch(chunks.data(), chunkCountFor(end - begin));
+        setUpChunks(draw, begin, end, state, grid, direct, batch);
+        drawTiles(draw, batch, grid, tiles, target);
+        if (end == triangles) break;
+        tiles.clear = false;  // the first batch's tiles cleared the target
+    }
 }
 
 }  // namespace facet::pipeline

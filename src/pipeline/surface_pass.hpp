@@ -2,6 +2,7 @@
 // parallel), then the tiles rasterized (in parallel, each by one thread, in submission order).
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "raster/draw_data.hpp"
@@ -13,15 +14,19 @@ namespace facet::pipeline {
 // The 64×64 tiles of a width × height target.
 raster::TileGrid tileGridFor(int width, int height);
 
-// Sets up and bins the first `triangles` triangles of `draw` in chunks of consecutive ones, in
-// parallel, as `state` says (`named`: the item buffer will name their records, which bounds
-// the chunks; `direct`: a depth-only pass's small triangles drawn instead).
-void setUpChunks(const raster::DrawData& draw, std::size_t triangles,
-                 const raster::RasterState& state, const raster::TileGrid& grid, bool named,
-                 const raster::DirectDepth& direct, std::vector<raster::SetupChunk>& chunks);
+// The chunks that hold the setup output of `triangles` consecutive triangles (at least one).
+std::size_t chunkCountFor(std::size_t triangles);
 
-// Draws the first `triangles` triangles of `draw` into `target` (0: clears it only). `chunks`
-// keeps the setup output, which the item buffer's records point into.
+// Sets up and bins triangles [begin, end) of `draw` into `chunks` (chunkCountFor(end − begin)
+// of them), a chunk of consecutive ones in each, in parallel, as `state` says (`direct`: a
+// depth-only pass's small triangles drawn instead).
+void setUpChunks(const raster::DrawData& draw, std::size_t begin, std::size_t end,
+                 const raster::RasterState& state, const raster::TileGrid& grid,
+                 const raster::DirectDepth& direct, std::span<raster::SetupChunk> chunks);
+
+// Draws the first `triangles` triangles of `draw` into `target` (0: clears it only), set up in
+// batches into `chunks`, which keeps the setup output (all of it with an item buffer, whose
+// records point into it; else the last batch's).
 void runSurfacePass(const raster::DrawData& draw, std::size_t triangles,
                     const raster::RasterState& state, const raster::RenderTarget& target,
                     std::vector<raster::SetupChunk>& chunks);

@@ -179,7 +179,7 @@ struct Pixels {
 constexpr std::size_t kRecordsAhead = 8;
 
 template <class Shader, bool kIds, bool kDepthTest, bool kDepthWrite>
-void rasterBins(const DrawData& draw, const std::vector<SetupChunk>& chunks, int tile,
+void rasterBins(const DrawData& draw, std::span<const SetupChunk> chunks, int tile,
                 const Shader& shader, int x0, int y0, int x1, int y1, const RenderTarget& target) {
     using Draw = Pixels<Shader, kIds, kDepthTest, kDepthWrite>;
     for (std::size_t c = 0; c < chunks.size(); ++c) {
@@ -201,7 +201,7 @@ void rasterBins(const DrawData& draw, const std::vector<SetupChunk>& chunks, int
 
 // Turns the state's run-time switches into the template's constants.
 template <class Shader>
-void rasterWith(const DrawData& draw, const std::vector<SetupChunk>& chunks, int tile,
+void rasterWith(const DrawData& draw, std::span<const SetupChunk> chunks, int tile,
                 const RasterState& state, const Shader& shader, int x0, int y0, int x1, int y1,
                 const RenderTarget& target) {
     auto withDepth = [&]<bool kIds>() {
@@ -242,7 +242,7 @@ void clearTile(const RasterState& state, const RenderTarget& target, int x0, int
 
 }  // namespace
 
-void rasterTile(const DrawData& draw, const std::vector<SetupChunk>& chunks, const TileGrid& grid,
+void rasterTile(const DrawData& draw, std::span<const SetupChunk> chunks, const TileGrid& grid,
                 int tile, const RasterState& state, const RenderTarget& target) {
     const int x0 = (tile % grid.columns) * TileGrid::kTileSize;
     const int y0 = (tile / grid.columns) * TileGrid::kTileSize;

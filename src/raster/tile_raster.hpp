@@ -2,7 +2,7 @@
 // in submission order, so no pixel needs a lock and the bytes never depend on the thread count.
 #pragma once
 
-#include <vector>
+#include <span>
 
 #include "raster/draw_data.hpp"
 #include "raster/raster_state.hpp"
@@ -14,7 +14,7 @@ namespace facet::raster {
 // Clears the tile when the state says so, then draws into the target what the chunks binned
 // there: depth always, color when the target has it (shaded as the state says), and the
 // nearest triangle at each pixel when it has ids.
-void rasterTile(const DrawData& draw, const std::vector<SetupChunk>& chunks, const TileGrid& grid,
+void rasterTile(const DrawData& draw, std::span<const SetupChunk> chunks, const TileGrid& grid,
                 int tile, const RasterState& state, const RenderTarget& target);
 
 }  // namespace facet::raster
