@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <new>
 #include <thread>
 #include <vector>
 
@@ -110,6 +111,54 @@ TEST(Renderer, ANewMeshWhereAFreedOneWasIsNotTakenForIt) {
     for (glm::vec3& p : b->positions) p.z *= 0.3f;  // same counts, other shape
     const Scene scene = sceneOf(b, 0);
     EXPECT_TRUE(sameImage(renderer.render(scene, outline()), render(scene, outline())));
+}
+
+// A frame of the instances of the frame before copies none of their triangles again (the vertex
+// stage keeps them, by each mesh's identity, version and counts, and where it sits in the
+// frame). Each change below must still be drawn: half the triangles made empty in place with
+// the version bumped; a mesh of the same counts but other triangles where a freed one was;
+// the same two instances again after a frame that failed halfway with a shorter mesh.
+TEST(Renderer, TrianglesChangedOrReplacedAreDrawnAnew) {
+    const auto holed = [](Mesh& mesh) {
+        for (std::size_t t = 0; t < mesh.triangles.size() / 2; ++t) mesh.triangles[t] = {0, 0, 0};
+    };
+    Renderer renderer;
+    {
+        const std::shared_ptr<Mesh> mesh = sphereMesh(3);
+        const Scene scene = sceneOf(mesh, 30);
+        renderer.render(scene, shaded());
+        const Frame whole = renderer.takeFrame();
+        holed(*mesh);
+        ++mesh->version;
+        const Frame& holedFrame = renderer.render(scene, shaded());
+        EXPECT_FALSE(sameImage(holedFrame, whole));
+        EXPECT_TRUE(sameImage(holedFrame, render(scene, shaded())));
+    }
+    {
+        // A mesh freed, and another of the same counts and version made at its very address.
+        alignas(Mesh) unsigned char storage[sizeof(Mesh)];
+        const auto destroy = [](Mesh* m) { m->~Mesh(); };
+        std::shared_ptr<Mesh> first(new (storage) Mesh(makeSphere(3)), destroy);
+        renderer.render(sceneOf(first, 30), shaded());
+        first.reset();
+        const std::shared_ptr<Mesh> other(new (storage) Mesh(makeSphere(3)), destroy);
+        holed(*other);
+        const Scene scene = sceneOf(other, 30);
+        EXPECT_TRUE(sameImage(renderer.render(scene, shaded()), render(scene, shaded())));
+    }
+    const std::shared_ptr<const Mesh> a = sphereMesh(2), b = sphereMesh(3);
+    Scene two = sceneOf(a, 30);
+    Instance second = two.instances[0];
+    second.mesh = b;
+    second.model[3] = glm::vec4(0.8f, 0.0f, 0.0f, 1.0f);
+    two.instances.push_back(second);
+    renderer.render(two, shaded());
+    Scene broken = two;
+    auto bad = std::make_shared<Mesh>(makeSphere(1));  // fewer triangles than b
+    bad->triangles.back().x = 1000000;
+    broken.instances[1].mesh = bad;
+    EXPECT_THROW(renderer.render(broken, shaded()), Error);
+    EXPECT_TRUE(sameImage(renderer.render(two, shaded()), render(two, shaded())));
 }
 
 TEST(Renderer, RenderersOnSeveralThreadsAtOnceDrawWhatEachDrawsAlone) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -74,6 +75,20 @@ struct DrawData {
     struct InstanceVertices {
         std::vector<std::uint32_t> material;
         std::vector<std::pair<std::uint32_t, std::uint32_t>> copies;
+        // What they and the instance's triangles and materialOf were assembled from: a frame of
+        // the same instances (most frames) assembles nothing again. A mesh is known as
+        // geometry/per_mesh_cache.hpp knows it, by identity (watched: a new mesh may take a
+        // freed one's address), version and counts.
+        struct Source {
+            const Mesh* mesh = nullptr;
+            std::uint64_t version = 0;
+            std::size_t vertexCount = 0, triangleCount = 0;
+            std::size_t firstVertex = 0, firstTriangle = 0;
+            std::uint32_t firstMaterial = 0;
+            bool gouraud = false, oneMaterial = false;
+            bool operator==(const Source&) const = default;
+        } source;
+        std::weak_ptr<const Mesh> mesh;  // expired once that mesh is gone
     };
     std::vector<InstanceVertices> instanceVertices;
 

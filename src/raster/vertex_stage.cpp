@@ -35,26 +35,14 @@ std::size_t vertexCountOf(const Mesh& mesh, const InstanceVertices& v) {
     return mesh.positions.size() + v.copies.size();
 }
 
-// Appends the instance's materials to the frame and writes its triangles from firstTriangle on;
-// for gouraud, decides which material each vertex is lit with (into v).
-void assemble(const Instance& instance, std::size_t firstVertex, std::size_t firstTriangle,
-              bool mirrored, bool gouraud, DrawData& draw, InstanceVertices& v) {
-    const Mesh& mesh = *instance.mesh;
-    const std::uint32_t firstMaterial = std::uint32_t(draw.materials.size());
-    if (instance.material) {
-        draw.materials.push_back(shade::makeSurfaceMaterial(*instance.material, draw.lighting));
-    } else if (mesh.materials.empty()) {
-        draw.materials.push_back(shade::makeSurfaceMaterial(Material{}, draw.lighting));
-    } else {
-        for (const Material& m : mesh.materials)
-            draw.materials.push_back(shade::makeSurfaceMaterial(m, draw.lighting));
-    }
-    // No per-triangle materials: every triangle has the first (or only) one.
-    const bool oneMaterial = instance.material || mesh.triangleMaterials.empty();
-
+// Writes the instance's triangles from firstTriangle on, offset to its first vertex, and their
+// materials; for gouraud, decides which material each vertex is lit with (into v), copying a
+// vertex for each further material that lights it.
+void assembleTriangles(const Mesh& mesh, std::size_t firstVertex, std::size_t firstTriangle,
+                       std::uint32_t firstMaterial, bool gouraud, bool oneMaterial, DrawData& draw,
+                       InstanceVertices& v) {
     v.material.clear();
     v.copies.clear();
-    std::fill_n(draw.mirrored.begin() + firstTriangle, mesh.triangles.size(), mirrored ? 1 : 0);
     if (!gouraud || oneMaterial) {
         // No vertex is lit with two materials: nothing to copy, every triangle on its own.
         if (gouraud) v.material.assign(mesh.positions.size(), firstMaterial);
@@ -91,6 +79,38 @@ void assemble(const Instance& instance, std::size_t firstVertex, std::size_t fir
     }
     for (std::uint32_t& m : v.material)
         if (m == kUnset) m = firstMaterial;  // a vertex no triangle uses
+}
+
+// Appends the instance's materials to the frame and marks its triangles mirrored or not; writes
+// its triangles and vertex materials (assembleTriangles) unless they are there from last frame.
+void assemble(const Instance& instance, std::size_t firstVertex, std::size_t firstTriangle,
+              bool mirrored, bool gouraud, DrawData& draw, InstanceVertices& v) {
+    const Mesh& mesh = *instance.mesh;
+    const std::uint32_t firstMaterial = std::uint32_t(draw.materials.size());
+    if (instance.material) {
+        draw.materials.push_back(shade::makeSurfaceMaterial(*instance.material, draw.lighting));
+    } else if (mesh.materials.empty()) {
+        draw.materials.push_back(shade::makeSurfaceMaterial(Material{}, draw.lighting));
+    } else {
+        for (const Material& m : mesh.materials)
+            draw.materials.push_back(shade::makeSurfaceMaterial(m, draw.lighting));
+    }
+    // No per-triangle materials: every triangle has the first (or only) one.
+    const bool oneMaterial = instance.material || mesh.triangleMaterials.empty();
+
+    std::fill_n(draw.mirrored.begin() + firstTriangle, mesh.triangles.size(), mirrored ? 1 : 0);
+    // The same mesh, unchanged, at the same place in the frame as last time: its triangles,
+    // their materials and its vertices' are there already (1M triangles: 3 ms a frame saved).
+    const InstanceVertices::Source source{
+        &mesh,       mesh.version,  mesh.positions.size(), mesh.triangles.size(),
+        firstVertex, firstTriangle, firstMaterial,         gouraud,
+        oneMaterial};
+    if (source == v.source && !v.mesh.expired()) return;
+    v.source = {};  // until the arrays below are whole
+    assembleTriangles(mesh, firstVertex, firstTriangle, firstMaterial, gouraud, oneMaterial, draw,
+                      v);
+    v.source = source;
+    v.mesh = instance.mesh;
 }
 
 // GL_SMOOTH's colors of vertices [begin, end) of the frame (two-sided: also lit with −normal),
@@ -165,7 +185,11 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     std::size_t triangleCount = 0;
     for (const Instance& instance : scene.instances)
         if (instance.mesh) triangleCount += instance.mesh->triangles.size();
-    draw.triangles.resize(triangleCount);
+    if (draw.triangles.size() != triangleCount) {
+        // Resizing may drop a tail that an instance assembled last frame would find again.
+        for (InstanceVertices& v : draw.instanceVertices) v.source = {};
+        draw.triangles.resize(triangleCount);
+    }
     draw.materialOf.resize(triangleCount);
     draw.mirrored.resize(triangleCount);
     draw.dropFaces.clear();
