@@ -22,3 +22,7 @@ target_link_libraries(blend_cost PRIVATE facet)
 add_executable(png_cost png_cost.cpp)
 target_compile_definitions(png_cost PRIVATE FACET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(png_cost PRIVATE facet PkgConfig::SPNG)
+
+# Issue 14's million-triangle UV sphere as a PLY file, for the whole-command timing.
+add_executable(uv_sphere uv_sphere.cpp)
+target_link_libraries(uv_sphere PRIVATE glm::glm)
