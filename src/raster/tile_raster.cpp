@@ -23,10 +23,12 @@ struct FaceColors {};
 struct Nothing {};  // what other shaders keep where phong keeps its fragments
 
 // Phong lights the depth-tested fragments of spans at least this wide together, in SIMD lanes
-// (shade/light_fragments.hpp); narrower ones, most of a dense mesh's, one at a time. Measured at
-// 1080p (median frame, 2 threads), widths from 3, 5 and 8: the reduced bunny 4.35, 4.45 and 5.0 ms
-// (9.9 one at a time), a 1.3M-triangle sphere 65.5 ms with each (63.7).
-constexpr std::int64_t kLitInLanesFrom = 3;
+// (shade/light_fragments.hpp); narrower ones, most of a dense mesh's, are gathered across
+// triangles (PhongQueue) and lit a full block at a time. Measured at 1080p (median frame, 2
+// threads) from 3, 5, 8, 12, 16 and 1000 (every span gathered): a closed 1M-triangle sphere
+// 43, 32, 31.5, 32, 31.5 and 31.4 ms; the reduced bunny (wider spans) 3.8, 3.9–4.6, 3.6–4.0,
+// 4.1, 4.1–4.3 and 4.4–4.7.
+constexpr std::int64_t kLitInLanesFrom = 8;
 // Spans at least this wide of depth-only, flat and gouraud records are drawn whole in lanes
 // (raster/span_lanes.hpp; gouraud's unless clipping cut the record). The reduced bunny's gouraud
 // frame, when its partial vectors still went through buffers: 2.39, 2.36 and 2.44 ms from 2, 4
@@ -35,16 +37,69 @@ constexpr std::int64_t kSpanInLanesFrom = 4;
 static_assert(shade::FragmentBlock::kCapacity >= std::size_t(TileGrid::kTileSize),
               "a span is at most a tile's row");
 
+// Phong's fragments of spans too narrow to light in lanes on their own (most of a dense mesh's),
+// gathered across the tile's triangles, a block of one material at a time, and lit together
+// (shade/light_fragments.hpp). Their colors are written in the order they were gathered and
+// before any later color write to the tile (flush), so each pixel still ends with the color of
+// the last fragment that passed there.
+class PhongQueue {
+  public:
+    // For the tile whose top-left pixel is (x0, y0).
+    PhongQueue(int x0, int y0) : x0_(x0), y0_(y0) {}
+
+    void add(const shade::PhongShader& shader, std::uint32_t material, const glm::vec3& p,
+             const glm::vec3& n, std::uint8_t* pixel, int x, int y) {
+        if (count_ == shade::PointBlock::kCapacity || (count_ > 0 && material != material_))
+            flush(shader);
+        material_ = material;
+        block_.px[count_] = p.x, block_.py[count_] = p.y, block_.pz[count_] = p.z;
+        block_.nx[count_] = n.x, block_.ny[count_] = n.y, block_.nz[count_] = n.z;
+        pixels_[count_++] = pixel;
+        waiting_[y - y0_] |= std::uint64_t(1) << (x - x0_);
+    }
+    // Whether a pixel in row y from x = first to last waits for its color.
+    bool waits(int y, int first, int last) const {
+        const int from = first - x0_, count = last - first + 1;
+        const std::uint64_t span =
+            (count >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << count) - 1) << from;
+        return (waiting_[y - y0_] & span) != 0;
+    }
+    void flush(const shade::PhongShader& shader) {
+        if (count_ == 0) return;
+        shade::lightPoints(*shader.lighting, shader.materials[material_], block_, count_);
+        for (std::size_t k = 0; k < count_; ++k) {
+            std::uint8_t* out = pixels_[k];
+            out[0] = toUnorm8(block_.r[k]);
+            out[1] = toUnorm8(block_.g[k]);
+            out[2] = toUnorm8(block_.b[k]);
+            out[3] = 255;
+        }
+        count_ = 0;
+        std::fill(std::begin(waiting_), std::end(waiting_), 0);
+    }
+
+  private:
+    shade::PointBlock block_;
+    std::uint8_t* pixels_[shade::PointBlock::kCapacity];
+    std::size_t count_ = 0;
+    std::uint32_t material_ = 0;
+    int x0_, y0_;
+    std::uint64_t waiting_[TileGrid::kTileSize] = {};  // per row of the tile, a bit per pixel
+};
+static_assert(TileGrid::kTileSize <= 64, "a tile's row in one word");
+
 // Each of the pass's switches as a compile-time constant of the inner loop.
 template <class Shader, bool kIds, bool kDepthTest, bool kDepthWrite>
 struct Pixels {
     static constexpr bool kPhong = std::is_same_v<Shader, shade::PhongShader>;
     static constexpr bool kGouraud = std::is_same_v<Shader, shade::GouraudShader>;
+    using Queue = std::conditional_t<kPhong, PhongQueue, Nothing>;
 
-    // Every covered pixel of the triangle inside [x0, x1] × [y0, y1] is depth-tested and shaded.
+    // Every covered pixel of the triangle inside [x0, x1] × [y0, y1] is depth-tested and shaded
+    // (phong's narrow spans into `queue`, their colors written when it is flushed).
     static void draw(const DrawData& draw, const SetupChunk& chunk, const SetupTriangle& t,
                      std::uint32_t record, const Shader& shader, int x0, int y0, int x1, int y1,
-                     const RenderTarget& target) {
+                     const RenderTarget& target, Queue& queue) {
         // The target's pointers in locals: a byte stored through one may alias anything, and
         // the compiler would fetch them again after every pixel.
         std::uint8_t* const rgbaBuffer = target.rgba;
@@ -91,7 +146,7 @@ struct Pixels {
             std::uint8_t* rgba = &rgbaBuffer[row * 4];
             float* depth = &depthBuffer[row];
             const float dy = float(s.y) + 0.5f - t.originY;
-            // Calls passed(i, l1, l2, out) for each of the span's pixels that passes the depth
+            // Calls passed(l1, l2, out) for each of the span's pixels that passes the depth
             // test, once its depth and ids are written (l1, l2: its screen-space weights).
             auto forEachPassing = [&](auto&& passed) {
                 for (std::int64_t i = s.first; i <= s.last; ++i) {
@@ -119,6 +174,9 @@ struct Pixels {
                         litPixels[lit++] = out;
                     });
                     if (lit == 0) return;
+                    // Fragments gathered before these, at their pixels, come first.
+                    if (queue.waits(s.y, int(s.x + s.first), int(s.x + s.last)))
+                        queue.flush(shader);
                     if (!haveCorners) corners = cornersOf(draw, t, shader), haveCorners = true;
                     shade::lightFragments(*shader.lighting,
                                           shader.materials[shader.materialOf[t.source]], corners,
@@ -132,6 +190,14 @@ struct Pixels {
                     }
                     return;
                 }
+                const std::uint32_t material = shader.materialOf[t.source];
+                forEachPassing([&](float l1, float l2, std::uint8_t* out) {
+                    glm::vec3 p, n;
+                    shader.surfaceAt(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2), p, n);
+                    const int x = s.x + int((out - rgba) / 4);
+                    queue.add(shader, material, p, n, out, x, s.y);
+                });
+                return;
             }
             // (ids in lanes only with depth: a line drawing's visibility pass)
             if constexpr (!kPhong && (std::is_same_v<Shader, DepthOnly> || !kIds))
@@ -182,6 +248,12 @@ template <class Shader, bool kIds, bool kDepthTest, bool kDepthWrite>
 void rasterBins(const DrawData& draw, std::span<const SetupChunk> chunks, int tile,
                 const Shader& shader, int x0, int y0, int x1, int y1, const RenderTarget& target) {
     using Draw = Pixels<Shader, kIds, kDepthTest, kDepthWrite>;
+    typename Draw::Queue queue = [&] {
+        if constexpr (Draw::kPhong)
+            return PhongQueue(x0, y0);
+        else
+            return Nothing{};
+    }();
     for (std::size_t c = 0; c < chunks.size(); ++c) {
         const SetupChunk& chunk = chunks[c];
         const std::vector<std::uint32_t>& bin = chunk.bins[tile];
@@ -194,9 +266,10 @@ void rasterBins(const DrawData& draw, std::span<const SetupChunk> chunks, int ti
                 __builtin_prefetch(reinterpret_cast<const char*>(ahead) + 64);
             }
             Draw::draw(draw, chunk, chunk.triangles[bin[i]], SurfaceIds::recordOf(c, bin[i]),
-                       shader, x0, y0, x1, y1, target);
+                       shader, x0, y0, x1, y1, target, queue);
         }
     }
+    if constexpr (Draw::kPhong) queue.flush(shader);
 }
 
 // Turns the state's run-time switches into the template's constants.

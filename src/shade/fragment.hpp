@@ -42,15 +42,19 @@ struct PhongShader {
     const SurfaceMaterial* materials;
     const Lighting* lighting;
     bool twoSided;  // back faces lit with the normal reversed
-    glm::vec4 shade(const Fragment& f) const {
+    // The fragment's eye-space position and the normal it is lit with.
+    void surfaceAt(const Fragment& f, glm::vec3& p, glm::vec3& n) const {
         const glm::vec3 w = f.weights;
         const glm::uvec3 v = f.vertices;
-        const glm::vec3 p =
-            w.x * eyePosition[v.x] + w.y * eyePosition[v.y] + w.z * eyePosition[v.z];
-        glm::vec3 n = w.x * eyeNormal[v.x] + w.y * eyeNormal[v.y] + w.z * eyeNormal[v.z];
+        p = w.x * eyePosition[v.x] + w.y * eyePosition[v.y] + w.z * eyePosition[v.z];
+        n = w.x * eyeNormal[v.x] + w.y * eyeNormal[v.y] + w.z * eyeNormal[v.z];
         const float len = glm::length(n);
         n = len > 0.0f ? n / len : n;
         if (f.backFacing && twoSided) n = -n;
+    }
+    glm::vec4 shade(const Fragment& f) const {
+        glm::vec3 p, n;
+        surfaceAt(f, p, n);
         return evaluateLighting(*lighting, materials[materialOf[f.triangle]], p, n);
     }
 };
