@@ -115,15 +115,16 @@ void assemble(const Instance& instance, std::size_t firstVertex, std::size_t fir
 
 // GL_SMOOTH's colors of vertices [begin, end) of the frame (two-sided: also lit with −normal),
 // lit a block at a time in SIMD lanes (shade/light_fragments.hpp), each block of one material
-// (materialOf(vertex)): evaluateLighting's colors at each with its normal, and the back's with
-// the normal reversed.
-template <class MaterialOf>
-void lightVertices(DrawData& draw, std::size_t begin, std::size_t end,
-                   const MaterialOf& materialOf) {
+// (materialOf(vertex)): evaluateLighting's colors at each with its eye-space position and normal
+// (eyeOf(vertex, p, n)), and the back's with the normal reversed.
+template <class MaterialOf, class EyeOf>
+void lightVertices(DrawData& draw, std::size_t begin, std::size_t end, const MaterialOf& materialOf,
+                   const EyeOf& eyeOf) {
     shade::inMaterialBlocks(
         begin, end, materialOf,
         [&](std::size_t v, shade::PointBlock& block, std::size_t k) {
-            const glm::vec3 p = draw.eyePosition[v], n = draw.eyeNormal[v];
+            glm::vec3 p, n;
+            eyeOf(v, p, n);
             block.px[k] = p.x, block.py[k] = p.y, block.pz[k] = p.z;
             block.nx[k] = n.x, block.ny[k] = n.y, block.nz[k] = n.z;
         },
@@ -174,7 +175,12 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     const bool gouraud = options.shading == Shading::gouraud;
     // Line drawings light nothing; only intersection lines look at eye-space positions.
     const bool lit = options.shading != Shading::none;
-    const bool eyePositions = lit || options.lines.intersections;
+    // Gouraud lights its vertices here and, without shadows or intersection lines, nothing
+    // later reads where they are in eye space: then that is not kept (24 bytes a vertex less
+    // to write, and for a first frame to fault in; 1M-triangle UV sphere: 12 MB).
+    const bool keepEye = !gouraud || options.drawsShadows() || options.lines.intersections;
+    const bool eyePositions = (lit || options.lines.intersections) && keepEye;
+    const bool eyeNormals = lit && keepEye;
 
     draw.projection = projection;
     draw.twoSided = scene.lightModel.twoSided;
@@ -218,7 +224,7 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     }
     draw.clip.resize(vertexCount);
     draw.eyePosition.resize(eyePositions ? vertexCount : 0);
-    draw.eyeNormal.resize(lit ? vertexCount : 0);
+    draw.eyeNormal.resize(eyeNormals ? vertexCount : 0);
     draw.outcode.resize(vertexCount);
     draw.window.resize(vertexCount);
     // The guard band in NDC units: window x within [−kGuardBand, width + kGuardBand].
@@ -237,32 +243,46 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
         const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
         const bool haveNormals = mesh.normals.size() == mesh.positions.size();
         const std::size_t meshVertices = mesh.positions.size();
-        tbb::parallel_for(
-            tbb::blocked_range<std::size_t>(0, vertexCountOf(mesh, iv), kVertexGrain),
-            [&](const tbb::blocked_range<std::size_t>& range) {
-                for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                    const bool copy = i >= meshVertices;
-                    const std::size_t source = copy ? iv.copies[i - meshVertices].first : i;
-                    const std::size_t out = first + i;
-                    const glm::vec4 p(mesh.positions[source], 1.0f);
-                    draw.clip[out] = mvp * p;
-                    draw.outcode[out] = projectVertex(draw.clip[out], draw.guardX, draw.guardY,
-                                                      from.width, from.height, draw.window[out]);
-                    if (eyePositions) {
-                        const glm::vec4 eye = modelView * p;
-                        draw.eyePosition[out] = glm::vec3(eye) / eye.w;
-                    }
-                    if (!lit) continue;
-                    draw.eyeNormal[out] =
-                        haveNormals ? normalizedOrZero(normalMatrix * mesh.normals[source])
-                                    : glm::vec3(0);
-                }
-                if (!gouraud) return;
-                lightVertices(draw, first + range.begin(), first + range.end(), [&](std::size_t i) {
-                    i -= first;
-                    return i >= meshVertices ? iv.copies[i - meshVertices].second : iv.material[i];
-                });
-            });
+        auto sourceOf = [&](std::size_t i) {  // the mesh vertex that instance vertex i is
+            return i >= meshVertices ? iv.copies[i - meshVertices].first : i;
+        };
+        auto eyePositionOf = [&](std::size_t source) {
+            const glm::vec4 eye = modelView * glm::vec4(mesh.positions[source], 1.0f);
+            return glm::vec3(eye) / eye.w;
+        };
+        auto eyeNormalOf = [&](std::size_t source) {
+            return haveNormals ? normalizedOrZero(normalMatrix * mesh.normals[source])
+                               : glm::vec3(0);
+        };
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertexCountOf(mesh, iv), kVertexGrain),
+                          [&](const tbb::blocked_range<std::size_t>& range) {
+                              for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                                  const std::size_t source = sourceOf(i);
+                                  const std::size_t out = first + i;
+                                  draw.clip[out] = mvp * glm::vec4(mesh.positions[source], 1.0f);
+                                  draw.outcode[out] =
+                                      projectVertex(draw.clip[out], draw.guardX, draw.guardY,
+                                                    from.width, from.height, draw.window[out]);
+                                  if (eyePositions) draw.eyePosition[out] = eyePositionOf(source);
+                                  if (eyeNormals) draw.eyeNormal[out] = eyeNormalOf(source);
+                              }
+                              if (!gouraud) return;
+                              lightVertices(
+                                  draw, first + range.begin(), first + range.end(),
+                                  [&](std::size_t v) {
+                                      const std::size_t i = v - first;
+                                      return i >= meshVertices ? iv.copies[i - meshVertices].second
+                                                               : iv.material[i];
+                                  },
+                                  [&](std::size_t v, glm::vec3& p, glm::vec3& n) {
+                                      if (keepEye) {
+                                          p = draw.eyePosition[v], n = draw.eyeNormal[v];
+                                      } else {
+                                          const std::size_t source = sourceOf(v - first);
+                                          p = eyePositionOf(source), n = eyeNormalOf(source);
+                                      }
+                                  });
+                          });
     }
     markTranslucent(options, lit, draw);
 }
