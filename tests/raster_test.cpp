@@ -54,7 +54,8 @@ TestDraw drawDataFor(const std::vector<glm::vec4>& clip, const std::vector<glm::
     d.clip.assign(clip.begin(), clip.end());
     d.eyePosition.assign(clip.size(), glm::vec3(0));
     d.eyeNormal.assign(clip.size(), glm::vec3(0, 0, 1));
-    d.triangles = triangles;
+    d.ownTriangles = triangles;
+    d.triangles = d.ownTriangles;
     d.materialOf.assign(triangles.size(), 0);
     d.mirrored.assign(triangles.size(), 0);
     d.materials.resize(1);

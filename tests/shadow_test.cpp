@@ -193,7 +193,8 @@ TEST(ShadowMaps, DropTheFacesOfClosedCastersTurnedAwayFromALightOutsideThem) {
     // which of them a mirroring transform flips.
     raster::DrawData draw;
     draw.firstTriangle = {0, 12, 24, 34};
-    draw.triangles.resize(46);
+    draw.ownTriangles.resize(46);
+    draw.triangles = draw.ownTriangles;
     draw.mirrored.assign(46, 0);
     std::fill(draw.mirrored.begin() + 12, draw.mirrored.begin() + 24, 1);
     shadow::ClosedCasters closed;
@@ -232,7 +233,8 @@ TEST(ShadowMaps, DropTheFacesOfClosedCastersTurnedAwayFromALightOutsideThem) {
     open.instances = {scene.instances[2]};
     raster::DrawData openDraw;
     openDraw.firstTriangle = {0};
-    openDraw.triangles.resize(10);
+    openDraw.ownTriangles.resize(10);
+    openDraw.triangles = openDraw.ownTriangles;
     openDraw.mirrored.assign(10, 0);
     none.update(open, glm::mat4(1.0f), openDraw);
     none.facesToDrop({0, 1, 0, 0}, drops);

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -54,7 +55,11 @@ struct DrawData {
     HugePageVector<glm::vec4> backColor;    // gouraud with two-sided lighting: lit with −normal
 
     // One entry per triangle of every instance, in submission order.
-    std::vector<glm::uvec3> triangles;      // indices into the vertex arrays above
+    // Indices into the vertex arrays above: a lone instance's mesh.triangles themselves when
+    // they need no offset and no vertex copies (no copy of 12 bytes a triangle each frame, nor
+    // its memory), else ownTriangles. Set by every frame's vertex stage, valid during it.
+    std::span<const glm::uvec3> triangles;
+    std::vector<glm::uvec3> ownTriangles;
     std::vector<std::uint32_t> materialOf;  // index into materials
     std::vector<std::uint8_t> mirrored;     // 1 where the instance's transform flips orientation
     // Empty, or per triangle which of its faces setup drops (FaceDrop).
@@ -85,7 +90,7 @@ struct DrawData {
             std::size_t vertexCount = 0, triangleCount = 0;
             std::size_t firstVertex = 0, firstTriangle = 0;
             std::uint32_t firstMaterial = 0;
-            bool gouraud = false, oneMaterial = false;
+            bool gouraud = false, oneMaterial = false, shared = false;
             bool operator==(const Source&) const = default;
         } source;
         std::weak_ptr<const Mesh> mesh;  // expired once that mesh is gone

@@ -39,23 +39,24 @@ std::size_t vertexCountOf(const Mesh& mesh, const InstanceVertices& v) {
 // materials; for gouraud, decides which material each vertex is lit with (into v), copying a
 // vertex for each further material that lights it.
 void assembleTriangles(const Mesh& mesh, std::size_t firstVertex, std::size_t firstTriangle,
-                       std::uint32_t firstMaterial, bool gouraud, bool oneMaterial, DrawData& draw,
-                       InstanceVertices& v) {
+                       std::uint32_t firstMaterial, bool gouraud, bool oneMaterial, bool shared,
+                       DrawData& draw, InstanceVertices& v) {
     v.material.clear();
     v.copies.clear();
     if (!gouraud || oneMaterial) {
         // No vertex is lit with two materials: nothing to copy, every triangle on its own.
         if (gouraud) v.material.assign(mesh.positions.size(), firstMaterial);
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 16384),
-                          [&](const auto& range) {
-                              for (std::size_t t = range.begin(); t != range.end(); ++t) {
-                                  draw.triangles[firstTriangle + t] =
-                                      mesh.triangles[t] + glm::uvec3(std::uint32_t(firstVertex));
-                                  draw.materialOf[firstTriangle + t] =
-                                      oneMaterial ? firstMaterial
-                                                  : firstMaterial + mesh.triangleMaterials[t];
-                              }
-                          });
+        tbb::parallel_for(
+            tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 16384),
+            [&](const auto& range) {
+                for (std::size_t t = range.begin(); t != range.end(); ++t) {
+                    if (!shared)
+                        draw.ownTriangles[firstTriangle + t] =
+                            mesh.triangles[t] + glm::uvec3(std::uint32_t(firstVertex));
+                    draw.materialOf[firstTriangle + t] =
+                        oneMaterial ? firstMaterial : firstMaterial + mesh.triangleMaterials[t];
+                }
+            });
         return;
     }
     constexpr std::uint32_t kUnset = UINT32_MAX;
@@ -74,7 +75,7 @@ void assembleTriangles(const Mesh& mesh, std::size_t firstVertex, std::size_t fi
             if (added) v.copies.emplace_back(tri[k], material);
             tri[k] = it->second;
         }
-        draw.triangles[firstTriangle + t] = tri + glm::uvec3(std::uint32_t(firstVertex));
+        draw.ownTriangles[firstTriangle + t] = tri + glm::uvec3(std::uint32_t(firstVertex));
         draw.materialOf[firstTriangle + t] = material;
     }
     for (std::uint32_t& m : v.material)
@@ -84,7 +85,7 @@ void assembleTriangles(const Mesh& mesh, std::size_t firstVertex, std::size_t fi
 // Appends the instance's materials to the frame and marks its triangles mirrored or not; writes
 // its triangles and vertex materials (assembleTriangles) unless they are there from last frame.
 void assemble(const Instance& instance, std::size_t firstVertex, std::size_t firstTriangle,
-              bool mirrored, bool gouraud, DrawData& draw, InstanceVertices& v) {
+              bool mirrored, bool gouraud, bool shared, DrawData& draw, InstanceVertices& v) {
     const Mesh& mesh = *instance.mesh;
     const std::uint32_t firstMaterial = std::uint32_t(draw.materials.size());
     if (instance.material) {
@@ -104,11 +105,11 @@ void assemble(const Instance& instance, std::size_t firstVertex, std::size_t fir
     const InstanceVertices::Source source{
         &mesh,       mesh.version,  mesh.positions.size(), mesh.triangles.size(),
         firstVertex, firstTriangle, firstMaterial,         gouraud,
-        oneMaterial};
+        oneMaterial, shared};
     if (source == v.source && !v.mesh.expired()) return;
     v.source = {};  // until the arrays below are whole
-    assembleTriangles(mesh, firstVertex, firstTriangle, firstMaterial, gouraud, oneMaterial, draw,
-                      v);
+    assembleTriangles(mesh, firstVertex, firstTriangle, firstMaterial, gouraud, oneMaterial, shared,
+                      draw, v);
     v.source = source;
     v.mesh = instance.mesh;
 }
@@ -191,12 +192,18 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     std::size_t triangleCount = 0;
     for (const Instance& instance : scene.instances)
         if (instance.mesh) triangleCount += instance.mesh->triangles.size();
-    if (draw.triangles.size() != triangleCount) {
+    // A lone instance whose triangles gouraud does not point at vertex copies (every triangle
+    // of one material, or shading other than gouraud) is drawn from its mesh's own triangles.
+    const bool shared = scene.instances.size() == 1 && scene.instances[0].mesh &&
+                        (!gouraud || scene.instances[0].material ||
+                         scene.instances[0].mesh->triangleMaterials.empty());
+    const std::size_t ownCount = shared ? 0 : triangleCount;
+    if (draw.materialOf.size() != triangleCount || draw.ownTriangles.size() != ownCount) {
         // Resizing may drop a tail that an instance assembled last frame would find again.
         for (InstanceVertices& v : draw.instanceVertices) v.source = {};
-        draw.triangles.resize(triangleCount);
+        draw.materialOf.resize(triangleCount);
+        draw.ownTriangles.resize(ownCount);
     }
-    draw.materialOf.resize(triangleCount);
     draw.mirrored.resize(triangleCount);
     draw.dropFaces.clear();
     draw.firstVertex.clear();
@@ -218,10 +225,12 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
         draw.firstVertex.push_back(std::uint32_t(vertexCount));
         draw.firstTriangle.push_back(std::uint32_t(trianglesBefore));
         InstanceVertices& v = draw.instanceVertices[draw.firstVertex.size() - 1];
-        assemble(instance, vertexCount, trianglesBefore, mirrored, gouraud, draw, v);
+        assemble(instance, vertexCount, trianglesBefore, mirrored, gouraud, shared, draw, v);
         trianglesBefore += mesh.triangles.size();
         vertexCount += vertexCountOf(mesh, v);
     }
+    draw.triangles = shared ? std::span<const glm::uvec3>(scene.instances[0].mesh->triangles)
+                            : std::span<const glm::uvec3>(draw.ownTriangles);
     draw.clip.resize(vertexCount);
     draw.eyePosition.resize(eyePositions ? vertexCount : 0);
     draw.eyeNormal.resize(eyeNormals ? vertexCount : 0);
