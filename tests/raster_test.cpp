@@ -311,7 +311,7 @@ TEST(DepthOnlyPass, DrawsSmallTrianglesAtSetupIntoTheBufferBinningGives) {
 // A surface pass sets up and draws a large mesh a batch of triangles at a time: every batch
 // draws over what the ones before it left (cleared once, at the start), in submission order.
 // Depth ties go to the triangle drawn first (GL_LESS), so the expected image follows from the
-// order alone: triangle 0 covers all 8×8 pixels in red at depth ½; then 3 batches' worth of
+// order alone: triangle 0 covers all 8×8 pixels in red at depth ½; then 6 batches' worth of
 // green triangles at the same depth, which must all lose; one in the second batch (white,
 // nearer) covers the top half and one at the very end (blue, nearest) the left half.
 TEST(SurfacePass, BatchesDrawInOrderOverOneClear) {
@@ -323,10 +323,11 @@ TEST(SurfacePass, BatchesDrawInOrderOverOneClear) {
         {-3, -1, -0.75f, 1}, {0, -1, -0.75f, 1}, {0, 3, -0.75f, 1}};  // x ≤ 0: left half
     const glm::vec4 red(1, 0, 0, 1), green(0, 1, 0, 1), white(1), blue(0, 0, 1, 1);
     std::vector<glm::uvec3> triangles(1, {0, 1, 2});
-    // At one thread a batch is 8 chunks of 16384 triangles; three batches and a part.
-    const std::size_t greens = 3 * 8 * raster::kTrianglesPerChunk + 1000;
+    // At one thread a batch is 4 chunks of 16384 triangles; six batches and a part.
+    const std::size_t perBatch = 4 * raster::kTrianglesPerChunk;
+    const std::size_t greens = 6 * perBatch + 1000;
     triangles.resize(1 + greens, {3, 4, 5});
-    triangles[greens / 3 + 5] = {6, 7, 8};  // in the second batch
+    triangles[perBatch + 5] = {6, 7, 8};  // in the second batch
     triangles.push_back({9, 10, 11});
     TestDraw test = drawDataFor(clip, triangles, false, kSide, kSide);
     test.draw.frontColor.assign(
@@ -345,7 +346,7 @@ TEST(SurfacePass, BatchesDrawInOrderOverOneClear) {
     std::vector<SetupChunk> chunks;
     tbb::task_arena(1).execute(
         [&] { pipeline::runSurfacePass(test.draw, triangles.size(), state, target, chunks); });
-    EXPECT_LE(chunks.size(), 8u);  // the setup output of one batch, not of the mesh
+    EXPECT_LE(chunks.size(), 4u);  // the setup output of one batch, not of the mesh
     for (int y = 0; y < kSide; ++y)
         for (int x = 0; x < kSide; ++x) {
             const std::uint8_t* p = &rgba[4 * std::size_t(y * kSide + x)];

@@ -46,14 +46,15 @@ namespace {
 // mesh's first frame touches a few megabytes of fresh pages, not its whole setup output (128 MB
 // for 1M triangles, which the kernel zeroes page by page: most of that frame), and the setup
 // output stays bounded. Each batch more walks every tile once more, and threads wait at each
-// phase's end for the slowest chunk or tile. Measured on a closed 1M-triangle sphere at
-// 1920x1080, 2 threads, medians of 3 alternated runs against one batch: 8 chunks a thread,
-// flat 27.1 ms (27.9), gouraud 35.4 (34.9), phong 49.5 (46.7), the first frame 84.5 (90),
-// peak memory 164 MB (256); 16 a thread, phong 47.5 (46.8) and 195 MB. Setting up the next
-// batch while this one's tiles were drawn (parallel_invoke) balanced the phases but made
-// phong's frames 60% slower on this Xeon, for reasons not found yet.
+// phase's end for the slowest chunk or tile. Measured at 1920x1080, 2 threads, medians of 3
+// alternated runs of 11 frames, chunks a thread 2, 4 and 8: the open 1M-triangle UV sphere
+// (bench/uv_sphere) flat 45.2, 45.4 and 51.0 ms, gouraud 45.7, 44.4 and 47.5, phong 51.4, 50.9
+// and 52.4; closed, gouraud 29.4, 28.8 and 28.9, phong 33.2, 32.0 and 31.8; peak memory of the
+// command 124, 133 and 150 MB (256 with one batch for all). Setting up the next batch while
+// this one's tiles were drawn (parallel_invoke) balanced the phases but made phong's frames
+// 60% slower on this Xeon, for reasons not found yet.
 std::size_t trianglesPerBatch() {
-    return 8 * std::size_t(tbb::this_task_arena::max_concurrency()) * kTrianglesPerChunk;
+    return 4 * std::size_t(tbb::this_task_arena::max_concurrency()) * kTrianglesPerChunk;
 }
 
 void drawTiles(const raster::DrawData& draw, std::span<const raster::SetupChunk> chunks,
