@@ -5,6 +5,7 @@
 #include <cstring>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -130,7 +131,8 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     BandOutput output(f.output, format, options, f.image.pngLevel);
     const int bandRows =
         std::min(options.height, f.bandRows.value_or(rowsPerBand(options.width, options.height)));
-    Renderer renderer;
+    std::optional<Renderer> renderer(std::in_place);
+    const std::size_t triangles = instance.mesh->triangleCount();
     std::vector<double> renderMs;
     double writeMs = 0;
     std::size_t blendMerged = 0;  // of the frame written
@@ -140,12 +142,23 @@ int runRender(const CLI::App& command, RenderFlags& f) {
             if (bandRows < options.height)
                 options.rows = {first, std::min(bandRows, options.height - first)};
             start = Clock::now();
-            const Frame& band = renderer.render(scene, options);
+            const Frame* band = &renderer->render(scene, options);
             ms += millisecondsSince(start);
             if (i + 1 < f.repeat) continue;  // the last frame is the one written
-            blendMerged += band.blendMerged;
+            // The last band drawn: what drew it (the vertex arrays, the setup records, the
+            // mesh) is let go before the image is encoded, so that the encoder's buffers do
+            // not come on top of it (the command's peak memory).
+            Frame last;
+            if (first + bandRows >= options.height) {
+                last = renderer->takeFrame();
+                renderer.reset();
+                scene = Scene();
+                instance.mesh.reset();
+                band = &last;
+            }
+            blendMerged += band->blendMerged;
             start = Clock::now();
-            output.add(band);
+            output.add(*band);
             writeMs += millisecondsSince(start);
         }
         renderMs.push_back(ms);
@@ -168,7 +181,7 @@ int runRender(const CLI::App& command, RenderFlags& f) {
                                 {"render_ms_median", median},
                                 {"render_ms_mean", mean},
                                 {"write_ms", writeMs},
-                                {"triangles", instance.mesh->triangleCount()},
+                                {"triangles", triangles},
                                 {"threads", renderThreads(options.threads)},
                                 {"frames", n},
                                 {"width", options.width},
