@@ -37,6 +37,18 @@ constexpr std::int64_t kSpanInLanesFrom = 4;
 static_assert(shade::FragmentBlock::kCapacity >= std::size_t(TileGrid::kTileSize),
               "a span is at most a tile's row");
 
+// Writes the colors a block lit (its r, g and b) to pixels[0 … count), opaque.
+template <class Block>
+void writeLit(std::uint8_t* const* pixels, const Block& block, std::size_t count) {
+    for (std::size_t k = 0; k < count; ++k) {
+        std::uint8_t* out = pixels[k];
+        out[0] = toUnorm8(block.r[k]);
+        out[1] = toUnorm8(block.g[k]);
+        out[2] = toUnorm8(block.b[k]);
+        out[3] = 255;
+    }
+}
+
 // Phong's fragments of spans too narrow to light in lanes on their own (most of a dense mesh's),
 // gathered across the tile's triangles, a block of one material at a time, and lit together
 // (shade/light_fragments.hpp). Their colors are written in the order they were gathered and
@@ -67,13 +79,7 @@ class PhongQueue {
     void flush(const shade::PhongShader& shader) {
         if (count_ == 0) return;
         shade::lightPoints(*shader.lighting, shader.materials[material_], block_, count_);
-        for (std::size_t k = 0; k < count_; ++k) {
-            std::uint8_t* out = pixels_[k];
-            out[0] = toUnorm8(block_.r[k]);
-            out[1] = toUnorm8(block_.g[k]);
-            out[2] = toUnorm8(block_.b[k]);
-            out[3] = 255;
-        }
+        writeLit(pixels_, block_, count_);
         count_ = 0;
         std::fill(std::begin(waiting_), std::end(waiting_), 0);
     }
@@ -181,13 +187,7 @@ struct Pixels {
                     shade::lightFragments(*shader.lighting,
                                           shader.materials[shader.materialOf[t.source]], corners,
                                           block, lit);
-                    for (std::size_t k = 0; k < lit; ++k) {
-                        std::uint8_t* out = litPixels[k];
-                        out[0] = toUnorm8(block.r[k]);
-                        out[1] = toUnorm8(block.g[k]);
-                        out[2] = toUnorm8(block.b[k]);
-                        out[3] = 255;
-                    }
+                    writeLit(litPixels, block, lit);
                     return;
                 }
                 const std::uint32_t material = shader.materialOf[t.source];
