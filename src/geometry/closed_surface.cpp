@@ -67,10 +67,9 @@ struct IndexSums {
 
 Closure closureOf(const Mesh& mesh) {
     if (mesh.triangles.empty()) return Closure::open;
-    const Bounds bounds = computeBounds(mesh);
-    const glm::dvec3 center = 0.5 * (glm::dvec3(bounds.min) + glm::dvec3(bounds.max));
-    const glm::dvec3 half = 0.5 * (glm::dvec3(bounds.max) - glm::dvec3(bounds.min));
-    if (!std::isfinite(half.x + half.y + half.z)) return Closure::open;
+    const VolumeFrame frame = volumeFrameOf(mesh);
+    if (!frame.finite()) return Closure::open;
+    const glm::dvec3 &center = frame.center, &half = frame.half;
     // Deterministic: the volume's sum, in double, is the same for any number of threads.
     const Sums sums = tbb::parallel_deterministic_reduce(
         tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 16384), Sums{},
@@ -97,10 +96,9 @@ Closure closureOf(const Mesh& mesh) {
 
 Closure solidClosureOf(const Mesh& mesh) {
     if (mesh.triangles.empty()) return Closure::open;
-    const Bounds bounds = computeBounds(mesh);
-    const glm::dvec3 center = 0.5 * (glm::dvec3(bounds.min) + glm::dvec3(bounds.max));
-    const glm::dvec3 half = 0.5 * (glm::dvec3(bounds.max) - glm::dvec3(bounds.min));
-    if (!std::isfinite(half.x + half.y + half.z)) return Closure::open;
+    const VolumeFrame frame = volumeFrameOf(mesh);
+    if (!frame.finite()) return Closure::open;
+    const glm::dvec3 &center = frame.center, &half = frame.half;
     // By vertex index, with a third of the hashing that positions take (1M triangles: 33 ms on
     // two threads by positions): a mesh whose faces share vertices by index (most solids) is
     // closed when its directed edges cancel by index, and so is each of its parts by index.

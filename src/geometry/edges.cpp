@@ -32,9 +32,8 @@ void orientClosedPieces(const Mesh& mesh, MeshEdges& edges) {
     edges.insideOut.assign(pieceCount, 0);
     if (std::find(edges.closedPiece.begin(), edges.closedPiece.end(), 1) == edges.closedPiece.end())
         return;
-    const Bounds bounds = computeBounds(mesh);
-    const glm::dvec3 center = 0.5 * (glm::dvec3(bounds.min) + glm::dvec3(bounds.max));
-    const glm::dvec3 half = 0.5 * (glm::dvec3(bounds.max) - glm::dvec3(bounds.min));
+    const VolumeFrame frame = volumeFrameOf(mesh);
+    const glm::dvec3 &center = frame.center, &half = frame.half;
     std::vector<VolumeSums> sums(pieceCount);
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
         const std::uint32_t piece = edges.piece[f];

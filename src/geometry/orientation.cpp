@@ -23,10 +23,9 @@
 namespace facet {
 std::size_t orientClosedParts(Mesh& mesh) {
     if (mesh.triangles.empty()) return 0;
-    const Bounds bounds = computeBounds(mesh);
-    const glm::dvec3 center = 0.5 * (glm::dvec3(bounds.min) + glm::dvec3(bounds.max));
-    const glm::dvec3 half = 0.5 * (glm::dvec3(bounds.max) - glm::dvec3(bounds.min));
-    if (!std::isfinite(half.x + half.y + half.z)) return 0;
+    const VolumeFrame frame = volumeFrameOf(mesh);
+    if (!frame.finite()) return 0;
+    const glm::dvec3 &center = frame.center, &half = frame.half;
     auto corners = [&](const glm::uvec3& t) {
         return std::array<glm::dvec3, 3>{glm::dvec3(mesh.positions[t.x]) - center,
                                          glm::dvec3(mesh.positions[t.y]) - center,

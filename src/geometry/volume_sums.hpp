@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <facet/mesh.hpp>
+
 namespace facet {
 
 // Six times a surface's signed volume from a center (corners given relative to it), S, and about
@@ -34,5 +36,17 @@ struct VolumeSums {
         return volume > reach ? 1 : volume < -reach ? -1 : 0;
     }
 };
+
+// The box VolumeSums are taken about: a mesh's bounds' center and half extent, in double.
+struct VolumeFrame {
+    glm::dvec3 center, half;
+    bool finite() const { return std::isfinite(half.x + half.y + half.z); }
+};
+
+inline VolumeFrame volumeFrameOf(const Mesh& mesh) {
+    const Bounds bounds = computeBounds(mesh);
+    return {0.5 * (glm::dvec3(bounds.min) + glm::dvec3(bounds.max)),
+            0.5 * (glm::dvec3(bounds.max) - glm::dvec3(bounds.min))};
+}
 
 }  // namespace facet
