@@ -39,24 +39,30 @@ void validateMesh(const Mesh& mesh) {
         throw Error("mesh", std::to_string(mesh.triangleMaterials.size()) +
                                 " triangle materials for " + std::to_string(triangles) +
                                 " triangles");
-    // Checked in parallel: every frame validates every mesh it draws.
-    const bool inRange = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, triangles, 65536), true,
-        [&](const tbb::blocked_range<std::size_t>& range, bool ok) {
-            for (std::size_t i = range.begin(); ok && i != range.end(); ++i) {
+    // Checked in parallel: every frame validates every mesh it draws. 0: all is well, else
+    // which check failed first in index order (1: a vertex index, 2: a material index).
+    const std::size_t materials = mesh.materials.size();
+    const bool perTriangle = !mesh.triangleMaterials.empty();
+    const int failed = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, triangles, 65536), 0,
+        [&](const tbb::blocked_range<std::size_t>& range, int found) {
+            if (found) return found;
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
                 const glm::uvec3 t = mesh.triangles[i];
-                ok = t.x < vertices && t.y < vertices && t.z < vertices;
+                if (t.x >= vertices || t.y >= vertices || t.z >= vertices) return 1;
+                if (perTriangle && mesh.triangleMaterials[i] >= materials) return 2;
             }
-            return ok;
+            return 0;
         },
-        [](bool a, bool b) { return a && b; });
-    if (!inRange)
+        [](int a, int b) { return a ? a : b; });
+    if (failed == 1)
         throw Error("mesh", "a triangle refers to a vertex past the " + std::to_string(vertices) +
                                 " there are");
-    for (std::uint32_t m : mesh.triangleMaterials)
-        if (m >= mesh.materials.size())
-            throw Error("mesh", "a triangle refers to material " + std::to_string(m) + " of " +
-                                    std::to_string(mesh.materials.size()));
+    if (failed == 2)
+        for (std::uint32_t m : mesh.triangleMaterials)
+            if (m >= materials)
+                throw Error("mesh", "a triangle refers to material " + std::to_string(m) + " of " +
+                                        std::to_string(materials));
 }
 
 }  // namespace facet

@@ -35,6 +35,15 @@ std::size_t vertexCountOf(const Mesh& mesh, const InstanceVertices& v) {
     return mesh.positions.size() + v.copies.size();
 }
 
+// Whether every triangle of the instance is drawn with one material: the instance's own, or its
+// mesh's only one (what every PLY, STL and OFF file loads as, its triangles' materials all 0),
+// or no per-triangle materials. (A mesh of several materials whose triangles all use one is
+// not looked for: that takes a pass over them.)
+bool ofOneMaterial(const Instance& instance) {
+    const Mesh& mesh = *instance.mesh;
+    return instance.material || mesh.triangleMaterials.empty() || mesh.materials.size() <= 1;
+}
+
 // Writes the instance's triangles from firstTriangle on, offset to its first vertex, and their
 // materials; for gouraud, decides which material each vertex is lit with (into v), copying a
 // vertex for each further material that lights it.
@@ -96,8 +105,7 @@ void assemble(const Instance& instance, std::size_t firstVertex, std::size_t fir
         for (const Material& m : mesh.materials)
             draw.materials.push_back(shade::makeSurfaceMaterial(m, draw.lighting));
     }
-    // No per-triangle materials: every triangle has the first (or only) one.
-    const bool oneMaterial = instance.material || mesh.triangleMaterials.empty();
+    const bool oneMaterial = ofOneMaterial(instance);
 
     std::fill_n(draw.mirrored.begin() + firstTriangle, mesh.triangles.size(), mirrored ? 1 : 0);
     // The same mesh, unchanged, at the same place in the frame as last time: its triangles,
@@ -195,8 +203,7 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     // A lone instance whose triangles gouraud does not point at vertex copies (every triangle
     // of one material, or shading other than gouraud) is drawn from its mesh's own triangles.
     const bool shared = scene.instances.size() == 1 && scene.instances[0].mesh &&
-                        (!gouraud || scene.instances[0].material ||
-                         scene.instances[0].mesh->triangleMaterials.empty());
+                        (!gouraud || ofOneMaterial(scene.instances[0]));
     const std::size_t ownCount = shared ? 0 : triangleCount;
     if (draw.materialOf.size() != triangleCount || draw.ownTriangles.size() != ownCount) {
         // Resizing may drop a tail that an instance assembled last frame would find again.
