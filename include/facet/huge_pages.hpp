@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace facet {
@@ -25,6 +26,16 @@ struct HugePageAllocator {
     static_assert(alignof(T) <= alignof(std::max_align_t));
     T* allocate(std::size_t n) { return static_cast<T*>(allocateLarge(n * sizeof(T))); }
     void deallocate(T* p, std::size_t) noexcept { freeLarge(p); }
+    // resize(n) leaves what it adds default-initialized, not zeroed: the arrays are written
+    // whole before they are read (by parallel loops), and a first frame's fresh pages are
+    // then first touched on every thread at once, not by one thread zeroing them all first.
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        if constexpr (sizeof...(Args) == 0)
+            ::new (static_cast<void*>(p)) U;
+        else
+            ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
     template <class U>
     bool operator==(const HugePageAllocator<U>&) const noexcept {
         return true;

@@ -208,8 +208,8 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     const bool ids = std::any_of(passes.begin(), passes.end(),
                                  [](const pipeline::Pass& p) { return p.target.ids; });
     if (ids) {
-        s.ids.triangle.resize(pixels);
-        s.ids.record.resize(pixels);
+        s.ids.triangle.resize(pixels);   // cleared by the tiles
+        s.ids.record.resize(pixels, 0);  // read unasked where no surface is: a record, not garbage
     }
     const auto linePass = std::find_if(passes.begin(), passes.end(), [](const pipeline::Pass& p) {
         return p.kind == pipeline::PassKind::lines;
