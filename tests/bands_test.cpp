@@ -23,7 +23,7 @@ struct Difference {
     int largest = 0;         // the largest difference of a channel
 };
 
-Difference differenceOf(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+Difference differenceOf(std::span<const std::uint8_t> a, std::span<const std::uint8_t> b) {
     Difference d;
     for (std::size_t i = 0; i < a.size(); i += 4) {
         int most = 0;
@@ -92,7 +92,7 @@ struct Case {
 class Bands : public ::testing::TestWithParam<Case> {};
 
 // The ink of a line drawing on white: the sum over pixels of how far each is from white.
-double inkOf(const std::vector<std::uint8_t>& rgba) {
+double inkOf(std::span<const std::uint8_t> rgba) {
     double ink = 0;
     for (std::size_t i = 0; i < rgba.size(); i += 4) ink += 255 - rgba[i];
     return ink;

@@ -208,7 +208,7 @@ TEST(Blending, SameBytesForAnyOrderOfTheTrianglesAndAnyThreadCount) {
     o.height = 120;
     o.shading = Shading::phong;
     o.background = {0.2f, 0.3f, 0.4f, 0.5f};
-    std::vector<std::uint8_t> first, firstLined;
+    HugePageVector<std::uint8_t> first, firstLined;
     std::mt19937 rng(3);
     for (int run = 0; run < 6; ++run) {
         Mesh shuffled = all;

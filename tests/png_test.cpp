@@ -44,7 +44,7 @@ TEST(Png, DecodesToTheSamePixelsAtEveryLevel) {
             decode(encodePng(frame, true, level), SPNG_FMT_RGBA8, header);
         EXPECT_EQ(header.width, 97u);
         EXPECT_EQ(header.color_type, SPNG_COLOR_TYPE_TRUECOLOR_ALPHA);
-        EXPECT_EQ(rgba, frame.rgba) << "level " << level;
+        EXPECT_TRUE(std::ranges::equal(rgba, frame.rgba)) << "level " << level;
         const std::vector<std::uint8_t> rgb =
             decode(encodePng(frame, false, level), SPNG_FMT_RGB8, header);
         EXPECT_EQ(header.color_type, SPNG_COLOR_TYPE_TRUECOLOR);
@@ -179,7 +179,7 @@ TEST(Png, ChoosesEachRowsFilterAndDecodesBack) {
     for (int type = 0; type < 5; ++type)
         EXPECT_NE(std::count(types.begin(), types.end(), type), 0) << "filter " << type;
     spng_ihdr header{};
-    EXPECT_EQ(decode(png, SPNG_FMT_RGBA8, header), frame.rgba);
+    EXPECT_TRUE(std::ranges::equal(decode(png, SPNG_FMT_RGBA8, header), frame.rgba));
 }
 
 TEST(Png, ARenderedFramesAlphaSurvivesEncoding) {

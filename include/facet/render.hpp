@@ -8,6 +8,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
+#include <facet/huge_pages.hpp>
 #include <facet/scene.hpp>
 
 namespace facet {
@@ -154,10 +155,13 @@ struct Polylines {
 // says which row of the image its first row is.
 struct Frame {
     int width = 0;
-    int height = 0;                  // rows in the frame
-    int firstRow = 0;                // of the image
-    std::vector<std::uint8_t> rgba;  // width * height * 4
-    std::vector<float> depth;        // width * height, 1 where nothing was drawn
+    int height = 0;    // rows in the frame
+    int firstRow = 0;  // of the image
+    // On huge pages, and resized without zeroing (facet/huge_pages.hpp): the renderer writes
+    // every pixel, each thread its own tiles, and a first frame's fresh pages are faulted in
+    // by all of them at once.
+    HugePageVector<std::uint8_t> rgba;  // width * height * 4
+    HugePageVector<float> depth;        // width * height, 1 where nothing was drawn
     Polylines visibleLines;
     Polylines hiddenLines;  // only with a hidden style
     // Pixels with more translucent fragments than kBlendLayers, whose farthest were merged.
