@@ -50,11 +50,14 @@ namespace {
 // alternated runs of 11 frames, chunks a thread 2, 4 and 8: the open 1M-triangle UV sphere
 // (bench/uv_sphere) flat 45.2, 45.4 and 51.0 ms, gouraud 45.7, 44.4 and 47.5, phong 51.4, 50.9
 // and 52.4; closed, gouraud 29.4, 28.8 and 28.9, phong 33.2, 32.0 and 31.8; peak memory of the
-// command 124, 133 and 150 MB (256 with one batch for all). Setting up the next batch while
-// this one's tiles were drawn (parallel_invoke) balanced the phases but made phong's frames
-// 60% slower on this Xeon, for reasons not found yet.
+// command 124, 133 and 150 MB (256 with one batch for all). Two, because a first frame faults
+// in each batch's records afresh (2 MB a chunk): against four at b7ddf90, 7-9 alternated runs
+// in a slow hour of this VM (steady frames ~90 ms, alike), the first frame 130 -> 120 ms
+// (gouraud), 151 -> 133 (phong), 141 -> 113 (flat); peak memory 114 -> 105 MB. Setting up the
+// next batch while this one's tiles were drawn (parallel_invoke) balanced the phases but made
+// phong's frames 60% slower on this Xeon, for reasons not found yet.
 std::size_t trianglesPerBatch() {
-    return 4 * std::size_t(tbb::this_task_arena::max_concurrency()) * kTrianglesPerChunk;
+    return 2 * std::size_t(tbb::this_task_arena::max_concurrency()) * kTrianglesPerChunk;
 }
 
 void drawTiles(const raster::DrawData& draw, std::span<const raster::SetupChunk> chunks,
