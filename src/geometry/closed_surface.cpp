@@ -1,5 +1,6 @@
 #include "geometry/closed_surface.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
@@ -50,17 +51,44 @@ struct Sums {
     }
 };
 
-// The directed edges' sums by vertex index: an ordered pair's hash, with two multipliers, as
-// addEdge hashes positions, but of the two indices alone.
-struct IndexSums {
+// A corner's two hashes, of its position snapped to a grid of 2^-19 of the mesh's extent: corners
+// a file leaves apart by rounding alone (a UV sphere's pole written as a ring of points at
+// sin(pi) = 1.2e-16 from it, which no float image of the mesh tells apart) are one.
+struct SnappedKey {
+    std::uint64_t u, v;
+};
+
+struct Snap {
+    glm::dvec3 center;
+    double scale;  // grid steps per unit
+
+    SnappedKey keyOf(const glm::vec3& p) const {
+        // Rounded by a conversion (std::round is a call): every coordinate lies within 2^19 steps
+        // of the center, so that offset by 2^20 it is positive, truncates to its floor, and
+        // the three fit in 21 bits each.
+        constexpr double kOffset = double(1 << 20) + 0.5;
+        const std::uint64_t x = std::uint64_t((double(p.x) - center.x) * scale + kOffset);
+        const std::uint64_t y = std::uint64_t((double(p.y) - center.y) * scale + kOffset);
+        const std::uint64_t z = std::uint64_t((double(p.z) - center.z) * scale + kOffset);
+        const std::uint64_t u = mix(x | y << 21 | z << 42);
+        return {u, mix(u ^ 0x632be59bd9b4e019ull)};
+    }
+};
+
+// The directed edges' sums over snapped corners: an edge a → b adds u(a)·v(b) − u(b)·v(a), which
+// b → a takes away again (its own reverse when both ends snap together), so the sums vanish for a
+// surface closed by snapped positions. Per triangle, u(a)·(v(b) − v(c)) + u(b)·(v(c) − v(a)) +
+// u(c)·(v(a) − v(b)); the second sum with the roles of the hashes changed and one turned.
+struct SnappedSums {
     std::uint64_t h1 = 0, h2 = 0;
 
-    void addEdge(std::uint32_t a, std::uint32_t b) {
-        const std::uint64_t ab = std::uint64_t(a) << 32 | b, ba = std::uint64_t(b) << 32 | a;
-        h1 += mix(ab) - mix(ba);
-        h2 += mix(ab ^ 0x632be59bd9b4e019ull) - mix(ba ^ 0x632be59bd9b4e019ull);
+    void addTriangle(const SnappedKey& a, const SnappedKey& b, const SnappedKey& c) {
+        h1 += a.u * (b.v - c.v) + b.u * (c.v - a.v) + c.u * (a.v - b.v);
+        const std::uint64_t ra = std::rotl(a.u, 29), rb = std::rotl(b.u, 29),
+                            rc = std::rotl(c.u, 29);
+        h2 += a.v * (rb - rc) + b.v * (rc - ra) + c.v * (ra - rb);
     }
-    void add(const IndexSums& o) { h1 += o.h1, h2 += o.h2; }
+    void add(const SnappedSums& o) { h1 += o.h1, h2 += o.h2; }
 };
 
 }  // namespace
@@ -99,19 +127,23 @@ Closure solidClosureOf(const Mesh& mesh) {
     const VolumeFrame frame = volumeFrameOf(mesh);
     if (!frame.finite()) return Closure::open;
     const glm::dvec3 &center = frame.center, &half = frame.half;
-    // By vertex index, with a third of the hashing that positions take (1M triangles: 33 ms on
-    // two threads by positions): a mesh whose faces share vertices by index (most solids) is
-    // closed when its directed edges cancel by index, and so is each of its parts by index.
-    const IndexSums sums = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 16384), IndexSums{},
-        [&](const tbb::blocked_range<std::size_t>& range, IndexSums s) {
+    const double extent = std::max({half.x, half.y, half.z});
+    if (!(extent > 0)) return Closure::open;
+    const Snap snap{center, double(1 << 19) / extent};
+    // Hashes of snapped corners, not of positions welded (1M triangles: 33 ms on two threads by
+    // positions, a third of that by vertex index): a mesh whose faces share vertices or snap
+    // together (most solids) is closed when its directed edges cancel.
+    const SnappedSums sums = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 16384), SnappedSums{},
+        [&](const tbb::blocked_range<std::size_t>& range, SnappedSums s) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
                 const glm::uvec3 t = mesh.triangles[i];
-                s.addEdge(t.x, t.y), s.addEdge(t.y, t.z), s.addEdge(t.z, t.x);
+                s.addTriangle(snap.keyOf(mesh.positions[t.x]), snap.keyOf(mesh.positions[t.y]),
+                              snap.keyOf(mesh.positions[t.z]));
             }
             return s;
         },
-        [](IndexSums x, const IndexSums& y) {
+        [](SnappedSums x, const SnappedSums& y) {
             x.add(y);
             return x;
         });

@@ -22,11 +22,14 @@ enum class Closure : std::uint8_t {
 // closed surface; for an open one they vanish by a coincidence of about 2^-128.
 Closure closureOf(const Mesh& mesh);
 
-// Outward or inward only when the mesh is closed by its vertex indices (its faces share vertices
-// rather than repeat them: most solids; what closureOf would say too, in a third of the time)
-// and every part of it (geometry/mesh_parts.hpp) winds that way: a closed mesh may hold a part
-// wound inside out beside a larger one wound outward, or a closed sheet of no volume, and a
-// camera outside sees their back faces.
+// Outward or inward only when the mesh is closed by its corners snapped to a grid of 2^-19 of its
+// extent (its faces share vertices, or repeat them within rounding: most solids; a hole smaller
+// than that, such as a UV sphere's pole left as a ring 1e-16 wide, shows nothing in any image)
+// and every part of it by vertex index (geometry/mesh_parts.hpp) winds that way: a closed mesh
+// may hold a part wound inside out beside a larger one wound outward, or a closed sheet of no
+// volume, and a camera outside sees their back faces. (A part closed only with another's
+// corners has a volume from the center all the same; the parts of one closed surface sum to
+// its volume, so that all of one sign means every closed surface of it winds that way.)
 Closure solidClosureOf(const Mesh& mesh);
 
 }  // namespace facet

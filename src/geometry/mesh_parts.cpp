@@ -1,5 +1,8 @@
 #include "geometry/mesh_parts.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include "geometry/disjoint_sets.hpp"
 
 namespace facet {
@@ -24,12 +27,34 @@ MeshParts partsOf(const Mesh& mesh, PartsBy by) {
 
 std::vector<VolumeSums> partVolumes(const Mesh& mesh, const MeshParts& parts,
                                     const glm::dvec3& center) {
-    std::vector<VolumeSums> sums(parts.count);
-    for (const glm::uvec3& t : mesh.triangles)
-        sums[parts.partOf[t.x]].add(glm::dvec3(mesh.positions[t.x]) - center,
-                                    glm::dvec3(mesh.positions[t.y]) - center,
-                                    glm::dvec3(mesh.positions[t.z]) - center);
-    return sums;
+    using Sums = std::vector<VolumeSums>;
+    auto addTriangles = [&](std::size_t begin, std::size_t end, Sums& sums) {
+        for (std::size_t i = begin; i != end; ++i) {
+            const glm::uvec3 t = mesh.triangles[i];
+            sums[parts.partOf[t.x]].add(glm::dvec3(mesh.positions[t.x]) - center,
+                                        glm::dvec3(mesh.positions[t.y]) - center,
+                                        glm::dvec3(mesh.positions[t.z]) - center);
+        }
+    };
+    // A few parts (most meshes: one): summed in parallel, each task into its own array, split
+    // alike for any number of threads (the signs of the sums decide what is turned or culled).
+    // 1M triangles: 9 ms on one thread.
+    constexpr std::uint32_t kParallelUpTo = 64;
+    if (parts.count > kParallelUpTo) {
+        Sums sums(parts.count);
+        addTriangles(0, mesh.triangles.size(), sums);
+        return sums;
+    }
+    return tbb::parallel_deterministic_reduce(
+        tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 65536), Sums(parts.count),
+        [&](const tbb::blocked_range<std::size_t>& range, Sums sums) {
+            addTriangles(range.begin(), range.end(), sums);
+            return sums;
+        },
+        [](Sums a, const Sums& b) {
+            for (std::size_t p = 0; p < a.size(); ++p) a[p].add(b[p]);
+            return a;
+        });
 }
 
 }  // namespace facet
