@@ -27,6 +27,7 @@
 #include "bench_args.hpp"
 #include "gl_reference.hpp"
 #include "loop_subdivision.hpp"
+#include "uv_sphere_mesh.hpp"
 
 namespace {
 
@@ -91,6 +92,15 @@ int main(int argc, char** argv) {
     if (wanted("sphere_1.3M"))
         cases.push_back(
             {"sphere_1.3M", sceneOf(std::make_shared<const Mesh>(makeSphere(8)), "gold", aspect)});
+    if (wanted("uv_sphere_1M")) {  // as `facet render` draws bench/uv_sphere's PLY file
+        bench::UvSphere sphere = bench::uvSphere(1000, 501);
+        Mesh mesh;
+        mesh.positions = std::move(sphere.positions);
+        mesh.triangles = std::move(sphere.triangles);
+        prepareNormals(mesh, {});
+        cases.push_back({"uv_sphere_1M",
+                         sceneOf(std::make_shared<const Mesh>(std::move(mesh)), "gold", aspect)});
+    }
     if (wanted("engine_121k"))
         cases.push_back({"engine_121k",
                          sceneOf(loaded(std::string(ASSIMP_MODELS) +
@@ -130,9 +140,9 @@ int main(int argc, char** argv) {
     const char* lpThreads = std::getenv("LP_NUM_THREADS");
     const std::string facetThreads =
         args.threads > 0 ? std::to_string(args.threads) : std::string("all of them");
-    std::printf("# %s, %u hardware threads; facet: %s; %s, LP_NUM_THREADS=%s\n",
-                cpuName().c_str(), std::thread::hardware_concurrency(), facetThreads.c_str(),
-                gl.renderer().c_str(), lpThreads ? lpThreads : "(default)");
+    std::printf("# %s, %u hardware threads; facet: %s; %s, LP_NUM_THREADS=%s\n", cpuName().c_str(),
+                std::thread::hardware_concurrency(), facetThreads.c_str(), gl.renderer().c_str(),
+                lpThreads ? lpThreads : "(default)");
     std::printf(
         "# %dx%d, %d frames each after one warm-up, alternating facet and GL; times in ms\n", width,
         height, frames);

@@ -12,6 +12,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "uv_sphere_mesh.hpp"
+
 int main(int argc, char** argv) {
     if (argc != 2 && argc != 4) {
         std::fprintf(stderr, "usage: uv_sphere OUT.ply [COLUMNS ROWS]\n");
@@ -23,37 +25,21 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "uv_sphere: COLUMNS must be at least 3 and ROWS at least 2\n");
         return 2;
     }
-    std::vector<glm::vec3> positions;
-    positions.reserve(std::size_t(columns * rows));
-    for (long i = 0; i < rows; ++i) {
-        const double theta = M_PI * double(i) / double(rows - 1);
-        for (long j = 0; j < columns; ++j) {
-            const double phi = 2.0 * M_PI * double(j) / double(columns);
-            positions.push_back(glm::vec3(glm::dvec3(std::sin(theta) * std::cos(phi),
-                                                     std::cos(theta),
-                                                     std::sin(theta) * std::sin(phi))));
-        }
-    }
+    const facet::bench::UvSphere sphere = facet::bench::uvSphere(columns, rows);
     std::ofstream out(argv[1], std::ios::binary);
-    const long triangles = 2 * columns * (rows - 1);
     out << "ply\nformat binary_little_endian 1.0\ncomment UV sphere by facet's bench\n"
-        << "element vertex " << positions.size()
+        << "element vertex " << sphere.positions.size()
         << "\nproperty float x\nproperty float y\nproperty float z\n"
-        << "element face " << triangles << "\nproperty list uchar int vertex_indices\nend_header\n";
-    out.write(reinterpret_cast<const char*>(positions.data()),
-              std::streamsize(positions.size() * sizeof(glm::vec3)));
-    auto at = [&](long i, long j) { return std::int32_t(i * columns + j % columns); };
-    auto face = [&](std::int32_t a, std::int32_t b, std::int32_t c) {
+        << "element face " << sphere.triangles.size()
+        << "\nproperty list uchar int vertex_indices\nend_header\n";
+    out.write(reinterpret_cast<const char*>(sphere.positions.data()),
+              std::streamsize(sphere.positions.size() * sizeof(glm::vec3)));
+    for (const glm::uvec3& t : sphere.triangles) {
         const unsigned char three = 3;
-        const std::int32_t v[3] = {a, b, c};
+        const std::int32_t v[3] = {std::int32_t(t.x), std::int32_t(t.y), std::int32_t(t.z)};
         out.write(reinterpret_cast<const char*>(&three), 1);
         out.write(reinterpret_cast<const char*>(v), sizeof v);
-    };
-    for (long i = 0; i + 1 < rows; ++i)
-        for (long j = 0; j < columns; ++j) {  // counter-clockwise seen from outside
-            face(at(i, j), at(i, j + 1), at(i + 1, j));
-            face(at(i, j + 1), at(i + 1, j + 1), at(i + 1, j));
-        }
+    }
     if (!out) {
         std::fprintf(stderr, "uv_sphere: %s cannot be written\n", argv[1]);
         return 1;
