@@ -14,6 +14,7 @@
 #include "geometry/closed_surface.hpp"
 #include "pipeline/hidden_back_faces.hpp"
 #include "raster/vertex_stage.hpp"
+#include "test_scenes.hpp"
 
 namespace facet {
 namespace {
@@ -124,31 +125,6 @@ TEST(HiddenBackFaces, SolidClosureAsksEveryPartToWindAlike) {
     EXPECT_EQ(solidClosureOf(holed), Closure::open);
 }
 
-// A UV sphere as simple generators write it (bench/uv_sphere): `rows` parallels from pole to
-// pole, each pole a row of `columns` vertices; the last parallel at polar angle `lastTheta`
-// (pi: the south pole, its row at sin(pi) = 1.2e-16 from the axis, apart by rounding alone).
-Mesh uvSphere(int columns, int rows, double lastTheta) {
-    Mesh m;
-    for (int i = 0; i < rows; ++i) {
-        const double theta = lastTheta * i / (rows - 1);
-        for (int j = 0; j < columns; ++j) {
-            const double phi = 2.0 * M_PI * j / columns;
-            m.positions.push_back(
-                glm::vec3(glm::dvec3(std::sin(theta) * std::cos(phi), std::cos(theta),
-                                     std::sin(theta) * std::sin(phi))));
-        }
-    }
-    auto at = [&](int i, int j) { return std::uint32_t(i * columns + j % columns); };
-    for (int i = 0; i + 1 < rows; ++i)
-        for (int j = 0; j < columns; ++j) {  // counter-clockwise seen from outside
-            m.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j)});
-            m.triangles.push_back({at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
-        }
-    m.materials.resize(1);
-    m.triangleMaterials.assign(m.triangles.size(), 0);
-    return m;
-}
-
 // What mark() leaves in the frame's dropFaces for a scene seen by its camera.
 std::vector<std::uint8_t> marked(const Scene& scene) {
     raster::View view;
@@ -188,12 +164,12 @@ TEST(HiddenBackFaces, DropsTheFacesTurnedAwayOfASolidSeenWholeAndNoneElse) {
 TEST(HiddenBackFaces, CornersApartByRoundingAloneCloseASolid) {
     // Neither pole's row shares a vertex index, and the south one's points are 1e-16 apart: a
     // hole no float image shows (2^-19 of the extent is the grid corners snap to).
-    const Mesh rounded = uvSphere(24, 13, M_PI);
+    const Mesh rounded = testing::uvSphere(24, 13, M_PI);
     ASSERT_NE(rounded.positions[12 * 24 + 1], rounded.positions[12 * 24 + 7]);
     EXPECT_EQ(solidClosureOf(rounded), Closure::outward);
     // A hole 1e-3 across at the south pole, and one a hundred grid steps across: open.
-    EXPECT_EQ(solidClosureOf(uvSphere(24, 13, M_PI - 1e-3)), Closure::open);
-    EXPECT_EQ(solidClosureOf(uvSphere(24, 13, M_PI - 100.0 / (1 << 19))), Closure::open);
+    EXPECT_EQ(solidClosureOf(testing::uvSphere(24, 13, M_PI - 1e-3)), Closure::open);
+    EXPECT_EQ(solidClosureOf(testing::uvSphere(24, 13, M_PI - 100.0 / (1 << 19))), Closure::open);
     auto mesh = std::make_shared<Mesh>(rounded);
     prepareNormals(*mesh, {});
     const std::vector<std::uint8_t> whole =

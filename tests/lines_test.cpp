@@ -170,6 +170,31 @@ TEST(Edges, ClosedPiecesKnowTheirOutsideByVolume) {
     EXPECT_EQ(buildEdges(flat).closedPiece[0], 0);
 }
 
+TEST(Edges, PoleRowsApartByRoundingAloneCloseThePiece) {
+    // Each pole a row of points (the south one's 1e-16 apart), one triangle of each pole quad a
+    // segment: the other faces make one closed piece, and every edge of it has two faces.
+    const Mesh m = testing::uvSphere(24, 13);
+    const MeshEdges e = buildEdges(m);
+    std::set<std::uint32_t> pieces;
+    for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+        const glm::uvec3 t = m.triangles[f];
+        const bool segment = t.x / 24 == t.y / 24 && (t.x < 24 || t.x >= 12 * 24);
+        const bool segmentToo = t.y / 24 == t.z / 24 && (t.y < 24 || t.y >= 12 * 24);
+        if (!segment && !segmentToo) pieces.insert(e.piece[f]);
+    }
+    ASSERT_EQ(pieces.size(), 1u);
+    EXPECT_EQ(e.closedPiece[*pieces.begin()], 1);
+    EXPECT_EQ(e.insideOut[*pieces.begin()], 0);
+    const auto classes = classifyEdges(m, e, 180.0f);
+    for (std::size_t i = 0; i < e.edges.size(); ++i) {
+        EXPECT_EQ(e.edges[i].faceCount, 2u) << e.edges[i].v0 << "-" << e.edges[i].v1;
+        EXPECT_EQ(classes[i], 0) << e.edges[i].v0 << "-" << e.edges[i].v1;
+    }
+    // 11 parallels of 24 edges between the poles; 10 bands of 24 meridians and 24 diagonals; at
+    // each pole, 24 edges to it (a pole quad's meridians and diagonal meet there).
+    EXPECT_EQ(e.edges.size(), 11u * 24 + 10 * 48 + 2 * 24);
+}
+
 TEST(Edges, HugeCoordinatesAreOrderedWithoutOverflow) {
     // The bounds' extent of coordinates near ±3e38 overflowed a float, and NaN was cast to an
     // integer (undefined; caught by -fsanitize=float-cast-overflow in the sanitizer build).
@@ -205,12 +230,26 @@ struct Segment2 {
 // 30° (what outline draws).
 void convexTruth(const Mesh& mesh, const Camera& camera, bool featureOnly,
                  std::vector<Segment2>& visible, std::vector<Segment2>& hidden) {
+    // Vertices at one position to within 1e-6 are one (a UV sphere's pole rows), and a face with
+    // two corners at one position is a segment, bounding nothing: left out.
+    std::map<std::array<long long, 3>, std::uint32_t> firstAt;
+    std::vector<std::uint32_t> id(mesh.positions.size());
+    for (std::size_t v = 0; v < id.size(); ++v) {
+        const glm::dvec3 p = glm::dvec3(mesh.positions[v]) * 1e6;
+        id[v] = firstAt
+                    .emplace(std::array{std::llround(p.x), std::llround(p.y), std::llround(p.z)},
+                             std::uint32_t(v))
+                    .first->second;
+    }
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> faces;
-    for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+        const glm::uvec3 t = mesh.triangles[f];
+        if (id[t.x] == id[t.y] || id[t.y] == id[t.z] || id[t.x] == id[t.z]) continue;
         for (int k = 0; k < 3; ++k) {
-            const std::uint32_t a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
+            const std::uint32_t a = id[t[k]], b = id[t[(k + 1) % 3]];
             faces[{std::min(a, b), std::max(a, b)}].push_back(f);
         }
+    }
     const glm::vec3 viewDir = glm::normalize(camera.target - camera.eye);
     for (const auto& [edge, around] : faces) {
         bool front = false, back = false;
@@ -246,6 +285,10 @@ Mesh icosahedron() {
 }
 Mesh sphere3() {
     return makeSphere(3);
+}
+// Its poles rows of points, the south one apart by rounding alone: closed all the same.
+Mesh uvSphereRows() {
+    return testing::uvSphere(24, 13);
 }
 
 class ConvexSolid : public ::testing::TestWithParam<ConvexCase> {};
@@ -307,7 +350,8 @@ TEST_P(ConvexSolid, DrawsEveryVisibleEdgeAndNoHiddenOne) {
 INSTANTIATE_TEST_SUITE_P(Solids, ConvexSolid,
                          ::testing::Values(ConvexCase{"cube", cube},
                                            ConvexCase{"icosahedron", icosahedron},
-                                           ConvexCase{"sphere3", sphere3}),
+                                           ConvexCase{"sphere3", sphere3},
+                                           ConvexCase{"uv_sphere_rows", uvSphereRows}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // ---------------------------------------------------------------------------------------------

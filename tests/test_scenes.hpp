@@ -20,6 +20,32 @@ namespace facet::testing {
 // the tests' own arithmetic, not facet's (scene_test checks facet's against geometry): the sphere
 // about the bounding box's center through the farthest vertex, enlarged by 5%, fitted to the
 // narrower field of view; near and far at its front and back.
+// A UV sphere as simple generators write it (bench/uv_sphere): `rows` parallels from pole to
+// pole, each pole a row of `columns` vertices, the last parallel at polar angle `lastTheta` (pi:
+// the south pole, its row at sin(pi) = 1.2e-16 from the axis, apart by rounding alone); two
+// triangles a quad, counter-clockwise seen from outside (at each pole one of them a segment).
+inline Mesh uvSphere(int columns, int rows, double lastTheta = M_PI) {
+    Mesh m;
+    for (int i = 0; i < rows; ++i) {
+        const double theta = lastTheta * i / (rows - 1);
+        for (int j = 0; j < columns; ++j) {
+            const double phi = 2.0 * M_PI * j / columns;
+            m.positions.push_back(
+                glm::vec3(glm::dvec3(std::sin(theta) * std::cos(phi), std::cos(theta),
+                                     std::sin(theta) * std::sin(phi))));
+        }
+    }
+    auto at = [&](int i, int j) { return std::uint32_t(i * columns + j % columns); };
+    for (int i = 0; i + 1 < rows; ++i)
+        for (int j = 0; j < columns; ++j) {
+            m.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j)});
+            m.triangles.push_back({at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
+        }
+    m.materials.resize(1);
+    m.triangleMaterials.assign(m.triangles.size(), 0);
+    return m;
+}
+
 inline Scene framedScene(std::shared_ptr<const Mesh> mesh, float azimuth, float elevation,
                          float aspect, Projection projection = Projection::perspective,
                          std::optional<Material> material = std::nullopt) {

@@ -10,7 +10,9 @@
 namespace facet {
 
 // Edges join positions, not vertex indices: a mesh split at normal or texture seams still has
-// one edge where two faces meet. Faces are listed in ascending order.
+// one edge where two faces meet. Positions closer than a grid of 2^-19 of the mesh's half
+// extent are one (they fall in one cell of it): corners apart by rounding alone. Faces are
+// listed in ascending order.
 struct MeshEdges {
     struct Edge {
         std::uint32_t v0, v1;     // vertex indices (the first vertex at each position), v0 < v1
@@ -20,7 +22,8 @@ struct MeshEdges {
     std::vector<Edge> edges;
     std::vector<std::uint32_t> faces;   // the faces of each edge, edge after edge
     std::vector<std::uint32_t> welded;  // per vertex: the first vertex at its position
-    // Pieces: faces joined across edges with two faces wound opposite ways. A closed piece
+    // Pieces: faces joined across edges with two faces wound opposite ways (besides any
+    // degenerate ones, which bound nothing and are pieces of their own). A closed piece
     // has no other kind of edge and encloses a volume; seen from outside, the faces on its
     // inside are never visible. Which side is inside is told by the sign of the volume, not
     // trusted to the winding: a file may wind a closed surface clockwise (inside out).

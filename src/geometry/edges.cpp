@@ -11,6 +11,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "geometry/disjoint_sets.hpp"
+#include "geometry/snapped_positions.hpp"
 #include "geometry/volume_sums.hpp"
 
 namespace facet {
@@ -27,12 +28,11 @@ struct Side {
 // when the faces wind counter-clockwise seen from outside, as GL's front faces do). A closed
 // piece whose volume is too small for its sign to mean anything (flat, folded onto itself) is
 // not treated as closed: nothing is known of its inside.
-void orientClosedPieces(const Mesh& mesh, MeshEdges& edges) {
+void orientClosedPieces(const Mesh& mesh, const VolumeFrame& frame, MeshEdges& edges) {
     const std::size_t pieceCount = edges.closedPiece.size();
     edges.insideOut.assign(pieceCount, 0);
     if (std::find(edges.closedPiece.begin(), edges.closedPiece.end(), 1) == edges.closedPiece.end())
         return;
-    const VolumeFrame frame = volumeFrameOf(mesh);
     const glm::dvec3 &center = frame.center, &half = frame.half;
     std::vector<VolumeSums> sums(pieceCount);
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
@@ -55,8 +55,18 @@ void orientClosedPieces(const Mesh& mesh, MeshEdges& edges) {
 
 MeshEdges buildEdges(const Mesh& mesh) {
     MeshEdges out;
-    out.welded = firstAtSamePosition(mesh.positions);
+    const VolumeFrame frame = volumeFrameOf(mesh);
+    out.welded = firstInSameCell(mesh.positions, PositionSnap::of(frame));
     const std::size_t faceCount = mesh.triangles.size();
+    // Faces with two corners at one position: a segment, bounding nothing. Their sides are
+    // edges to draw, but neither close an edge nor keep it open (a UV sphere's poles are rows
+    // of them, each on an edge two real faces close).
+    std::vector<std::uint8_t> segment(faceCount);
+    for (std::size_t f = 0; f < faceCount; ++f) {
+        const glm::uvec3& t = mesh.triangles[f];
+        const std::uint32_t a = out.welded[t.x], b = out.welded[t.y], c = out.welded[t.z];
+        segment[f] = a == b || b == c || a == c;
+    }
     // Sides bucketed by their low end (a counting sort: vertex indices are dense), then each
     // small bucket sorted, gives the same order as sorting all sides by (low, high, face).
     std::vector<std::uint32_t> bucketStart(mesh.positions.size() + 1, 0);
@@ -100,20 +110,30 @@ MeshEdges buildEdges(const Mesh& mesh) {
             MeshEdges::Edge e;
             e.v0 = low;
             e.v1 = sides[i].high;
+            // Closed: two sides of faces that are not segments, of two faces, run opposite ways.
+            std::size_t real = 0, first = i, second = i;
+            for (std::size_t s = i; s < j; ++s) {
+                if (segment[sides[s].face >> 1]) continue;
+                (real == 0 ? first : second) = s;
+                ++real;
+            }
+            const bool closes = real == 2 && sides[first].face >> 1 != sides[second].face >> 1 &&
+                                (sides[first].face & 1) != (sides[second].face & 1);
+            if (closes) pieces.join(sides[first].face >> 1, sides[second].face >> 1);
+            // The edge's faces: its segments only when it has no other (they hide nothing and
+            // turn no way: neither a line's owners, nor what makes it a silhouette or a border).
             e.firstFace = std::uint32_t(out.faces.size());
             std::uint32_t last = UINT32_MAX;
             for (std::size_t s = i; s < j; ++s) {
                 const std::uint32_t face = sides[s].face >> 1;
+                if (segment[face] && real > 0) continue;
                 if (face != last) out.faces.push_back(face);  // a face folded onto itself: once
                 last = face;
             }
             e.faceCount = std::uint32_t(out.faces.size() - e.firstFace);
-            const bool closes =
-                j - i == 2 && e.faceCount == 2 && (sides[i].face & 1) != (sides[i + 1].face & 1);
-            if (closes)
-                pieces.join(sides[i].face >> 1, sides[i + 1].face >> 1);
-            else
-                for (std::size_t s = i; s < j; ++s) openEdgeFace.push_back(sides[s].face >> 1);
+            for (std::size_t s = i; s < j; ++s)
+                if (!closes || segment[sides[s].face >> 1])
+                    openEdgeFace.push_back(sides[s].face >> 1);
             out.edges.push_back(e);
             i = j;
         }
@@ -130,7 +150,7 @@ MeshEdges buildEdges(const Mesh& mesh) {
         }
     }
     for (std::uint32_t f : openEdgeFace) out.closedPiece[out.piece[f]] = 0;
-    orientClosedPieces(mesh, out);
+    orientClosedPieces(mesh, frame, out);
     return out;
 }
 

@@ -3,7 +3,10 @@
 // back the shared vertices that smooth normals and edge adjacency need.
 #include <facet/mesh.hpp>
 
+#include <algorithm>
 #include <cstring>
+
+#include "geometry/snapped_positions.hpp"
 
 namespace facet {
 namespace {
@@ -19,28 +22,26 @@ struct PositionHash {
     }
 };
 
-}  // namespace
-
-std::vector<std::uint32_t> firstAtSamePosition(const std::vector<glm::vec3>& positions) {
-    // Open addressing with linear probing over a power-of-two table at most half full: the
-    // standard map's node per entry made this a tenth of a second for half a million vertices.
+// For each of n items, the lowest index of one with the same key: open addressing with linear
+// probing over a power-of-two table at most half full (the standard map's node per entry made
+// welding a tenth of a second for half a million vertices). hashOf(i) hashes item i's key,
+// same(i, j) compares two keys.
+template <class HashOf, class Same>
+std::vector<std::uint32_t> firstWithSameKey(std::size_t n, const HashOf& hashOf, const Same& same) {
     std::size_t capacity = 16;
-    while (capacity < 2 * positions.size()) capacity *= 2;
+    while (capacity < 2 * n) capacity *= 2;
     constexpr std::uint32_t kEmpty = UINT32_MAX;
     std::vector<std::uint32_t> table(capacity, kEmpty);
-    std::vector<std::uint32_t> first(positions.size());
-    const PositionHash hash;
-    for (std::size_t i = 0; i < positions.size(); ++i) {
-        // +0 turns -0 into 0, so the two zeros weld (their bits differ).
-        const glm::vec3 p = positions[i] + glm::vec3(0.0f);
-        std::size_t slot = (hash(p) * 0x9E3779B97F4A7C15ull >> 20) & (capacity - 1);
+    std::vector<std::uint32_t> first(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::size_t slot = (hashOf(i) * 0x9E3779B97F4A7C15ull >> 20) & (capacity - 1);
         while (true) {
             const std::uint32_t held = table[slot];
             if (held == kEmpty) {
                 table[slot] = first[i] = std::uint32_t(i);
                 break;
             }
-            if (positions[held] + glm::vec3(0.0f) == p) {
+            if (same(held, i)) {
                 first[i] = held;
                 break;
             }
@@ -48,6 +49,37 @@ std::vector<std::uint32_t> firstAtSamePosition(const std::vector<glm::vec3>& pos
         }
     }
     return first;
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> firstAtSamePosition(const std::vector<glm::vec3>& positions) {
+    const PositionHash hash;
+    // +0 turns -0 into 0, so the two zeros weld (their bits differ).
+    return firstWithSameKey(
+        positions.size(), [&](std::size_t i) { return hash(positions[i] + glm::vec3(0.0f)); },
+        [&](std::size_t a, std::size_t b) {
+            return positions[a] + glm::vec3(0.0f) == positions[b] + glm::vec3(0.0f);
+        });
+}
+
+PositionSnap PositionSnap::of(const VolumeFrame& frame) {
+    const double extent = std::max({frame.half.x, frame.half.y, frame.half.z});
+    if (!frame.finite() || !(extent > 0)) return {};
+    return {frame.center, double(1 << 19) / extent};
+}
+
+std::vector<std::uint32_t> firstInSameCell(const std::vector<glm::vec3>& positions,
+                                           const PositionSnap& snap) {
+    if (snap.scale == 0) return firstAtSamePosition(positions);
+    std::vector<std::uint64_t> cells(positions.size());
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        cells[i] = snap.cellOf(positions[i]);
+        if (cells[i] == PositionSnap::kOffGrid) cells[i] |= i;  // alone
+    }
+    return firstWithSameKey(
+        cells.size(), [&](std::size_t i) { return splitMix64(cells[i]); },
+        [&](std::size_t a, std::size_t b) { return cells[a] == cells[b]; });
 }
 
 void weldPositions(Mesh& mesh) {
