@@ -27,6 +27,11 @@ float marginOf(const LineOptions& style) {
     return 0.5f * style.width + 2.0f;
 }
 
+// Every edge, whichever way its faces look: a wire frame of faces none of which is culled.
+bool drawsEveryEdge(const LinePassState& pass) {
+    return pass.style.edges == EdgeSet::all && !pass.cullBackFaces;
+}
+
 }  // namespace
 
 int reachBeyondBand(const LineOptions& options) {
@@ -37,7 +42,8 @@ int reachBeyondBand(const LineOptions& options) {
 void LineStage::prepare(const Scene& scene, const LinePassState& pass, raster::DrawData& draw) {
     const bool visibility = pass.decidesVisibility;
     const bool surfacesUnseen = visibility && pass.surfacesUnseen;
-    computeTriangleViews(draw, views_);
+    // Which way each face looks: for silhouettes, culling and hiding, not for a whole wire frame.
+    if (visibility || !drawsEveryEdge(pass)) computeTriangleViews(draw, views_);
     if (surfacesUnseen) draw.dropFaces.assign(draw.triangles.size(), raster::kKeepFaces);
     items_.meshes.resize(scene.instances.size());
     for (std::size_t n = 0; n < scene.instances.size(); ++n) {
@@ -65,11 +71,14 @@ void LineStage::draw(const raster::DrawData& draw, const LinePassState& pass,
     const bool allEdges = style.edges == EdgeSet::all;
 
     items_.clearItems();
-    chooseEdges(pass.cullBackFaces, allEdges ? EdgeSelection::all : EdgeSelection::feature,
-                !visibility  ? ClosedBacks::seen
-                : keepHidden ? ClosedBacks::hidden
-                             : ClosedBacks::dropped,
-                views_, items_);
+    if (!visibility && drawsEveryEdge(pass))
+        drawEveryEdge(items_);
+    else
+        chooseEdges(pass.cullBackFaces, allEdges ? EdgeSelection::all : EdgeSelection::feature,
+                    !visibility  ? ClosedBacks::seen
+                    : keepHidden ? ClosedBacks::hidden
+                                 : ClosedBacks::dropped,
+                    views_, items_);
     if (style.intersections && visibility) collectIntersections(draw, items_);
 
     decideVisibility(items_, draw, frame, ids, keepHidden, marginOf(style), visibility_);

@@ -43,4 +43,9 @@ void chooseEdges(bool cullBackFaces, EdgeSelection selection, ClosedBacks closed
     }
 }
 
+void drawEveryEdge(LineItems& lines) {
+    for (MeshLines& mesh : lines.meshes)
+        if (mesh.cached) mesh.choice.assign(mesh.cached->edges.edges.size(), kDrawn);
+}
+
 }  // namespace facet::lines

@@ -72,4 +72,8 @@ enum class ClosedBacks {
 void chooseEdges(bool cullBackFaces, EdgeSelection selection, ClosedBacks closedBacks,
                  const TriangleViews& views, LineItems& lines);
 
+// Every edge of every mesh drawn (what chooseEdges decides for a wire frame of all edges with
+// nothing culled, without the faces' views).
+void drawEveryEdge(LineItems& lines);
+
 }  // namespace facet::lines
