@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -61,7 +62,6 @@ SnappedKey keyOf(std::uint64_t cell) {
 // u(c)·(v(a) − v(b)); the second sum with the roles of the hashes changed and one turned.
 struct SnappedSums {
     std::uint64_t h1 = 0, h2 = 0;
-    bool offGrid = false;  // a corner in no cell: nothing is known
 
     void addTriangle(const SnappedKey& a, const SnappedKey& b, const SnappedKey& c) {
         h1 += a.u * (b.v - c.v) + b.u * (c.v - a.v) + c.u * (a.v - b.v);
@@ -69,7 +69,7 @@ struct SnappedSums {
                             rc = std::rotl(c.u, 29);
         h2 += a.v * (rb - rc) + b.v * (rc - ra) + c.v * (ra - rb);
     }
-    void add(const SnappedSums& o) { h1 += o.h1, h2 += o.h2, offGrid |= o.offGrid; }
+    void add(const SnappedSums& o) { h1 += o.h1, h2 += o.h2; }
 };
 
 }  // namespace
@@ -110,19 +110,30 @@ Closure solidClosureOf(const Mesh& mesh) {
     const glm::dvec3 &center = frame.center, &half = frame.half;
     const PositionSnap snap = PositionSnap::of(frame);
     if (snap.scale == 0) return Closure::open;
+    // Each vertex's hashes first (a vertex is the corner of about six triangles), then the
+    // triangles' sums; off the grid, nothing is known.
+    std::vector<SnappedKey> keys(mesh.positions.size());
+    const bool onGrid = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, keys.size(), 16384), true,
+        [&](const tbb::blocked_range<std::size_t>& range, bool all) {
+            for (std::size_t v = range.begin(); v != range.end(); ++v) {
+                const std::uint64_t cell = snap.cellOf(mesh.positions[v]);
+                all &= cell != PositionSnap::kOffGrid;
+                keys[v] = keyOf(cell);
+            }
+            return all;
+        },
+        [](bool a, bool b) { return a && b; });
+    if (!onGrid) return Closure::open;
     // Hashes of snapped corners, not of positions welded (1M triangles: 33 ms on two threads by
-    // positions, a third of that by vertex index): a mesh whose faces share vertices or snap
-    // together (most solids) is closed when its directed edges cancel.
+    // positions): a mesh whose faces share vertices or snap together (most solids) is closed
+    // when its directed edges cancel.
     const SnappedSums sums = tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 16384), SnappedSums{},
         [&](const tbb::blocked_range<std::size_t>& range, SnappedSums s) {
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
                 const glm::uvec3 t = mesh.triangles[i];
-                const std::uint64_t a = snap.cellOf(mesh.positions[t.x]),
-                                    b = snap.cellOf(mesh.positions[t.y]),
-                                    c = snap.cellOf(mesh.positions[t.z]);
-                s.offGrid |= ((a | b | c) & PositionSnap::kOffGrid) != 0;
-                s.addTriangle(keyOf(a), keyOf(b), keyOf(c));
+                s.addTriangle(keys[t.x], keys[t.y], keys[t.z]);
             }
             return s;
         },
@@ -130,7 +141,7 @@ Closure solidClosureOf(const Mesh& mesh) {
             x.add(y);
             return x;
         });
-    if (sums.h1 != 0 || sums.h2 != 0 || sums.offGrid) return Closure::open;
+    if (sums.h1 != 0 || sums.h2 != 0) return Closure::open;
     const std::vector<VolumeSums> parts = partVolumes(mesh, partsOf(mesh, PartsBy::index), center);
     int sign = 0;
     for (const VolumeSums& part : parts) {
