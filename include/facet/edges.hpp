@@ -21,7 +21,7 @@ struct MeshEdges {
     };
     std::vector<Edge> edges;
     std::vector<std::uint32_t> faces;   // the faces of each edge, edge after edge
-    std::vector<std::uint32_t> welded;  // per vertex: the first vertex at its position
+    std::vector<std::uint32_t> welded;  // per vertex: the first vertex in its cell of the grid
     // Pieces: faces joined across edges with two faces wound opposite ways (besides any
     // degenerate ones, which bound nothing and are pieces of their own). A closed piece
     // has no other kind of edge and encloses a volume; seen from outside, the faces on its
