@@ -51,7 +51,7 @@ struct SnappedKey {
     std::uint64_t u, v;
 };
 
-SnappedKey keyOf(std::uint64_t cell) {
+SnappedKey snappedKeyOf(std::uint64_t cell) {
     const std::uint64_t u = splitMix64(cell);
     return {u, splitMix64(u ^ 0x632be59bd9b4e019ull)};
 }
@@ -106,10 +106,9 @@ Closure closureOf(const Mesh& mesh) {
 Closure solidClosureOf(const Mesh& mesh) {
     if (mesh.triangles.empty()) return Closure::open;
     const VolumeFrame frame = volumeFrameOf(mesh);
-    if (!frame.finite()) return Closure::open;
-    const glm::dvec3 &center = frame.center, &half = frame.half;
     const PositionSnap snap = PositionSnap::of(frame);
-    if (snap.scale == 0) return Closure::open;
+    if (snap.scale == 0) return Closure::open;  // no finite extent
+    const glm::dvec3 &center = frame.center, &half = frame.half;
     // Each vertex's hashes first (a vertex is the corner of about six triangles), then the
     // triangles' sums; off the grid, nothing is known.
     std::vector<SnappedKey> keys(mesh.positions.size());
@@ -119,7 +118,7 @@ Closure solidClosureOf(const Mesh& mesh) {
             for (std::size_t v = range.begin(); v != range.end(); ++v) {
                 const std::uint64_t cell = snap.cellOf(mesh.positions[v]);
                 all &= cell != PositionSnap::kOffGrid;
-                keys[v] = keyOf(cell);
+                keys[v] = snappedKeyOf(cell);
             }
             return all;
         },
