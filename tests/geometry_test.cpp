@@ -84,7 +84,14 @@ TEST(Normals, WeldMergesRepeatedCorners) {
     }
     weldPositions(separate);
     EXPECT_EQ(separate.positions.size(), 8u);
-    EXPECT_EQ(separate.triangles.size(), 12u);
+    ASSERT_EQ(separate.triangles.size(), 12u);
+    // Each triangle still has its corners where they were, through the 8 kept vertices.
+    for (std::size_t t = 0; t < 12; ++t)
+        for (int k = 0; k < 3; ++k) {
+            ASSERT_LT(separate.triangles[t][k], 8u);
+            EXPECT_EQ(separate.positions[separate.triangles[t][k]],
+                      soup.positions[soup.triangles[t][k]]);
+        }
 }
 
 // Six times the signed volume the triangles enclose, from the origin (a hand sum, apart from

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cstring>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "geometry/snapped_positions.hpp"
 
 namespace facet {
@@ -83,29 +86,33 @@ std::vector<std::uint32_t> firstInSameCell(const std::vector<glm::vec3>& positio
 }
 
 void weldPositions(Mesh& mesh) {
-    const std::vector<std::uint32_t> first = firstAtSamePosition(mesh.positions);
+    // Each vertex's first at its position, turned in place into its index among the kept ones,
+    // and the kept positions moved down in place (a kept vertex moves to an index no higher than
+    // its own): no second array of either. A first frame pays for every fresh page it touches,
+    // and here the 1M-triangle UV sphere would have touched 8 MB more.
+    std::vector<std::uint32_t> remap = firstAtSamePosition(mesh.positions);
     mesh.normals.clear();
-    // No two vertices at one position (most indexed files): nothing to merge.
-    bool shared = false;
-    for (std::size_t i = 0; i < first.size() && !shared; ++i) shared = first[i] != i;
-    if (!shared) {
-        for (glm::vec3& p : mesh.positions) p += glm::vec3(0.0f);  // −0 as 0, as merged below
-        return;
-    }
-    std::vector<std::uint32_t> remap(mesh.positions.size());
-    std::vector<glm::vec3> welded;
-    welded.reserve(mesh.positions.size());
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-        if (first[i] == i) {
-            remap[i] = std::uint32_t(welded.size());
-            welded.push_back(mesh.positions[i] + glm::vec3(0.0f));
+    std::uint32_t kept = 0;
+    for (std::size_t i = 0; i < remap.size(); ++i) {
+        if (remap[i] == i) {
+            mesh.positions[kept] = mesh.positions[i] + glm::vec3(0.0f);  // −0 as 0
+            remap[i] = kept++;
         } else {
-            remap[i] = remap[first[i]];
+            remap[i] = remap[remap[i]];  // its first is lower, so already renumbered
         }
     }
-    for (glm::uvec3& t : mesh.triangles) t = {remap[t.x], remap[t.y], remap[t.z]};
-    mesh.positions = std::move(welded);
-    mesh.normals.clear();
+    // No two vertices at one position (most indexed files): the triangles stay as they are.
+    if (kept == mesh.positions.size()) return;
+    mesh.positions.resize(kept);
+    // (an index past the vertices stays past them, for validateMesh to tell)
+    auto renumbered = [&](std::uint32_t v) { return v < remap.size() ? remap[v] : v; };
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 65536),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t t = range.begin(); t != range.end(); ++t) {
+                              glm::uvec3& tri = mesh.triangles[t];
+                              tri = {renumbered(tri.x), renumbered(tri.y), renumbered(tri.z)};
+                          }
+                      });
 }
 
 }  // namespace facet
