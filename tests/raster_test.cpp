@@ -239,6 +239,52 @@ TEST(Clipping, TriangleCrossingTheNearPlaneKeepsItsPartInFront) {
     }
 }
 
+TEST(Clipping, AGroundThroughTheEyeShowsBelowTheHorizonAtItsDepth) {
+    // A ground quad y = 0 reaching 1000 units on every side of an eye 1 unit above it, looking
+    // level along −z: both triangles have corners behind the eye, so every pixel of the ground is
+    // drawn from a clipped polygon. With a 60° field of view and 64 rows the horizon lies on the
+    // boundary between rows 31 and 32; the far edge is 0.06 px below it. Row r's centers see the
+    // ground at t = (r + 0.5 − 32) / 32 · tan 30° below the horizon, at eye depth d = 1 / t,
+    // and GL's window depth there is ((f + n) / (f − n) − 2fn / ((f − n) d)) / 2 + 1/2.
+    auto ground = std::make_shared<Mesh>();
+    ground->positions = {{-1000, 0, -1000}, {1000, 0, -1000}, {1000, 0, 1000}, {-1000, 0, 1000}};
+    ground->triangles = {{0, 2, 1}, {0, 3, 2}};  // counter-clockwise seen from above
+    prepareNormals(*ground, {});
+    Scene scene;
+    Instance instance;
+    instance.mesh = ground;
+    scene.instances.push_back(instance);
+    scene.camera.eye = {0, 1, 0};
+    scene.camera.target = {0, 1, -1};
+    scene.camera.fovY = 60.0f;
+    scene.camera.near = 0.1f;
+    scene.camera.far = 5000.0f;
+    constexpr int kSide = 64;
+    const double n = 0.1, f = 5000.0;
+    for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
+        RenderOptions options;
+        options.width = options.height = kSide;
+        options.shading = shading;
+        const Frame frame = render(scene, options);
+        for (int r = 0; r < kSide; ++r) {
+            const double t = (r + 0.5 - 32.0) / 32.0 * std::tan(glm::radians(30.0));
+            for (int x = 0; x < kSide; ++x) {
+                const float depth = frame.depth[std::size_t(r) * kSide + x];
+                if (r < 32) {
+                    ASSERT_EQ(depth, 1.0f) << "row " << r << " column " << x;
+                    continue;
+                }
+                const double d = 1.0 / t;
+                const double expected = ((f + n) / (f - n) - 2.0 * f * n / ((f - n) * d)) / 2 + 0.5;
+                // (float planes over a polygon cut at the near plane: 1.4e-5 at worst, measured)
+                ASSERT_NEAR(depth, expected, 2e-5) << "row " << r << " column " << x;
+                ASSERT_NE(frame.pixel(x, r)[0] | frame.pixel(x, r)[1] | frame.pixel(x, r)[2], 0)
+                    << "row " << r << " column " << x;  // lit, not the black background
+            }
+        }
+    }
+}
+
 TEST(Clipping, TrivialCases) {
     raster::ClipPolygon polygon;
     // Inside the frustum: untouched.

@@ -46,7 +46,7 @@ struct DrawData {
     // One entry per vertex of every instance, instances one after another (for gouraud, with
     // a copy of each vertex for every further material that uses it). Read at random, by a
     // triangle's or a line's corners.
-    HugePageVector<glm::vec4> clip;         // clip-space position
+    HugePageVector<glm::vec4> clip;         // clip-space position; empty: see clipPosition
     HugePageVector<glm::vec3> eyePosition;  // eye-space position
     HugePageVector<glm::vec3> eyeNormal;    // unit eye-space normal
     HugePageVector<std::uint32_t> outcode;  // the clip planes it lies beyond (raster/clip.hpp)
@@ -96,6 +96,28 @@ struct DrawData {
         std::weak_ptr<const Mesh> mesh;  // expired once that mesh is gone
     };
     std::vector<InstanceVertices> instanceVertices;
+
+    // A shaded frame without lines or shadows keeps no clip-space positions (only clipping reads
+    // them there, for the few triangles a plane cuts): vertex v's is made again from its
+    // instance's, the same arithmetic as the vertex stage's. At 1M triangles that is 8 MB that
+    // each frame writes and a first frame faults in.
+    struct ClipSource {
+        glm::mat4 mvp{1.0f};
+        const glm::vec3* positions = nullptr;  // the mesh's
+        std::size_t meshVertices = 0;          // then the copies, each of a mesh vertex
+        const std::pair<std::uint32_t, std::uint32_t>* copies = nullptr;
+    };
+    std::vector<ClipSource> clipSources;  // per instance, when clip is empty
+    glm::vec4 clipPosition(std::uint32_t v) const {
+        if (!clip.empty()) return clip[v];
+        // The instance: the last whose first vertex is v or before.
+        std::size_t n = firstVertex.size() - 1;
+        while (firstVertex[n] > v) --n;
+        const ClipSource& s = clipSources[n];
+        const std::size_t i = v - firstVertex[n];
+        const std::size_t source = i >= s.meshVertices ? s.copies[i - s.meshVertices].first : i;
+        return s.mvp * glm::vec4(s.positions[source], 1.0f);
+    }
 
     std::vector<shade::SurfaceMaterial> materials;
     shade::Lighting lighting;

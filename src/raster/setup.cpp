@@ -180,8 +180,9 @@ void setupTriangles(const DrawData& draw, const RasterState& state, const TileGr
             setupOne(state, grid, std::uint32_t(t), drop, v, nullptr, direct, chunk);
             continue;
         }
-        const ClipResult result = clipTriangle(draw.clip[tri.x], draw.clip[tri.y], draw.clip[tri.z],
-                                               draw.guardX, draw.guardY, polygon);
+        const ClipResult result =
+            clipTriangle(draw.clipPosition(tri.x), draw.clipPosition(tri.y),
+                         draw.clipPosition(tri.z), draw.guardX, draw.guardY, polygon);
         if (result == ClipResult::outside) continue;
         // A fan over the clipped polygon; each piece carries its corners' barycentrics in the
         // original triangle, so attributes still come from the original vertices.

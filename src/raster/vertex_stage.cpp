@@ -189,6 +189,10 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     // to write, and for a first frame to fault in; 1M-triangle UV sphere: 12 MB).
     const bool keepEye = !gouraud || options.drawsShadows() || options.lines.intersections;
     const bool eyePositions = (lit || options.lines.intersections) && keepEye;
+    // Lines, intersections and shadow maps read the clip-space positions; with none of them only
+    // clipping does (DrawData::clipPosition).
+    const bool keepClip =
+        !lit || options.drawsLines() || options.lines.intersections || options.drawsShadows();
     const bool eyeNormals = lit && keepEye;
 
     draw.projection = projection;
@@ -238,7 +242,8 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     }
     draw.triangles = shared ? std::span<const glm::uvec3>(scene.instances[0].mesh->triangles)
                             : std::span<const glm::uvec3>(draw.ownTriangles);
-    draw.clip.resize(vertexCount);
+    draw.clip.resize(keepClip ? vertexCount : 0);
+    draw.clipSources.resize(keepClip ? 0 : scene.instances.size());
     draw.eyePosition.resize(eyePositions ? vertexCount : 0);
     draw.eyeNormal.resize(eyeNormals ? vertexCount : 0);
     draw.outcode.resize(vertexCount);
@@ -270,35 +275,38 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
             return haveNormals ? normalizedOrZero(normalMatrix * mesh.normals[source])
                                : glm::vec3(0);
         };
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertexCountOf(mesh, iv), kVertexGrain),
-                          [&](const tbb::blocked_range<std::size_t>& range) {
-                              for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                                  const std::size_t source = sourceOf(i);
-                                  const std::size_t out = first + i;
-                                  draw.clip[out] = mvp * glm::vec4(mesh.positions[source], 1.0f);
-                                  draw.outcode[out] =
-                                      projectVertex(draw.clip[out], draw.guardX, draw.guardY,
-                                                    from.width, from.height, draw.window[out]);
-                                  if (eyePositions) draw.eyePosition[out] = eyePositionOf(source);
-                                  if (eyeNormals) draw.eyeNormal[out] = eyeNormalOf(source);
-                              }
-                              if (!gouraud) return;
-                              lightVertices(
-                                  draw, first + range.begin(), first + range.end(),
-                                  [&](std::size_t v) {
-                                      const std::size_t i = v - first;
-                                      return i >= meshVertices ? iv.copies[i - meshVertices].second
-                                                               : iv.material[i];
-                                  },
-                                  [&](std::size_t v, glm::vec3& p, glm::vec3& n) {
-                                      if (keepEye) {
-                                          p = draw.eyePosition[v], n = draw.eyeNormal[v];
-                                      } else {
-                                          const std::size_t source = sourceOf(v - first);
-                                          p = eyePositionOf(source), n = eyeNormalOf(source);
-                                      }
-                                  });
-                          });
+        if (!keepClip)
+            draw.clipSources[n] = {mvp, mesh.positions.data(), meshVertices, iv.copies.data()};
+        tbb::parallel_for(
+            tbb::blocked_range<std::size_t>(0, vertexCountOf(mesh, iv), kVertexGrain),
+            [&](const tbb::blocked_range<std::size_t>& range) {
+                for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                    const std::size_t source = sourceOf(i);
+                    const std::size_t out = first + i;
+                    const glm::vec4 clip = mvp * glm::vec4(mesh.positions[source], 1.0f);
+                    if (keepClip) draw.clip[out] = clip;
+                    draw.outcode[out] = projectVertex(clip, draw.guardX, draw.guardY, from.width,
+                                                      from.height, draw.window[out]);
+                    if (eyePositions) draw.eyePosition[out] = eyePositionOf(source);
+                    if (eyeNormals) draw.eyeNormal[out] = eyeNormalOf(source);
+                }
+                if (!gouraud) return;
+                lightVertices(
+                    draw, first + range.begin(), first + range.end(),
+                    [&](std::size_t v) {
+                        const std::size_t i = v - first;
+                        return i >= meshVertices ? iv.copies[i - meshVertices].second
+                                                 : iv.material[i];
+                    },
+                    [&](std::size_t v, glm::vec3& p, glm::vec3& n) {
+                        if (keepEye) {
+                            p = draw.eyePosition[v], n = draw.eyeNormal[v];
+                        } else {
+                            const std::size_t source = sourceOf(v - first);
+                            p = eyePositionOf(source), n = eyeNormalOf(source);
+                        }
+                    });
+            });
     }
     markTranslucent(options, lit, draw);
 }
