@@ -4,10 +4,13 @@
 #include <facet/mesh.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
+#include <memory>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "geometry/snapped_positions.hpp"
 
@@ -29,28 +32,50 @@ struct PositionHash {
 // probing over a power-of-two table at most half full (the standard map's node per entry made
 // welding a tenth of a second for half a million vertices). hashOf(i) hashes item i's key,
 // same(i, j) compares two keys.
+// The table is split into parts by its slots' top bits, a task each: a key decides its slot, so
+// the items of one key meet in one part, and each part takes its items in index order — the
+// same firsts for any number of parts. Every task hashes every item (cheaper than keeping the
+// hashes: here fresh memory costs more than hashing), and fills its own part of the table.
 template <class HashOf, class Same>
 std::vector<std::uint32_t> firstWithSameKey(std::size_t n, const HashOf& hashOf, const Same& same) {
     std::size_t capacity = 16;
     while (capacity < 2 * n) capacity *= 2;
+    constexpr std::size_t kItemsForParts = std::size_t(1) << 16;
+    const std::size_t parts =
+        n < kItemsForParts
+            ? 1
+            : std::bit_floor(std::size_t(std::max(1, tbb::this_task_arena::max_concurrency())));
+    const std::size_t partSize = capacity / parts;
     constexpr std::uint32_t kEmpty = UINT32_MAX;
-    std::vector<std::uint32_t> table(capacity, kEmpty);
+    const std::unique_ptr<std::uint32_t[]> table(new std::uint32_t[capacity]);
     std::vector<std::uint32_t> first(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        std::size_t slot = (hashOf(i) * 0x9E3779B97F4A7C15ull >> 20) & (capacity - 1);
-        while (true) {
-            const std::uint32_t held = table[slot];
-            if (held == kEmpty) {
-                table[slot] = first[i] = std::uint32_t(i);
-                break;
-            }
-            if (same(held, i)) {
-                first[i] = held;
-                break;
-            }
-            slot = (slot + 1) & (capacity - 1);
+    tbb::parallel_for(std::size_t(0), parts, [&](std::size_t part) {
+        std::uint32_t* const mine = table.get() + part * partSize;
+        std::fill_n(mine, partSize, kEmpty);
+        // The part's items and their slots first, without a branch on whose an item is.
+        std::vector<std::uint32_t> items(n / parts + n / (4 * parts) + 16), slots(items.size());
+        std::size_t count = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t slot = (hashOf(i) * 0x9E3779B97F4A7C15ull >> 20) & (capacity - 1);
+            if (count == items.size()) items.resize(2 * count), slots.resize(2 * count);
+            items[count] = std::uint32_t(i), slots[count] = std::uint32_t(slot % partSize);
+            count += slot / partSize == part;
         }
-    }
+        for (std::size_t k = 0; k < count; ++k) {
+            const std::size_t i = items[k];
+            for (std::size_t at = slots[k];; at = (at + 1) & (partSize - 1)) {
+                const std::uint32_t held = mine[at];
+                if (held == kEmpty) {
+                    mine[at] = first[i] = std::uint32_t(i);
+                    break;
+                }
+                if (same(held, i)) {
+                    first[i] = held;
+                    break;
+                }
+            }
+        }
+    });
     return first;
 }
 
