@@ -108,6 +108,7 @@ add_library(facet
   src/raster/clip.cpp
   src/raster/setup.cpp
   src/raster/span_lanes.cpp
+  src/raster/vertex_lanes.cpp
   src/raster/surface_ids.cpp
   src/raster/tile_raster.cpp
   src/raster/vertex_stage.cpp
@@ -129,7 +130,8 @@ target_compile_options(facet PRIVATE -Wall -Wextra -fno-math-errno)
 target_compile_definitions(facet PRIVATE FACET_FONT_PATH="${FACET_FONT_PATH}")
 # The SIMD lanes do the scalar code's arithmetic in its order, for the same bits; GCC would
 # otherwise fuse their multiplies and adds on the targets that have FMA (AVX2, AVX-512).
-set_source_files_properties(src/raster/span_lanes.cpp src/shade/light_fragments.cpp
+set_source_files_properties(src/raster/span_lanes.cpp src/raster/vertex_lanes.cpp
+                            src/shade/light_fragments.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::DEFLATE ZLIB::ZLIB Freetype::Freetype
                       nlohmann_json::nlohmann_json)

@@ -7,6 +7,7 @@
 
 #include <tbb/task_arena.h>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
 
 #include <facet/mesh.hpp>
@@ -16,6 +17,7 @@
 #include "raster/clip.hpp"
 #include "raster/coverage.hpp"
 #include "raster/setup.hpp"
+#include "raster/vertex_lanes.hpp"
 
 namespace facet {
 namespace {
@@ -237,6 +239,51 @@ TEST(Clipping, TriangleCrossingTheNearPlaneKeepsItsPartInFront) {
         for (int k = 0; k < 4; ++k) EXPECT_NEAR(rebuilt[k], v.clip[k], 1e-5f);
         EXPECT_NEAR(v.bary.x + v.bary.y + v.bary.z, 1.0f, 1e-6f);
     }
+}
+
+TEST(VertexLanes, TheScalarTransformsBits) {
+    // Positions in front of the eye, beside and behind it, far past the guard band, on the eye
+    // plane (w = 0) and NaN, through a perspective view: the lanes' clip positions and outcodes,
+    // and the window positions where no clip plane cuts, are the scalar path's bits (the
+    // vertex stage's: glm's mat4 · vec4, projectVertex). A count no lane width divides.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    const glm::mat4 mvp =
+        glm::perspective(glm::radians(40.0f), 1.5f, 0.1f, 50.0f) *
+        glm::lookAt(glm::vec3(0.3f, 0.2f, 4.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+    std::vector<glm::vec3> positions;
+    for (int i = 0; i < 4000; ++i) {
+        const float reach = i % 7 == 0 ? 300.0f : i % 3 == 0 ? 6.0f : 1.5f;
+        positions.emplace_back(unit(rng) * reach, unit(rng) * reach, unit(rng) * reach);
+    }
+    positions.push_back({0.3f, 0.2f, 4.0f});  // the eye: w = 0
+    positions.push_back({std::nanf(""), 0.0f, 0.0f});
+    const std::size_t n = positions.size() - 5;  // (and not the last few: a partial vector)
+    const float guardX = 1.4f, guardY = 1.9f;
+    const int width = 300, height = 200;
+    std::vector<glm::vec4> clip(n);
+    std::vector<std::uint32_t> outcode(n);
+    std::vector<raster::WindowVertex> window(n);
+    raster::transformVertices(positions.data(), n, mvp, guardX, guardY, width, height, clip.data(),
+                              outcode.data(), window.data());
+    std::vector<std::uint32_t> withoutClip(n);
+    raster::transformVertices(positions.data(), n, mvp, guardX, guardY, width, height, nullptr,
+                              withoutClip.data(), window.data());
+    int projected = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec4 expected = mvp * glm::vec4(positions[i], 1.0f);
+        raster::WindowVertex w;
+        const std::uint32_t code =
+            raster::projectVertex(expected, guardX, guardY, width, height, w);
+        ASSERT_EQ(std::memcmp(&clip[i], &expected, sizeof expected), 0) << "vertex " << i;
+        ASSERT_EQ(outcode[i], code) << "vertex " << i;
+        ASSERT_EQ(withoutClip[i], code) << "vertex " << i;
+        if (code & (raster::kClipPlanes | raster::kNoProjection)) continue;
+        ++projected;
+        ASSERT_EQ(std::memcmp(&window[i], &w, sizeof w), 0) << "vertex " << i;
+    }
+    EXPECT_GT(projected, 1000);
+    EXPECT_LT(projected, int(n) - 500);
 }
 
 TEST(Clipping, AGroundThroughTheEyeShowsBelowTheHorizonAtItsDepth) {

@@ -16,6 +16,7 @@
 
 #include "raster/clip.hpp"
 #include "raster/fixed_point.hpp"
+#include "raster/vertex_lanes.hpp"
 #include "shade/light_fragments.hpp"
 
 namespace facet::raster {
@@ -280,13 +281,28 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
         tbb::parallel_for(
             tbb::blocked_range<std::size_t>(0, vertexCountOf(mesh, iv), kVertexGrain),
             [&](const tbb::blocked_range<std::size_t>& range) {
-                for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                // The mesh's own vertices in SIMD lanes (raster/vertex_lanes.hpp); copies for
+                // further materials one by one, the same arithmetic.
+                const std::size_t own = std::min(range.end(), meshVertices);
+                if (range.begin() < own) {
+                    const std::size_t out = first + range.begin();
+                    transformVertices(&mesh.positions[range.begin()], own - range.begin(), mvp,
+                                      draw.guardX, draw.guardY, from.width, from.height,
+                                      keepClip ? &draw.clip[out] : nullptr, &draw.outcode[out],
+                                      &draw.window[out]);
+                }
+                const std::size_t scalarFrom =
+                    eyePositions || eyeNormals ? range.begin() : std::max(range.begin(), own);
+                for (std::size_t i = scalarFrom; i < range.end(); ++i) {
                     const std::size_t source = sourceOf(i);
                     const std::size_t out = first + i;
-                    const glm::vec4 clip = mvp * glm::vec4(mesh.positions[source], 1.0f);
-                    if (keepClip) draw.clip[out] = clip;
-                    draw.outcode[out] = projectVertex(clip, draw.guardX, draw.guardY, from.width,
-                                                      from.height, draw.window[out]);
+                    if (i >= meshVertices) {
+                        const glm::vec4 clip = mvp * glm::vec4(mesh.positions[source], 1.0f);
+                        if (keepClip) draw.clip[out] = clip;
+                        draw.outcode[out] =
+                            projectVertex(clip, draw.guardX, draw.guardY, from.width, from.height,
+                                          draw.window[out]);
+                    }
                     if (eyePositions) draw.eyePosition[out] = eyePositionOf(source);
                     if (eyeNormals) draw.eyeNormal[out] = eyeNormalOf(source);
                 }
