@@ -8,6 +8,7 @@
 #include <tbb/task_arena.h>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
 #include <facet/mesh.hpp>
@@ -284,6 +285,47 @@ TEST(VertexLanes, TheScalarTransformsBits) {
     }
     EXPECT_GT(projected, 1000);
     EXPECT_LT(projected, int(n) - 500);
+}
+
+TEST(VertexLanes, TheScalarEyeSpaceBits) {
+    // Eye-space positions (divided by w) and normals (turned by the normal matrix, normalized;
+    // zero normals stay zero) through the lanes, into interleaved arrays and into rows, against
+    // the vertex stage's scalar arithmetic; a count no lane width divides.
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    const glm::mat4 modelView =
+        glm::lookAt(glm::vec3(0.3f, 2.2f, 4.0f), glm::vec3(0.5f), glm::vec3(0.0f, 1.0f, 0.0f)) *
+        glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, 2.5f, 0.7f));
+    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
+    const std::size_t n = 1003;
+    std::vector<glm::vec3> positions(n), normals(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        positions[i] = {unit(rng) * 5, unit(rng) * 5, unit(rng) * 5};
+        normals[i] = i % 17 == 0 ? glm::vec3(0) : glm::vec3(unit(rng), unit(rng), unit(rng));
+    }
+    std::vector<glm::vec3> eyeP(n), eyeN(n);
+    std::vector<float> rows[6];
+    raster::EyeOutputs out;
+    out.positions = eyeP.data(), out.normals = eyeN.data();
+    for (int k = 0; k < 6; ++k) rows[k].resize(n), out.rows[k] = rows[k].data();
+    raster::eyeVertices(positions.data(), normals.data(), n, modelView, normalMatrix, out);
+    std::vector<glm::vec3> unlit(n, glm::vec3(7));
+    raster::EyeOutputs normalsOnly;
+    normalsOnly.normals = unlit.data();
+    raster::eyeVertices(positions.data(), nullptr, n, modelView, normalMatrix, normalsOnly);
+    auto same = [](glm::vec3 a, glm::vec3 b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec4 eye = modelView * glm::vec4(positions[i], 1.0f);
+        const glm::vec3 p = glm::vec3(eye) / eye.w;
+        const glm::vec3 turned = normalMatrix * normals[i];
+        const float length = glm::length(turned);
+        const glm::vec3 unitNormal = length > 0.0f ? turned / length : glm::vec3(0.0f);
+        ASSERT_TRUE(same(eyeP[i], p)) << "vertex " << i;
+        ASSERT_TRUE(same(eyeN[i], unitNormal)) << "vertex " << i;
+        ASSERT_TRUE(same({rows[0][i], rows[1][i], rows[2][i]}, p)) << "vertex " << i;
+        ASSERT_TRUE(same({rows[3][i], rows[4][i], rows[5][i]}, unitNormal)) << "vertex " << i;
+        ASSERT_TRUE(same(unlit[i], glm::vec3(0))) << "vertex " << i;
+    }
 }
 
 TEST(Clipping, AGroundThroughTheEyeShowsBelowTheHorizonAtItsDepth) {

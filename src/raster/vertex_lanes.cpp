@@ -105,6 +105,91 @@ void TransformVertices(const glm::vec3* positions, std::size_t count, const glm:
                     clip ? clip + i : nullptr, outcode + i, window + i);
 }
 
+// A whole vector of vertices' eye-space positions and normals (positions and normals: 3 floats
+// each, normals null for none), written for out's vertices [0, count).
+template <class D>
+void EyeVector(D d, const float* positions, const float* normals, std::size_t count,
+               const glm::mat4& modelView, const glm::mat3& normalMatrix, const EyeOutputs& out) {
+    using V = hn::Vec<D>;
+    constexpr std::size_t kMaxLanes = hn::MaxLanes(d);
+    V px, py, pz;
+    hn::LoadInterleaved3(d, positions, px, py, pz);
+    // glm's mat4 · vec4 with w = 1, then glm's vec3 / w.
+    auto row = [&](int r) {
+        const V xy = hn::Add(hn::Mul(hn::Set(d, modelView[0][r]), px),
+                             hn::Mul(hn::Set(d, modelView[1][r]), py));
+        return hn::Add(
+            xy, hn::Add(hn::Mul(hn::Set(d, modelView[2][r]), pz), hn::Set(d, modelView[3][r])));
+    };
+    const V w = row(3);
+    V v[6] = {hn::Div(row(0), w), hn::Div(row(1), w), hn::Div(row(2), w)};
+    v[3] = v[4] = v[5] = hn::Zero(d);
+    if (normals) {
+        V nx, ny, nz;
+        hn::LoadInterleaved3(d, normals, nx, ny, nz);
+        // glm's mat3 · vec3, left to right, then length = sqrt((x·x + y·y) + z·z).
+        auto turned = [&](int r) {
+            return hn::Add(hn::Add(hn::Mul(hn::Set(d, normalMatrix[0][r]), nx),
+                                   hn::Mul(hn::Set(d, normalMatrix[1][r]), ny)),
+                           hn::Mul(hn::Set(d, normalMatrix[2][r]), nz));
+        };
+        const V tx = turned(0), ty = turned(1), tz = turned(2);
+        const V length =
+            hn::Sqrt(hn::Add(hn::Add(hn::Mul(tx, tx), hn::Mul(ty, ty)), hn::Mul(tz, tz)));
+        const auto positive = hn::Gt(length, hn::Zero(d));
+        v[3] = hn::IfThenElseZero(positive, hn::Div(tx, length));
+        v[4] = hn::IfThenElseZero(positive, hn::Div(ty, length));
+        v[5] = hn::IfThenElseZero(positive, hn::Div(tz, length));
+    }
+    const bool whole = count == hn::Lanes(d);
+    for (int k = 0; k < 6; ++k) {
+        if (!out.rows[k]) continue;
+        if (whole) {
+            hn::StoreU(v[k], d, out.rows[k]);
+        } else {
+            HWY_ALIGN float lanes[kMaxLanes];
+            hn::Store(v[k], d, lanes);
+            std::memcpy(out.rows[k], lanes, count * sizeof(float));
+        }
+    }
+    for (int a = 0; a < 2; ++a) {
+        glm::vec3* to = a == 0 ? out.positions : out.normals;
+        if (!to) continue;
+        if (whole) {
+            hn::StoreInterleaved3(v[3 * a], v[3 * a + 1], v[3 * a + 2], d, &to[0].x);
+        } else {
+            HWY_ALIGN float lanes[3 * kMaxLanes];
+            hn::StoreInterleaved3(v[3 * a], v[3 * a + 1], v[3 * a + 2], d, lanes);
+            std::memcpy(&to[0].x, lanes, count * 3 * sizeof(float));
+        }
+    }
+}
+
+void EyeVertices(const glm::vec3* positions, const glm::vec3* normals, std::size_t count,
+                 const glm::mat4& modelView, const glm::mat3& normalMatrix, const EyeOutputs& out) {
+    const hn::ScalableTag<float> d;
+    const std::size_t lanes = hn::Lanes(d);
+    auto at = [&](std::size_t i) {
+        EyeOutputs o;
+        if (out.positions) o.positions = out.positions + i;
+        if (out.normals) o.normals = out.normals + i;
+        for (int k = 0; k < 6; ++k)
+            if (out.rows[k]) o.rows[k] = out.rows[k] + i;
+        return o;
+    };
+    const float* p = &positions[0].x;
+    const float* n = normals ? &normals[0].x : nullptr;
+    std::size_t i = 0;
+    for (; i + lanes <= count; i += lanes)
+        EyeVector(d, p + 3 * i, n ? n + 3 * i : nullptr, lanes, modelView, normalMatrix, at(i));
+    if (i == count) return;
+    // The last, partial vector from copies (loads past the arrays could leave the pages).
+    HWY_ALIGN float restP[3 * hn::MaxLanes(d)] = {}, restN[3 * hn::MaxLanes(d)] = {};
+    std::memcpy(restP, p + 3 * i, (count - i) * 3 * sizeof(float));
+    if (n) std::memcpy(restN, n + 3 * i, (count - i) * 3 * sizeof(float));
+    EyeVector(d, restP, n ? restN : nullptr, count - i, modelView, normalMatrix, at(i));
+}
+
 }  // namespace facet::raster::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -112,12 +197,18 @@ HWY_AFTER_NAMESPACE();
 namespace facet::raster {
 
 HWY_EXPORT(TransformVertices);
+HWY_EXPORT(EyeVertices);
 
 void transformVertices(const glm::vec3* positions, std::size_t count, const glm::mat4& mvp,
                        float guardX, float guardY, int width, int height, glm::vec4* clip,
                        std::uint32_t* outcode, WindowVertex* window) {
     HWY_DYNAMIC_DISPATCH(TransformVertices)
     (positions, count, mvp, guardX, guardY, width, height, clip, outcode, window);
+}
+
+void eyeVertices(const glm::vec3* positions, const glm::vec3* normals, std::size_t count,
+                 const glm::mat4& modelView, const glm::mat3& normalMatrix, const EyeOutputs& out) {
+    HWY_DYNAMIC_DISPATCH(EyeVertices)(positions, normals, count, modelView, normalMatrix, out);
 }
 
 }  // namespace facet::raster

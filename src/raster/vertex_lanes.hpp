@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -22,5 +23,20 @@ namespace facet::raster {
 void transformVertices(const glm::vec3* positions, std::size_t count, const glm::mat4& mvp,
                        float guardX, float guardY, int width, int height, glm::vec4* clip,
                        std::uint32_t* outcode, WindowVertex* window);
+
+// Where eyeVertices writes: any of the two interleaved arrays (a vec3 a vertex, from vertex 0)
+// and the six rows of a block of lanes (x, y and z of the position, then of the normal: each
+// `count` floats from vertex 0); null pointers are not written.
+struct EyeOutputs {
+    glm::vec3* positions = nullptr;
+    glm::vec3* normals = nullptr;
+    float* rows[6] = {};
+};
+
+// For i in [0, count): the eye-space position modelView · (positions[i], 1) divided by its w,
+// and the unit eye-space normal normalMatrix · normals[i] normalized (zero where its length is
+// not above 0, and everywhere when normals is null), the scalar vertex stage's arithmetic.
+void eyeVertices(const glm::vec3* positions, const glm::vec3* normals, std::size_t count,
+                 const glm::mat4& modelView, const glm::mat3& normalMatrix, const EyeOutputs& out);
 
 }  // namespace facet::raster

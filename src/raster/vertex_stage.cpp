@@ -123,10 +123,27 @@ void assemble(const Instance& instance, std::size_t firstVertex, std::size_t fir
     v.mesh = instance.mesh;
 }
 
-// GL_SMOOTH's colors of vertices [begin, end) of the frame (two-sided: also lit with −normal),
-// lit a block at a time in SIMD lanes (shade/light_fragments.hpp), each block of one material
-// (materialOf(vertex)): evaluateLighting's colors at each with its eye-space position and normal
-// (eyeOf(vertex, p, n)), and the back's with the normal reversed.
+// GL_SMOOTH's colors of vertices [first, first + count) of the frame from their eye-space
+// positions and normals in `block`, lit with `material` in SIMD lanes
+// (shade/light_fragments.hpp): evaluateLighting's colors, and with two-sided lighting the
+// back's, with the normals reversed.
+void lightBlock(DrawData& draw, std::size_t first, std::size_t count, std::uint32_t material,
+                shade::PointBlock& block) {
+    const shade::SurfaceMaterial& m = draw.materials[material];
+    const float alpha = std::clamp(m.alpha, 0.0f, 1.0f);
+    shade::lightPoints(draw.lighting, m, block, count);
+    for (std::size_t k = 0; k < count; ++k)
+        draw.frontColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
+    if (!draw.twoSided) return;
+    for (std::size_t k = 0; k < count; ++k)
+        block.nx[k] = -block.nx[k], block.ny[k] = -block.ny[k], block.nz[k] = -block.nz[k];
+    shade::lightPoints(draw.lighting, m, block, count);
+    for (std::size_t k = 0; k < count; ++k)
+        draw.backColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
+}
+
+// GL_SMOOTH's colors of vertices [begin, end) of the frame, a block at a time, each block of one
+// material (materialOf(vertex)), at the eye-space positions and normals eyeOf(vertex, p, n).
 template <class MaterialOf, class EyeOf>
 void lightVertices(DrawData& draw, std::size_t begin, std::size_t end, const MaterialOf& materialOf,
                    const EyeOf& eyeOf) {
@@ -139,19 +156,7 @@ void lightVertices(DrawData& draw, std::size_t begin, std::size_t end, const Mat
             block.nx[k] = n.x, block.ny[k] = n.y, block.nz[k] = n.z;
         },
         [&](std::size_t first, std::size_t count, std::uint32_t material,
-            shade::PointBlock& block) {
-            const shade::SurfaceMaterial& m = draw.materials[material];
-            const float alpha = std::clamp(m.alpha, 0.0f, 1.0f);
-            shade::lightPoints(draw.lighting, m, block, count);
-            for (std::size_t k = 0; k < count; ++k)
-                draw.frontColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
-            if (!draw.twoSided) return;
-            for (std::size_t k = 0; k < count; ++k)
-                block.nx[k] = -block.nx[k], block.ny[k] = -block.ny[k], block.nz[k] = -block.nz[k];
-            shade::lightPoints(draw.lighting, m, block, count);
-            for (std::size_t k = 0; k < count; ++k)
-                draw.backColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
-        });
+            shade::PointBlock& block) { lightBlock(draw, first, count, material, block); });
 }
 
 // Which triangles the blend pass draws: those whose material's alpha is below 1 (none when
@@ -276,6 +281,12 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
             return haveNormals ? normalizedOrZero(normalMatrix * mesh.normals[source])
                                : glm::vec3(0);
         };
+        auto normalsFrom = [&](std::size_t i) {
+            return haveNormals ? &mesh.normals[i] : static_cast<const glm::vec3*>(nullptr);
+        };
+        // Gouraud's vertices all lit with one material, from the mesh alone.
+        const bool litInLanes = gouraud && !keepEye && iv.copies.empty() &&
+                                ofOneMaterial(instance) && !iv.material.empty();
         if (!keepClip)
             draw.clipSources[n] = {mvp, mesh.positions.data(), meshVertices, iv.copies.data()};
         tbb::parallel_for(
@@ -290,23 +301,40 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
                                       draw.guardX, draw.guardY, from.width, from.height,
                                       keepClip ? &draw.clip[out] : nullptr, &draw.outcode[out],
                                       &draw.window[out]);
+                    EyeOutputs eye;
+                    if (eyePositions) eye.positions = &draw.eyePosition[out];
+                    if (eyeNormals) eye.normals = &draw.eyeNormal[out];
+                    if (eyePositions || eyeNormals)
+                        eyeVertices(&mesh.positions[range.begin()], normalsFrom(range.begin()),
+                                    own - range.begin(), modelView, normalMatrix, eye);
                 }
-                const std::size_t scalarFrom =
-                    eyePositions || eyeNormals ? range.begin() : std::max(range.begin(), own);
-                for (std::size_t i = scalarFrom; i < range.end(); ++i) {
+                for (std::size_t i = std::max(range.begin(), own); i < range.end(); ++i) {
                     const std::size_t source = sourceOf(i);
                     const std::size_t out = first + i;
-                    if (i >= meshVertices) {
-                        const glm::vec4 clip = mvp * glm::vec4(mesh.positions[source], 1.0f);
-                        if (keepClip) draw.clip[out] = clip;
-                        draw.outcode[out] =
-                            projectVertex(clip, draw.guardX, draw.guardY, from.width, from.height,
-                                          draw.window[out]);
-                    }
+                    const glm::vec4 clip = mvp * glm::vec4(mesh.positions[source], 1.0f);
+                    if (keepClip) draw.clip[out] = clip;
+                    draw.outcode[out] = projectVertex(clip, draw.guardX, draw.guardY, from.width,
+                                                      from.height, draw.window[out]);
                     if (eyePositions) draw.eyePosition[out] = eyePositionOf(source);
                     if (eyeNormals) draw.eyeNormal[out] = eyeNormalOf(source);
                 }
                 if (!gouraud) return;
+                if (litInLanes) {
+                    // One material, no copies, nothing kept in eye space: each block's
+                    // positions and normals straight into its lanes.
+                    shade::PointBlock block;
+                    constexpr std::size_t kBlock = shade::PointBlock::kCapacity;
+                    for (std::size_t i = range.begin(); i < range.end(); i += kBlock) {
+                        const std::size_t count = std::min(kBlock, range.end() - i);
+                        EyeOutputs eye;
+                        eye.rows[0] = block.px, eye.rows[1] = block.py, eye.rows[2] = block.pz;
+                        eye.rows[3] = block.nx, eye.rows[4] = block.ny, eye.rows[5] = block.nz;
+                        eyeVertices(&mesh.positions[i], normalsFrom(i), count, modelView,
+                                    normalMatrix, eye);
+                        lightBlock(draw, first + i, count, iv.material.front(), block);
+                    }
+                    return;
+                }
                 lightVertices(
                     draw, first + range.begin(), first + range.end(),
                     [&](std::size_t v) {
