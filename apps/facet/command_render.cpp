@@ -102,8 +102,10 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     start = Clock::now();
     NormalOptions normalOptions;
     if (f.smoothAngle) normalOptions = {true, *f.smoothAngle};
-    // Line drawings light nothing, so they need no normals.
-    if (options.shading != Shading::none) prepareNormals(mesh, normalOptions);
+    // Only smooth shading reads vertex normals: line drawings light nothing, and flat shading
+    // lights each face by its own normal.
+    if (options.shading == Shading::gouraud || options.shading == Shading::phong)
+        prepareNormals(mesh, normalOptions);
     Scene scene;
     Instance instance;
     instance.material = makeMaterial(f.material, mesh.materials);

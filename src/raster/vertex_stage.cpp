@@ -199,7 +199,8 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     // clipping does (DrawData::clipPosition).
     const bool keepClip =
         !lit || options.drawsLines() || options.lines.intersections || options.drawsShadows();
-    const bool eyeNormals = lit && keepEye;
+    // Flat shading lights each face by its own normal (shade::facePoint), never a vertex's.
+    const bool eyeNormals = lit && keepEye && options.shading != Shading::flat;
 
     draw.projection = projection;
     draw.twoSided = scene.lightModel.twoSided;
