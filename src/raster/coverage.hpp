@@ -23,7 +23,8 @@ inline constexpr std::int64_t kScanBelow = 8;
 
 // Calls visit(span) for every row of `t` inside [x0, x1] × [y0, y1] with covered pixels.
 template <class Visit>
-void forEachSpan(const SetupTriangle& t, int x0, int y0, int x1, int y1, Visit&& visit) {
+[[gnu::always_inline]] inline void forEachSpan(const SetupTriangle& t, int x0, int y0, int x1,
+                                               int y1, Visit&& visit) {
     const int minX = std::max(t.minX, x0), maxX = std::min(t.maxX, x1);
     const int minY = std::max(t.minY, y0), maxY = std::min(t.maxY, y1);
     if (minX > maxX) return;

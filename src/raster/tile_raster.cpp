@@ -151,77 +151,81 @@ struct Pixels {
             }
         };
 
-        forEachSpan(t, x0, y0, x1, y1, [&](const Span& s) {
-            const std::size_t row = std::size_t(s.y) * width + s.x;
-            std::uint8_t* rgba = &rgbaBuffer[row * 4];
-            float* depth = &depthBuffer[row];
-            const float dy = float(s.y) + 0.5f - t.originY;
-            // Calls passed(l1, l2, out) for each of the span's pixels that passes the depth
-            // test, once its depth and ids are written (l1, l2: its screen-space weights).
-            auto forEachPassing = [&](auto&& passed) {
-                for (std::int64_t i = s.first; i <= s.last; ++i) {
-                    const float dx = float(s.x + i) + 0.5f - t.originX;  // vertex 0 to center
-                    float l1, l2;
-                    screenWeights(t, dx, dy, l1, l2);
-                    const float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;  // linear on screen
-                    if constexpr (kDepthTest)
-                        if (!(z < depth[i])) continue;  // GL_LESS
-                    if constexpr (kDepthWrite) depth[i] = z;
-                    if constexpr (kIds) {
-                        triangleIds[row + i] = t.source;
-                        recordIds[row + i] = record;
+        // Inlined into the span loop: as a call, each record built a closure of some twenty
+        // references on the stack and each span paid the call.
+        forEachSpan(
+            t, x0, y0, x1, y1, [&](const Span& s) __attribute__((always_inline)) {
+                const std::size_t row = std::size_t(s.y) * width + s.x;
+                std::uint8_t* rgba = &rgbaBuffer[row * 4];
+                float* depth = &depthBuffer[row];
+                const float dy = float(s.y) + 0.5f - t.originY;
+                // Calls passed(l1, l2, out) for each of the span's pixels that passes the depth
+                // test, once its depth and ids are written (l1, l2: its screen-space weights).
+                auto forEachPassing = [&](auto&& passed) {
+                    for (std::int64_t i = s.first; i <= s.last; ++i) {
+                        const float dx = float(s.x + i) + 0.5f - t.originX;  // vertex 0 to center
+                        float l1, l2;
+                        screenWeights(t, dx, dy, l1, l2);
+                        const float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;  // linear on screen
+                        if constexpr (kDepthTest)
+                            if (!(z < depth[i])) continue;  // GL_LESS
+                        if constexpr (kDepthWrite) depth[i] = z;
+                        if constexpr (kIds) {
+                            triangleIds[row + i] = t.source;
+                            recordIds[row + i] = record;
+                        }
+                        passed(l1, l2, rgba + i * 4);
                     }
-                    passed(l1, l2, rgba + i * 4);
-                }
-            };
-            if constexpr (kPhong) {
-                if (s.last - s.first + 1 >= kLitInLanesFrom) {
-                    // The passing fragments gathered, then lit together.
-                    std::size_t lit = 0;
+                };
+                if constexpr (kPhong) {
+                    if (s.last - s.first + 1 >= kLitInLanesFrom) {
+                        // The passing fragments gathered, then lit together.
+                        std::size_t lit = 0;
+                        forEachPassing([&](float l1, float l2, std::uint8_t* out) {
+                            const glm::vec3 w =
+                                perspectiveWeights(t, chunk, 1.0f - l1 - l2, l1, l2);
+                            block.w0[lit] = w.x, block.w1[lit] = w.y, block.w2[lit] = w.z;
+                            litPixels[lit++] = out;
+                        });
+                        if (lit == 0) return;
+                        // Fragments gathered before these, at their pixels, come first.
+                        if (queue.waits(s.y, int(s.x + s.first), int(s.x + s.last)))
+                            queue.flush(shader);
+                        if (!haveCorners) corners = cornersOf(draw, t, shader), haveCorners = true;
+                        shade::lightFragments(*shader.lighting,
+                                              shader.materials[shader.materialOf[t.source]],
+                                              corners, block, lit);
+                        writeLit(litPixels, block, lit);
+                        return;
+                    }
+                    const std::uint32_t material = shader.materialOf[t.source];
                     forEachPassing([&](float l1, float l2, std::uint8_t* out) {
-                        const glm::vec3 w = perspectiveWeights(t, chunk, 1.0f - l1 - l2, l1, l2);
-                        block.w0[lit] = w.x, block.w1[lit] = w.y, block.w2[lit] = w.z;
-                        litPixels[lit++] = out;
+                        glm::vec3 p, n;
+                        shader.surfaceAt(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2), p, n);
+                        const int x = s.x + int((out - rgba) / 4);
+                        queue.add(shader, material, p, n, out, x, s.y);
                     });
-                    if (lit == 0) return;
-                    // Fragments gathered before these, at their pixels, come first.
-                    if (queue.waits(s.y, int(s.x + s.first), int(s.x + s.last)))
-                        queue.flush(shader);
-                    if (!haveCorners) corners = cornersOf(draw, t, shader), haveCorners = true;
-                    shade::lightFragments(*shader.lighting,
-                                          shader.materials[shader.materialOf[t.source]], corners,
-                                          block, lit);
-                    writeLit(litPixels, block, lit);
                     return;
                 }
-                const std::uint32_t material = shader.materialOf[t.source];
+                // (ids in lanes only with depth: a line drawing's visibility pass)
+                if constexpr (!kPhong && (std::is_same_v<Shader, DepthOnly> || !kIds))
+                    if (s.last - s.first + 1 >= kSpanInLanesFrom && (!kGouraud || t.baryIndex < 0))
+                        return inLanes(s, dy, row, depth, rgba);
+                // Each pixel shaded as it passes.
                 forEachPassing([&](float l1, float l2, std::uint8_t* out) {
-                    glm::vec3 p, n;
-                    shader.surfaceAt(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2), p, n);
-                    const int x = s.x + int((out - rgba) / 4);
-                    queue.add(shader, material, p, n, out, x, s.y);
+                    if constexpr (std::is_same_v<Shader, FaceColors>) {
+                        out[0] = face[0], out[1] = face[1], out[2] = face[2];
+                        out[3] = 255;  // surfaces are opaque until blending is asked for
+                    } else if constexpr (!std::is_same_v<Shader, DepthOnly>) {
+                        const glm::vec4 color =
+                            shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
+                        out[0] = toUnorm8(color.r);
+                        out[1] = toUnorm8(color.g);
+                        out[2] = toUnorm8(color.b);
+                        out[3] = 255;
+                    }
                 });
-                return;
-            }
-            // (ids in lanes only with depth: a line drawing's visibility pass)
-            if constexpr (!kPhong && (std::is_same_v<Shader, DepthOnly> || !kIds))
-                if (s.last - s.first + 1 >= kSpanInLanesFrom && (!kGouraud || t.baryIndex < 0))
-                    return inLanes(s, dy, row, depth, rgba);
-            // Each pixel shaded as it passes.
-            forEachPassing([&](float l1, float l2, std::uint8_t* out) {
-                if constexpr (std::is_same_v<Shader, FaceColors>) {
-                    out[0] = face[0], out[1] = face[1], out[2] = face[2];
-                    out[3] = 255;  // surfaces are opaque until blending is asked for
-                } else if constexpr (!std::is_same_v<Shader, DepthOnly>) {
-                    const glm::vec4 color =
-                        shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
-                    out[0] = toUnorm8(color.r);
-                    out[1] = toUnorm8(color.g);
-                    out[2] = toUnorm8(color.b);
-                    out[3] = 255;
-                }
             });
-        });
     }
 
     static std::array<glm::vec4, 3> cornerColorsOf(const DrawData& draw, const SetupTriangle& t,
