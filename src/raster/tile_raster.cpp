@@ -134,6 +134,17 @@ struct Pixels {
         bool haveColors = false;
         const std::uint32_t faceRgba = std::uint32_t(face[0]) | std::uint32_t(face[1]) << 8 |
                                        std::uint32_t(face[2]) << 16 | 0xFF000000u;  // in memory
+        // What each pixel reads of the record, in locals: a depth or color stored could alias
+        // the record (a float or a byte may be anything), and the compiler would read it again
+        // for every pixel. A record clipping did not cut has its corners' own weights, so
+        // gouraud mixes the corners' colors, read once, as GouraudShader::shade mixes them.
+        const float originX = t.originX, originY = t.originY;
+        const float l1dx = t.l1dx, l1dy = t.l1dy, l2dx = t.l2dx, l2dy = t.l2dy;
+        const float z0 = t.z0, dz1 = t.dz1, dz2 = t.dz2;
+        const float invW0 = t.invW[0], invW1 = t.invW[1], invW2 = t.invW[2];
+        const bool cornersOwn = t.baryIndex < 0;
+        if constexpr (kGouraud)
+            if (cornersOwn) cornerColors = cornerColorsOf(draw, t, shader), haveColors = true;
         // Draws span s whole in lanes.
         auto inLanes = [&](const Span& s, float dy, std::size_t row, float* depth,
                            std::uint8_t* rgba) {
@@ -158,15 +169,15 @@ struct Pixels {
                 const std::size_t row = std::size_t(s.y) * width + s.x;
                 std::uint8_t* rgba = &rgbaBuffer[row * 4];
                 float* depth = &depthBuffer[row];
-                const float dy = float(s.y) + 0.5f - t.originY;
+                const float dy = float(s.y) + 0.5f - originY;
                 // Calls passed(l1, l2, out) for each of the span's pixels that passes the depth
                 // test, once its depth and ids are written (l1, l2: its screen-space weights).
                 auto forEachPassing = [&](auto&& passed) {
                     for (std::int64_t i = s.first; i <= s.last; ++i) {
-                        const float dx = float(s.x + i) + 0.5f - t.originX;  // vertex 0 to center
-                        float l1, l2;
-                        screenWeights(t, dx, dy, l1, l2);
-                        const float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;  // linear on screen
+                        const float dx = float(s.x + i) + 0.5f - originX;  // vertex 0 to center
+                        // (screenWeights, from the locals)
+                        const float l1 = l1dx * dx + l1dy * dy, l2 = l2dx * dx + l2dy * dy;
+                        const float z = z0 + l1 * dz1 + l2 * dz2;  // linear on screen
                         if constexpr (kDepthTest)
                             if (!(z < depth[i])) continue;  // GL_LESS
                         if constexpr (kDepthWrite) depth[i] = z;
@@ -217,8 +228,17 @@ struct Pixels {
                         out[0] = face[0], out[1] = face[1], out[2] = face[2];
                         out[3] = 255;  // surfaces are opaque until blending is asked for
                     } else if constexpr (!std::is_same_v<Shader, DepthOnly>) {
-                        const glm::vec4 color =
-                            shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
+                        glm::vec4 color;
+                        if (kGouraud && cornersOwn) {
+                            // (perspectiveWeights and GouraudShader::shade, from the locals)
+                            glm::vec3 w((1.0f - l1 - l2) * invW0, l1 * invW1, l2 * invW2);
+                            w /= w.x + w.y + w.z;
+                            color = w.x * cornerColors[0] + w.y * cornerColors[1] +
+                                    w.z * cornerColors[2];
+                        } else {
+                            color =
+                                shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
+                        }
                         out[0] = toUnorm8(color.r);
                         out[1] = toUnorm8(color.g);
                         out[2] = toUnorm8(color.b);
