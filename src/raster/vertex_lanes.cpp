@@ -15,6 +15,13 @@ HWY_BEFORE_NAMESPACE();
 namespace facet::raster::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+// Row r of glm's mat4 · vec4 with w = 1, in its order: (m0·x + m1·y) + (m2·z + m3·1).
+template <class D, class V>
+V Transformed(D d, const glm::mat4& m, int r, V x, V y, V z) {
+    const V xy = hn::Add(hn::Mul(hn::Set(d, m[0][r]), x), hn::Mul(hn::Set(d, m[1][r]), y));
+    return hn::Add(xy, hn::Add(hn::Mul(hn::Set(d, m[2][r]), z), hn::Set(d, m[3][r])));
+}
+
 // A whole vector of vertices from `positions` (3 floats each), written to out[0 … count).
 template <class D>
 void TransformVector(D d, const float* positions, std::size_t count, const glm::mat4& mvp,
@@ -26,12 +33,7 @@ void TransformVector(D d, const float* positions, std::size_t count, const glm::
     constexpr std::size_t kMaxLanes = hn::MaxLanes(d);
     V px, py, pz;
     hn::LoadInterleaved3(d, positions, px, py, pz);
-    // glm's mat4 · vec4 with w = 1: (m0·x + m1·y) + (m2·z + m3·1), column by column.
-    auto row = [&](int r) {
-        const V xy =
-            hn::Add(hn::Mul(hn::Set(d, mvp[0][r]), px), hn::Mul(hn::Set(d, mvp[1][r]), py));
-        return hn::Add(xy, hn::Add(hn::Mul(hn::Set(d, mvp[2][r]), pz), hn::Set(d, mvp[3][r])));
-    };
+    auto row = [&](int r) { return Transformed(d, mvp, r, px, py, pz); };
     const V cx = row(0), cy = row(1), cz = row(2), cw = row(3);
 
     // outcodeOf: bit k set where its plane's distance is not ≥ 0 (NaN included).
@@ -115,12 +117,7 @@ void EyeVector(D d, const float* positions, const float* normals, std::size_t co
     V px, py, pz;
     hn::LoadInterleaved3(d, positions, px, py, pz);
     // glm's mat4 · vec4 with w = 1, then glm's vec3 / w.
-    auto row = [&](int r) {
-        const V xy = hn::Add(hn::Mul(hn::Set(d, modelView[0][r]), px),
-                             hn::Mul(hn::Set(d, modelView[1][r]), py));
-        return hn::Add(
-            xy, hn::Add(hn::Mul(hn::Set(d, modelView[2][r]), pz), hn::Set(d, modelView[3][r])));
-    };
+    auto row = [&](int r) { return Transformed(d, modelView, r, px, py, pz); };
     const V w = row(3);
     V v[6] = {hn::Div(row(0), w), hn::Div(row(1), w), hn::Div(row(2), w)};
     v[3] = v[4] = v[5] = hn::Zero(d);
