@@ -110,6 +110,7 @@ add_library(facet
   src/raster/span_lanes.cpp
   src/raster/vertex_lanes.cpp
   src/raster/surface_ids.cpp
+  src/raster/multisample_raster.cpp
   src/raster/tile_raster.cpp
   src/raster/vertex_stage.cpp
   src/scene/camera.cpp

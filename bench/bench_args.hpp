@@ -17,12 +17,14 @@ struct BenchArgs {
     std::string only;  // keep the scenes whose name contains it
     bool facetOnly = false;
     int threads = 0;  // 0: every core
+    int samples = 1;  // a pixel's, in shaded modes (RenderOptions::samples)
     // Whether a scene of this name is asked for.
     bool wanted(const char* name) const { return std::strstr(name, only.c_str()) != nullptr; }
 };
 
-// --frames N, --size WxH, --modes M, --scene NAME and, where `facetOnlyFlag`, --facet-only
-// and, where `threadsFlag`, --threads N; false (after printing `usage`) for anything else.
+// --frames N, --size WxH, --modes M, --scene NAME and, where `facetOnlyFlag`, --facet-only,
+// and, where `threadsFlag`, --threads N and --samples N; false (after printing `usage`) for
+// anything else.
 inline bool parseBenchArgs(int argc, char** argv, const char* usage, bool facetOnlyFlag,
                            BenchArgs& a, bool threadsFlag = false) {
     for (int i = 1; i < argc; ++i) {
@@ -36,6 +38,8 @@ inline bool parseBenchArgs(int argc, char** argv, const char* usage, bool facetO
             a.facetOnly = true;
         } else if (threadsFlag && !std::strcmp(argv[i], "--threads") && i + 1 < argc) {
             a.threads = std::max(1, std::atoi(argv[++i]));
+        } else if (threadsFlag && !std::strcmp(argv[i], "--samples") && i + 1 < argc) {
+            a.samples = std::max(1, std::atoi(argv[++i]));
         } else if (!std::strcmp(argv[i], "--size") && i + 1 < argc &&
                    std::sscanf(argv[++i], "%dx%d", &a.width, &a.height) == 2) {
         } else {

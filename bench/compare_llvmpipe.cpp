@@ -6,10 +6,11 @@
 // fill (hidden-line; also the yardstick for outline, which GL has no way to draw).
 //
 //   compare_llvmpipe [--frames N] [--size WxH] [--modes shaded|lines|all|MODE] [--scene NAME]
-//                    [--threads N] [--facet-only]
+//                    [--threads N] [--samples N] [--facet-only]
 // MODE is one of flat, gouraud, phong, wire, hidden, outline; --scene keeps the scenes whose
 // name contains NAME; --threads N gives facet N threads and llvmpipe N (LP_NUM_THREADS, unless
-// it is set); --facet-only skips GL (to profile facet).
+// it is set); --samples N multisamples the shaded modes, GL's with GL_MULTISAMPLE and the
+// resolving blit in its frame (llvmpipe has 4 only); --facet-only skips GL (to profile facet).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
     if (!bench::parseBenchArgs(argc, argv,
                                "compare_llvmpipe [--frames N] [--size WxH] "
                                "[--modes shaded|lines|all|MODE] [--scene NAME] [--threads N] "
-                               "[--facet-only]",
+                               "[--samples N] [--facet-only]",
                                true, args, true))
         return 2;
     const int frames = args.frames, width = args.width, height = args.height;
@@ -128,7 +129,8 @@ int main(int argc, char** argv) {
     std::vector<NamedMode> chosen;
     for (const NamedMode& m : allModes)
         if (modes == "all" || modes == m.name || modes == (m.lines ? "lines" : "shaded"))
-            chosen.push_back(m);
+            if (args.samples == 1 || !m.lines)  // (lines have their own antialiasing)
+                chosen.push_back(m);
     if (chosen.empty() || cases.empty()) {
         std::fprintf(stderr, "compare_llvmpipe: no scene or mode matches\n");
         return 2;
@@ -144,8 +146,9 @@ int main(int argc, char** argv) {
                 std::thread::hardware_concurrency(), facetThreads.c_str(), gl.renderer().c_str(),
                 lpThreads ? lpThreads : "(default)");
     std::printf(
-        "# %dx%d, %d frames each after one warm-up, alternating facet and GL; times in ms\n", width,
-        height, frames);
+        "# %dx%d, %d sample(s) a pixel, %d frames each after one warm-up, alternating facet and "
+        "GL; times in ms\n",
+        width, height, args.samples, frames);
     std::printf("%-14s %-8s %10s %10s %10s %10s %10s %10s %8s\n", "scene", "mode", "facet_med",
                 "facet_min", "facet_max", "gl_med", "gl_min", "gl_max", "speedup");
     Renderer renderer;
@@ -156,6 +159,7 @@ int main(int argc, char** argv) {
             options.height = height;
             options.threads = args.threads;
             applyMode(options, mode);
+            if (!lines) options.samples = args.samples;
             auto glFrame = [&] {
                 if (facetOnly) return;
                 if (lines)

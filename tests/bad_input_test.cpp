@@ -276,6 +276,17 @@ TEST_F(BadInput, BlendFlagsThatMeanNothingAreUsageErrors) {
               0);
 }
 
+TEST_F(BadInput, SampleCountsThatAreNoPatternAreUsageErrors) {
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    expectRenderFails(model, "--samples", 2, "--samples 3");
+    expectRenderFails(model, "--samples", 2, "--samples 0");
+    expectRenderFails(model, "--samples", 2, "--samples four");
+    expectRenderFails(model, "--samples: applies to shaded modes", 2,
+                      "--mode hidden-line --samples 4");
+    expectRenderFails(model, "--samples: does not combine with --shadows", 2,
+                      "--shadows --samples 4");
+}
+
 TEST_F(BadInput, ShadowFlagsThatMeanNothingAreUsageErrors) {
     const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
     expectRenderFails(model, "--shadows: needs a shaded mode", 2, "--mode outline --shadows");

@@ -262,6 +262,21 @@ TEST(Cli, AnImageDrawnInBandsIsTheImageDrawnWhole) {
     }
 }
 
+TEST(Cli, AMultisampledImageDrawnInBandsIsTheImageDrawnWhole) {
+    // --samples 4 in bands: the samples are the band's, and the image is the same.
+    const std::string args = "render '" + kBunny + "' -o - --size 301x207 --samples 4";
+    const Result whole = facet(args);
+    const Result banded = facet(args + " --band-rows 19");
+    ASSERT_EQ(whole.exitCode, 0) << whole.err;
+    ASSERT_EQ(banded.exitCode, 0) << banded.err;
+    const std::vector<std::uint8_t> a = decodePng(whole.out), b = decodePng(banded.out);
+    ASSERT_EQ(b.size(), a.size());
+    int most = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) most = std::max(most, std::abs(a[i] - b[i]));
+    EXPECT_LE(most, 1);
+    EXPECT_NE(a, decodePng(facet("render '" + kBunny + "' -o - --size 301x207").out));
+}
+
 #if !defined(__SANITIZE_ADDRESS__)  // the sanitizers' own memory would be measured
 TEST(Cli, ALargeImageNeedsTheMemoryOfABand) {
     // 16384×2048 outline: drawn whole it would hold 33.5 M pixels × 16 bytes (color, depth,

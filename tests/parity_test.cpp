@@ -254,8 +254,8 @@ TEST_P(Parity, MatchesOpenGL) {
     std::vector<bool> surface(ours.depth.size());
     std::size_t drawn = 0;
     for (std::size_t i = 0; i < surface.size(); ++i)
-        drawn += surface[i] = ours.depth[i] < 1.0f ||
-                              std::memcmp(&theirs.rgba[4 * i], background, 3) != 0;
+        drawn += surface[i] =
+            ours.depth[i] < 1.0f || std::memcmp(&theirs.rgba[4 * i], background, 3) != 0;
     const testing::ImageDifference onSurface = testing::compareRgb(ours, theirs, &surface);
     if (const char* dump = std::getenv("FACET_PARITY_DUMP")) {  // to look at a failure
         writeFileAtomically(std::string(dump) + "/" + c.name + "_facet.png",
@@ -360,6 +360,66 @@ TEST(FillRule, TiesOnPixelCentersMatchLlvmpipeExactly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Parity, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<ParityCase>& info) {
+                             return info.param.name;
+                         });
+
+// GL_MULTISAMPLE with 4 samples a pixel, resolved by glBlitFramebuffer, against facet's
+// RenderOptions::samples = 4. The bars, over the pixels either renderer drew: mean |Δ| ≤
+// 0.5/255 and ≥ 99.5% of pixels within 2/255 (issue 15's), on the edges too.
+class MultisampleParity : public Parity {};
+
+TEST_P(MultisampleParity, MatchesOpenGL) {
+    const ParityCase& c = GetParam();
+    const Scene scene = c.scene();
+    RenderOptions options;
+    options.width = kWidth;
+    options.height = kHeight;
+    applyMode(options, c.mode);
+    options.cullBackFaces = c.cull;
+    options.background = {0.1f, 0.2f, 0.3f, 1};
+    options.blending.enabled = false;
+    options.samples = 4;
+    const Frame ours = render(scene, options);
+    const Frame theirs = gl().render(referenceScene(scene), options);
+    const std::uint8_t background[3] = {26, 51, 76};
+    std::vector<bool> surface(ours.depth.size());
+    std::size_t drawn = 0, edges = 0;
+    for (std::size_t i = 0; i < surface.size(); ++i) {
+        const bool ourBackground = std::memcmp(&ours.rgba[4 * i], background, 3) == 0;
+        const bool theirBackground = std::memcmp(&theirs.rgba[4 * i], background, 3) == 0;
+        drawn += surface[i] = !ourBackground || !theirBackground;
+        // a silhouette's pixel: partly covered, its center outside (antialiasing at work)
+        edges += !ourBackground && ours.depth[i] == 1.0f;
+    }
+    const testing::ImageDifference d = testing::compareRgb(ours, theirs, &surface);
+    if (const char* dump = std::getenv("FACET_PARITY_DUMP")) {
+        writeFileAtomically(std::string(dump) + "/" + c.name + "_msaa4_facet.png",
+                            encodePng(ours, false));
+        writeFileAtomically(std::string(dump) + "/" + c.name + "_msaa4_gl.png",
+                            encodePng(theirs, false));
+    }
+    std::printf(
+        "msaa4 %-34s surface %4.1f%%, %zu edge px: mean |d| %.4f/255, within 1/255 %.4f%%, "
+        "within 2/255 %.4f%%, over 2/255 %zu px, max %d\n",
+        c.name, 100.0 * drawn / (kWidth * kHeight), edges, d.meanAbs, 100.0 * d.fractionWithin1,
+        100.0 * d.fractionWithin2, d.over2, d.maxAbs);
+    EXPECT_GT(edges, std::size_t(100));  // there are edges to antialias
+    EXPECT_LE(d.meanAbs, 0.5);
+    EXPECT_GE(d.fractionWithin2, 0.995);
+}
+
+const ParityCase kMultisampleCases[] = {
+    {"bunny_gold_flat", bunnyGold, RenderMode::flat},
+    {"bunny_gold_gouraud", bunnyGold, RenderMode::gouraud},
+    {"wuson_brass_local_phong", wusonBrassLocal, RenderMode::phong},
+    {"spider_mtl_gouraud", spiderFileMaterials, RenderMode::gouraud},
+    {"stl_copper_ortho_phong_cull", stlCopperOrtho, RenderMode::phong, true},
+    {"fels_two_sided_flat", felsTwoSided, RenderMode::flat},
+    {"plane_through_eye_gouraud", planeThroughTheEye, RenderMode::gouraud},
+};
+
+INSTANTIATE_TEST_SUITE_P(Scenes, MultisampleParity, ::testing::ValuesIn(kMultisampleCases),
                          [](const ::testing::TestParamInfo<ParityCase>& info) {
                              return info.param.name;
                          });

@@ -17,9 +17,11 @@ void append(Polylines& to, const Polylines& from) {
 
 }  // namespace
 
-int rowsPerBand(int width, int height) {
-    if (std::size_t(width) * std::size_t(height) <= kBandPixels) return height;
-    return int(std::max<std::size_t>(1, kBandPixels / std::size_t(width)));
+int rowsPerBand(int width, int height, int samples) {
+    // A multisampled pixel holds its samples too: as many samples a band as pixels otherwise.
+    const std::size_t pixels = kBandPixels / std::size_t(std::max(1, samples));
+    if (std::size_t(width) * std::size_t(height) <= pixels) return height;
+    return int(std::max<std::size_t>(1, pixels / std::size_t(width)));
 }
 
 BandOutput::BandOutput(const std::string& path, OutputFormat format, const RenderOptions& options,

@@ -17,8 +17,9 @@ namespace facet::cli {
 // bands of about this many pixels (16384×16384: 16 bands of 1,024 rows).
 inline constexpr std::size_t kBandPixels = std::size_t(1) << 24;
 
-// The rows of each band of an image `width` wide: every row of an image up to kBandPixels.
-int rowsPerBand(int width, int height);
+// The rows of each band of an image `width` wide: every row of an image up to kBandPixels
+// (a multisampled image's pixels counted once per sample).
+int rowsPerBand(int width, int height, int samples);
 
 class BandOutput {
   public:

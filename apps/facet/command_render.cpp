@@ -132,7 +132,8 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     // Opened before anything is drawn: an output that cannot be written costs no render.
     BandOutput output(f.output, format, options, f.image.pngLevel);
     const int bandRows =
-        std::min(options.height, f.bandRows.value_or(rowsPerBand(options.width, options.height)));
+        std::min(options.height,
+                 f.bandRows.value_or(rowsPerBand(options.width, options.height, options.samples)));
     std::optional<Renderer> renderer(std::in_place);
     const std::size_t triangles = instance.mesh->triangleCount();
     std::vector<double> renderMs;

@@ -144,6 +144,11 @@ void addImageFlags(CLI::App& app, ImageFlags& f, const std::string& defaultSize,
     app.add_option("--background", f.background,
                    "Background R,G,B[,A] in [0,1]; A = 0 gives a transparent PNG")
         ->default_val(defaultBackground);
+    app.add_option("--samples", f.samples,
+                   "Multisampling of shaded surfaces: 1 (GL's aliased default), 2, 4, 8 or 16 "
+                   "samples a pixel (4 is GL_MULTISAMPLE's usual); lines are antialiased anyway")
+        ->check(CLI::IsMember({1, 2, 4, 8, 16}))
+        ->default_val(1);
     app.add_option("--png-level", f.pngLevel, "PNG compression: 1 fastest … 9 smallest (0 stores)")
         ->check(CLI::Range(0, 9))
         ->default_val(6);
@@ -233,6 +238,11 @@ RenderOptions makeRenderOptions(const ImageFlags& f) {
     o.cullBackFaces = f.cull;
     o.background = parseColor(f.background, "--background");
     o.threads = f.threads;
+    if (f.samples > 1 && o.shading == Shading::none)
+        throw UsageError("--samples",
+                         "applies to shaded modes (flat, gouraud or phong); a line drawing's "
+                         "lines are antialiased by their coverage");
+    o.samples = f.samples;
     return o;
 }
 

@@ -25,6 +25,7 @@ struct ImageFlags {
     std::string background;
     int threads = 0;
     int pngLevel = 6;
+    int samples = 1;
 };
 
 struct LightingFlags {

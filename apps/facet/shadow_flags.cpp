@@ -37,6 +37,10 @@ void applyShadowFlags(const CLI::App& app, const ShadowFlags& f, RenderOptions& 
     if (options.shading == Shading::none)
         throw UsageError("--shadows",
                          "needs a shaded mode (flat, gouraud or phong); line drawings have none");
+    if (options.samples > 1)
+        throw UsageError("--samples",
+                         "does not combine with --shadows yet: shadows are drawn "
+                         "with one sample a pixel");
     if (method == ShadowMethod::exact)
         for (const char* flag : {"--shadow-size", "--shadow-softness"})
             if (app.count(flag))

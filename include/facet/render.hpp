@@ -101,7 +101,14 @@ struct RenderOptions {
     LineOptions lines;
     ShadowOptions shadows;  // with a shading mode
     BlendOptions blending;  // with a shading mode
-    int threads = 0;        // 0: every core this process may use; more than that are not started
+    // Samples a pixel (1, 2, 4, 8 or 16): with more than one, shaded surfaces are multisampled
+    // as GL_MULTISAMPLE draws them (coverage and depth per sample, the color shaded once a pixel
+    // at its center) and resolved by the samples' average. Frame::depth, the item buffer and
+    // the lines stay those of the pixel centers; translucent surfaces are blended over the
+    // resolved image at the pixel centers (their own edges are not antialiased). Not with
+    // shadows.
+    int samples = 1;
+    int threads = 0;  // 0: every core this process may use; more than that are not started
     // Only these rows of the width × height image (count 0: every row). The frame then holds
     // just them, and its polylines, still in the whole image's coordinates, are cut to them:
     // an image drawn band by band needs the memory of one band (as `facet render` draws a

@@ -18,6 +18,8 @@
 #include "pipeline/surface_pass.hpp"
 #include "raster/draw_data.hpp"
 #include "raster/line_layer.hpp"
+#include "raster/multisample_raster.hpp"
+#include "raster/sample_pattern.hpp"
 #include "raster/setup.hpp"
 #include "raster/surface_ids.hpp"
 #include "raster/vertex_stage.hpp"
@@ -46,6 +48,9 @@ struct Renderer::State {
     std::vector<raster::SetupChunk> blendChunks;   // the translucent triangles' setup output
     pipeline::ABuffers aBuffers;                   // per thread, a tile's translucent fragments
     raster::LineLayer lineLayer;                   // the lines, with translucent surfaces
+    HugePageVector<std::uint8_t> sampleRgba;       // multisampled: each pixel's samples
+    HugePageVector<float> sampleDepth;
+    std::vector<std::uint8_t> sampledTiles;
     std::unique_ptr<tbb::task_arena> arena;
     int arenaThreads = 0;
 };
@@ -70,6 +75,26 @@ void validateShadowOptions(const RenderOptions& options) {
         throw Error("shadows", "a softness of " + std::to_string(o.softness) +
                                    " texels is not usable (0 to " +
                                    std::to_string(int(kMaxShadowSoftness)) + ")");
+}
+
+// Samples a frame may hold at once (8 bytes each: 2 GiB); a larger image is drawn in bands.
+constexpr std::size_t kMaxFrameSamples = std::size_t(1) << 28;
+
+void validateSamples(const RenderOptions& options, std::size_t pixels) {
+    if (!raster::isSampleCount(options.samples))
+        throw Error("samples", std::to_string(options.samples) +
+                                   " samples a pixel is not a pattern there is (1, 2, 4, 8 or 16)");
+    if (options.samples == 1 || options.shading == Shading::none) return;
+    if (options.drawsShadows())
+        throw Error("samples",
+                    "multisampling does not combine with shadows yet: render shadows "
+                    "with one sample a pixel");
+    if (pixels * std::size_t(options.samples) > kMaxFrameSamples)
+        throw Error("samples", std::to_string(options.samples) + " samples a pixel of " +
+                                   std::to_string(pixels) +
+                                   " pixels are more than a frame holds (" +
+                                   std::to_string(kMaxFrameSamples) +
+                                   "): draw the image in bands (RenderOptions::rows)");
 }
 
 RenderOptions::Rows rowsToRender(const RenderOptions& options) {
@@ -200,6 +225,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     frame.height = drawn.count;
     frame.firstRow = drawn.first;
     const std::size_t pixels = std::size_t(options.width) * drawn.count;
+    validateSamples(options, pixels);
     frame.rgba.resize(pixels * 4);
     frame.depth.resize(pixels);
     frame.visibleLines.clear();
@@ -224,6 +250,16 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
     image.height = frame.height;
     image.rgba = frame.rgba.data();
     image.depth = frame.depth.data();
+    // Shaded surfaces multisampled into buffers of their own, which the image is resolved from.
+    const bool multisampled = options.samples > 1 && options.shading != Shading::none;
+    if (multisampled) {
+        const raster::TileGrid grid = pipeline::tileGridFor(frame.width, frame.height);
+        const std::size_t samples = std::size_t(grid.count()) * raster::TileGrid::kTileSize *
+                                    raster::TileGrid::kTileSize * std::size_t(options.samples);
+        s.sampleRgba.resize(samples * 4);  // made by the tiles that need them
+        s.sampleDepth.resize(samples);
+        s.sampledTiles.resize(std::size_t(grid.count()));
+    }
     s.arena->execute([&] {
         const raster::View camera = cameraView(scene.camera, options.width, options.height, drawn);
         raster::runVertexStage(scene, camera, options, s.draw);
@@ -237,9 +273,16 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
                     raster::RenderTarget target = image;
                     if (!pass.target.color) target.rgba = nullptr;
                     target.ids = pass.target.ids ? &s.ids : nullptr;
+                    if (multisampled && target.rgba) {
+                        target.samples = options.samples;
+                        target.sampleRgba = s.sampleRgba.data();
+                        target.sampleDepth = s.sampleDepth.data();
+                        target.sampledTiles = s.sampledTiles.data();
+                    }
                     pipeline::runSurfacePass(s.draw,
                                              pass.drawsTriangles ? s.draw.triangles.size() : 0,
                                              pass.state, target, s.chunks);
+                    if (target.samples > 1) raster::resolveSamples(target);
                     break;
                 }
                 case pipeline::PassKind::shadows:

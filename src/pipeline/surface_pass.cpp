@@ -73,7 +73,8 @@ void drawTiles(const raster::DrawData& draw, std::span<const raster::SetupChunk>
 void runSurfacePass(const raster::DrawData& draw, std::size_t triangles,
                     const raster::RasterState& state, const raster::RenderTarget& target,
                     std::vector<raster::SetupChunk>& chunks) {
-    const raster::TileGrid grid = tileGridFor(target.width, target.height);
+    raster::TileGrid grid = tileGridFor(target.width, target.height);
+    if (target.samples > 1) grid.samples = raster::samplePattern(target.samples).box;
     // Depth alone (a shadow map): the small triangles are drawn at setup, into a buffer
     // cleared before it, and only the larger ones binned.
     raster::DirectDepth direct;

@@ -42,6 +42,14 @@ struct RenderTarget {
     std::uint8_t* rgba = nullptr;  // RGBA8; null: no color (depth only)
     float* depth = nullptr;        // window depth in [0, 1]; every pass has one
     SurfaceIds* ids = nullptr;     // the nearest triangle at each pixel, for line visibility
+    // Multisampled (raster/multisample_raster.hpp): `samples` colors and depths a pixel, that
+    // rgba is resolved from (depth and ids stay the pixel centers'), held tile by tile (64×64
+    // pixels a tile, each pixel's samples together), and a flag a tile: whether its samples
+    // hold its pixels (until a triangle reaches it, its pixels are as the tile cleared them).
+    int samples = 1;
+    std::uint8_t* sampleRgba = nullptr;
+    float* sampleDepth = nullptr;
+    std::uint8_t* sampledTiles = nullptr;
 };
 
 }  // namespace facet::raster

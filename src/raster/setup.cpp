@@ -32,18 +32,20 @@ inline bool keptOf(const RasterState& state, const TileGrid& grid, std::uint8_t 
     const bool backFacing = kept.area > 0;
     if (backFacing ? state.cullBackFaces || drop == kDropBackFacing : drop == kDropFrontFacing)
         return false;
-    // Pixels whose centers (i + ½) lie in the fixed-point bounding box, clamped to the viewport
-    // (an arithmetic shift is the floor of a division by kSubpixelOne).
+    // Pixels with a sample (their centers, i + ½, unless multisampled) in the fixed-point
+    // bounding box, clamped to the viewport (an arithmetic shift is the floor of a division by
+    // kSubpixelOne).
     const std::int64_t minFx = std::min({x0, x1, x2}), maxFx = std::max({x0, x1, x2});
     const std::int64_t minFy = std::min({y0, y1, y2}), maxFy = std::max({y0, y1, y2});
+    const SampleBox& in = grid.samples;
     kept.minX = std::int32_t(
-        std::max<std::int64_t>(0, (minFx - kHalfPixel + kSubpixelOne - 1) >> kSubpixelBits));
+        std::max<std::int64_t>(0, (minFx - in.highX + kSubpixelOne - 1) >> kSubpixelBits));
     kept.minY = std::int32_t(
-        std::max<std::int64_t>(0, (minFy - kHalfPixel + kSubpixelOne - 1) >> kSubpixelBits));
+        std::max<std::int64_t>(0, (minFy - in.highY + kSubpixelOne - 1) >> kSubpixelBits));
     kept.maxX =
-        std::int32_t(std::min<std::int64_t>(grid.width - 1, (maxFx - kHalfPixel) >> kSubpixelBits));
-    kept.maxY = std::int32_t(
-        std::min<std::int64_t>(grid.height - 1, (maxFy - kHalfPixel) >> kSubpixelBits));
+        std::int32_t(std::min<std::int64_t>(grid.width - 1, (maxFx - in.lowX) >> kSubpixelBits));
+    kept.maxY =
+        std::int32_t(std::min<std::int64_t>(grid.height - 1, (maxFy - in.lowY) >> kSubpixelBits));
     return kept.minX <= kept.maxX && kept.minY <= kept.maxY;
 }
 

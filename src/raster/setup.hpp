@@ -14,6 +14,7 @@
 
 #include "raster/draw_data.hpp"
 #include "raster/raster_state.hpp"
+#include "raster/sample_pattern.hpp"
 
 namespace facet::raster {
 
@@ -55,6 +56,8 @@ struct TileGrid {
     static constexpr int kTileSize = 64;
     int width = 0, height = 0;  // in pixels
     int columns = 0, rows = 0;
+    SampleBox
+        samples;  // where in a pixel its samples are (one, at the center, unless multisampled)
     int count() const { return columns * rows; }
 };
 

@@ -12,6 +12,7 @@
 
 #include "raster/coverage.hpp"
 #include "raster/interpolation.hpp"
+#include "raster/multisample_raster.hpp"
 #include "raster/span_lanes.hpp"
 #include "raster/unorm8.hpp"
 #include "shade/fragment.hpp"
@@ -388,6 +389,8 @@ void rasterTile(const DrawData& draw, std::span<const SetupChunk> chunks, const 
                               [&](const SetupChunk& c) { return c.bins[tile].empty(); }));
 
     const Shading shading = target.rgba ? state.shading : Shading::none;
+    if (target.samples > 1 && shading != Shading::none)
+        return rasterTileMultisampled(draw, chunks, tile, state, x0, y0, x1, y1, target);
     switch (shading) {
         case Shading::none:
             rasterWith(draw, chunks, tile, state, DepthOnly{}, x0, y0, x1, y1, target);

@@ -226,7 +226,9 @@ struct GlReference::State {
     EGLDisplay display = EGL_NO_DISPLAY;
     EGLContext context = EGL_NO_CONTEXT;
     GLuint framebuffer = 0, colorBuffer = 0, depthBuffer = 0;
-    int width = 0, height = 0;
+    int width = 0, height = 0, samples = 0;
+    // Multisampled: the single-sample framebuffer glBlitFramebuffer resolves the samples into.
+    GLuint resolveFramebuffer = 0, resolveColor = 0;
     GLuint program = 0;
     std::vector<Uploaded> uploaded;  // meshes already in GL buffers
     // Depth peeling: a framebuffer, two depth textures (this layer's, the one before), a float
@@ -277,6 +279,8 @@ GlReference::~GlReference() {
         if (s.framebuffer) glDeleteFramebuffers(1, &s.framebuffer);
         if (s.colorBuffer) glDeleteRenderbuffers(1, &s.colorBuffer);
         if (s.depthBuffer) glDeleteRenderbuffers(1, &s.depthBuffer);
+        if (s.resolveFramebuffer) glDeleteFramebuffers(1, &s.resolveFramebuffer);
+        if (s.resolveColor) glDeleteRenderbuffers(1, &s.resolveColor);
         for (Uploaded& u : s.uploaded) release(u);
         glDeleteProgram(s.program);
         if (s.peelFramebuffer) {
@@ -297,19 +301,38 @@ std::string GlReference::renderer() const {
 
 namespace {
 
-// Makes the context current on a framebuffer of the options' size, cleared to the background.
+// Makes the context current on a framebuffer of the options' size and samples (options.samples
+// above 1: GL_MULTISAMPLE), cleared to the background.
 void beginFrame(GlReference::State& s, const RenderOptions& options) {
     eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, s.context);
-    if (s.width != options.width || s.height != options.height) {
+    const int samples = options.samples > 1 ? options.samples : 0;
+    if (s.width != options.width || s.height != options.height || s.samples != samples) {
         if (!s.framebuffer) {
             glGenFramebuffers(1, &s.framebuffer);
             glGenRenderbuffers(1, &s.colorBuffer);
             glGenRenderbuffers(1, &s.depthBuffer);
         }
         glBindRenderbuffer(GL_RENDERBUFFER, s.colorBuffer);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, options.width, options.height);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, options.width,
+                                         options.height);
         glBindRenderbuffer(GL_RENDERBUFFER, s.depthBuffer);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, options.width, options.height);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24,
+                                         options.width, options.height);
+        if (samples > 0) {
+            GLint got = 0;
+            glBindRenderbuffer(GL_RENDERBUFFER, s.colorBuffer);
+            glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &got);
+            if (got != samples) fail("no framebuffer of " + std::to_string(samples) + " samples");
+            if (!s.resolveFramebuffer) {
+                glGenFramebuffers(1, &s.resolveFramebuffer);
+                glGenRenderbuffers(1, &s.resolveColor);
+            }
+            glBindRenderbuffer(GL_RENDERBUFFER, s.resolveColor);
+            glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, options.width, options.height);
+            glBindFramebuffer(GL_FRAMEBUFFER, s.resolveFramebuffer);
+            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                      s.resolveColor);
+        }
         glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                   s.colorBuffer);
@@ -319,7 +342,12 @@ void beginFrame(GlReference::State& s, const RenderOptions& options) {
             fail("framebuffer incomplete");
         s.width = options.width;
         s.height = options.height;
+        s.samples = samples;
     }
+    if (samples > 0)
+        glEnable(GL_MULTISAMPLE);
+    else
+        glDisable(GL_MULTISAMPLE);
     glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
     glViewport(0, 0, options.width, options.height);
     const glm::vec4& bg = options.background;
@@ -349,7 +377,15 @@ void loadModelView(const Camera& cam, const Instance& instance) {
     glMultMatrixf(&instance.model[0][0]);
 }
 
-Frame readFrame(const RenderOptions& options) {
+Frame readFrame(GlReference::State& s, const RenderOptions& options) {
+    if (s.samples > 0) {
+        // The samples resolved as GL resolves them: a blit into a single-sample buffer.
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, s.framebuffer);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolveFramebuffer);
+        glBlitFramebuffer(0, 0, options.width, options.height, 0, 0, options.width, options.height,
+                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, s.resolveFramebuffer);
+    }
     Frame frame;
     frame.width = options.width;
     frame.height = options.height;
@@ -676,7 +712,7 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options, GlBl
     glDisableClientState(GL_NORMAL_ARRAY);
     if (blending == GlBlending::sortedBackToFront) drawTranslucentSorted(scene, options);
     if (blending == GlBlending::depthPeeling) peelTranslucent(s, scene, options, s.program, 24);
-    return readFrame(options);
+    return readFrame(s, options);
 }
 
 Frame GlReference::renderLines(const Scene& scene, const RenderOptions& options,
@@ -722,7 +758,7 @@ Frame GlReference::renderLines(const Scene& scene, const RenderOptions& options,
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     glDisableClientState(GL_VERTEX_ARRAY);
-    return readFrame(options);
+    return readFrame(s, options);
 }
 
 ImageDifference compareRgb(const Frame& a, const Frame& b, const std::vector<bool>* mask) {
