@@ -25,12 +25,20 @@ TEST(Determinism, OneTwoAndSevenThreadsGiveIdenticalBytes) {
     Light light;
     light.position = {1, 2, 3, 0};
     scene.lights = {light};
-    for (RenderMode mode : {RenderMode::flat, RenderMode::gouraud, RenderMode::phong,
-                            RenderMode::wireframe, RenderMode::hiddenLine, RenderMode::outline}) {
+    // (and the shaded modes multisampled)
+    for (auto [mode, samples] : {std::pair{RenderMode::flat, 1},
+                                 {RenderMode::gouraud, 1},
+                                 {RenderMode::phong, 1},
+                                 {RenderMode::wireframe, 1},
+                                 {RenderMode::hiddenLine, 1},
+                                 {RenderMode::outline, 1},
+                                 {RenderMode::gouraud, 4},
+                                 {RenderMode::phong, 8}}) {
         RenderOptions options;
         options.width = 1024;
         options.height = 768;
         applyMode(options, mode);
+        options.samples = samples;
         options.lines.polylines = true;
         // Lines: hidden parts dashed and intersections too, so every line path runs.
         if (mode == RenderMode::hiddenLine || mode == RenderMode::outline) {

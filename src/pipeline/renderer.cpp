@@ -50,7 +50,7 @@ struct Renderer::State {
     raster::LineLayer lineLayer;                   // the lines, with translucent surfaces
     HugePageVector<std::uint8_t> sampleRgba;       // multisampled: each pixel's samples
     HugePageVector<float> sampleDepth;
-    std::vector<std::uint8_t> sampledTiles;
+    std::vector<std::uint64_t> sampledPixels;
     std::unique_ptr<tbb::task_arena> arena;
     int arenaThreads = 0;
 };
@@ -258,7 +258,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
                                     raster::TileGrid::kTileSize * std::size_t(options.samples);
         s.sampleRgba.resize(samples * 4);  // made by the tiles that need them
         s.sampleDepth.resize(samples);
-        s.sampledTiles.resize(std::size_t(grid.count()));
+        s.sampledPixels.resize(std::size_t(grid.count()) * raster::TileGrid::kTileSize);
     }
     s.arena->execute([&] {
         const raster::View camera = cameraView(scene.camera, options.width, options.height, drawn);
@@ -277,7 +277,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
                         target.samples = options.samples;
                         target.sampleRgba = s.sampleRgba.data();
                         target.sampleDepth = s.sampleDepth.data();
-                        target.sampledTiles = s.sampledTiles.data();
+                        target.sampledPixels = s.sampledPixels.data();
                     }
                     pipeline::runSurfacePass(s.draw,
                                              pass.drawsTriangles ? s.draw.triangles.size() : 0,

@@ -21,6 +21,27 @@ struct Span {
 // Rows at most this many pixels wide are scanned rather than solved.
 inline constexpr std::int64_t kScanBelow = 8;
 
+// The run of a row's pixels whose points (sampleX + i·kSubpixelOne, sampleY) are inside all
+// three edges, for i in [0, last]: narrows [first, last] to it (first > last: none), solved
+// exactly from the edge functions.
+[[gnu::always_inline]] inline void solveRun(const SetupTriangle& t, std::int64_t sampleX,
+                                            std::int64_t sampleY, std::int64_t& first,
+                                            std::int64_t& last) {
+    for (int k = 0; k < 3; ++k) {
+        const std::int64_t e = t.c[k] + t.a[k] * sampleX + t.b[k] * sampleY;
+        const std::int64_t step = t.a[k] * kSubpixelOne;  // from one pixel to the next
+        if (step > 0) {
+            // the first i with e + i·step ≥ 0
+            if (e < 0) first = std::max(first, floorDiv(-e + step - 1, step));
+        } else if (step < 0) {
+            // e + i·step ≥ 0 ⇔ i ≤ e / −step
+            last = e < 0 ? -1 : std::min(last, e / -step);
+        } else if (e < 0) {
+            last = -1;
+        }
+    }
+}
+
 // Calls visit(span) for every row of `t` inside [x0, x1] × [y0, y1] with covered pixels.
 template <class Visit>
 [[gnu::always_inline]] inline void forEachSpan(const SetupTriangle& t, int x0, int y0, int x1,
@@ -58,19 +79,7 @@ template <class Visit>
             visit(span);
             continue;
         }
-        for (int k = 0; k < 3; ++k) {
-            const std::int64_t e = t.c[k] + t.a[k] * sampleX + t.b[k] * sampleY;
-            const std::int64_t step = t.a[k] * kSubpixelOne;  // from one pixel to the next
-            if (step > 0) {
-                // the first i with e + i·step ≥ 0
-                if (e < 0) first = std::max(first, floorDiv(-e + step - 1, step));
-            } else if (step < 0) {
-                // e + i·step ≥ 0 ⇔ i ≤ e / −step
-                last = e < 0 ? -1 : std::min(last, e / -step);
-            } else if (e < 0) {
-                last = -1;
-            }
-        }
+        solveRun(t, sampleX, sampleY, first, last);
         if (first > last) continue;
         span.y = y;
         span.first = first;

@@ -8,11 +8,13 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "raster/coverage.hpp"
 #include "raster/fixed_point.hpp"
 #include "raster/interpolation.hpp"
 #include "raster/sample_pattern.hpp"
 #include "raster/surface_ids.hpp"
 #include "raster/unorm8.hpp"
+#include "shade/light_fragments.hpp"
 
 namespace facet::raster {
 namespace {
@@ -27,8 +29,10 @@ struct Buffers {
     float* depth;                // at the centers, the image's
     std::uint32_t* triangleIds;  // null: no item buffer
     std::uint32_t* recordIds;
-    std::size_t width;  // the image's
-    int tileX, tileY;   // the tile's top-left pixel
+    std::uint64_t* sampled;    // the tile's rows of RenderTarget::sampledPixels
+    const std::uint8_t* rgba;  // the image's
+    std::size_t width;
+    int tileX, tileY;  // the tile's top-left pixel
     int samples;
     bool depthTest, depthWrite;
     // Where pixel (x, y)'s samples begin in the tile's.
@@ -44,6 +48,8 @@ Buffers buffersOf(const RenderTarget& target, const RasterState& state, int tile
             target.depth,
             target.ids ? target.ids->triangle.data() : nullptr,
             target.ids ? target.ids->record.data() : nullptr,
+            target.sampledPixels + std::size_t(tile) * kTileSize,
+            target.rgba,
             std::size_t(target.width),
             x0,
             y0,
@@ -52,81 +58,115 @@ Buffers buffersOf(const RenderTarget& target, const RasterState& state, int tile
             state.depthWrite};
 }
 
+// Writes `rgba` to the samples of `passed` (bit s: sample s) from sample `first` on.
+void writeSamples(const Buffers& b, std::size_t first, std::uint32_t passed,
+                  const std::array<std::uint8_t, 4>& rgba) {
+    for (; passed != 0; passed &= passed - 1)
+        std::memcpy(&b.sampleRgba[(first + std::countr_zero(passed)) * 4], rgba.data(), 4);
+}
+
 // The record's fragments in [x0, x1] × [y0, y1]: each pixel's samples (bit s for sample s, bit
 // `samples` for its center) tested against the edges; the center's depth and ids written where
-// it passes; the covered samples depth-tested, and those that pass given shadeAt(l1, l2), the
-// color at the pixel's center (l1, l2: its screen-space weights there).
-template <class ShadeAt>
+// it passes; the covered samples depth-tested, and those that pass handed to shaded(l1, l2,
+// first, passed) for the color at the pixel's center (l1, l2: its screen-space weights there;
+// first: where its samples begin; passed: a bit each).
+template <class Shaded>
 void drawRecord(const SetupTriangle& t, std::uint32_t record, const SamplePattern& pattern, int x0,
-                int y0, int x1, int y1, const Buffers& b, ShadeAt&& shadeAt) {
+                int y0, int x1, int y1, const Buffers& b, Shaded&& shaded) {
     const int minX = std::max(t.minX, x0), maxX = std::min(t.maxX, x1);
     const int minY = std::max(t.minY, y0), maxY = std::min(t.maxY, y1);
     if (minX > maxX || minY > maxY) return;
     const int n = b.samples;
-    // Where the center and each sample lie from the pixel's top-left corner, in pixels.
-    float offsetX[kMaxSamples + 1], offsetY[kMaxSamples + 1];
+    const std::uint32_t all = (2u << n) - 1;  // every sample and the center
+    // Where the center (n) and each sample lie from the pixel's top-left corner, and the depth
+    // plane's change from the center to each sample.
     std::int64_t fixedX[kMaxSamples + 1], fixedY[kMaxSamples + 1];
+    float dz[kMaxSamples];
+    const float dzdx = t.l1dx * t.dz1 + t.l2dx * t.dz2, dzdy = t.l1dy * t.dz1 + t.l2dy * t.dz2;
     for (int s = 0; s <= n; ++s) {
         fixedX[s] = s < n ? pattern.x[s] : kHalfPixel;
         fixedY[s] = s < n ? pattern.y[s] : kHalfPixel;
-        offsetX[s] = float(fixedX[s]) / float(kSubpixelOne);  // exact: multiples of 1/16
-        offsetY[s] = float(fixedY[s]) / float(kSubpixelOne);
+        if (s < n)  // (the offsets are multiples of 1/16 pixel: exact in float)
+            dz[s] = float(fixedX[s] - kHalfPixel) / float(kSubpixelOne) * dzdx +
+                    float(fixedY[s] - kHalfPixel) / float(kSubpixelOne) * dzdy;
     }
-    std::int64_t step[3];
-    for (int k = 0; k < 3; ++k) step[k] = std::int64_t(t.a[k]) * kSubpixelOne;
+    // Pixel x of row y, its covered points given.
+    auto drawPixel = [&](int x, int y, std::uint32_t covered) {
+        const std::size_t pixel = std::size_t(y) * b.width + std::size_t(x);
+        const std::size_t first = b.samplesOf(x, y);
+        std::uint64_t& sampled = b.sampled[y - b.tileY];
+        const std::uint64_t bit = std::uint64_t(1) << (x - b.tileX);
+        if (!(sampled & bit)) {
+            // The pixel's samples made: its color and depth as they are, in each.
+            std::uint32_t color;  // (in a local: a store of the samples may alias rgba)
+            std::memcpy(&color, &b.rgba[pixel * 4], 4);
+            const float depth = b.depth[pixel];
+            for (int s = 0; s < n; ++s) {
+                std::memcpy(&b.sampleRgba[(first + s) * 4], &color, 4);
+                b.sampleDepth[first + s] = depth;
+            }
+            sampled |= bit;
+        }
+        auto passes = [&](float z, float& stored) {
+            if (b.depthTest && !(z < stored)) return false;  // GL_LESS
+            if (b.depthWrite) stored = z;
+            return true;
+        };
+        // (screenWeights at the center, as the single-sample rasterizer takes them)
+        float l1, l2;
+        screenWeights(t, float(x) + 0.5f - t.originX, float(y) + 0.5f - t.originY, l1, l2);
+        const float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;
+        if ((covered >> n & 1u) && passes(z, b.depth[pixel]) && b.triangleIds) {
+            b.triangleIds[pixel] = t.source;
+            b.recordIds[pixel] = record;
+        }
+        std::uint32_t passed = 0;
+        for (std::uint32_t bits = covered & (all >> 1); bits != 0; bits &= bits - 1) {
+            const int s = std::countr_zero(bits);
+            if (passes(z + dz[s], b.sampleDepth[first + s])) passed |= 1u << s;
+        }
+        if (passed != 0) shaded(l1, l2, first, passed);
+    };
+    const std::int64_t count = maxX - minX + 1;
     for (int y = minY; y <= maxY; ++y) {
-        // Each edge at the row's first pixel, for the center and every sample.
-        std::int64_t e[3][kMaxSamples + 1];
-        for (int k = 0; k < 3; ++k)
-            for (int s = 0; s <= n; ++s)
-                e[k][s] = t.c[k] + t.a[k] * (std::int64_t(minX) * kSubpixelOne + fixedX[s]) +
-                          t.b[k] * (std::int64_t(y) * kSubpixelOne + fixedY[s]);
-        for (int x = minX; x <= maxX; ++x) {
-            const std::int64_t i = x - minX;
-            std::uint32_t covered = 0;
-            for (int s = 0; s <= n; ++s) {
-                // (the sign bit of the three ORed: set when any edge is negative)
-                const std::int64_t inside =
-                    (e[0][s] + i * step[0]) | (e[1][s] + i * step[1]) | (e[2][s] + i * step[2]);
-                covered |= std::uint32_t(inside >= 0) << s;
+        // Each point's run of covered pixels along the row, solved (a narrow box's points are
+        // tested one by one instead: cheaper than the solve's divisions).
+        std::int64_t first[kMaxSamples + 1], last[kMaxSamples + 1];
+        std::int64_t anyFirst = count, anyLast = -1, allFirst = 0, allLast = count - 1;
+        for (int s = 0; s <= n; ++s) {
+            const std::int64_t sampleX = std::int64_t(minX) * kSubpixelOne + fixedX[s];
+            const std::int64_t sampleY = std::int64_t(y) * kSubpixelOne + fixedY[s];
+            first[s] = 0, last[s] = count - 1;
+            if (count < kScanBelow) {
+                std::int64_t i = 0;
+                auto inside = [&](std::int64_t i) {
+                    std::int64_t e = 0;
+                    for (int k = 0; k < 3; ++k)
+                        e |= t.c[k] + t.a[k] * (sampleX + i * kSubpixelOne) + t.b[k] * sampleY;
+                    return e >= 0;  // (the sign bit of the three ORed: any edge negative)
+                };
+                while (i < count && !inside(i)) ++i;
+                first[s] = i;
+                while (i < count && inside(i)) ++i;
+                last[s] = i - 1;  // the covered points of a convex shape's row are a run
+            } else {
+                solveRun(t, sampleX, sampleY, first[s], last[s]);
             }
-            if (covered == 0) continue;
-            const std::size_t pixel = std::size_t(y) * b.width + std::size_t(x);
-            const std::size_t first = b.samplesOf(x, y);
-            // The planes at a point (dx, dy) pixels from vertex 0: its weights and depth.
-            auto weightsAt = [&](int s, float& l1, float& l2) {
-                const float dx = float(x) + offsetX[s] - t.originX;
-                const float dy = float(y) + offsetY[s] - t.originY;
-                screenWeights(t, dx, dy, l1, l2);
-            };
-            auto passes = [&](float z, float& stored) {
-                if (b.depthTest && !(z < stored)) return false;  // GL_LESS
-                if (b.depthWrite) stored = z;
-                return true;
-            };
-            float centerL1, centerL2;
-            weightsAt(n, centerL1, centerL2);
-            if (covered >> n & 1u) {
-                const float z = t.z0 + centerL1 * t.dz1 + centerL2 * t.dz2;
-                if (passes(z, b.depth[pixel]) && b.triangleIds) {
-                    b.triangleIds[pixel] = t.source;
-                    b.recordIds[pixel] = record;
-                }
+            if (first[s] > last[s]) {
+                allLast = -1;
+                continue;
             }
-            std::uint32_t passed = 0;
-            for (std::uint32_t bits = covered & ((1u << n) - 1); bits != 0; bits &= bits - 1) {
-                const int s = std::countr_zero(bits);
-                float l1, l2;
-                weightsAt(s, l1, l2);
-                const float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;
-                if (passes(z, b.sampleDepth[first + s])) passed |= 1u << s;
+            anyFirst = std::min(anyFirst, first[s]), anyLast = std::max(anyLast, last[s]);
+            allFirst = std::max(allFirst, first[s]), allLast = std::min(allLast, last[s]);
+        }
+        for (std::int64_t i = anyFirst; i <= anyLast; ++i) {
+            std::uint32_t covered = all;  // inside every point's run: an inner pixel
+            if (i < allFirst || i > allLast) {
+                covered = 0;
+                for (int s = 0; s <= n; ++s)
+                    covered |= std::uint32_t(first[s] <= i && i <= last[s]) << s;
             }
-            if (passed == 0) continue;
-            const std::array<std::uint8_t, 4> rgba = shadeAt(centerL1, centerL2);
-            for (; passed != 0; passed &= passed - 1) {
-                const int s = std::countr_zero(passed);
-                std::memcpy(&b.sampleRgba[(first + s) * 4], rgba.data(), 4);
-            }
+            drawPixel(minX + int(i), y, covered);
         }
     }
 }
@@ -135,8 +175,8 @@ std::array<std::uint8_t, 4> opaque(const glm::vec4& color) {
     return {toUnorm8(color.r), toUnorm8(color.g), toUnorm8(color.b), 255};
 }
 
-// Each record binned in the tile, in submission order, drawn with the color shadeOf(chunk,
-// record) gives at a pair of weights.
+// Each record binned in the tile, in submission order, its fragments handed to what
+// shadeOf(chunk, record) gives (drawRecord's `shaded`).
 template <class ShadeOf>
 void drawBins(std::span<const SetupChunk> chunks, int tile, const SamplePattern& pattern, int x0,
               int y0, int x1, int y1, const Buffers& b, ShadeOf&& shadeOf) {
@@ -150,42 +190,55 @@ void drawBins(std::span<const SetupChunk> chunks, int tile, const SamplePattern&
     }
 }
 
-// A shader of interpolated attributes, asked at a record's weights.
-template <class Shader>
-auto shadedBy(const DrawData& draw, const Shader& shader) {
-    return [&draw, shader](const SetupChunk& chunk, const SetupTriangle& t) {
-        return [&draw, &shader, &chunk, &t](float l1, float l2) {
-            return opaque(shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2)));
-        };
-    };
-}
+// Phong's fragments gathered across the tile's records, a block of one material at a time, and
+// lit together in SIMD lanes (shade/light_fragments.hpp). Every phong color of the tile goes
+// through here, written in the order the fragments came: each sample ends with the color of
+// the last fragment that passed there.
+class PhongSamples {
+  public:
+    PhongSamples(const shade::PhongShader& shader, const Buffers& b) : shader_(shader), b_(b) {}
+
+    void add(std::uint32_t material, const glm::vec3& p, const glm::vec3& n, std::size_t first,
+             std::uint32_t passed) {
+        if (count_ == shade::PointBlock::kCapacity || (count_ > 0 && material != material_))
+            flush();
+        material_ = material;
+        block_.px[count_] = p.x, block_.py[count_] = p.y, block_.pz[count_] = p.z;
+        block_.nx[count_] = n.x, block_.ny[count_] = n.y, block_.nz[count_] = n.z;
+        first_[count_] = first;
+        passed_[count_++] = passed;
+    }
+    void flush() {
+        if (count_ == 0) return;
+        shade::lightPoints(*shader_.lighting, shader_.materials[material_], block_, count_);
+        for (std::size_t k = 0; k < count_; ++k)
+            writeSamples(
+                b_, first_[k], passed_[k],
+                {toUnorm8(block_.r[k]), toUnorm8(block_.g[k]), toUnorm8(block_.b[k]), 255});
+        count_ = 0;
+    }
+
+  private:
+    const shade::PhongShader& shader_;
+    const Buffers& b_;
+    shade::PointBlock block_;
+    std::size_t first_[shade::PointBlock::kCapacity];
+    std::uint32_t passed_[shade::PointBlock::kCapacity];
+    std::size_t count_ = 0;
+    std::uint32_t material_ = 0;
+};
 
 }  // namespace
 
 void rasterTileMultisampled(const DrawData& draw, std::span<const SetupChunk> chunks, int tile,
                             const RasterState& state, int x0, int y0, int x1, int y1,
                             const RenderTarget& target) {
-    // A tile's samples are made when a triangle first reaches it: most of a small model's image
-    // is background, whose pixels are the tiles' clear color and are never resolved.
-    if (state.clear) target.sampledTiles[tile] = 0;
-    if (std::all_of(chunks.begin(), chunks.end(),
-                    [&](const SetupChunk& c) { return c.bins[tile].empty(); }))
-        return;
+    // A pixel's samples are made when a triangle first reaches it: most of a small model's
+    // image is background, whose pixels keep the color the tile cleared them to.
+    if (state.clear)
+        std::fill_n(target.sampledPixels + std::size_t(tile) * kTileSize, kTileSize, 0);
     const SamplePattern pattern = samplePattern(target.samples);
     const Buffers b = buffersOf(target, state, tile, x0, y0);
-    if (!target.sampledTiles[tile]) {
-        // Each pixel's color and depth as it is, in all its samples.
-        const int n = b.samples;
-        for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) {
-                const std::size_t pixel = std::size_t(y) * b.width + std::size_t(x);
-                const std::size_t first = b.samplesOf(x, y);
-                for (int s = 0; s < n; ++s)
-                    std::memcpy(&b.sampleRgba[(first + s) * 4], &target.rgba[pixel * 4], 4);
-                std::fill_n(&b.sampleDepth[first], n, target.depth[pixel]);
-            }
-        target.sampledTiles[tile] = 1;
-    }
     switch (state.shading) {
         case Shading::none:
             break;  // a depth-only pass has no samples: rasterTile draws it
@@ -194,16 +247,39 @@ void rasterTileMultisampled(const DrawData& draw, std::span<const SetupChunk> ch
                      [&](const SetupChunk& chunk, const SetupTriangle& t) {
                          const auto face =
                              opaque(chunk.flatColors[std::size_t(&t - chunk.triangles.data())]);
-                         return [face](float, float) { return face; };
+                         return [&b, face](float, float, std::size_t first, std::uint32_t passed) {
+                             writeSamples(b, first, passed, face);
+                         };
                      });
             break;
-        case Shading::gouraud:
+        case Shading::gouraud: {
+            const shade::GouraudShader shader = gouraudShaderOf(draw);
             drawBins(chunks, tile, pattern, x0, y0, x1, y1, b,
-                     shadedBy(draw, gouraudShaderOf(draw)));
+                     [&](const SetupChunk& chunk, const SetupTriangle& t) {
+                         return [&](float l1, float l2, std::size_t first, std::uint32_t passed) {
+                             const float l0 = 1.0f - l1 - l2;
+                             const glm::vec4 c =
+                                 shader.shade(fragmentOf(draw, t, chunk, l0, l1, l2));
+                             writeSamples(b, first, passed, opaque(c));
+                         };
+                     });
             break;
-        case Shading::phong:
-            drawBins(chunks, tile, pattern, x0, y0, x1, y1, b, shadedBy(draw, phongShaderOf(draw)));
+        }
+        case Shading::phong: {
+            const shade::PhongShader shader = phongShaderOf(draw);
+            PhongSamples queue(shader, b);
+            drawBins(chunks, tile, pattern, x0, y0, x1, y1, b,
+                     [&](const SetupChunk& chunk, const SetupTriangle& t) {
+                         return [&](float l1, float l2, std::size_t first, std::uint32_t passed) {
+                             const float l0 = 1.0f - l1 - l2;
+                             glm::vec3 p, n;
+                             shader.surfaceAt(fragmentOf(draw, t, chunk, l0, l1, l2), p, n);
+                             queue.add(shader.materialOf[t.source], p, n, first, passed);
+                         };
+                     });
+            queue.flush();
             break;
+        }
     }
 }
 
@@ -232,15 +308,18 @@ void resolveSamples(const RenderTarget& target) {
                    : n == 8 ? resolveRow<8>
                             : resolveRow<16>;
     tbb::parallel_for(0, columns * rows, [&](int tile) {
-        if (!target.sampledTiles[tile]) return;  // its pixels are what the tile cleared to
         const int x0 = (tile % columns) * kTileSize, y0 = (tile / columns) * kTileSize;
-        const int x1 = std::min(x0 + kTileSize, target.width) - 1;
         const int y1 = std::min(y0 + kTileSize, target.height) - 1;
-        RasterState any;
-        const Buffers b = buffersOf(target, any, tile, x0, y0);
+        const Buffers b = buffersOf(target, RasterState(), tile, x0, y0);
         for (int y = y0; y <= y1; ++y)
-            resolve(&b.sampleRgba[b.samplesOf(x0, y) * 4],
-                    &target.rgba[(std::size_t(y) * b.width + x0) * 4], x1 - x0 + 1);
+            for (std::uint64_t bits = b.sampled[y - y0]; bits != 0;) {
+                // a run of sampled pixels at a time
+                const int from = std::countr_zero(bits);
+                const int count = std::countr_one(bits >> from);
+                resolve(&b.sampleRgba[b.samplesOf(x0 + from, y) * 4],
+                        &target.rgba[(std::size_t(y) * b.width + x0 + from) * 4], count);
+                bits = from + count >= 64 ? 0 : bits >> (from + count) << (from + count);
+            }
     });
 }
 

@@ -44,12 +44,12 @@ struct RenderTarget {
     SurfaceIds* ids = nullptr;     // the nearest triangle at each pixel, for line visibility
     // Multisampled (raster/multisample_raster.hpp): `samples` colors and depths a pixel, that
     // rgba is resolved from (depth and ids stay the pixel centers'), held tile by tile (64×64
-    // pixels a tile, each pixel's samples together), and a flag a tile: whether its samples
-    // hold its pixels (until a triangle reaches it, its pixels are as the tile cleared them).
+    // pixels a tile, each pixel's samples together), and a bit a pixel (a word per row of a
+    // tile): whether its samples hold it (until a triangle reaches it, it is as rgba has it).
     int samples = 1;
     std::uint8_t* sampleRgba = nullptr;
     float* sampleDepth = nullptr;
-    std::uint8_t* sampledTiles = nullptr;
+    std::uint64_t* sampledPixels = nullptr;
 };
 
 }  // namespace facet::raster
