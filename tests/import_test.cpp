@@ -353,5 +353,50 @@ TEST_F(Import, AlphaComesFromMtlDAndTrAndFromGltfsBaseColorAsItsAlphaModeSays) {
     }
 }
 
+TEST_F(Import, GltfPhysicallyBasedMaterialsBecomeGlMaterialsByTheDocumentedMapping) {
+    // metallic/roughness (import_assimp.cpp's fromPhysicallyBased), worked by hand:
+    // base (0.8, 0.4, 0.2), metallic 0.5, roughness 0.5 → diffuse = base·(1 − 0.125) =
+    // (0.7, 0.35, 0.175); specular = 0.04 + (base − 0.04)·0.5 = (0.42, 0.22, 0.12); α = 0.25,
+    // shininess = 2/0.0625 − 2 = 30; ambient = 0.2·diffuse.
+    {
+        const Mesh m = loadMesh(file(
+            "half.gltf",
+            tetrahedronGltf("[1, 1, 1]", R"({"pbrMetallicRoughness": {"baseColorFactor":
+                [0.8, 0.4, 0.2, 1], "metallicFactor": 0.5, "roughnessFactor": 0.5},
+                "emissiveFactor": [0.1, 0.2, 0.3]})")));
+        const Material& used = m.materials.at(m.triangleMaterials.at(0));
+        const glm::vec4 diffuse(0.7f, 0.35f, 0.175f, 1), specular(0.42f, 0.22f, 0.12f, 1);
+        for (int k = 0; k < 4; ++k) {
+            EXPECT_NEAR(used.diffuse[k], diffuse[k], 1e-6) << k;
+            EXPECT_NEAR(used.specular[k], specular[k], 1e-6) << k;
+            EXPECT_NEAR(used.ambient[k], k < 3 ? 0.2f * diffuse[k] : 1.0f, 1e-6) << k;
+            EXPECT_NEAR(used.emission[k], glm::vec4(0.1f, 0.2f, 0.3f, 1)[k], 1e-6) << k;
+        }
+        EXPECT_NEAR(used.shininess, 30.0f, 1e-4);
+    }
+    // glTF's defaults (metallic 1, roughness 1): a rough metal, its color mostly diffuse, its
+    // specular its color, the broadest highlight GL has (1, not 0: 0 lights every face).
+    {
+        const Mesh m = loadMesh(file(
+            "default.gltf",
+            tetrahedronGltf("[1, 1, 1]", R"({"pbrMetallicRoughness": {"baseColorFactor":
+                [0.2, 0.4, 0.8, 1]}})")));
+        const Material& used = m.materials.at(m.triangleMaterials.at(0));
+        EXPECT_NEAR(used.diffuse.b, 0.6f, 1e-6);
+        EXPECT_NEAR(used.specular.b, 0.8f, 1e-6);
+        EXPECT_FLOAT_EQ(used.shininess, 1.0f);
+    }
+    // KHR_materials_pbrSpecularGlossiness (the Khronos test box): diffuse (1, 1, 1) and specular
+    // 0.2 as the file gives them; glossiness 1 is roughness 0, the sharpest GL highlight, 128.
+    {
+        const Mesh m = loadMesh(std::string(ASSIMP_MODELS) +
+                                "/glTF2/BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf");
+        const Material& used = m.materials.at(m.triangleMaterials.at(0));
+        EXPECT_NEAR(used.specular.r, 0.2f, 1e-6);
+        EXPECT_NEAR(used.diffuse.g, 1.0f, 1e-6);
+        EXPECT_FLOAT_EQ(used.shininess, 128.0f);
+    }
+}
+
 }  // namespace
 }  // namespace facet

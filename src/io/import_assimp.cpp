@@ -26,7 +26,49 @@ glm::vec4 toVec4(const aiColor4D& c) {
     return {c.r, c.g, c.b, c.a};
 }
 
-// An OBJ/MTL, glTF or 3DS material as a GL one: Ka, Kd, Ks, Ke, Ns (clamped to GL's 0–128),
+// glTF's physically based materials as GL ones (GL lighting has no environment to reflect,
+// so this follows the classic tables, whose metals keep most of their color in the diffuse
+// term: gold's diffuse is 0.75 of its color, its specular near its color):
+// - metallic/roughness: diffuse = base·(1 − metallic/4), specular = F0 = mix(0.04, base,
+//   metallic) (the reflectance at normal incidence that glTF's BRDF starts from), ambient =
+//   0.2·diffuse (GL's default 0.2 in the material's own color);
+// - KHR_materials_pbrSpecularGlossiness: diffuse and specular as given, roughness = 1 −
+//   glossiness;
+// - shininess from roughness r: glTF's GGX α = r², and the Blinn-Phong exponent whose lobe
+//   is as wide, 2/α² − 2 (Walter et al. 2007, eq. 30), within GL's [1, 128] (1 for the
+//   roughest, where 0 would light every face with the full specular color);
+// - emission = the emissive factor; alpha = the base color's, as alphaMode says.
+// Returns false when the material is not physically based (no metallic or glossiness factor).
+bool fromPhysicallyBased(const aiMaterial& in, Material& m) {
+    float metallic = 0.0f, roughness = 1.0f, glossiness = 1.0f;
+    const bool metallicRoughness = in.Get(AI_MATKEY_METALLIC_FACTOR, metallic) == AI_SUCCESS;
+    const bool specularGlossiness = in.Get(AI_MATKEY_GLOSSINESS_FACTOR, glossiness) == AI_SUCCESS;
+    if (!metallicRoughness && !specularGlossiness) return false;
+    aiColor4D base(1, 1, 1, 1), specular(1, 1, 1, 1);
+    if (in.Get(AI_MATKEY_BASE_COLOR, base) != AI_SUCCESS) in.Get(AI_MATKEY_COLOR_DIFFUSE, base);
+    const glm::vec4 color = toVec4(base);
+    if (specularGlossiness) {  // the extension's factors, where assimp puts them
+        in.Get(AI_MATKEY_COLOR_DIFFUSE, base);
+        in.Get(AI_MATKEY_COLOR_SPECULAR, specular);
+        m.diffuse = toVec4(base);
+        m.specular = glm::vec4(toVec4(specular).r, toVec4(specular).g, toVec4(specular).b, 1);
+        roughness = 1.0f - std::clamp(glossiness, 0.0f, 1.0f);
+    } else {
+        in.Get(AI_MATKEY_ROUGHNESS_FACTOR, roughness);
+        metallic = std::isfinite(metallic) ? std::clamp(metallic, 0.0f, 1.0f) : 0.0f;
+        m.diffuse = glm::vec4(glm::vec3(color) * (1.0f - 0.25f * metallic), color.a);
+        m.specular = glm::vec4(glm::mix(glm::vec3(0.04f), glm::vec3(color), metallic), 1.0f);
+    }
+    roughness = std::isfinite(roughness) ? std::clamp(roughness, 0.0f, 1.0f) : 1.0f;
+    const float alpha = roughness * roughness;
+    const float exponent = alpha > 0.0f ? 2.0f / (alpha * alpha) - 2.0f : 128.0f;
+    m.shininess = std::clamp(exponent, 1.0f, 128.0f);
+    m.ambient = glm::vec4(0.2f * glm::vec3(m.diffuse), 1.0f);
+    return true;
+}
+
+// An OBJ/MTL, glTF or 3DS material as a GL one (glTF's physically based factors, where the
+// file has them, as fromPhysicallyBased maps them): Ka, Kd, Ks, Ke, Ns (clamped to GL's 0–128),
 // and d (opacity; Tr is 1 − d) as the diffuse alpha, which is the alpha GL lighting produces,
 // taken as glTF's alphaMode says. A file's
 // specular color with no shininess, or shininess 0 (MTL without Ns or with Ns 0; 3DS, LWO and
@@ -46,6 +88,7 @@ Material toGlMaterial(const aiMaterial& in) {
     if (in.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS && std::isfinite(shininess))
         m.shininess = std::clamp(shininess, 0.0f, 128.0f);
     if (!(m.shininess > 0.0f)) m.specular = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    fromPhysicallyBased(in, m);
     float opacity = 1.0f;
     if (in.Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS && std::isfinite(opacity))
         m.diffuse.a = std::clamp(opacity, 0.0f, 1.0f);
