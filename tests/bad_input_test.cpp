@@ -285,6 +285,8 @@ TEST_F(BadInput, SampleCountsThatAreNoPatternAreUsageErrors) {
                       "--mode hidden-line --samples 4");
     expectRenderFails(model, "--samples: does not combine with --shadows", 2,
                       "--shadows --samples 4");
+    expectRenderFails(model, "--no-vertex-colors: applies to shaded modes", 2,
+                      "--mode wireframe --no-vertex-colors");
 }
 
 TEST_F(BadInput, ShadowFlagsThatMeanNothingAreUsageErrors) {

@@ -94,6 +94,48 @@ TEST(Normals, WeldMergesRepeatedCorners) {
         }
 }
 
+TEST(Normals, WeldKeepsColorSeamsAndTheNormalsSmoothAcrossThem) {
+    // The cube's soup again, each face a color of its own (the corners of a face all alike): a
+    // corner has three faces and so three colors, and stays three vertices (24 in all), each
+    // with its own face's color, yet with the smooth normal of the corner: the normalized sum of
+    // the cross products of every triangle at its position (summed here by hand).
+    Mesh soup = cube();
+    auto smoothAt = [&](const glm::vec3& p) {
+        glm::dvec3 sum(0);
+        for (const glm::uvec3& t : soup.triangles)
+            if (soup.positions[t.x] == p || soup.positions[t.y] == p || soup.positions[t.z] == p)
+                sum += glm::cross(glm::dvec3(soup.positions[t.y] - soup.positions[t.x]),
+                                  glm::dvec3(soup.positions[t.z] - soup.positions[t.x]));
+        return glm::vec3(glm::normalize(sum));
+    };
+    Mesh colored;
+    for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
+        const std::uint32_t base = std::uint32_t(colored.positions.size());
+        const glm::vec4 color(float(t / 2) / 6.0f, 1.0f - float(t / 2) / 6.0f, 0.5f, 1.0f);
+        for (int k = 0; k < 3; ++k) {
+            colored.positions.push_back(soup.positions[soup.triangles[t][k]]);
+            colored.colors.push_back(color);
+        }
+        colored.triangles.push_back({base, base + 1, base + 2});
+    }
+    prepareNormals(colored, {});
+    EXPECT_EQ(colored.positions.size(), 24u);
+    ASSERT_EQ(colored.colors.size(), 24u);
+    ASSERT_EQ(colored.normals.size(), 24u);
+    for (std::size_t t = 0; t < colored.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = colored.triangles[t][k];
+            EXPECT_FLOAT_EQ(colored.colors[v].r, float(t / 2) / 6.0f);
+            const glm::vec3 expected = smoothAt(colored.positions[v]);
+            EXPECT_NEAR(glm::dot(colored.normals[v], expected), 1.0f, 1e-6f) << t << " " << k;
+        }
+    // One color everywhere: the corners weld as they do without colors.
+    for (glm::vec4& c : colored.colors) c = glm::vec4(1, 0, 0, 1);
+    weldPositions(colored);
+    EXPECT_EQ(colored.positions.size(), 8u);
+    EXPECT_EQ(colored.colors.size(), 8u);
+}
+
 // Six times the signed volume the triangles enclose, from the origin (a hand sum, apart from
 // the library's).
 double volume6(const Mesh& m) {

@@ -353,6 +353,41 @@ TEST_F(Import, AlphaComesFromMtlDAndTrAndFromGltfsBaseColorAsItsAlphaModeSays) {
     }
 }
 
+TEST_F(Import, VertexColorsComeFromGltfsColor0AndObjsVertexLines) {
+    // glTF: COLOR_0 as four floats a vertex.
+    const float positions[3][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    const float colors[3][4] = {{1, 0, 0, 1}, {0, 1, 0, 0.5f}, {0, 0, 1, 1}};
+    std::string buffer(reinterpret_cast<const char*>(positions), sizeof positions);
+    buffer.append(reinterpret_cast<const char*>(colors), sizeof colors);
+    const std::string gltf = R"({"asset": {"version": "2.0"}, "scene": 0,
+      "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "COLOR_0": 1}}]}],
+      "buffers": [{"byteLength": 84, "uri": "data:application/octet-stream;base64,)" +
+                             base64(buffer) + R"("}],
+      "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                      {"buffer": 0, "byteOffset": 36, "byteLength": 48}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                     "min": [0, 0, 0], "max": [1, 1, 0]},
+                    {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC4"}]})";
+    const Mesh m = loadMesh(file("colored.gltf", gltf));
+    ASSERT_EQ(m.colors.size(), 3u);
+    ASSERT_EQ(m.triangles.size(), 1u);
+    // (each corner's color stays with its corner)
+    for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = m.triangles[0][k];
+        const glm::vec3 p = m.positions[v];
+        const int source = p.x > 0.5f ? 1 : p.y > 0.5f ? 2 : 0;
+        EXPECT_EQ(m.colors[v], glm::vec4(colors[source][0], colors[source][1], colors[source][2],
+                                         colors[source][3]))
+            << k;
+    }
+    // OBJ's `v x y z r g b` (an extension that Assimp reads): alpha 1.
+    const Mesh obj =
+        loadMesh(file("colored.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n"));
+    ASSERT_EQ(obj.colors.size(), 3u);
+    EXPECT_EQ(obj.colors[obj.triangles[0][1]], glm::vec4(0, 1, 0, 1));
+}
+
 TEST_F(Import, GltfPhysicallyBasedMaterialsBecomeGlMaterialsByTheDocumentedMapping) {
     // metallic/roughness (import_assimp.cpp's fromPhysicallyBased), worked by hand:
     // base (0.8, 0.4, 0.2), metallic 0.5, roughness 0.5 → diffuse = base·(1 − 0.125) =

@@ -7,9 +7,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
+
+#include <unistd.h>
 
 #include <glm/ext/matrix_transform.hpp>
 
@@ -216,6 +219,56 @@ Scene planeThroughTheEye() {
     return s;
 }
 
+// The bundled bunny with a color at each vertex (its position across its box as red, green and
+// blue), written here as a binary PLY of uchar colors: facet reads it with its own loader, the
+// reference with Assimp's.
+std::string coloredBunnyFile() {
+    static const std::string path = [] {
+        const Mesh bunny = loadMesh(FACET_SOURCE_DIR "/data/bunny.ply");
+        const Bounds b = computeBounds(bunny);
+        std::string out = "ply\nformat binary_little_endian 1.0\nelement vertex " +
+                          std::to_string(bunny.positions.size()) +
+                          "\nproperty float x\nproperty float y\nproperty float z\nproperty "
+                          "uchar red\nproperty uchar green\nproperty uchar blue\nelement face " +
+                          std::to_string(bunny.triangles.size()) +
+                          "\nproperty list uchar int vertex_indices\nend_header\n";
+        for (const glm::vec3& p : bunny.positions) {
+            out.append(reinterpret_cast<const char*>(&p), sizeof p);
+            const glm::vec3 f = (p - b.min) / (b.max - b.min);
+            const std::uint8_t c[3] = {std::uint8_t(255 * f.x), std::uint8_t(255 * f.y),
+                                       std::uint8_t(255 * (1 - f.z))};
+            out.append(reinterpret_cast<const char*>(c), 3);
+        }
+        for (const glm::uvec3& t : bunny.triangles) {
+            const std::uint8_t three = 3;
+            const std::int32_t corners[3] = {std::int32_t(t.x), std::int32_t(t.y),
+                                             std::int32_t(t.z)};
+            out.append(reinterpret_cast<const char*>(&three), 1);
+            out.append(reinterpret_cast<const char*>(corners), sizeof corners);
+        }
+        const std::string file = (std::filesystem::temp_directory_path() /
+                                  ("facet_colored_bunny_" + std::to_string(::getpid()) + ".ply"))
+                                     .string();
+        writeFileAtomically(file, std::vector<std::uint8_t>(out.begin(), out.end()));
+        std::atexit([] { std::filesystem::remove(coloredBunnyFile()); });
+        return file;
+    }();
+    return path;
+}
+
+Scene bunnyVertexColors() {
+    // GL_COLOR_MATERIAL: the colors are the ambient and diffuse, the material's specular (white,
+    // shininess 40) stays; two lights, one a colored point light.
+    Material glossy;
+    glossy.specular = {0.6f, 0.6f, 0.6f, 1};
+    glossy.shininess = 40;
+    Scene s = framedScene(loadPrepared(coloredBunnyFile()), glossy, -20, 15);
+    s.lights = {directional({1, 1, 1}), point(s.bounds().center() + glm::vec3(0, 0.3f, 0.3f))};
+    s.lights[1].diffuse = {0.4f, 0.3f, 0.8f, 1};
+    s.lightModel.ambient = {0.3f, 0.3f, 0.3f, 1};
+    return s;
+}
+
 Scene bunnyLectureSpecular() {
     Scene s = bunnyGold();
     s.lightModel.specular = SpecularModel::phong;
@@ -305,6 +358,9 @@ const ParityCase kCases[] = {
     {"plane_through_eye_gouraud", planeThroughTheEye, RenderMode::gouraud},
     {"plane_through_eye_phong", planeThroughTheEye, RenderMode::phong},
     {"plane_through_eye_flat_cull", planeThroughTheEye, RenderMode::flat, true},
+    {"bunny_vertex_colors_flat", bunnyVertexColors, RenderMode::flat},
+    {"bunny_vertex_colors_gouraud", bunnyVertexColors, RenderMode::gouraud},
+    {"bunny_vertex_colors_phong", bunnyVertexColors, RenderMode::phong},
 };
 
 TEST(FillRule, TiesOnPixelCentersMatchLlvmpipeExactly) {
@@ -417,6 +473,7 @@ const ParityCase kMultisampleCases[] = {
     {"stl_copper_ortho_phong_cull", stlCopperOrtho, RenderMode::phong, true},
     {"fels_two_sided_flat", felsTwoSided, RenderMode::flat},
     {"plane_through_eye_gouraud", planeThroughTheEye, RenderMode::gouraud},
+    {"bunny_vertex_colors_phong", bunnyVertexColors, RenderMode::phong},
 };
 
 INSTANTIATE_TEST_SUITE_P(Scenes, MultisampleParity, ::testing::ValuesIn(kMultisampleCases),

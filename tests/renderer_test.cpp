@@ -5,10 +5,13 @@
 // same scene once.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <new>
 #include <thread>
 #include <vector>
+
+#include <glm/ext/matrix_transform.hpp>
 
 #include <facet/facet.hpp>
 
@@ -41,6 +44,82 @@ RenderOptions outline() {
 
 bool sameImage(const Frame& a, const Frame& b) {
     return a.width == b.width && a.height == b.height && a.rgba == b.rgba && a.depth == b.depth;
+}
+
+TEST(Renderer, VertexColorsOffDrawTheMaterialsAloneAndAMixedSceneKeepsEachMeshsOwn) {
+    // A sphere with colors, beside the same sphere without: with RenderOptions::vertexColors
+    // off, the colored one is drawn as the plain one; on, differently, while the plain one's
+    // pixels are the same either way (its triangles lit with their material), in every mode.
+    auto plain = sphereMesh(3);
+    auto colored = std::make_shared<Mesh>(*plain);
+    for (const glm::vec3& p : colored->positions)
+        colored->colors.push_back({0.5f + 0.5f * p.x, 0.5f + 0.5f * p.y, 0.2f, 1.0f});
+    auto sceneOf = [](std::shared_ptr<Mesh> left, std::shared_ptr<Mesh> right) {
+        Scene s;
+        s.instances.push_back({left, glm::translate(glm::mat4(1), glm::vec3(-1.2f, 0, 0)), std::nullopt});
+        s.instances.push_back({right, glm::translate(glm::mat4(1), glm::vec3(1.2f, 0, 0)), std::nullopt});
+        frameSphere(s.camera, s.boundingSphere(), orbitDirection(0, 0), 2.0f);
+        return s;
+    };
+    for (RenderMode mode : {RenderMode::flat, RenderMode::gouraud, RenderMode::phong}) {
+        RenderOptions o;
+        o.width = 200;
+        o.height = 100;
+        applyMode(o, mode);
+        const Frame both = render(sceneOf(plain, plain), o);
+        const Frame mixed = render(sceneOf(colored, plain), o);
+        o.vertexColors = false;
+        const Frame off = render(sceneOf(colored, plain), o);
+        EXPECT_EQ(off.rgba, both.rgba) << int(mode);
+        EXPECT_NE(mixed.rgba, both.rgba) << int(mode);
+        // the right half, the plain sphere's, alike with and without the colors beside it
+        const std::size_t half = std::size_t(o.width / 2) * 4;
+        for (int y = 0; y < o.height; ++y)
+            EXPECT_TRUE(std::equal(mixed.pixel(100, y), mixed.pixel(100, y) + half,
+                                   both.pixel(100, y)))
+                << int(mode) << " row " << y;
+    }
+}
+
+TEST(Renderer, AVertexColorsAlphaIsTheSurfacesAlpha) {
+    // A square facing the camera, lit head-on by one white light with no ambient anywhere: its
+    // color is the vertex color (0.8, 0.4, 0.2) itself (n·L = 1), and the vertex alpha 0.5 blends
+    // it over the blue background: (0.4, 0.2, 0.1 + 0.5) = (102, 51, 153) / 255.
+    auto square = std::make_shared<Mesh>();
+    square->positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    square->normals.assign(4, {0, 0, 1});
+    square->colors.assign(4, {0.8f, 0.4f, 0.2f, 0.5f});
+    square->triangles = {{0, 1, 2}, {0, 2, 3}};
+    square->triangleMaterials = {0, 0};
+    Material m;
+    m.specular = {0, 0, 0, 1};
+    square->materials = {m};
+    Scene s;
+    s.instances.push_back({square, glm::mat4(1), std::nullopt});
+    s.camera.projection = Projection::orthographic;
+    s.camera.eye = {0, 0, 5};
+    s.camera.orthoHeight = 4;
+    s.camera.near = 1;
+    s.camera.far = 10;
+    Light light;
+    light.position = {0, 0, 1, 0};
+    s.lights = {light};
+    s.lightModel.ambient = {0, 0, 0, 1};
+    for (RenderMode mode : {RenderMode::flat, RenderMode::gouraud, RenderMode::phong}) {
+        RenderOptions o;
+        o.width = o.height = 32;
+        applyMode(o, mode);
+        o.background = {0, 0, 1, 1};
+        const Frame f = render(s, o);
+        const std::uint8_t* center = f.pixel(16, 16);
+        EXPECT_NEAR(center[0], 102, 1) << int(mode);
+        EXPECT_NEAR(center[1], 51, 1) << int(mode);
+        EXPECT_NEAR(center[2], 153, 1) << int(mode);
+        o.blending.enabled = false;  // GL without GL_BLEND: the color, opaque
+        const Frame opaque = render(s, o);
+        EXPECT_NEAR(opaque.pixel(16, 16)[0], 204, 1) << int(mode);
+        EXPECT_NEAR(opaque.pixel(16, 16)[2], 51, 1) << int(mode);
+    }
 }
 
 TEST(Renderer, ManyFramesEachAsAFreshRendererDrawsIt) {

@@ -41,6 +41,11 @@ int runInfo(const std::string& path) {
               << "triangles:  " << mesh.triangleCount() << "\n"
               << "normals:    " << (fileNormals ? "from the file" : "none (computed when rendered)")
               << "\n"
+              << "colors:     "
+              << (mesh.colors.empty() ? "none"
+                                      : "a color at each vertex (its ambient and diffuse; "
+                                        "--no-vertex-colors leaves them out)")
+              << "\n"
               << "bounds:     min " << b.min.x << "," << b.min.y << "," << b.min.z << "  max "
               << b.max.x << "," << b.max.y << "," << b.max.z << "\n"
               << "edges:      " << edges.edges.size() << " (" << borders << " borders, " << creases

@@ -149,6 +149,9 @@ void addImageFlags(CLI::App& app, ImageFlags& f, const std::string& defaultSize,
                    "samples a pixel (4 is GL_MULTISAMPLE's usual); lines are antialiased anyway")
         ->check(CLI::IsMember({1, 2, 4, 8, 16}))
         ->default_val(1);
+    app.add_flag("--no-vertex-colors", f.noVertexColors,
+                 "Light the model with its materials alone, not its vertex colors (which are "
+                 "otherwise its ambient and diffuse, as GL_COLOR_MATERIAL makes them)");
     app.add_option("--png-level", f.pngLevel, "PNG compression: 1 fastest … 9 smallest (0 stores)")
         ->check(CLI::Range(0, 9))
         ->default_val(6);
@@ -243,6 +246,11 @@ RenderOptions makeRenderOptions(const ImageFlags& f) {
                          "applies to shaded modes (flat, gouraud or phong); a line drawing's "
                          "lines are antialiased by their coverage");
     o.samples = f.samples;
+    if (f.noVertexColors && o.shading == Shading::none)
+        throw UsageError("--no-vertex-colors",
+                         "applies to shaded modes (flat, gouraud or phong); a line drawing lights "
+                         "nothing");
+    o.vertexColors = !f.noVertexColors;
     return o;
 }
 

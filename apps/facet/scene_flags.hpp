@@ -26,6 +26,7 @@ struct ImageFlags {
     int threads = 0;
     int pngLevel = 6;
     int samples = 1;
+    bool noVertexColors = false;
 };
 
 struct LightingFlags {

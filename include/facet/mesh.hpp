@@ -28,6 +28,10 @@ struct BoundingSphere {
 struct Mesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;                // one per position, or empty until computed
+    // Vertex colors, RGBA in [0, 1]: one per position, or empty. Drawn as GL draws them under
+    // glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE): each vertex's color is its
+    // material's ambient and diffuse (and the diffuse alpha, the alpha lighting gives).
+    std::vector<glm::vec4> colors;
     std::vector<glm::uvec3> triangles;             // counter-clockwise seen from the front
     std::vector<std::uint32_t> triangleMaterials;  // index into materials, one per triangle
     std::vector<Material> materials;               // at least one once loaded

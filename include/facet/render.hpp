@@ -108,6 +108,10 @@ struct RenderOptions {
     // resolved image at the pixel centers (their own edges are not antialiased). Not with
     // shadows.
     int samples = 1;
+    // Meshes' vertex colors (Mesh::colors) as their ambient and diffuse, as
+    // glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE) lights them; false: the
+    // materials alone.
+    bool vertexColors = true;
     int threads = 0;  // 0: every core this process may use; more than that are not started
     // Only these rows of the width × height image (count 0: every row). The frame then holds
     // just them, and its polylines, still in the whole image's coordinates, are cut to them:

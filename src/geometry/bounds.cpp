@@ -2,6 +2,7 @@
 #include <facet/mesh.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <tbb/blocked_range.h>
@@ -35,6 +36,12 @@ void validateMesh(const Mesh& mesh) {
     if (!mesh.normals.empty() && mesh.normals.size() != vertices)
         throw Error("mesh", std::to_string(mesh.normals.size()) + " normals for " +
                                 std::to_string(vertices) + " vertices");
+    if (!mesh.colors.empty() && mesh.colors.size() != vertices)
+        throw Error("mesh", std::to_string(mesh.colors.size()) + " vertex colors for " +
+                                std::to_string(vertices) + " vertices");
+    for (const glm::vec4& c : mesh.colors)
+        if (!(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a)))
+            throw Error("mesh", "a vertex color is not a finite number");
     if (!mesh.triangleMaterials.empty() && mesh.triangleMaterials.size() != triangles)
         throw Error("mesh", std::to_string(mesh.triangleMaterials.size()) +
                                 " triangle materials for " + std::to_string(triangles) +

@@ -31,6 +31,12 @@ glm::vec3 normalizedOrZero(glm::vec3 v) {
 void smoothEverywhere(Mesh& mesh) {
     const std::size_t vertices = mesh.positions.size();
     mesh.normals.assign(vertices, glm::vec3(0.0f));
+    // Vertices of one position kept apart by their colors (weldPositions) are one vertex to
+    // the surface's shape: each face adds to the first of its corner's position, whose normal
+    // they all get.
+    std::vector<std::uint32_t> first;
+    if (!mesh.colors.empty()) first = firstAtSamePosition(mesh.positions);
+    auto at = [&](std::uint32_t v) { return first.empty() ? v : first[v]; };
     // The vertices split into ranges, one task each, every task walking all the triangles and
     // adding to its own vertices only: each vertex's faces are summed in the triangles' order,
     // the same bits as one pass gives, for any number of ranges.
@@ -38,16 +44,18 @@ void smoothEverywhere(Mesh& mesh) {
     tbb::parallel_for(std::size_t(0), parts, [&](std::size_t part) {
         const std::uint32_t low = std::uint32_t(vertices * part / parts);
         const std::uint32_t size = std::uint32_t(vertices * (part + 1) / parts) - low;
-        for (const glm::uvec3& t : mesh.triangles) {
+        for (const glm::uvec3& face : mesh.triangles) {
+            const glm::uvec3 t(at(face.x), at(face.y), at(face.z));
             const bool mine[3] = {t.x - low < size, t.y - low < size, t.z - low < size};
             if (!(mine[0] || mine[1] || mine[2])) continue;
-            const glm::vec3 n = areaWeightedNormal(mesh, t);
+            const glm::vec3 n = areaWeightedNormal(mesh, face);
             for (int k = 0; k < 3; ++k)
                 if (mine[k]) mesh.normals[t[k]] += n;
         }
         for (std::uint32_t v = low; v < low + size; ++v)
             mesh.normals[v] = normalizedOrZero(mesh.normals[v]);
     });
+    for (std::size_t v = 0; v < first.size(); ++v) mesh.normals[v] = mesh.normals[first[v]];
 }
 
 // Union-find over the corners of the faces around one vertex.
@@ -80,6 +88,7 @@ void smoothWithinAngle(Mesh& mesh, float smoothAngleDeg) {
 
     const float cosLimit = std::cos(glm::radians(smoothAngleDeg));
     std::vector<glm::vec3> positions, normals;
+    std::vector<glm::vec4> colors;
     std::vector<glm::uvec3> triangles = mesh.triangles;
     Fans fans;
     for (std::size_t v = 0; v < vertexCount; ++v) {
@@ -107,6 +116,7 @@ void smoothWithinAngle(Mesh& mesh, float smoothAngleDeg) {
                 fanVertex[root] = std::int64_t(positions.size());
                 positions.push_back(mesh.positions[v]);
                 normals.emplace_back(0.0f);
+                if (!mesh.colors.empty()) colors.push_back(mesh.colors[v]);
             }
             const std::uint32_t corner = corners[first + i];
             normals[fanVertex[root]] += faceWeighted[corner / 3];
@@ -116,6 +126,7 @@ void smoothWithinAngle(Mesh& mesh, float smoothAngleDeg) {
     for (glm::vec3& n : normals) n = normalizedOrZero(n);
     mesh.positions = std::move(positions);
     mesh.normals = std::move(normals);
+    if (!mesh.colors.empty()) mesh.colors = std::move(colors);
     mesh.triangles = std::move(triangles);
 }
 

@@ -186,7 +186,7 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
     mesh.materialsFromFile = anyRealMaterial;
     if (!anyRealMaterial) mesh.materials.assign(1, Material{});
 
-    bool allHaveNormals = true;
+    bool allHaveNormals = true, allHaveColors = true, anyHasColors = false;
     for (const Placement& placed : placements(path, *scene)) {
         const aiMesh& am = *placed.mesh;
         if (!(am.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
@@ -199,7 +199,13 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
         const aiMatrix3x3 normalMatrix = aiMatrix3x3(m).Inverse().Transpose();
         const bool mirrors = m.Determinant() < 0.0f;
         allHaveNormals &= am.HasNormals();
+        allHaveColors &= am.HasVertexColors(0);
+        anyHasColors |= am.HasVertexColors(0);
         for (unsigned v = 0; v < am.mNumVertices; ++v) {
+            if (am.HasVertexColors(0)) {  // glTF's COLOR_0, PLY's and OBJ's per-vertex colors
+                const aiColor4D& c = am.mColors[0][v];
+                mesh.colors.emplace_back(c.r, c.g, c.b, c.a);
+            }
             const aiVector3D p = identity ? am.mVertices[v] : m * am.mVertices[v];
             mesh.positions.emplace_back(p.x, p.y, p.z);
             if (am.HasNormals()) {
@@ -223,6 +229,14 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
         }
     }
     if (!allHaveNormals) mesh.normals.clear();
+    if (!allHaveColors) {
+        mesh.colors.clear();
+        if (anyHasColors)
+            report.warnings.push_back(
+                "vertex colors are left out: only some of its meshes have them");
+    }
+    for (glm::vec4& c : mesh.colors)  // (assimp leaves a file's NaN as it is)
+        for (int k = 0; k < 4; ++k) c[k] = std::isfinite(c[k]) ? std::clamp(c[k], 0.0f, 1.0f) : 0;
     // STL stores one normal per facet, repeated at its corners: those are face normals, not
     // vertex normals, and its corners are not shared. Weld them and compute real normals.
     if (extension == "stl") mesh.normals.clear();

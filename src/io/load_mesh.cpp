@@ -93,6 +93,7 @@ void finish(const std::string& path, Mesh& mesh, const LoadOptions& options, Loa
     if (inFirstUseOrder(mesh)) return;
     std::vector<std::uint32_t> remap(mesh.positions.size(), UINT32_MAX);
     std::vector<glm::vec3> positions, normals;
+    std::vector<glm::vec4> colors;
     for (glm::uvec3& t : mesh.triangles)
         for (int k = 0; k < 3; ++k) {
             std::uint32_t& r = remap[t[k]];
@@ -100,11 +101,13 @@ void finish(const std::string& path, Mesh& mesh, const LoadOptions& options, Loa
                 r = std::uint32_t(positions.size());
                 positions.push_back(mesh.positions[t[k]]);
                 if (!mesh.normals.empty()) normals.push_back(mesh.normals[t[k]]);
+                if (!mesh.colors.empty()) colors.push_back(mesh.colors[t[k]]);
             }
             t[k] = r;
         }
     mesh.positions = std::move(positions);
     mesh.normals = std::move(normals);
+    mesh.colors = std::move(colors);
 }
 
 }  // namespace

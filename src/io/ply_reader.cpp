@@ -1,10 +1,12 @@
 // PLY (Turk's polygon file format): a text header declaring elements and their properties,
 // then the elements in ASCII or binary (either byte order). Vertices give x, y, z and, when all
-// three are there, nx, ny, nz; faces give a list of vertex indices (fan-triangulated); other
+// three are there, nx, ny, nz, and red, green, blue (and alpha), or diffuse_red …, as vertex
+// colors; faces give a list of vertex indices (fan-triangulated); other
 // elements and properties are read past. Every count is checked against the bytes left, so a
 // truncated or corrupt file is refused before anything large is allocated.
 #include <facet/error.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -290,6 +292,20 @@ int indexOf(const Element& e, const char* name) {
     return -1;
 }
 
+// What a vertex record holds that facet reads: its position, normal and color, in this order.
+constexpr int kVertexValues = 10;
+
+// A color channel's value in [0, 1]: an integer type's as a fraction of its largest (uchar
+// 255, ushort 65535, as the writers of colored scans store them), a float's as it is.
+float colorValue(double v, Scalar type) {
+    const double largest = type == Scalar::u8 || type == Scalar::i8     ? 255.0
+                           : type == Scalar::u16 || type == Scalar::i16 ? 65535.0
+                           : type == Scalar::u32 || type == Scalar::i32 ? 4294967295.0
+                                                                        : 1.0;
+    const double c = v / largest;
+    return std::isfinite(c) ? float(std::clamp(c, 0.0, 1.0)) : 0.0f;
+}
+
 // A binary value of type T at `at`, in the file's byte order.
 template <class T>
 inline T valueAt(const char* at, bool swap) {
@@ -350,21 +366,21 @@ bool isRecord(const Element& e) {
 // each, the properties `wanted` names (indices into e.properties, −1 for none) into values[k],
 // then emit(values). Returns the bytes read.
 template <class Emit>
-std::size_t readRecords(const Element& e, const char* bytes, bool swap, const int (&wanted)[6],
-                        Emit&& emit) {
-    std::size_t stride = 0, offsets[6] = {};
-    Scalar types[6] = {};
+std::size_t readRecords(const Element& e, const char* bytes, bool swap,
+                        const int (&wanted)[kVertexValues], Emit&& emit) {
+    std::size_t stride = 0, offsets[kVertexValues] = {};
+    Scalar types[kVertexValues] = {};
     for (std::size_t i = 0; i < e.properties.size(); ++i) {
-        for (int k = 0; k < 6; ++k)
+        for (int k = 0; k < kVertexValues; ++k)
             if (wanted[k] == int(i)) offsets[k] = stride, types[k] = e.properties[i].type;
         stride += sizeOf(e.properties[i].type);
     }
     bool floats = true;  // every wanted property a float, as nearly every file has them
-    for (int k = 0; k < 6; ++k) floats &= wanted[k] < 0 || types[k] == Scalar::f32;
+    for (int k = 0; k < kVertexValues; ++k) floats &= wanted[k] < 0 || types[k] == Scalar::f32;
     for (std::uint64_t n = 0; n < e.count; ++n) {
         const char* record = bytes + n * stride;
-        double values[6] = {0, 0, 0, 0, 0, 0};
-        for (int k = 0; k < 6; ++k)
+        double values[kVertexValues] = {};
+        for (int k = 0; k < kVertexValues; ++k)
             if (wanted[k] >= 0)
                 values[k] = floats ? valueAt<float>(record + offsets[k], swap)
                                    : scalarAt(record + offsets[k], types[k], swap);
@@ -396,16 +412,43 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
                                   " bytes after its header can hold (truncated or corrupt)");
         const bool isVertex = e.name == "vertex" && !sawVertices;
         const bool isFace = e.name == "face";
-        int x = -1, y = -1, z = -1, nx = -1, ny = -1, nz = -1, indices = -1;
+        // The vertex properties read, in kVertexValues' order (−1: none).
+        int wanted[kVertexValues] = {-1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
+        int indices = -1;
+        Scalar colorType = Scalar::u8;
         if (isVertex) {
             sawVertices = true;
-            x = indexOf(e, "x"), y = indexOf(e, "y"), z = indexOf(e, "z");
-            nx = indexOf(e, "nx"), ny = indexOf(e, "ny"), nz = indexOf(e, "nz");
-            if (x < 0 || y < 0 || z < 0) throw Error(path, "its vertex element has no x, y and z");
-            if (nx < 0 || ny < 0 || nz < 0) nx = ny = nz = -1;
+            const char* names[kVertexValues] = {"x",  "y",   "z",     "nx",   "ny",
+                                                "nz", "red", "green", "blue", "alpha"};
+            for (int k = 0; k < kVertexValues; ++k) wanted[k] = indexOf(e, names[k]);
+            if (wanted[6] < 0) {  // (as MeshLab and some scanners name them)
+                wanted[6] = indexOf(e, "diffuse_red"), wanted[7] = indexOf(e, "diffuse_green");
+                wanted[8] = indexOf(e, "diffuse_blue"), wanted[9] = indexOf(e, "diffuse_alpha");
+            }
+            if (wanted[0] < 0 || wanted[1] < 0 || wanted[2] < 0)
+                throw Error(path, "its vertex element has no x, y and z");
+            if (wanted[3] < 0 || wanted[4] < 0 || wanted[5] < 0)
+                wanted[3] = wanted[4] = wanted[5] = -1;
+            if (wanted[6] < 0 || wanted[7] < 0 || wanted[8] < 0)
+                wanted[6] = wanted[7] = wanted[8] = wanted[9] = -1;
+            else
+                colorType = e.properties[std::size_t(wanted[6])].type;
             mesh.positions.reserve(e.count);
-            if (nx >= 0) mesh.normals.reserve(e.count);
+            if (wanted[3] >= 0) mesh.normals.reserve(e.count);
+            if (wanted[6] >= 0) mesh.colors.reserve(e.count);
         }
+        const bool normals = wanted[3] >= 0, colors = wanted[6] >= 0;
+        const Scalar alphaType =
+            wanted[9] >= 0 ? e.properties[std::size_t(wanted[9])].type : colorType;
+        // A vertex from its values.
+        auto addVertex = [&](const double(&v)[kVertexValues]) {
+            mesh.positions.emplace_back(v[0], v[1], v[2]);
+            if (normals) mesh.normals.emplace_back(v[3], v[4], v[5]);
+            if (colors)
+                mesh.colors.emplace_back(colorValue(v[6], colorType), colorValue(v[7], colorType),
+                                         colorValue(v[8], colorType),
+                                         wanted[9] >= 0 ? colorValue(v[9], alphaType) : 1.0f);
+        };
         if (isFace) {
             for (std::size_t i = 0; i < e.properties.size(); ++i)
                 if (e.properties[i].isList && (e.properties[i].name == "vertex_indices" ||
@@ -421,12 +464,10 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
         std::vector<std::uint32_t> polygon;
         if (header.encoding != Encoding::ascii && isRecord(e)) {
             // Records of one size (the count was checked against the bytes left above).
-            const int wanted[6] = {x, y, z, nx, ny, nz};
-            body.skip(readRecords(e, body.here(), swap, wanted, [&](const double(&v)[6]) {
-                if (!isVertex) return;
-                mesh.positions.emplace_back(v[0], v[1], v[2]);
-                if (nx >= 0) mesh.normals.emplace_back(v[3], v[4], v[5]);
-            }));
+            body.skip(
+                readRecords(e, body.here(), swap, wanted, [&](const double(&v)[kVertexValues]) {
+                    if (isVertex) addVertex(v);
+                }));
             continue;
         }
         if (header.encoding != Encoding::ascii && isFace && e.properties.size() == 1) {
@@ -465,24 +506,13 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
             continue;
         }
         for (std::uint64_t n = 0; n < e.count; ++n) {
-            double values[6] = {0, 0, 0, 0, 0, 0};
+            double values[kVertexValues] = {};
             for (std::size_t pi = 0; pi < e.properties.size(); ++pi) {
                 const Property& p = e.properties[pi];
                 if (!p.isList) {
                     const double v = body.read(p.type, what.c_str());
-                    const int at = int(pi);
-                    if (at == x)
-                        values[0] = v;
-                    else if (at == y)
-                        values[1] = v;
-                    else if (at == z)
-                        values[2] = v;
-                    else if (at == nx)
-                        values[3] = v;
-                    else if (at == ny)
-                        values[4] = v;
-                    else if (at == nz)
-                        values[5] = v;
+                    for (int k = 0; k < kVertexValues; ++k)
+                        if (wanted[k] == int(pi)) values[k] = v;
                     continue;
                 }
                 const double count = body.read(p.countType, what.c_str());
@@ -499,10 +529,7 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
                 }
                 if (keep) fans.add(polygon, mesh.triangles);
             }
-            if (isVertex) {
-                mesh.positions.emplace_back(values[0], values[1], values[2]);
-                if (nx >= 0) mesh.normals.emplace_back(values[3], values[4], values[5]);
-            }
+            if (isVertex) addVertex(values);
         }
     }
     if (!sawVertices) throw Error(path, "has no vertex element");

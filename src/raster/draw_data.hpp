@@ -53,6 +53,10 @@ struct DrawData {
     HugePageVector<WindowVertex> window;    // its window position, where no clip plane cuts it
     HugePageVector<glm::vec4> frontColor;   // gouraud: lit color
     HugePageVector<glm::vec4> backColor;    // gouraud with two-sided lighting: lit with −normal
+    // Its vertex color, the ambient and diffuse it is lit with (shade::withColor), when any
+    // instance's mesh has colors and they are drawn (RenderOptions::vertexColors); empty
+    // otherwise. A vertex of a mesh without colors has shade::kNoVertexColor: its material lights it.
+    HugePageVector<glm::vec4> vertexColor;
 
     // One entry per triangle of every instance, in submission order.
     // Indices into the vertex arrays above: a lone instance's mesh.triangles themselves when

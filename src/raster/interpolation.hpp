@@ -27,8 +27,13 @@ inline shade::GouraudShader gouraudShaderOf(const DrawData& draw) {
 }
 
 inline shade::PhongShader phongShaderOf(const DrawData& draw) {
-    return {draw.eyePosition.data(), draw.eyeNormal.data(), draw.materialOf.data(),
-            draw.materials.data(),   &draw.lighting,        draw.twoSided};
+    return {draw.eyePosition.data(),
+            draw.eyeNormal.data(),
+            draw.materialOf.data(),
+            draw.materials.data(),
+            &draw.lighting,
+            draw.twoSided,
+            draw.vertexColor.empty() ? nullptr : draw.vertexColor.data()};
 }
 
 inline shade::Fragment fragmentOf(const DrawData& draw, const SetupTriangle& t,

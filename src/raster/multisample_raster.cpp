@@ -198,19 +198,25 @@ class PhongSamples {
   public:
     PhongSamples(const shade::PhongShader& shader, const Buffers& b) : shader_(shader), b_(b) {}
 
-    void add(std::uint32_t material, const glm::vec3& p, const glm::vec3& n, std::size_t first,
-             std::uint32_t passed) {
-        if (count_ == shade::PointBlock::kCapacity || (count_ > 0 && material != material_))
+    // `color`: as PhongQueue's (tile_raster.cpp).
+    void add(std::uint32_t material, const glm::vec3& p, const glm::vec3& n, const glm::vec4& color,
+             std::size_t first, std::uint32_t passed) {
+        const bool colored = color.a >= 0.0f;
+        if (count_ == shade::PointBlock::kCapacity ||
+            (count_ > 0 && (material != material_ || colored != colored_)))
             flush();
         material_ = material;
+        colored_ = colored;
         block_.px[count_] = p.x, block_.py[count_] = p.y, block_.pz[count_] = p.z;
         block_.nx[count_] = n.x, block_.ny[count_] = n.y, block_.nz[count_] = n.z;
+        block_.cr[count_] = color.r, block_.cg[count_] = color.g, block_.cb[count_] = color.b;
         first_[count_] = first;
         passed_[count_++] = passed;
     }
     void flush() {
         if (count_ == 0) return;
-        shade::lightPoints(*shader_.lighting, shader_.materials[material_], block_, count_);
+        shade::lightPoints(*shader_.lighting, shader_.materials[material_], block_, count_,
+                           colored_);
         for (std::size_t k = 0; k < count_; ++k)
             writeSamples(
                 b_, first_[k], passed_[k],
@@ -226,6 +232,7 @@ class PhongSamples {
     std::uint32_t passed_[shade::PointBlock::kCapacity];
     std::size_t count_ = 0;
     std::uint32_t material_ = 0;
+    bool colored_ = false;
 };
 
 }  // namespace
@@ -273,8 +280,10 @@ void rasterTileMultisampled(const DrawData& draw, std::span<const SetupChunk> ch
                          return [&](float l1, float l2, std::size_t first, std::uint32_t passed) {
                              const float l0 = 1.0f - l1 - l2;
                              glm::vec3 p, n;
-                             shader.surfaceAt(fragmentOf(draw, t, chunk, l0, l1, l2), p, n);
-                             queue.add(shader.materialOf[t.source], p, n, first, passed);
+                             const shade::Fragment f = fragmentOf(draw, t, chunk, l0, l1, l2);
+                             shader.surfaceAt(f, p, n);
+                             queue.add(shader.materialOf[t.source], p, n,
+                                       shade::vertexColorAt(shader, f), first, passed);
                          };
                      });
             queue.flush();

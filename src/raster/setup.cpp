@@ -147,7 +147,12 @@ void lightFaces(const DrawData& draw, FlatLighting at, SetupChunk& chunk) {
     chunk.flatColors.resize(chunk.triangles.size());
     shade::inMaterialBlocks(
         0, chunk.triangles.size(),
-        [&](std::size_t i) { return draw.materialOf[chunk.triangles[i].source]; },
+        // (blocks of faces with a vertex color apart from those without: bit 31)
+        [&](std::size_t i) {
+            const std::uint32_t t = chunk.triangles[i].source;
+            const bool colored = faceVertexColor(draw, at, t).a >= 0.0f;
+            return draw.materialOf[t] | (colored ? 1u << 31 : 0u);
+        },
         [&](std::size_t i, shade::PointBlock& block, std::size_t k) {
             const SetupTriangle& t = chunk.triangles[i];
             const glm::uvec3 tri = draw.triangles[t.source];
@@ -156,23 +161,39 @@ void lightFaces(const DrawData& draw, FlatLighting at, SetupChunk& chunk) {
                 draw.mirrored[t.source] != 0, t.backFacing && draw.twoSided, at);
             block.px[k] = face.point.x, block.py[k] = face.point.y, block.pz[k] = face.point.z;
             block.nx[k] = face.normal.x, block.ny[k] = face.normal.y, block.nz[k] = face.normal.z;
+            const glm::vec4 c = faceVertexColor(draw, at, t.source);
+            block.cr[k] = c.r, block.cg[k] = c.g, block.cb[k] = c.b;
         },
-        [&](std::size_t first, std::size_t count, std::uint32_t material,
-            shade::PointBlock& block) {
-            const shade::SurfaceMaterial& m = draw.materials[material];
-            shade::lightPoints(draw.lighting, m, block, count);
-            const float alpha = std::clamp(m.alpha, 0.0f, 1.0f);
-            for (std::size_t k = 0; k < count; ++k)
-                chunk.flatColors[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
+        [&](std::size_t first, std::size_t count, std::uint32_t key, shade::PointBlock& block) {
+            const bool colored = key >> 31;
+            const shade::SurfaceMaterial& m = draw.materials[key & ~(1u << 31)];
+            shade::lightPoints(draw.lighting, m, block, count, colored);
+            for (std::size_t k = 0; k < count; ++k) {
+                const float alpha =
+                    colored ? faceVertexColor(draw, at, chunk.triangles[first + k].source).a
+                            : m.alpha;
+                chunk.flatColors[first + k] = {block.r[k], block.g[k], block.b[k],
+                                               std::clamp(alpha, 0.0f, 1.0f)};
+            }
         });
 }
 
 }  // namespace
 
+glm::vec4 faceVertexColor(const DrawData& draw, FlatLighting at, std::uint32_t t) {
+    if (draw.vertexColor.empty()) return shade::kNoVertexColor;
+    const glm::uvec3 tri = draw.triangles[t];
+    const glm::vec4 last = draw.vertexColor[tri.z];
+    if (at == FlatLighting::provokingVertex || last.a < 0.0f) return last;
+    return (draw.vertexColor[tri.x] + draw.vertexColor[tri.y] + last) / 3.0f;
+}
+
 glm::vec4 faceColor(const DrawData& draw, FlatLighting at, std::uint32_t t, bool backFacing,
                     const shade::LightReach* reach) {
     const glm::uvec3 tri = draw.triangles[t];
-    return shade::lightFace(draw.lighting, draw.materials[draw.materialOf[t]],
+    const shade::SurfaceMaterial& m = draw.materials[draw.materialOf[t]];
+    const glm::vec4 c = faceVertexColor(draw, at, t);
+    return shade::lightFace(draw.lighting, c.a >= 0.0f ? shade::withColor(m, c, draw.lighting) : m,
                             draw.eyePosition[tri.x], draw.eyePosition[tri.y],
                             draw.eyePosition[tri.z], draw.mirrored[t] != 0,
                             backFacing && draw.twoSided, at, reach);

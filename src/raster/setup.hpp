@@ -61,6 +61,10 @@ struct TileGrid {
     int count() const { return columns * rows; }
 };
 
+// The vertex color flat shading lights triangle t with, as GL_FLAT takes its provoking (last)
+// vertex's, or at the centroid the corners' mean; shade::kNoVertexColor for none.
+glm::vec4 faceVertexColor(const DrawData& draw, FlatLighting at, std::uint32_t t);
+
 // Flat shading's color of triangle t of `draw`, seen from its front or its back (lit from
 // behind with two-sided lighting), with as much of each light as `reach` says.
 glm::vec4 faceColor(const DrawData& draw, FlatLighting at, std::uint32_t t, bool backFacing,

@@ -64,13 +64,19 @@ class PhongQueue {
     // For the tile whose top-left pixel is (x0, y0).
     PhongQueue(int x0, int y0) : x0_(x0), y0_(y0) {}
 
+    // `color`: the fragment's vertex color (shade::kNoVertexColor: none), its ambient and
+    // diffuse; fragments with one and without are lit in blocks of their own.
     void add(const shade::PhongShader& shader, std::uint32_t material, const glm::vec3& p,
-             const glm::vec3& n, std::uint8_t* pixel, int x, int y) {
-        if (count_ == shade::PointBlock::kCapacity || (count_ > 0 && material != material_))
+             const glm::vec3& n, const glm::vec4& color, std::uint8_t* pixel, int x, int y) {
+        const bool colored = color.a >= 0.0f;
+        if (count_ == shade::PointBlock::kCapacity ||
+            (count_ > 0 && (material != material_ || colored != colored_)))
             flush(shader);
         material_ = material;
+        colored_ = colored;
         block_.px[count_] = p.x, block_.py[count_] = p.y, block_.pz[count_] = p.z;
         block_.nx[count_] = n.x, block_.ny[count_] = n.y, block_.nz[count_] = n.z;
+        block_.cr[count_] = color.r, block_.cg[count_] = color.g, block_.cb[count_] = color.b;
         pixels_[count_++] = pixel;
         waiting_[y - y0_] |= std::uint64_t(1) << (x - x0_);
     }
@@ -83,7 +89,7 @@ class PhongQueue {
     }
     void flush(const shade::PhongShader& shader) {
         if (count_ == 0) return;
-        shade::lightPoints(*shader.lighting, shader.materials[material_], block_, count_);
+        shade::lightPoints(*shader.lighting, shader.materials[material_], block_, count_, colored_);
         writeLit(pixels_, block_, count_);
         count_ = 0;
         std::fill(std::begin(waiting_), std::end(waiting_), 0);
@@ -94,6 +100,7 @@ class PhongQueue {
     std::uint8_t* pixels_[shade::PointBlock::kCapacity];
     std::size_t count_ = 0;
     std::uint32_t material_ = 0;
+    bool colored_ = false;
     int x0_, y0_;
     std::uint64_t waiting_[TileGrid::kTileSize] = {};  // per row of the tile, a bit per pixel
 };
@@ -213,9 +220,12 @@ struct Pixels {
                     const std::uint32_t material = shader.materialOf[t.source];
                     forEachPassing([&](float l1, float l2, std::uint8_t* out) {
                         glm::vec3 p, n;
-                        shader.surfaceAt(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2), p, n);
+                        const shade::Fragment f =
+                            fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2);
+                        shader.surfaceAt(f, p, n);
                         const int x = s.x + int((out - rgba) / 4);
-                        queue.add(shader, material, p, n, out, x, s.y);
+                        queue.add(shader, material, p, n, shade::vertexColorAt(shader, f), out, x,
+                                  s.y);
                     });
                     return;
                 }
@@ -264,6 +274,9 @@ struct Pixels {
             corners.position[k] = shader.eyePosition[v[k]];
             corners.normal[k] = shader.eyeNormal[v[k]];
         }
+        corners.colored = shader.vertexColor && shader.vertexColor[v.x].a >= 0.0f;
+        if (corners.colored)
+            for (int k = 0; k < 3; ++k) corners.color[k] = glm::vec3(shader.vertexColor[v[k]]);
         corners.flip = t.backFacing && shader.twoSided;
         return corners;
     }

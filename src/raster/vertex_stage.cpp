@@ -126,20 +126,28 @@ void assemble(const Instance& instance, std::size_t firstVertex, std::size_t fir
 // GL_SMOOTH's colors of vertices [first, first + count) of the frame from their eye-space
 // positions and normals in `block`, lit with `material` in SIMD lanes
 // (shade/light_fragments.hpp): evaluateLighting's colors, and with two-sided lighting the
-// back's, with the normals reversed.
+// back's, with the normals reversed. With vertex colors, each vertex's is its ambient and
+// diffuse, and its alpha the lit alpha. (A block's vertices are of one instance: they all have
+// colors, or none.)
 void lightBlock(DrawData& draw, std::size_t first, std::size_t count, std::uint32_t material,
                 shade::PointBlock& block) {
     const shade::SurfaceMaterial& m = draw.materials[material];
-    const float alpha = std::clamp(m.alpha, 0.0f, 1.0f);
-    shade::lightPoints(draw.lighting, m, block, count);
+    const bool colored = !draw.vertexColor.empty() && draw.vertexColor[first].a >= 0.0f;
+    float alpha[shade::PointBlock::kCapacity];
+    for (std::size_t k = 0; k < count; ++k) {
+        const glm::vec4 c = colored ? draw.vertexColor[first + k] : glm::vec4(m.alpha);
+        block.cr[k] = c.r, block.cg[k] = c.g, block.cb[k] = c.b;
+        alpha[k] = std::clamp(c.a, 0.0f, 1.0f);
+    }
+    shade::lightPoints(draw.lighting, m, block, count, colored);
     for (std::size_t k = 0; k < count; ++k)
-        draw.frontColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
+        draw.frontColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha[k]};
     if (!draw.twoSided) return;
     for (std::size_t k = 0; k < count; ++k)
         block.nx[k] = -block.nx[k], block.ny[k] = -block.ny[k], block.nz[k] = -block.nz[k];
-    shade::lightPoints(draw.lighting, m, block, count);
+    shade::lightPoints(draw.lighting, m, block, count, colored);
     for (std::size_t k = 0; k < count; ++k)
-        draw.backColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha};
+        draw.backColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha[k]};
 }
 
 // GL_SMOOTH's colors of vertices [begin, end) of the frame, a block at a time, each block of one
@@ -163,16 +171,26 @@ void lightVertices(DrawData& draw, std::size_t begin, std::size_t end, const Mat
 // blending is off, or no surface is shaded).
 void markTranslucent(const RenderOptions& options, bool lit, DrawData& draw) {
     draw.translucent.clear();
+    const bool colored = !draw.vertexColor.empty();
     if (!lit || !options.blending.enabled ||
-        std::none_of(draw.materials.begin(), draw.materials.end(),
-                     [](const shade::SurfaceMaterial& m) { return m.alpha < 1.0f; }))
+        (!colored && std::none_of(draw.materials.begin(), draw.materials.end(),
+                                  [](const shade::SurfaceMaterial& m) { return m.alpha < 1.0f; })))
         return;
+    // With vertex colors, a triangle's alpha is its corners' (where they have colors).
+    auto alphaBelowOne = [&](std::size_t t) {
+        if (!colored) return draw.materials[draw.materialOf[t]].alpha < 1.0f;
+        const glm::uvec3 v = draw.triangles[t];
+        const float a[3] = {draw.vertexColor[v.x].a, draw.vertexColor[v.y].a,
+                            draw.vertexColor[v.z].a};
+        if (a[0] < 0.0f) return draw.materials[draw.materialOf[t]].alpha < 1.0f;  // no color
+        return a[0] < 1.0f || a[1] < 1.0f || a[2] < 1.0f;
+    };
     draw.translucent.resize(draw.triangles.size());
     const bool any = tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, draw.triangles.size(), 65536), false,
         [&](const auto& range, bool found) {
             for (std::size_t t = range.begin(); t != range.end(); ++t) {
-                draw.translucent[t] = draw.materials[draw.materialOf[t]].alpha < 1.0f ? 1 : 0;
+                draw.translucent[t] = alphaBelowOne(t) ? 1 : 0;
                 found |= draw.translucent[t] != 0;
             }
             return found;
@@ -260,6 +278,10 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     draw.guardY = 1.0f + 2.0f * kGuardBand / float(from.height);
     draw.frontColor.resize(gouraud ? vertexCount : 0);
     draw.backColor.resize(gouraud && draw.twoSided ? vertexCount : 0);
+    const bool colored = lit && options.vertexColors &&
+                         std::any_of(scene.instances.begin(), scene.instances.end(),
+                                     [](const Instance& i) { return !i.mesh->colors.empty(); });
+    draw.vertexColor.resize(colored ? vertexCount : 0);
 
     for (std::size_t n = 0; n < scene.instances.size(); ++n) {
         const Instance& instance = scene.instances[n];
@@ -288,6 +310,17 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
         // Gouraud's vertices all lit with one material, from the mesh alone.
         const bool litInLanes = gouraud && !keepEye && iv.copies.empty() &&
                                 ofOneMaterial(instance) && !iv.material.empty();
+        if (colored) {
+            // Each vertex's color; a mesh without colors among colored ones has none
+            // (shade::kNoVertexColor: its vertices, faces and fragments lit with their materials).
+            tbb::parallel_for(
+                tbb::blocked_range<std::size_t>(0, vertexCountOf(mesh, iv), kVertexGrain),
+                [&](const tbb::blocked_range<std::size_t>& range) {
+                    for (std::size_t i = range.begin(); i < range.end(); ++i)
+                        draw.vertexColor[first + i] =
+                            mesh.colors.empty() ? shade::kNoVertexColor : mesh.colors[sourceOf(i)];
+                });
+        }
         if (!keepClip)
             draw.clipSources[n] = {mvp, mesh.positions.data(), meshVertices, iv.copies.data()};
         tbb::parallel_for(

@@ -41,7 +41,8 @@ struct PhongShader {
     const std::uint32_t* materialOf;  // per triangle
     const SurfaceMaterial* materials;
     const Lighting* lighting;
-    bool twoSided;  // back faces lit with the normal reversed
+    bool twoSided;                           // back faces lit with the normal reversed
+    const glm::vec4* vertexColor = nullptr;  // per vertex, or null (DrawData::vertexColor)
     // The fragment's eye-space position and the normal it is lit with.
     void surfaceAt(const Fragment& f, glm::vec3& p, glm::vec3& n) const {
         const glm::vec3 w = f.weights;
@@ -52,11 +53,24 @@ struct PhongShader {
         n = len > 0.0f ? n / len : n;
         if (f.backFacing && twoSided) n = -n;
     }
+    // The material the fragment is lit with (materialAt).
+    SurfaceMaterial materialAt(const Fragment& f) const {
+        return shade::materialAt(materials[materialOf[f.triangle]], vertexColor, f.vertices,
+                                 f.weights, *lighting);
+    }
     glm::vec4 shade(const Fragment& f) const {
         glm::vec3 p, n;
         surfaceAt(f, p, n);
-        return evaluateLighting(*lighting, materials[materialOf[f.triangle]], p, n);
+        return evaluateLighting(*lighting, materialAt(f), p, n);
     }
 };
+
+// The fragment's interpolated vertex color, or kNoVertexColor where its corners have none.
+inline glm::vec4 vertexColorAt(const PhongShader& shader, const Fragment& f) {
+    const glm::vec4* c = shader.vertexColor;
+    if (!c || c[f.vertices.x].a < 0.0f) return kNoVertexColor;
+    const glm::vec3 w = f.weights;
+    return w.x * c[f.vertices.x] + w.y * c[f.vertices.y] + w.z * c[f.vertices.z];
+}
 
 }  // namespace facet::shade

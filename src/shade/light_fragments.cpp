@@ -48,12 +48,18 @@ V Power(D d, V x, float s) {
 }
 
 // The lit color of lanes at eye-space points p with unit normals n, clamped to [0, 1]:
-// evaluateLighting's arithmetic in its order.
+// evaluateLighting's arithmetic in its order. With `color`, each lane's vertex color is its
+// ambient and diffuse (withColor).
 template <class D, class V = hn::Vec<D>>
 Vec3<V> LitColor(D d, const Lighting& lighting, const SurfaceMaterial& m, const Vec3<V>& p,
-                 const Vec3<V>& n) {
+                 const Vec3<V>& n, const Vec3<V>* color = nullptr) {
     const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
     Vec3<V> c = Broadcast(d, m.emissionAndAmbient);
+    if (color) {  // e_cm + c·a_cs
+        const Vec3<V> e = Broadcast(d, m.emission), a = Broadcast(d, lighting.sceneAmbient);
+        c = {hn::Add(e.x, hn::Mul(color->x, a.x)), hn::Add(e.y, hn::Mul(color->y, a.y)),
+             hn::Add(e.z, hn::Mul(color->z, a.z))};
+    }
     Vec3<V> toEye{zero, zero, one};
     if (lighting.localViewer) {
         const Vec3<V> back{hn::Neg(p.x), hn::Neg(p.y), hn::Neg(p.z)};
@@ -82,6 +88,10 @@ Vec3<V> LitColor(D d, const Lighting& lighting, const SurfaceMaterial& m, const 
         }
         const glm::vec3 ambient = m.ambient * light.ambient;
         Vec3<V> term = Broadcast(d, ambient);
+        if (color)
+            term = {hn::Mul(color->x, hn::Set(d, light.ambient.x)),
+                    hn::Mul(color->y, hn::Set(d, light.ambient.y)),
+                    hn::Mul(color->z, hn::Set(d, light.ambient.z))};
         const V nDotL = Dot(n, toLight);
         const auto lit = hn::Gt(nDotL, zero);
         V highlight;
@@ -98,16 +108,18 @@ Vec3<V> LitColor(D d, const Lighting& lighting, const SurfaceMaterial& m, const 
         }
         const V power = Power(d, hn::Max(highlight, zero), m.shininess);
         // term += (n·L)·d_cm·d_cli, then += power·s_cm·s_cli, where n·L > 0
-        auto add = [&](V& t, V scale, float material, float lightColor) {
-            const V product = hn::Mul(hn::Mul(scale, hn::Set(d, material)), hn::Set(d, lightColor));
+        auto add = [&](V& t, V scale, V material, float lightColor) {
+            const V product = hn::Mul(hn::Mul(scale, material), hn::Set(d, lightColor));
             t = hn::IfThenElse(lit, hn::Add(t, product), t);
         };
-        add(term.x, nDotL, m.diffuse.x, light.diffuse.x);
-        add(term.y, nDotL, m.diffuse.y, light.diffuse.y);
-        add(term.z, nDotL, m.diffuse.z, light.diffuse.z);
-        add(term.x, power, m.specular.x, light.specular.x);
-        add(term.y, power, m.specular.y, light.specular.y);
-        add(term.z, power, m.specular.z, light.specular.z);
+        const Vec3<V> diffuse = color ? *color : Broadcast(d, m.diffuse);
+        const Vec3<V> specular = Broadcast(d, m.specular);
+        add(term.x, nDotL, diffuse.x, light.diffuse.x);
+        add(term.y, nDotL, diffuse.y, light.diffuse.y);
+        add(term.z, nDotL, diffuse.z, light.diffuse.z);
+        add(term.x, power, specular.x, light.specular.x);
+        add(term.y, power, specular.y, light.specular.y);
+        add(term.z, power, specular.z, light.specular.z);
         c = {hn::IfThenElse(inCone, hn::Add(c.x, hn::Mul(attenuation, term.x)), c.x),
              hn::IfThenElse(inCone, hn::Add(c.y, hn::Mul(attenuation, term.y)), c.y),
              hn::IfThenElse(inCone, hn::Add(c.z, hn::Mul(attenuation, term.z)), c.z)};
@@ -145,8 +157,12 @@ void LightFragments(const Lighting& lighting, const SurfaceMaterial& m, const Ph
              hn::IfThenElse(nonzero, hn::Div(n.y, len), n.y),
              hn::IfThenElse(nonzero, hn::Div(n.z, len), n.z)};
         if (corners.flip) n = {hn::Neg(n.x), hn::Neg(n.y), hn::Neg(n.z)};
+        Vec3<V> color;
+        if (corners.colored)
+            color = interpolate(w0, w1, w2, Broadcast(d, corners.color[0]),
+                                Broadcast(d, corners.color[1]), Broadcast(d, corners.color[2]));
 
-        const Vec3<V> c = LitColor(d, lighting, m, p, n);
+        const Vec3<V> c = LitColor(d, lighting, m, p, n, corners.colored ? &color : nullptr);
         hn::Store(c.x, d, block.r + i);
         hn::Store(c.y, d, block.g + i);
         hn::Store(c.z, d, block.b + i);
@@ -154,7 +170,7 @@ void LightFragments(const Lighting& lighting, const SurfaceMaterial& m, const Ph
 }
 
 void LightPoints(const Lighting& lighting, const SurfaceMaterial& m, PointBlock& block,
-                 std::size_t count) {
+                 std::size_t count, bool colored) {
     const hn::ScalableTag<float> d;
     using V = hn::Vec<decltype(d)>;
     for (std::size_t i = 0; i < count; i += hn::Lanes(d)) {
@@ -162,7 +178,11 @@ void LightPoints(const Lighting& lighting, const SurfaceMaterial& m, PointBlock&
                         hn::Load(d, block.pz + i)};
         const Vec3<V> n{hn::Load(d, block.nx + i), hn::Load(d, block.ny + i),
                         hn::Load(d, block.nz + i)};
-        const Vec3<V> c = LitColor(d, lighting, m, p, n);
+        Vec3<V> color;
+        if (colored)
+            color = {hn::Load(d, block.cr + i), hn::Load(d, block.cg + i),
+                     hn::Load(d, block.cb + i)};
+        const Vec3<V> c = LitColor(d, lighting, m, p, n, colored ? &color : nullptr);
         hn::Store(c.x, d, block.r + i);
         hn::Store(c.y, d, block.g + i);
         hn::Store(c.z, d, block.b + i);
@@ -184,8 +204,8 @@ void lightFragments(const Lighting& lighting, const SurfaceMaterial& material,
 }
 
 void lightPoints(const Lighting& lighting, const SurfaceMaterial& material, PointBlock& block,
-                 std::size_t count) {
-    HWY_DYNAMIC_DISPATCH(LightPoints)(lighting, material, block, count);
+                 std::size_t count, bool colored) {
+    HWY_DYNAMIC_DISPATCH(LightPoints)(lighting, material, block, count, colored);
 }
 
 }  // namespace facet::shade

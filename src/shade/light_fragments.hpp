@@ -28,6 +28,8 @@ struct FragmentBlock {
 // normal reversed after renormalizing when `flip` (a back face under two-sided lighting).
 struct PhongCorners {
     glm::vec3 position[3], normal[3];
+    glm::vec3 color[3];    // with `colored`: the corners' vertex colors (withColor)
+    bool colored = false;  // (their alpha is the fragment's, not the lighting's business)
     bool flip = false;
 };
 
@@ -42,12 +44,14 @@ struct PointBlock {
     alignas(64) float px[kCapacity], py[kCapacity], pz[kCapacity];
     alignas(64) float nx[kCapacity], ny[kCapacity], nz[kCapacity];
     alignas(64) float r[kCapacity], g[kCapacity], b[kCapacity];
+    alignas(64) float cr[kCapacity], cg[kCapacity], cb[kCapacity];  // lightPoints' `colored`
 };
 
 // Colors of points [0, count) of `block` (count ≤ kCapacity), as evaluateLighting lights them
 // (no shadows). Clamped to [0, 1].
+// With `colored`, each point's cr, cg, cb is its vertex color (withColor).
 void lightPoints(const Lighting& lighting, const SurfaceMaterial& material, PointBlock& block,
-                 std::size_t count);
+                 std::size_t count, bool colored = false);
 
 // Items [begin, end) (faces, vertices) gathered into blocks for lightPoints, each block of one
 // material: place(i, block, k) puts item i's point and normal at k, and lit(first, count,

@@ -50,7 +50,8 @@ SurfaceMaterial makeSurfaceMaterial(const Material& material, const Lighting& li
     m.ambient = glm::vec3(material.ambient);
     m.diffuse = glm::vec3(material.diffuse);
     m.specular = glm::vec3(material.specular);
-    m.emissionAndAmbient = glm::vec3(material.emission) + m.ambient * lighting.sceneAmbient;
+    m.emission = glm::vec3(material.emission);
+    m.emissionAndAmbient = m.emission + m.ambient * lighting.sceneAmbient;
     m.shininess = material.shininess;
     switch (material.alphaMode) {
         case AlphaMode::blend:

@@ -52,6 +52,7 @@ struct LightReach {
 // A material with the products of the equation that do not depend on the light precomputed.
 struct SurfaceMaterial {
     glm::vec3 emissionAndAmbient;  // e_cm + a_cm·a_cs
+    glm::vec3 emission;            // e_cm
     glm::vec3 ambient, diffuse, specular;
     float shininess = 0.0f;
     float alpha = 1.0f;  // the diffuse alpha, as GL takes it
@@ -73,6 +74,31 @@ void makeLighting(const std::vector<Light>& lights, const LightModel& model, con
                   Lighting& lighting);
 
 SurfaceMaterial makeSurfaceMaterial(const Material& material, const Lighting& lighting);
+
+// A vertex's color where it has none (a mesh without colors drawn with colored ones): its
+// triangle's material lights it.
+inline constexpr glm::vec4 kNoVertexColor{-1.0f};
+
+// The material at a vertex (or fragment) of color c under glColorMaterial(GL_FRONT_AND_BACK,
+// GL_AMBIENT_AND_DIFFUSE): c its ambient and diffuse, c's alpha the diffuse alpha.
+inline SurfaceMaterial withColor(const SurfaceMaterial& m, const glm::vec4& c,
+                                 const Lighting& lighting) {
+    SurfaceMaterial out = m;
+    out.ambient = out.diffuse = glm::vec3(c);
+    out.emissionAndAmbient = m.emission + out.ambient * lighting.sceneAmbient;
+    out.alpha = c.a;
+    return out;
+}
+
+// The material at weights w of the triangle with corners v, lit with `m`: with vertex colors
+// (`colors` not null, the corners' not kNoVertexColor), their interpolation as its ambient and
+// diffuse.
+inline SurfaceMaterial materialAt(const SurfaceMaterial& m, const glm::vec4* colors, glm::uvec3 v,
+                                  glm::vec3 w, const Lighting& lighting) {
+    if (!colors || colors[v.x].a < 0.0f) return m;
+    // (in the order the SIMD lighting interpolates them: w0·c0 + w1·c1 + w2·c2)
+    return withColor(m, w.x * colors[v.x] + w.y * colors[v.y] + w.z * colors[v.z], lighting);
+}
 
 // The unit vector from `p` toward `light`, and for a positional light the distance to it.
 inline glm::vec3 towardLight(const EyeLight& light, glm::vec3 p, float& distance) {

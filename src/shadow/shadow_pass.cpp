@@ -131,17 +131,24 @@ glm::vec4 shadeAgain(const raster::DrawData& draw, const raster::RasterState& st
                      const raster::SetupTriangle& t, TriangleCorners& c, const SurfacePoint& s,
                      const shade::LightReach& reach) {
     const shade::SurfaceMaterial& material = draw.materials[draw.materialOf[t.source]];
+    const glm::vec4* colors = draw.vertexColor.empty() ? nullptr : draw.vertexColor.data();
+    const glm::uvec3 v = draw.triangles[t.source];
     if (state.shading == Shading::phong)
-        return shade::evaluateLighting(draw.lighting, material, s.position, unitShading(s), &reach);
+        return shade::evaluateLighting(
+            draw.lighting, shade::materialAt(material, colors, v, s.weights, draw.lighting),
+            s.position, unitShading(s), &reach);
     if (!c.relit || !sameReach(c.relitReach, reach)) {
         if (state.shading == Shading::flat) {
             c.relitColor[0] =
                 raster::faceColor(draw, state.flatLighting, t.source, t.backFacing, &reach);
         } else {
             // Each corner lit as the vertex stage lit it, but for the shadowed lights.
-            for (int k = 0; k < 3; ++k)
-                c.relitColor[k] = shade::evaluateLighting(draw.lighting, material, c.corner[k],
-                                                          c.normal[k], &reach);
+            for (int k = 0; k < 3; ++k) {
+                const glm::vec3 corner(k == 0, k == 1, k == 2);  // its own weights
+                c.relitColor[k] = shade::evaluateLighting(
+                    draw.lighting, shade::materialAt(material, colors, v, corner, draw.lighting),
+                    c.corner[k], c.normal[k], &reach);
+            }
         }
         c.relit = true;
         c.relitReach = reach;

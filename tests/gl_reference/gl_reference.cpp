@@ -26,10 +26,12 @@ namespace {
 const char* kVertexShader = R"(#version 120
 varying vec3 eyePosition;
 varying vec3 eyeNormal;
+varying vec4 vertexColor;
 void main() {
     vec4 p = gl_ModelViewMatrix * gl_Vertex;
     eyePosition = p.xyz / p.w;
     eyeNormal = normalize(gl_NormalMatrix * gl_Normal);
+    vertexColor = gl_Color;
     gl_Position = ftransform();
 }
 )";
@@ -37,6 +39,8 @@ void main() {
 const char* kFragmentShader = R"(#version 120
 varying vec3 eyePosition;
 varying vec3 eyeNormal;
+varying vec4 vertexColor;
+uniform bool colorMaterial;  // GL_COLOR_MATERIAL's GL_AMBIENT_AND_DIFFUSE, per fragment
 uniform int lightCount;
 uniform bool localViewer;
 uniform bool twoSided;
@@ -50,7 +54,9 @@ void main() {
     vec3 n = normalize(eyeNormal);
     if (twoSided && !gl_FrontFacing) n = -n;
     vec3 v = localViewer ? normalize(-eyePosition) : vec3(0.0, 0.0, 1.0);
-    vec3 c = gl_FrontMaterial.emission.rgb + gl_FrontMaterial.ambient.rgb * gl_LightModel.ambient.rgb;
+    vec3 ambient = colorMaterial ? vertexColor.rgb : gl_FrontMaterial.ambient.rgb;
+    vec3 diffuse = colorMaterial ? vertexColor.rgb : gl_FrontMaterial.diffuse.rgb;
+    vec3 c = gl_FrontMaterial.emission.rgb + ambient * gl_LightModel.ambient.rgb;
     for (int i = 0; i < 8; ++i) {
         if (i >= lightCount) break;
         vec3 l;
@@ -69,10 +75,10 @@ void main() {
             if (cosAngle < gl_LightSource[i].spotCosCutoff) continue;
             att *= pow(max(cosAngle, 0.0), gl_LightSource[i].spotExponent);
         }
-        vec3 term = gl_FrontMaterial.ambient.rgb * gl_LightSource[i].ambient.rgb;
+        vec3 term = ambient * gl_LightSource[i].ambient.rgb;
         float nl = dot(n, l);
         if (nl > 0.0) {
-            term += nl * gl_FrontMaterial.diffuse.rgb * gl_LightSource[i].diffuse.rgb;
+            term += nl * diffuse * gl_LightSource[i].diffuse.rgb;
             float s = max(phongSpecular ? dot(v, 2.0 * nl * n - l) : dot(n, normalize(l + v)), 0.0);
             // GLSL leaves pow(0, 0) undefined; fixed-function GL takes it as 1.
             float highlight = gl_FrontMaterial.shininess == 0.0 ? 1.0
@@ -124,6 +130,7 @@ struct Uploaded {
     std::shared_ptr<const Mesh> mesh;  // held, so that its address is not reused while cached
     bool flat = false;
     GLuint positions = 0, normals = 0, indices = 0;
+    GLuint colors = 0;  // the mesh's vertex colors, when it has them
     GLuint edges = 0;  // unshaded meshes: every unique edge (by position) as GL_LINES indices
     std::size_t edgeIndexCount = 0, triangleIndexCount = 0;
     struct Range {
@@ -144,7 +151,7 @@ Uploaded uploadMesh(const std::shared_ptr<const Mesh>& meshPointer, bool flat) {
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
         byMaterial[mesh.triangleMaterials.empty() ? 0 : mesh.triangleMaterials[t]].push_back(
             std::uint32_t(t));
-    std::vector<float> positions, normals;
+    std::vector<float> positions, normals, colors;
     std::vector<GLuint> indices;
     for (std::uint32_t m = 0; m < byMaterial.size(); ++m) {
         const std::size_t first = flat ? positions.size() / 3 : indices.size();
@@ -163,6 +170,10 @@ Uploaded uploadMesh(const std::shared_ptr<const Mesh>& meshPointer, bool flat) {
                 const glm::vec3& p = mesh.positions[tri[k]];
                 positions.insert(positions.end(), {p.x, p.y, p.z});
                 normals.insert(normals.end(), {float(n.x), float(n.y), float(n.z)});
+                if (!mesh.colors.empty()) {
+                    const glm::vec4& c = mesh.colors[tri[k]];
+                    colors.insert(colors.end(), {c.r, c.g, c.b, c.a});
+                }
             }
         }
         const std::size_t end = flat ? positions.size() / 3 : indices.size();
@@ -172,6 +183,13 @@ Uploaded uploadMesh(const std::shared_ptr<const Mesh>& meshPointer, bool flat) {
         for (const glm::vec3& p : mesh.positions)
             positions.insert(positions.end(), {p.x, p.y, p.z});
         for (const glm::vec3& n : mesh.normals) normals.insert(normals.end(), {n.x, n.y, n.z});
+        for (const glm::vec4& c : mesh.colors) colors.insert(colors.end(), {c.r, c.g, c.b, c.a});
+    }
+    if (!colors.empty()) {
+        glGenBuffers(1, &u.colors);
+        glBindBuffer(GL_ARRAY_BUFFER, u.colors);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(colors.size() * sizeof(float)), colors.data(),
+                     GL_STATIC_DRAW);
     }
     glGenBuffers(1, &u.positions);
     glBindBuffer(GL_ARRAY_BUFFER, u.positions);
@@ -216,6 +234,7 @@ Uploaded uploadMesh(const std::shared_ptr<const Mesh>& meshPointer, bool flat) {
 void release(Uploaded& u) {
     glDeleteBuffers(1, &u.positions);
     glDeleteBuffers(1, &u.normals);
+    if (u.colors) glDeleteBuffers(1, &u.colors);
     if (u.indices) glDeleteBuffers(1, &u.indices);
     if (u.edges) glDeleteBuffers(1, &u.edges);
 }
@@ -694,6 +713,16 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options, GlBl
         glVertexPointer(3, GL_FLOAT, 0, nullptr);
         glBindBuffer(GL_ARRAY_BUFFER, geometry.normals);
         glNormalPointer(GL_FLOAT, 0, nullptr);
+        // Vertex colors as GL_COLOR_MATERIAL applies them to the ambient and diffuse.
+        const bool colored = geometry.colors && options.vertexColors;
+        if (colored) {
+            glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+            glEnable(GL_COLOR_MATERIAL);
+            glEnableClientState(GL_COLOR_ARRAY);
+            glBindBuffer(GL_ARRAY_BUFFER, geometry.colors);
+            glColorPointer(4, GL_FLOAT, 0, nullptr);
+        }
+        if (phong) glUniform1i(glGetUniformLocation(s.program, "colorMaterial"), colored);
         if (geometry.indices) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, geometry.indices);
         for (const Uploaded::Range& range : geometry.ranges) {
             const Material& m = materialOf(instance, range.material);
@@ -704,6 +733,10 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options, GlBl
                                reinterpret_cast<const void*>(range.first * sizeof(GLuint)));
             else
                 glDrawArrays(GL_TRIANGLES, GLint(range.first), GLsizei(range.count));
+        }
+        if (colored) {
+            glDisableClientState(GL_COLOR_ARRAY);
+            glDisable(GL_COLOR_MATERIAL);
         }
         glBindBuffer(GL_ARRAY_BUFFER, 0);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);

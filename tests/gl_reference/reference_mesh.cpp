@@ -67,11 +67,12 @@ std::shared_ptr<const Mesh> loadReferenceMesh(const std::string& path) {
             mesh->materials.push_back(glMaterialOf(*scene->mMaterials[i]));
     else
         mesh->materials = {Material{}};
-    bool fileNormals = !isStl(path);
+    bool fileNormals = !isStl(path), fileColors = true;
     for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
         const aiMesh& part = *scene->mMeshes[i];
         if (!(part.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
         fileNormals &= part.mNormals != nullptr;
+        fileColors &= part.mColors[0] != nullptr;
         const std::uint32_t base = std::uint32_t(mesh->positions.size());
         for (unsigned v = 0; v < part.mNumVertices; ++v) {
             mesh->positions.push_back(
@@ -79,6 +80,10 @@ std::shared_ptr<const Mesh> loadReferenceMesh(const std::string& path) {
             if (part.mNormals)
                 mesh->normals.push_back(
                     {part.mNormals[v].x, part.mNormals[v].y, part.mNormals[v].z});
+            if (part.mColors[0]) {
+                const aiColor4D& c = part.mColors[0][v];
+                mesh->colors.push_back({c.r, c.g, c.b, c.a});
+            }
         }
         for (unsigned f = 0; f < part.mNumFaces; ++f) {
             const aiFace& face = part.mFaces[f];
@@ -89,6 +94,7 @@ std::shared_ptr<const Mesh> loadReferenceMesh(const std::string& path) {
         }
     }
     aiReleaseImport(scene);
+    if (!fileColors) mesh->colors.clear();
     if (!fileNormals) {
         // Every corner at one position gets the same normal: the sum of the cross products of
         // the triangles there (twice their area times their unit normals), normalized.
