@@ -280,10 +280,9 @@ void rasterTileMultisampled(const DrawData& draw, std::span<const SetupChunk> ch
                          return [&](float l1, float l2, std::size_t first, std::uint32_t passed) {
                              const float l0 = 1.0f - l1 - l2;
                              glm::vec3 p, n;
-                             const shade::Fragment f = fragmentOf(draw, t, chunk, l0, l1, l2);
-                             shader.surfaceAt(f, p, n);
-                             queue.add(shader.materialOf[t.source], p, n,
-                                       shade::vertexColorAt(shader, f), first, passed);
+                             glm::vec4 color;
+                             shader.surfaceAt(fragmentOf(draw, t, chunk, l0, l1, l2), p, n, color);
+                             queue.add(shader.materialOf[t.source], p, n, color, first, passed);
                          };
                      });
             queue.flush();

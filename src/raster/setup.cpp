@@ -145,12 +145,13 @@ void setupOne(const TileGrid& grid, std::uint32_t source, const Kept& kept, cons
 // SIMD lanes (shade/light_fragments.hpp), each block of one material: as faceColor lights them.
 void lightFaces(const DrawData& draw, FlatLighting at, SetupChunk& chunk) {
     chunk.flatColors.resize(chunk.triangles.size());
+    const bool anyColors = !draw.vertexColor.empty();
     shade::inMaterialBlocks(
         0, chunk.triangles.size(),
         // (blocks of faces with a vertex color apart from those without: bit 31)
         [&](std::size_t i) {
             const std::uint32_t t = chunk.triangles[i].source;
-            const bool colored = faceVertexColor(draw, at, t).a >= 0.0f;
+            const bool colored = anyColors && faceVertexColor(draw, at, t).a >= 0.0f;
             return draw.materialOf[t] | (colored ? 1u << 31 : 0u);
         },
         [&](std::size_t i, shade::PointBlock& block, std::size_t k) {
@@ -161,6 +162,7 @@ void lightFaces(const DrawData& draw, FlatLighting at, SetupChunk& chunk) {
                 draw.mirrored[t.source] != 0, t.backFacing && draw.twoSided, at);
             block.px[k] = face.point.x, block.py[k] = face.point.y, block.pz[k] = face.point.z;
             block.nx[k] = face.normal.x, block.ny[k] = face.normal.y, block.nz[k] = face.normal.z;
+            if (!anyColors) return;
             const glm::vec4 c = faceVertexColor(draw, at, t.source);
             block.cr[k] = c.r, block.cg[k] = c.g, block.cb[k] = c.b;
         },

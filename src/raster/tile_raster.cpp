@@ -64,11 +64,14 @@ class PhongQueue {
     // For the tile whose top-left pixel is (x0, y0).
     PhongQueue(int x0, int y0) : x0_(x0), y0_(y0) {}
 
-    // `color`: the fragment's vertex color (shade::kNoVertexColor: none), its ambient and
-    // diffuse; fragments with one and without are lit in blocks of their own.
-    void add(const shade::PhongShader& shader, std::uint32_t material, const glm::vec3& p,
-             const glm::vec3& n, const glm::vec4& color, std::uint8_t* pixel, int x, int y) {
-        const bool colored = color.a >= 0.0f;
+    // With kColors, `color` is the fragment's vertex color (shade::kNoVertexColor: none), its
+    // ambient and diffuse; fragments with one and without are lit in blocks of their own. (A
+    // constant: a frame without vertex colors pays nothing for them here.)
+    template <bool kColors>
+    [[gnu::always_inline]] void add(const shade::PhongShader& shader, std::uint32_t material,
+                                    const glm::vec3& p, const glm::vec3& n, const glm::vec4& color,
+                                    std::uint8_t* pixel, int x, int y) {
+        const bool colored = kColors && color.a >= 0.0f;
         if (count_ == shade::PointBlock::kCapacity ||
             (count_ > 0 && (material != material_ || colored != colored_)))
             flush(shader);
@@ -76,7 +79,8 @@ class PhongQueue {
         colored_ = colored;
         block_.px[count_] = p.x, block_.py[count_] = p.y, block_.pz[count_] = p.z;
         block_.nx[count_] = n.x, block_.ny[count_] = n.y, block_.nz[count_] = n.z;
-        block_.cr[count_] = color.r, block_.cg[count_] = color.g, block_.cb[count_] = color.b;
+        if constexpr (kColors)
+            block_.cr[count_] = color.r, block_.cg[count_] = color.g, block_.cb[count_] = color.b;
         pixels_[count_++] = pixel;
         waiting_[y - y0_] |= std::uint64_t(1) << (x - x0_);
     }
@@ -218,15 +222,24 @@ struct Pixels {
                         return;
                     }
                     const std::uint32_t material = shader.materialOf[t.source];
-                    forEachPassing([&](float l1, float l2, std::uint8_t* out) {
-                        glm::vec3 p, n;
-                        const shade::Fragment f =
-                            fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2);
-                        shader.surfaceAt(f, p, n);
-                        const int x = s.x + int((out - rgba) / 4);
-                        queue.add(shader, material, p, n, shade::vertexColorAt(shader, f), out, x,
-                                  s.y);
-                    });
+                    auto queued = [&]<bool kColors>() {
+                        forEachPassing([&](float l1, float l2, std::uint8_t* out) {
+                            glm::vec3 p, n;
+                            glm::vec4 color = shade::kNoVertexColor;
+                            const shade::Fragment f =
+                                fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2);
+                            if constexpr (kColors)
+                                shader.surfaceAt(f, p, n, color);
+                            else
+                                shader.surfaceAt(f, p, n);
+                            const int x = s.x + int((out - rgba) / 4);
+                            queue.template add<kColors>(shader, material, p, n, color, out, x, s.y);
+                        });
+                    };
+                    if (shader.vertexColor)
+                        queued.template operator()<true>();
+                    else
+                        queued.template operator()<false>();
                     return;
                 }
                 // (ids in lanes only with depth: a line drawing's visibility pass)

@@ -53,6 +53,14 @@ struct PhongShader {
         n = len > 0.0f ? n / len : n;
         if (f.backFacing && twoSided) n = -n;
     }
+    // And its vertex color, interpolated (kNoVertexColor where its corners have none).
+    void surfaceAt(const Fragment& f, glm::vec3& p, glm::vec3& n, glm::vec4& color) const {
+        surfaceAt(f, p, n);
+        const glm::vec4* c = vertexColor;
+        const glm::uvec3 v = f.vertices;
+        const glm::vec3 w = f.weights;
+        color = !c || c[v.x].a < 0.0f ? kNoVertexColor : w.x * c[v.x] + w.y * c[v.y] + w.z * c[v.z];
+    }
     // The material the fragment is lit with (materialAt).
     SurfaceMaterial materialAt(const Fragment& f) const {
         return shade::materialAt(materials[materialOf[f.triangle]], vertexColor, f.vertices,
@@ -64,13 +72,5 @@ struct PhongShader {
         return evaluateLighting(*lighting, materialAt(f), p, n);
     }
 };
-
-// The fragment's interpolated vertex color, or kNoVertexColor where its corners have none.
-inline glm::vec4 vertexColorAt(const PhongShader& shader, const Fragment& f) {
-    const glm::vec4* c = shader.vertexColor;
-    if (!c || c[f.vertices.x].a < 0.0f) return kNoVertexColor;
-    const glm::vec3 w = f.weights;
-    return w.x * c[f.vertices.x] + w.y * c[f.vertices.y] + w.z * c[f.vertices.z];
-}
 
 }  // namespace facet::shade
