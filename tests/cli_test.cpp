@@ -113,6 +113,44 @@ TEST(Cli, Info) {
     EXPECT_NE(r.out.find("1 connected piece, 1 closed"), std::string::npos) << r.out;
 }
 
+TEST(Cli, InfoTellsTheTexturesColorsAndCoordinatesAFileHas) {
+    const std::string models = ASSIMP_MODELS;
+    auto info = [&](const std::string& path) {
+        const Result r = facet("info '" + path + "'");
+        EXPECT_EQ(r.exitCode, 0) << path << r.err;
+        return r.out;
+    };
+    const std::string bunny = info(kBunny);
+    EXPECT_NE(bunny.find("colors:     none"), std::string::npos) << bunny;
+    EXPECT_NE(bunny.find("texturing:  no texture coordinates, 0 images"), std::string::npos)
+        << bunny;
+    // glTF: the image beside the file, or inside the GLB
+    const std::string gltf = info(models + "/glTF2/BoxTextured-glTF/BoxTextured.gltf");
+    EXPECT_NE(gltf.find("texturing:  texture coordinates, 1 image"), std::string::npos) << gltf;
+    EXPECT_NE(gltf.find("CesiumLogoFlat.png: found beside the model"), std::string::npos) << gltf;
+    const std::string glb = info(models + "/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb");
+    EXPECT_NE(glb.find("embedded in the file"), std::string::npos) << glb;
+    // OBJ: each map_Kd once, Windows paths found; a missing one said so
+    const std::string spider = info(models + "/OBJ/spider.obj");
+    EXPECT_NE(spider.find("5 images"), std::string::npos) << spider;
+    EXPECT_NE(spider.find(".\\SpiderTex.jpg: found beside the model"), std::string::npos) << spider;
+    const std::string dir =
+        (fs::temp_directory_path() / ("facet_cli_info_" + std::to_string(::getpid()))).string();
+    fs::create_directories(dir);
+    std::ofstream(dir + "/t.mtl") << "newmtl m\nKd 1 1 1\nmap_Kd missing.png\n";
+    std::ofstream(dir + "/t.obj") << "mtllib t.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 "
+                                     "0\nvt 0 1\nusemtl m\nf 1/1 2/2 3/3\n";
+    const std::string obj = info(dir + "/t.obj");
+    EXPECT_NE(obj.find("missing.png: not found beside the model"), std::string::npos) << obj;
+    EXPECT_NE(obj.find("texturing:  texture coordinates"), std::string::npos) << obj;
+    // PLY: s, t coordinates; vertex colors
+    const std::string ply = info(models + "/PLY/cube_uv.ply");
+    EXPECT_NE(ply.find("texturing:  texture coordinates"), std::string::npos) << ply;
+    const std::string colored = info(models + "/PLY/float-color.ply");
+    EXPECT_NE(colored.find("colors:     a color at each vertex"), std::string::npos) << colored;
+    fs::remove_all(dir);
+}
+
 TEST(Cli, MaterialsList) {
     const Result r = facet("materials --list");
     ASSERT_EQ(r.exitCode, 0) << r.err;

@@ -46,7 +46,18 @@ int runInfo(const std::string& path) {
                                       : "a color at each vertex (its ambient and diffuse; "
                                         "--no-vertex-colors leaves them out)")
               << "\n"
-              << "bounds:     min " << b.min.x << "," << b.min.y << "," << b.min.z << "  max "
+              << "texturing:  "
+              << (report.textureCoordinates ? "texture coordinates" : "no texture coordinates")
+              << ", " << report.textures.size()
+              << (report.textures.size() == 1 ? " image" : " images")
+              << (report.textures.empty() ? "" : " (facet draws no textures yet)") << "\n";
+    for (const TextureFile& t : report.textures)
+        std::cout << "  " << t.name << ": "
+                  << (t.embedded ? "embedded in the file"
+                      : t.found  ? "found beside the model"
+                                 : "not found beside the model")
+                  << "\n";
+    std::cout << "bounds:     min " << b.min.x << "," << b.min.y << "," << b.min.z << "  max "
               << b.max.x << "," << b.max.y << "," << b.max.z << "\n"
               << "edges:      " << edges.edges.size() << " (" << borders << " borders, " << creases
               << " creases over " << LineOptions{}.creaseAngleDeg << " degrees, " << nonManifold

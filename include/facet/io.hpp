@@ -11,10 +11,23 @@
 
 namespace facet {
 
+// An image a model's materials name (OBJ's map_Kd, glTF's base color texture, PLY's
+// `comment TextureFile`), as the file names it.
+struct TextureFile {
+    std::string name;
+    bool embedded = false;  // inside the file (a GLB buffer, a data URI)
+    bool found = false;     // embedded, or a file at that path beside the model
+};
+
 struct LoadReport {
     std::string format;                 // the importer's file extension, e.g. "ply"
     std::size_t skippedTriangles = 0;   // dropped for non-finite coordinates
     std::vector<std::string> warnings;  // said once each, for the user
+    // What the file holds for texturing (facet info tells it; the renderer draws no textures
+    // yet): the images its materials name, each once, and whether its vertices have texture
+    // coordinates.
+    std::vector<TextureFile> textures;
+    bool textureCoordinates = false;
 };
 
 // What loadMesh may mend, each with a warning in the report.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <utility>
 #include <vector>
 
@@ -110,6 +111,31 @@ Material toGlMaterial(const aiMaterial& in) {
     return m;
 }
 
+// The images the materials name for their color and alpha (each once), and whether any mesh has
+// texture coordinates, into the report.
+void reportTextures(const std::string& path, const aiScene& scene, LoadReport& report) {
+    for (unsigned i = 0; i < scene.mNumMaterials; ++i)
+        for (aiTextureType type :
+             {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE, aiTextureType_OPACITY}) {
+            aiString name;
+            if (scene.mMaterials[i]->GetTexture(type, 0, &name) != AI_SUCCESS) continue;
+            const std::string file = name.C_Str();
+            if (file.empty() || std::any_of(report.textures.begin(), report.textures.end(),
+                                            [&](const TextureFile& t) { return t.name == file; }))
+                continue;
+            const bool embedded = file[0] == '*' || scene.GetEmbeddedTexture(file.c_str());
+            std::string relative = file;  // (OBJ files from Windows write .\name.jpg)
+            std::replace(relative.begin(), relative.end(), '\\', '/');
+            std::error_code ignored;
+            const bool beside =
+                !embedded && std::filesystem::is_regular_file(
+                                 std::filesystem::path(path).parent_path() / relative, ignored);
+            report.textures.push_back({file, embedded, embedded || beside});
+        }
+    for (unsigned i = 0; i < scene.mNumMeshes; ++i)
+        report.textureCoordinates |= scene.mMeshes[i]->HasTextureCoords(0);
+}
+
 // One mesh placed by a node: the mesh, and the node's transform to the file's world.
 struct Placement {
     const aiMesh* mesh;
@@ -184,6 +210,7 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
         anyRealMaterial |= mesh.materials.back().name != AI_DEFAULT_MATERIAL_NAME;
     }
     mesh.materialsFromFile = anyRealMaterial;
+    reportTextures(path, *scene, report);
     if (!anyRealMaterial) mesh.materials.assign(1, Material{});
 
     bool allHaveNormals = true, allHaveColors = true, anyHasColors = false;

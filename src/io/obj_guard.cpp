@@ -59,8 +59,10 @@ std::string canonicalMtl(const std::string& mtl, std::size_t& dropped) {
         }
         // The numbers after the keyword, all of them finite.
         std::vector<float> numbers;
+        std::string rest;  // the words after the keyword, a space apart
         bool allNumbers = true;
         for (std::string word; words >> word;) {
+            rest += (rest.empty() ? "" : " ") + word;
             float v = 0;
             const auto r = std::from_chars(word.data(), word.data() + word.size(), v);
             allNumbers &=
@@ -83,8 +85,10 @@ std::string canonicalMtl(const std::string& mtl, std::size_t& dropped) {
             out += keyword + number(numbers[0]) + "\n";
         } else if (color || scalar) {
             ++dropped;  // malformed
+        } else if ((keyword == "map_Kd" || keyword == "map_d") && !rest.empty()) {
+            out += keyword + " " + rest + "\n";  // the color's and the alpha's images
         }
-        // (anything else, textures included, is nothing facet reads yet: not handed on)
+        // (anything else is nothing facet reads: not handed on)
     }
     // Assimp refuses an MTL file of a few bytes ("File is too small") and with it the OBJ.
     if (out.size() < 64) out += "# an MTL file with no statement facet reads, or a few\n";

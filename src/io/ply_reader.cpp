@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 #include <string_view>
@@ -196,6 +197,7 @@ struct Header {
     std::size_t bodyOffset = 0;
     std::size_t lines = 0;
     std::vector<std::string> warnings;
+    std::vector<std::string> textureFiles;  // `comment TextureFile NAME` (MeshLab's, Blender's)
 };
 
 Header parseHeader(const std::string& path, std::string_view bytes) {
@@ -233,7 +235,12 @@ Header parseHeader(const std::string& path, std::string_view bytes) {
             else
                 bad("unknown format '" + kind + "'");
             sawFormat = true;
-        } else if (keyword == "comment" || keyword == "obj_info" || keyword.empty()) {
+        } else if (keyword == "comment") {
+            std::string what, name;
+            words >> what;
+            std::getline(words >> std::ws, name);
+            if (what == "TextureFile" && !name.empty()) h.textureFiles.push_back(name);
+        } else if (keyword == "obj_info" || keyword.empty()) {
         } else if (keyword == "element") {
             Element e;
             std::string count;
@@ -400,6 +407,10 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
     const bool swap =
         (header.encoding == Encoding::bigEndian) == (std::endian::native == std::endian::little);
 
+    for (const std::string& name : header.textureFiles)
+        report.textures.push_back(
+            {name, false,
+             std::filesystem::is_regular_file(std::filesystem::path(path).parent_path() / name)});
     Mesh mesh;
     mesh.materials = {Material{}};
     bool sawVertices = false;
@@ -427,6 +438,8 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
             }
             if (wanted[0] < 0 || wanted[1] < 0 || wanted[2] < 0)
                 throw Error(path, "its vertex element has no x, y and z");
+            for (const auto& [u, v] : {std::pair{"u", "v"}, {"s", "t"}, {"texture_u", "texture_v"}})
+                report.textureCoordinates |= indexOf(e, u) >= 0 && indexOf(e, v) >= 0;
             if (wanted[3] < 0 || wanted[4] < 0 || wanted[5] < 0)
                 wanted[3] = wanted[4] = wanted[5] = -1;
             if (wanted[6] < 0 || wanted[7] < 0 || wanted[8] < 0)
