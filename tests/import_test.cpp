@@ -394,9 +394,9 @@ TEST_F(Import, GltfPhysicallyBasedMaterialsBecomeGlMaterialsByTheDocumentedMappi
     // (0.7, 0.35, 0.175); specular = 0.04 + (base − 0.04)·0.5 = (0.42, 0.22, 0.12); α = 0.25,
     // shininess = 2/0.0625 − 2 = 30; ambient = 0.2·diffuse.
     {
-        const Mesh m = loadMesh(file(
-            "half.gltf",
-            tetrahedronGltf("[1, 1, 1]", R"({"pbrMetallicRoughness": {"baseColorFactor":
+        const Mesh m = loadMesh(
+            file("half.gltf",
+                 tetrahedronGltf("[1, 1, 1]", R"({"pbrMetallicRoughness": {"baseColorFactor":
                 [0.8, 0.4, 0.2, 1], "metallicFactor": 0.5, "roughnessFactor": 0.5},
                 "emissiveFactor": [0.1, 0.2, 0.3]})")));
         const Material& used = m.materials.at(m.triangleMaterials.at(0));
@@ -412,9 +412,9 @@ TEST_F(Import, GltfPhysicallyBasedMaterialsBecomeGlMaterialsByTheDocumentedMappi
     // glTF's defaults (metallic 1, roughness 1): a rough metal, its color mostly diffuse, its
     // specular its color, the broadest highlight GL has (1, not 0: 0 lights every face).
     {
-        const Mesh m = loadMesh(file(
-            "default.gltf",
-            tetrahedronGltf("[1, 1, 1]", R"({"pbrMetallicRoughness": {"baseColorFactor":
+        const Mesh m = loadMesh(
+            file("default.gltf",
+                 tetrahedronGltf("[1, 1, 1]", R"({"pbrMetallicRoughness": {"baseColorFactor":
                 [0.2, 0.4, 0.8, 1]}})")));
         const Material& used = m.materials.at(m.triangleMaterials.at(0));
         EXPECT_NEAR(used.diffuse.b, 0.6f, 1e-6);

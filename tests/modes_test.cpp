@@ -6,6 +6,8 @@
 
 #include <facet/facet.hpp>
 
+#include "test_scenes.hpp"
+
 namespace facet {
 namespace {
 
@@ -18,14 +20,7 @@ Scene triangleScene(bool clockwise = false) {
     mesh->triangles = {clockwise ? glm::uvec3(0, 2, 1) : glm::uvec3(0, 1, 2)};
     mesh->triangleMaterials = {0};
     mesh->materials = {Material{}};
-    Scene s;
-    s.instances.push_back({mesh, glm::mat4(1.0f), std::nullopt});
-    s.camera.projection = Projection::orthographic;
-    s.camera.eye = {0, 0, 5};
-    s.camera.orthoHeight = 4;
-    s.camera.near = 1;
-    s.camera.far = 10;
-    return s;
+    return testing::headOnScene(mesh, 4);
 }
 
 RenderOptions smallImage(RenderMode mode) {

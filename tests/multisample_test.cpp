@@ -9,6 +9,8 @@
 
 #include <facet/facet.hpp>
 
+#include "test_scenes.hpp"
+
 namespace facet {
 namespace {
 
@@ -58,16 +60,7 @@ Scene halfPlaneScene(const HalfPlane& h) {
     white.ambient = white.diffuse = white.specular = {0, 0, 0, 1};
     white.emission = {1, 1, 1, 1};
     mesh->materials = {white};
-    Scene s;
-    s.instances.push_back({mesh, glm::mat4(1.0f), std::nullopt});
-    s.camera.projection = Projection::orthographic;
-    s.camera.eye = {0, 0, 5};
-    s.camera.target = {0, 0, 0};
-    s.camera.up = {0, 1, 0};
-    s.camera.orthoHeight = float(kSide);
-    s.camera.near = 1;
-    s.camera.far = 10;
-    return s;
+    return testing::headOnScene(mesh, float(kSide));
 }
 
 // How many of the pixel's samples lie on the quad's side of the edge.

@@ -287,17 +287,32 @@ class Parity : public ::testing::TestWithParam<ParityCase> {
     }
 };
 
-TEST_P(Parity, MatchesOpenGL) {
-    const ParityCase& c = GetParam();
-    const Scene scene = c.scene();
+// What both renderers draw a case with, `samples` a pixel. The reference draws without
+// GL_BLEND: the translucent library materials (ruby, jade) opaque.
+RenderOptions optionsOf(const ParityCase& c, int samples = 1) {
     RenderOptions options;
     options.width = kWidth;
     options.height = kHeight;
     applyMode(options, c.mode);
     options.cullBackFaces = c.cull;
     options.background = {0.1f, 0.2f, 0.3f, 1};
-    // The reference draws without GL_BLEND: the translucent library materials (ruby, jade) opaque.
     options.blending.enabled = false;
+    options.samples = samples;
+    return options;
+}
+
+// Both images into $FACET_PARITY_DUMP, to look at a failure.
+void dumpIfAsked(const std::string& name, const Frame& ours, const Frame& theirs) {
+    const char* dump = std::getenv("FACET_PARITY_DUMP");
+    if (!dump) return;
+    writeFileAtomically(std::string(dump) + "/" + name + "_facet.png", encodePng(ours, false));
+    writeFileAtomically(std::string(dump) + "/" + name + "_gl.png", encodePng(theirs, false));
+}
+
+TEST_P(Parity, MatchesOpenGL) {
+    const ParityCase& c = GetParam();
+    const Scene scene = c.scene();
+    const RenderOptions options = optionsOf(c);
     const Frame ours = render(scene, options);
     const Frame theirs = gl().render(referenceScene(scene), options);
     const testing::ImageDifference d = testing::compareRgb(ours, theirs);
@@ -310,11 +325,7 @@ TEST_P(Parity, MatchesOpenGL) {
         drawn += surface[i] =
             ours.depth[i] < 1.0f || std::memcmp(&theirs.rgba[4 * i], background, 3) != 0;
     const testing::ImageDifference onSurface = testing::compareRgb(ours, theirs, &surface);
-    if (const char* dump = std::getenv("FACET_PARITY_DUMP")) {  // to look at a failure
-        writeFileAtomically(std::string(dump) + "/" + c.name + "_facet.png",
-                            encodePng(ours, false));
-        writeFileAtomically(std::string(dump) + "/" + c.name + "_gl.png", encodePng(theirs, false));
-    }
+    dumpIfAsked(c.name, ours, theirs);
     std::printf(
         "parity %-34s surface %4.1f%% of the image: mean |d| %.4f/255, within 1/255 %.4f%%, "
         "over 2/255 %zu px, max %d (image mean %.4f) [%s]\n",
@@ -428,14 +439,7 @@ class MultisampleParity : public Parity {};
 TEST_P(MultisampleParity, MatchesOpenGL) {
     const ParityCase& c = GetParam();
     const Scene scene = c.scene();
-    RenderOptions options;
-    options.width = kWidth;
-    options.height = kHeight;
-    applyMode(options, c.mode);
-    options.cullBackFaces = c.cull;
-    options.background = {0.1f, 0.2f, 0.3f, 1};
-    options.blending.enabled = false;
-    options.samples = 4;
+    const RenderOptions options = optionsOf(c, 4);
     const Frame ours = render(scene, options);
     const Frame theirs = gl().render(referenceScene(scene), options);
     const std::uint8_t background[3] = {26, 51, 76};
@@ -449,12 +453,7 @@ TEST_P(MultisampleParity, MatchesOpenGL) {
         edges += !ourBackground && ours.depth[i] == 1.0f;
     }
     const testing::ImageDifference d = testing::compareRgb(ours, theirs, &surface);
-    if (const char* dump = std::getenv("FACET_PARITY_DUMP")) {
-        writeFileAtomically(std::string(dump) + "/" + c.name + "_msaa4_facet.png",
-                            encodePng(ours, false));
-        writeFileAtomically(std::string(dump) + "/" + c.name + "_msaa4_gl.png",
-                            encodePng(theirs, false));
-    }
+    dumpIfAsked(std::string(c.name) + "_msaa4", ours, theirs);
     std::printf(
         "msaa4 %-34s surface %4.1f%%, %zu edge px: mean |d| %.4f/255, within 1/255 %.4f%%, "
         "within 2/255 %.4f%%, over 2/255 %zu px, max %d\n",

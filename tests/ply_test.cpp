@@ -222,24 +222,26 @@ TEST(Ply, VertexColorsAreReadAsFractionsOfTheirTypesLargest) {
     // uchar as n/255 (alpha 1 when the file has none), ushort as n/65535, floats as they are;
     // MeshLab's diffuse_ names too.
     const std::string face = "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
-    const Mesh bytes = loadMesh(writeTemp(
-        "uchar.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float "
-                     "y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty "
-                     "uchar blue\n" +
-                         face + "0 0 0 255 0 51\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n"));
+    const Mesh bytes = loadMesh(
+        writeTemp("uchar.ply",
+                  "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float "
+                  "y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty "
+                  "uchar blue\n" +
+                      face + "0 0 0 255 0 51\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n"));
     ASSERT_EQ(bytes.colors.size(), 3u);
     EXPECT_FLOAT_EQ(bytes.colors[0].r, 1.0f);
     EXPECT_FLOAT_EQ(bytes.colors[0].b, 0.2f);  // 51/255
     EXPECT_FLOAT_EQ(bytes.colors[0].a, 1.0f);
     EXPECT_FLOAT_EQ(bytes.colors[1].g, 1.0f);
-    const Mesh shorts = loadMesh(writeTemp(
-        "ushort.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty "
-                      "float y\nproperty float z\nproperty ushort diffuse_red\nproperty ushort "
-                      "diffuse_green\nproperty ushort diffuse_blue\nproperty ushort "
-                      "diffuse_alpha\n" +
-                          face +
-                          "0 0 0 65535 0 13107 32768\n1 0 0 0 0 0 0\n0 1 0 0 0 0 65535\n3 0 "
-                          "1 2\n"));
+    const Mesh shorts = loadMesh(
+        writeTemp("ushort.ply",
+                  "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty "
+                  "float y\nproperty float z\nproperty ushort diffuse_red\nproperty ushort "
+                  "diffuse_green\nproperty ushort diffuse_blue\nproperty ushort "
+                  "diffuse_alpha\n" +
+                      face +
+                      "0 0 0 65535 0 13107 32768\n1 0 0 0 0 0 0\n0 1 0 0 0 0 65535\n3 0 "
+                      "1 2\n"));
     ASSERT_EQ(shorts.colors.size(), 3u);
     EXPECT_FLOAT_EQ(shorts.colors[0].r, 1.0f);
     EXPECT_FLOAT_EQ(shorts.colors[0].b, 0.2f);  // 13107/65535
@@ -248,10 +250,12 @@ TEST(Ply, VertexColorsAreReadAsFractionsOfTheirTypesLargest) {
     const Mesh floats = loadMesh(std::string(ASSIMP_MODELS) + "/PLY/float-color.ply");
     ASSERT_EQ(floats.colors.size(), 3u);
     EXPECT_EQ(floats.colors[0], glm::vec4(0, 0, 1, 1));
-    std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty "
-                         "float x\nproperty float y\nproperty float z\nproperty uchar "
-                         "red\nproperty uchar green\nproperty uchar blue\nproperty uchar "
-                         "alpha\n" + face;
+    std::string binary =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty "
+        "float x\nproperty float y\nproperty float z\nproperty uchar "
+        "red\nproperty uchar green\nproperty uchar blue\nproperty uchar "
+        "alpha\n" +
+        face;
     for (int v = 0; v < 3; ++v) {
         const float p[3] = {float(v == 1), float(v == 2), 0};
         binary.append(reinterpret_cast<const char*>(p), sizeof p);
@@ -268,10 +272,11 @@ TEST(Ply, VertexColorsAreReadAsFractionsOfTheirTypesLargest) {
     EXPECT_FLOAT_EQ(records.colors[0].a, 0.0f);
     EXPECT_FLOAT_EQ(records.colors[1].a, 1.0f);
     // Without all three of red, green and blue: no colors.
-    const Mesh partial = loadMesh(writeTemp(
-        "partial.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty "
-                       "float y\nproperty float z\nproperty uchar red\n" +
-                           face + "0 0 0 1\n1 0 0 2\n0 1 0 3\n3 0 1 2\n"));
+    const Mesh partial =
+        loadMesh(writeTemp("partial.ply",
+                           "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty "
+                           "float y\nproperty float z\nproperty uchar red\n" +
+                               face + "0 0 0 1\n1 0 0 2\n0 1 0 3\n3 0 1 2\n"));
     EXPECT_TRUE(partial.colors.empty());
 }
 

@@ -56,8 +56,10 @@ TEST(Renderer, VertexColorsOffDrawTheMaterialsAloneAndAMixedSceneKeepsEachMeshsO
         colored->colors.push_back({0.5f + 0.5f * p.x, 0.5f + 0.5f * p.y, 0.2f, 1.0f});
     auto sceneOf = [](std::shared_ptr<Mesh> left, std::shared_ptr<Mesh> right) {
         Scene s;
-        s.instances.push_back({left, glm::translate(glm::mat4(1), glm::vec3(-1.2f, 0, 0)), std::nullopt});
-        s.instances.push_back({right, glm::translate(glm::mat4(1), glm::vec3(1.2f, 0, 0)), std::nullopt});
+        s.instances.push_back(
+            {left, glm::translate(glm::mat4(1), glm::vec3(-1.2f, 0, 0)), std::nullopt});
+        s.instances.push_back(
+            {right, glm::translate(glm::mat4(1), glm::vec3(1.2f, 0, 0)), std::nullopt});
         frameSphere(s.camera, s.boundingSphere(), orbitDirection(0, 0), 2.0f);
         return s;
     };
@@ -75,8 +77,8 @@ TEST(Renderer, VertexColorsOffDrawTheMaterialsAloneAndAMixedSceneKeepsEachMeshsO
         // the right half, the plain sphere's, alike with and without the colors beside it
         const std::size_t half = std::size_t(o.width / 2) * 4;
         for (int y = 0; y < o.height; ++y)
-            EXPECT_TRUE(std::equal(mixed.pixel(100, y), mixed.pixel(100, y) + half,
-                                   both.pixel(100, y)))
+            EXPECT_TRUE(
+                std::equal(mixed.pixel(100, y), mixed.pixel(100, y) + half, both.pixel(100, y)))
                 << int(mode) << " row " << y;
     }
 }
@@ -94,13 +96,7 @@ TEST(Renderer, AVertexColorsAlphaIsTheSurfacesAlpha) {
     Material m;
     m.specular = {0, 0, 0, 1};
     square->materials = {m};
-    Scene s;
-    s.instances.push_back({square, glm::mat4(1), std::nullopt});
-    s.camera.projection = Projection::orthographic;
-    s.camera.eye = {0, 0, 5};
-    s.camera.orthoHeight = 4;
-    s.camera.near = 1;
-    s.camera.far = 10;
+    Scene s = testing::headOnScene(square, 4);
     Light light;
     light.position = {0, 0, 1, 0};
     s.lights = {light};

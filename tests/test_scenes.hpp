@@ -15,6 +15,21 @@
 
 namespace facet::testing {
 
+// The mesh alone, seen along −Z by an orthographic camera from z = 5 (eye space is world space
+// shifted by −5 in z), the view `height` units high, near 1 and far 10.
+inline Scene headOnScene(std::shared_ptr<const Mesh> mesh, float height) {
+    Scene s;
+    s.instances.push_back({std::move(mesh), glm::mat4(1.0f), std::nullopt});
+    s.camera.projection = Projection::orthographic;
+    s.camera.eye = {0, 0, 5};
+    s.camera.target = {0, 0, 0};
+    s.camera.up = {0, 1, 0};
+    s.camera.orthoHeight = height;
+    s.camera.near = 1;
+    s.camera.far = 10;
+    return s;
+}
+
 // One instance of the mesh (with `material` over all of its own, when set), the camera framing
 // it from (azimuth about +Y from +Z, elevation) for an image of the given aspect. The framing is
 // the tests' own arithmetic, not facet's (scene_test checks facet's against geometry): the sphere
