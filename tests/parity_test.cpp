@@ -223,7 +223,15 @@ Scene planeThroughTheEye() {
 // blue), written here as a binary PLY of uchar colors: facet reads it with its own loader, the
 // reference with Assimp's.
 std::string coloredBunnyFile() {
-    static const std::string path = [] {
+    // (removed when the test program ends)
+    struct TemporaryFile {
+        std::string path;
+        ~TemporaryFile() {
+            std::error_code ignored;
+            std::filesystem::remove(path, ignored);
+        }
+    };
+    static const TemporaryFile made = [] {
         const Mesh bunny = loadMesh(FACET_SOURCE_DIR "/data/bunny.ply");
         const Bounds b = computeBounds(bunny);
         std::string out = "ply\nformat binary_little_endian 1.0\nelement vertex " +
@@ -250,10 +258,9 @@ std::string coloredBunnyFile() {
                                   ("facet_colored_bunny_" + std::to_string(::getpid()) + ".ply"))
                                      .string();
         writeFileAtomically(file, std::vector<std::uint8_t>(out.begin(), out.end()));
-        std::atexit([] { std::filesystem::remove(coloredBunnyFile()); });
-        return file;
+        return TemporaryFile{file};
     }();
-    return path;
+    return made.path;
 }
 
 Scene bunnyVertexColors() {
