@@ -271,6 +271,15 @@ TEST(Ply, VertexColorsAreReadAsFractionsOfTheirTypesLargest) {
     EXPECT_FLOAT_EQ(records.colors[2].g, 20.0f / 255.0f);
     EXPECT_FLOAT_EQ(records.colors[0].a, 0.0f);
     EXPECT_FLOAT_EQ(records.colors[1].a, 1.0f);
+    // Each channel by its own type: a ushort green among uchar channels.
+    const Mesh mixed = loadMesh(writeTemp(
+        "mixed.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty "
+                     "float y\nproperty float z\nproperty uchar red\nproperty ushort "
+                     "green\nproperty uchar blue\n" +
+                         face + "0 0 0 255 32768 0\n1 0 0 0 0 0\n0 1 0 0 0 0\n3 0 1 2\n"));
+    ASSERT_EQ(mixed.colors.size(), 3u);
+    EXPECT_NEAR(mixed.colors[0].g, 32768.0 / 65535.0, 1e-7);
+    EXPECT_FLOAT_EQ(mixed.colors[0].r, 1.0f);
     // Without all three of red, green and blue: no colors.
     const Mesh partial =
         loadMesh(writeTemp("partial.ply",

@@ -426,7 +426,6 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
         // The vertex properties read, in kVertexValues' order (−1: none).
         int wanted[kVertexValues] = {-1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
         int indices = -1;
-        Scalar colorType = Scalar::u8;
         if (isVertex) {
             sawVertices = true;
             const char* names[kVertexValues] = {"x",  "y",   "z",     "nx",   "ny",
@@ -444,23 +443,22 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
                 wanted[3] = wanted[4] = wanted[5] = -1;
             if (wanted[6] < 0 || wanted[7] < 0 || wanted[8] < 0)
                 wanted[6] = wanted[7] = wanted[8] = wanted[9] = -1;
-            else
-                colorType = e.properties[std::size_t(wanted[6])].type;
             mesh.positions.reserve(e.count);
             if (wanted[3] >= 0) mesh.normals.reserve(e.count);
             if (wanted[6] >= 0) mesh.colors.reserve(e.count);
         }
         const bool normals = wanted[3] >= 0, colors = wanted[6] >= 0;
-        const Scalar alphaType =
-            wanted[9] >= 0 ? e.properties[std::size_t(wanted[9])].type : colorType;
+        // A color channel's value in [0, 1], as its own type scales it (value k: wanted[k]).
+        auto channel = [&](const double(&v)[kVertexValues], int k) {
+            return colorValue(v[k], e.properties[std::size_t(wanted[k])].type);
+        };
         // A vertex from its values.
         auto addVertex = [&](const double(&v)[kVertexValues]) {
             mesh.positions.emplace_back(v[0], v[1], v[2]);
             if (normals) mesh.normals.emplace_back(v[3], v[4], v[5]);
             if (colors)
-                mesh.colors.emplace_back(colorValue(v[6], colorType), colorValue(v[7], colorType),
-                                         colorValue(v[8], colorType),
-                                         wanted[9] >= 0 ? colorValue(v[9], alphaType) : 1.0f);
+                mesh.colors.emplace_back(channel(v, 6), channel(v, 7), channel(v, 8),
+                                         wanted[9] >= 0 ? channel(v, 9) : 1.0f);
         };
         if (isFace) {
             for (std::size_t i = 0; i < e.properties.size(); ++i)

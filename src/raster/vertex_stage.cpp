@@ -134,11 +134,13 @@ void lightBlock(DrawData& draw, std::size_t first, std::size_t count, std::uint3
     const shade::SurfaceMaterial& m = draw.materials[material];
     const bool colored = !draw.vertexColor.empty() && draw.vertexColor[first].a >= 0.0f;
     float alpha[shade::PointBlock::kCapacity];
-    for (std::size_t k = 0; k < count; ++k) {
-        const glm::vec4 c = colored ? draw.vertexColor[first + k] : glm::vec4(m.alpha);
-        block.cr[k] = c.r, block.cg[k] = c.g, block.cb[k] = c.b;
-        alpha[k] = std::clamp(c.a, 0.0f, 1.0f);
-    }
+    std::fill_n(alpha, count, std::clamp(m.alpha, 0.0f, 1.0f));
+    if (colored)
+        for (std::size_t k = 0; k < count; ++k) {
+            const glm::vec4& c = draw.vertexColor[first + k];
+            block.cr[k] = c.r, block.cg[k] = c.g, block.cb[k] = c.b;
+            alpha[k] = std::clamp(c.a, 0.0f, 1.0f);
+        }
     shade::lightPoints(draw.lighting, m, block, count, colored);
     for (std::size_t k = 0; k < count; ++k)
         draw.frontColor[first + k] = {block.r[k], block.g[k], block.b[k], alpha[k]};
