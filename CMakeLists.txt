@@ -49,7 +49,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(hwy REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # the tests' PNG decoder
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # textures' and the tests' PNG decoder
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)  # textures' JPEG decoder
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(ZLIB REQUIRED)
 
@@ -78,6 +79,7 @@ add_library(facet
   src/io/png_rows.cpp
   src/io/png_writer.cpp
   src/io/svg_writer.cpp
+  src/io/texture_files.cpp
   src/lines/chain.cpp
   src/lines/closed_backs.cpp
   src/lines/draw_lines.cpp
@@ -97,6 +99,7 @@ add_library(facet
   src/shadow/occluders.cpp
   src/shadow/shadow_maps.cpp
   src/shadow/shadow_pass.cpp
+  src/texture/make_texture.cpp
   src/memory/huge_pages.cpp
   src/overlay/materials_chart.cpp
   src/overlay/text.cpp
@@ -134,7 +137,7 @@ target_compile_definitions(facet PRIVATE FACET_FONT_PATH="${FACET_FONT_PATH}")
 set_source_files_properties(src/raster/span_lanes.cpp src/raster/vertex_lanes.cpp
                             src/shade/light_fragments.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::DEFLATE ZLIB::ZLIB Freetype::Freetype
+target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::DEFLATE PkgConfig::SPNG PkgConfig::TURBOJPEG ZLIB::ZLIB Freetype::Freetype
                       nlohmann_json::nlohmann_json)
 
 add_executable(facet_cli

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The house's rules, read from the sources (run by ctest as `layers`):
-#   1. src/ folders depend one way: memory → geometry → scene → shade → raster → lines, shadow
+#   1. src/ folders depend one way: memory → geometry → scene → shade and texture (neither
+#      including the other) → raster → lines, shadow
 #      and blend (none including another) → pipeline, with io and overlay at the edge; a
 #      folder includes only itself and the folders before it (io and overlay include neither
 #      each other nor anything that comes after them; nothing includes them).
@@ -16,7 +17,7 @@ cd "$root" || exit 2
 rank() {
   case "$1" in
     memory) echo 0 ;; geometry) echo 1 ;; scene) echo 2 ;; shade) echo 3 ;; raster) echo 4 ;;
-    lines | shadow | blend) echo 5 ;; pipeline) echo 6 ;; io | overlay) echo 7 ;; *) echo "" ;;
+    texture) echo 3 ;; lines | shadow | blend) echo 5 ;; pipeline) echo 6 ;; io | overlay) echo 7 ;; *) echo "" ;;
   esac
 }
 

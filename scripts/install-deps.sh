@@ -6,6 +6,8 @@ packages=(
   libglm-dev libassimp-dev libcli11-dev nlohmann-json3-dev libtbb-dev
   # PNG: libdeflate for whole images, zlib for images streamed in bands (libspng decodes)
   libdeflate-dev zlib1g-dev libspng-dev
+  # texture images: PNG by libspng, JPEG by libjpeg-turbo
+  libturbojpeg0-dev
   libfreetype-dev fonts-dejavu-core libhwy-dev
   # exact shadows: Intel Embree 3
   libembree-dev

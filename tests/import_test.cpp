@@ -143,7 +143,10 @@ TEST_F(Import, TextureStatementBeforeAnyMaterialIsLeftOut) {
         ASSERT_EQ(m.triangles.size(), 1u) << statement;
         EXPECT_EQ(m.materials.at(m.triangleMaterials.at(0)).diffuse, glm::vec4(1, 0, 0, 1))
             << statement;
-        ASSERT_EQ(report.warnings.size(), 1u) << statement;
+        // (and the red material's own map_Kd names an image that is not there: drawn plain)
+        ASSERT_EQ(report.warnings.size(), 2u) << statement;
+        EXPECT_NE(report.warnings[1].find("t.png: no such file"), std::string::npos)
+            << report.warnings[1];
         EXPECT_NE(report.warnings[0].find("early.mtl: left out 1 statement of no material "
                                           "(before the first newmtl)"),
                   std::string::npos)

@@ -305,6 +305,9 @@ RenderOptions optionsOf(const ParityCase& c, int samples = 1) {
     options.background = {0.1f, 0.2f, 0.3f, 1};
     options.blending.enabled = false;
     options.samples = samples;
+    // The spider's JPEG textures are not read by the reference's loader: these cases compare
+    // the materials, texture_test the textures.
+    options.textures = false;
     return options;
 }
 

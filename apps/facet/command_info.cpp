@@ -49,8 +49,7 @@ int runInfo(const std::string& path) {
               << "texturing:  "
               << (report.textureCoordinates ? "texture coordinates" : "no texture coordinates")
               << ", " << report.textures.size()
-              << (report.textures.size() == 1 ? " image" : " images")
-              << (report.textures.empty() ? "" : " (facet draws no textures yet)") << "\n";
+              << (report.textures.size() == 1 ? " image" : " images") << "\n";
     for (const TextureFile& t : report.textures)
         std::cout << "  " << t.name << ": "
                   << (t.embedded ? "embedded in the file"

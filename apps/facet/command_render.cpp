@@ -96,6 +96,9 @@ int runRender(const CLI::App& command, RenderFlags& f) {
         for (const std::string& w : report.warnings)
             std::cerr << "facet: warning: " << f.model << ": " << w << "\n";
 
+    if (!f.material.texture.empty() && mesh.uvs.empty() && !f.quiet)
+        std::cerr << "facet: warning: " << f.model
+                  << ": has no texture coordinates, so --texture is not drawn\n";
     if (const std::string rescaled = rescaleIfOutOfRange(mesh); !rescaled.empty() && !f.quiet)
         std::cerr << "facet: warning: " << f.model << ": " << rescaled << "\n";
 

@@ -152,6 +152,12 @@ void addImageFlags(CLI::App& app, ImageFlags& f, const std::string& defaultSize,
     app.add_flag("--no-vertex-colors", f.noVertexColors,
                  "Light the model with its materials alone, not its vertex colors (which are "
                  "otherwise its ambient and diffuse, as GL_COLOR_MATERIAL makes them)");
+    app.add_flag("--no-textures", f.noTextures,
+                 "Draw the model's materials without their texture images");
+    app.add_option("--texture-filter", f.textureFilter,
+                   "Texture filtering: nearest, linear (bilinear) or trilinear (mipmapped); "
+                   "default: as the file's sampler says, else trilinear")
+        ->check(CLI::IsMember(allNames<TextureFilter>()));
     app.add_option("--png-level", f.pngLevel, "PNG compression: 1 fastest … 9 smallest (0 stores)")
         ->check(CLI::Range(0, 9))
         ->default_val(6);
@@ -198,6 +204,9 @@ void addMaterialFlags(CLI::App& app, MaterialFlags& f) {
     app.add_option("--ke", f.ke, "Emission R,G,B[,A]");
     app.add_option("--shininess", f.shininess, "Shininess exponent in [0, 128]")
         ->check(finiteIn(0.0, 128.0));
+    app.add_option("--texture", f.texture,
+                   "A PNG or JPEG image for every material, mapped by the model's texture "
+                   "coordinates (a PLY's u,v), in place of the file's own");
     app.add_option("--alpha", f.alpha,
                    "Every material's alpha (GL's diffuse alpha), 0 to 1: below 1 translucent")
         ->check(finiteIn(0.0, 1.0));
@@ -251,6 +260,13 @@ RenderOptions makeRenderOptions(const ImageFlags& f) {
                          "applies to shaded modes (flat, gouraud or phong); a line drawing lights "
                          "nothing");
     o.vertexColors = !f.noVertexColors;
+    if ((f.noTextures || !f.textureFilter.empty()) && o.shading == Shading::none)
+        throw UsageError(f.noTextures ? "--no-textures" : "--texture-filter",
+                         "applies to shaded modes (flat, gouraud or phong); a line drawing draws "
+                         "no texture");
+    o.textures = !f.noTextures;
+    if (!f.textureFilter.empty())
+        o.textureFilter = nameValue<TextureFilter>(f.textureFilter, "--texture-filter");
     return o;
 }
 
@@ -333,6 +349,14 @@ LightModel makeLightModel(const LightingFlags& f) {
 
 std::optional<Material> makeMaterial(const MaterialFlags& f, std::vector<Material>& fileMaterials) {
     std::optional<Material> chosen;
+    std::shared_ptr<const Texture> texture;
+    if (!f.texture.empty()) {
+        try {
+            texture = loadTexture(f.texture);
+        } catch (const Error& e) {
+            throw UsageError("--texture", e.what());
+        }
+    }
     if (!f.name.empty()) {
         chosen = findMaterial(f.name);
         if (!chosen)
@@ -349,6 +373,7 @@ std::optional<Material> makeMaterial(const MaterialFlags& f, std::vector<Materia
         }
         if (f.shininess) m.shininess = *f.shininess;
         if (f.alpha) m.diffuse.a = *f.alpha;
+        if (texture) m.texture = texture;
     };
     if (chosen) {
         apply(*chosen);

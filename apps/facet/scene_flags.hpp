@@ -27,6 +27,8 @@ struct ImageFlags {
     int pngLevel = 6;
     int samples = 1;
     bool noVertexColors = false;
+    bool noTextures = false;
+    std::string textureFilter;  // empty: each texture's own
 };
 
 struct LightingFlags {
@@ -42,6 +44,7 @@ struct MaterialFlags {
     std::string ka, kd, ks, ke;
     std::optional<float> shininess;
     std::optional<float> alpha;
+    std::string texture;  // an image for every material
 };
 
 struct CameraFlags {

@@ -23,9 +23,9 @@ struct LoadReport {
     std::string format;                 // the importer's file extension, e.g. "ply"
     std::size_t skippedTriangles = 0;   // dropped for non-finite coordinates
     std::vector<std::string> warnings;  // said once each, for the user
-    // What the file holds for texturing (facet info tells it; the renderer draws no textures
-    // yet): the images its materials name, each once, and whether its vertices have texture
-    // coordinates.
+    // What the file holds for texturing (facet info tells it): the images its materials name,
+    // each once, and whether its vertices have texture coordinates. The images that could be
+    // read are the materials' textures (Material::texture); the others are warnings.
     std::vector<TextureFile> textures;
     bool textureCoordinates = false;
 };

@@ -2,6 +2,7 @@
 // shininess exponent on GL's 0–128 scale. The defaults are GL's.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,6 +11,8 @@
 #include <glm/vec4.hpp>
 
 namespace facet {
+
+struct Texture;
 
 // How a material's alpha (the diffuse alpha) is taken: as GL blending takes it, or as glTF's
 // alphaMode says (MASK: opaque where it reaches the cutoff, not drawn where it does not;
@@ -25,6 +28,10 @@ struct Material {
     float shininess = 0.0f;  // GL_SHININESS, in [0, 128]
     AlphaMode alphaMode = AlphaMode::blend;
     float alphaCutoff = 0.5f;  // mask: the least alpha drawn
+    // A base color image (OBJ's map_Kd, glTF's baseColorTexture) or none: each texel multiplies
+    // the color lighting gives, alpha too (GL_MODULATE), where the mesh has texture
+    // coordinates (Mesh::uvs).
+    std::shared_ptr<const Texture> texture;
 };
 
 // One row of the classic material library (McReynolds & Blythe, Hill, lightlab.c's slate).

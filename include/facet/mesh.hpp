@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <facet/material.hpp>
@@ -27,11 +28,15 @@ struct BoundingSphere {
 
 struct Mesh {
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;                // one per position, or empty until computed
+    std::vector<glm::vec3> normals;  // one per position, or empty until computed
     // Vertex colors, RGBA in [0, 1]: one per position, or empty. Drawn as GL draws them under
     // glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE): each vertex's color is its
     // material's ambient and diffuse (and the diffuse alpha, the alpha lighting gives).
     std::vector<glm::vec4> colors;
+    // Texture coordinates (s, t): one per position, or empty. GL's convention, as OBJ's and
+    // Assimp's: t = 0 at the image's bottom row (glTF's v runs the other way; its importer turns
+    // it). A material's texture (Material::texture) is drawn only where they are.
+    std::vector<glm::vec2> uvs;
     std::vector<glm::uvec3> triangles;             // counter-clockwise seen from the front
     std::vector<std::uint32_t> triangleMaterials;  // index into materials, one per triangle
     std::vector<Material> materials;               // at least one once loaded

@@ -22,7 +22,7 @@ struct NamedValue {
 
 // Every value of the kind with its name, in the order the documentation lists them. Defined
 // for RenderMode, Shading, FlatLighting, EdgeSet, HiddenStyle, ShadowMethod, AlphaChannel,
-// SpecularModel and Projection.
+// SpecularModel, Projection and TextureFilter.
 template <class Enum>
 std::span<const NamedValue<Enum>> namedValues();
 

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -10,6 +11,7 @@
 
 #include <facet/huge_pages.hpp>
 #include <facet/scene.hpp>
+#include <facet/texture.hpp>
 
 namespace facet {
 
@@ -112,6 +114,12 @@ struct RenderOptions {
     // glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE) lights them; false: the
     // materials alone.
     bool vertexColors = true;
+    // Materials' textures (Material::texture) on meshes with texture coordinates, each texel
+    // multiplying the lit color and alpha (GL_MODULATE); false: none.
+    bool textures = true;
+    // How texels are filtered: as each texture's own sampler says (a glTF file's), trilinear
+    // where it says nothing; or this filter for every texture.
+    std::optional<TextureFilter> textureFilter;
     int threads = 0;  // 0: every core this process may use; more than that are not started
     // Only these rows of the width × height image (count 0: every row). The frame then holds
     // just them, and its polylines, still in the whole image's coordinates, are cut to them:

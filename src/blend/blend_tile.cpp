@@ -1,10 +1,12 @@
 #include "blend/blend_tile.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <type_traits>
 
 #include "raster/coverage.hpp"
 #include "raster/interpolation.hpp"
+#include "raster/texel_lookup.hpp"
 #include "shade/fragment.hpp"
 
 namespace facet::blend {
@@ -33,6 +35,9 @@ void gather(const raster::DrawData& draw, const std::vector<raster::SetupChunk>&
         for (const std::uint32_t index : chunk.bins[tile]) {
             const raster::SetupTriangle& t = chunk.triangles[index];
             const float offset = lines.layer ? lineOffsetOf(t, lines.reach) : 0.0f;
+            std::optional<raster::TexelLookup> texels;  // its texels multiply its colors
+            if (const raster::DrawData::MaterialTexture* texture = draw.textureOf(t.source))
+                texels.emplace(draw, chunk, t, *texture, draw.bottomRow);
             raster::forEachSpan(t, x0, y0, x1, y1, [&](const raster::Span& s) {
                 const std::size_t at = std::size_t(s.y) * target.width + s.x;
                 const float* depth = &target.depth[at];
@@ -53,6 +58,7 @@ void gather(const raster::DrawData& draw, const std::vector<raster::SetupChunk>&
                         color = shader.shade(
                             raster::fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
                     }
+                    if (texels) color = raster::modulate(color, texels->at(s.x + int(i), s.y));
                     const bool overLine = !lineDepth || z + offset < lineDepth[i];
                     fragments.add(row + std::size_t(i), z, t.source, color, overLine);
                 }

@@ -39,6 +39,12 @@ void validateMesh(const Mesh& mesh) {
     if (!mesh.colors.empty() && mesh.colors.size() != vertices)
         throw Error("mesh", std::to_string(mesh.colors.size()) + " vertex colors for " +
                                 std::to_string(vertices) + " vertices");
+    if (!mesh.uvs.empty() && mesh.uvs.size() != vertices)
+        throw Error("mesh", std::to_string(mesh.uvs.size()) + " texture coordinates for " +
+                                std::to_string(vertices) + " vertices");
+    for (const glm::vec2& uv : mesh.uvs)
+        if (!(std::isfinite(uv.x) && std::isfinite(uv.y)))
+            throw Error("mesh", "a texture coordinate is not a finite number");
     for (const glm::vec4& c : mesh.colors)
         if (!(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a)))
             throw Error("mesh", "a vertex color is not a finite number");

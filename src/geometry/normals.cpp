@@ -31,11 +31,11 @@ glm::vec3 normalizedOrZero(glm::vec3 v) {
 void smoothEverywhere(Mesh& mesh) {
     const std::size_t vertices = mesh.positions.size();
     mesh.normals.assign(vertices, glm::vec3(0.0f));
-    // Vertices of one position kept apart by their colors (weldPositions) are one vertex to
-    // the surface's shape: each face adds to the first of its corner's position, whose normal
-    // they all get.
+    // Vertices of one position kept apart by their colors or texture coordinates (weldPositions)
+    // are one vertex to the surface's shape: each face adds to the first of its corner's
+    // position, whose normal they all get.
     std::vector<std::uint32_t> first;
-    if (!mesh.colors.empty()) first = firstAtSamePosition(mesh.positions);
+    if (!mesh.colors.empty() || !mesh.uvs.empty()) first = firstAtSamePosition(mesh.positions);
     auto at = [&](std::uint32_t v) { return first.empty() ? v : first[v]; };
     // The vertices split into ranges, one task each, every task walking all the triangles and
     // adding to its own vertices only: each vertex's faces are summed in the triangles' order,
@@ -76,26 +76,36 @@ void smoothWithinAngle(Mesh& mesh, float smoothAngleDeg) {
         faceWeighted[f] = areaWeightedNormal(mesh, mesh.triangles[f]);
         faceUnit[f] = normalizedOrZero(faceWeighted[f]);
     }
-    // Corners grouped by vertex (CSR layout): corner c = 3 * face + k.
+    // Vertices of one position kept apart by their colors or texture coordinates are one vertex
+    // to the surface's shape: corners are grouped by position (the first vertex there), and
+    // faces around it meet across an edge when they share a second position.
+    std::vector<std::uint32_t> firstAt;
+    if (!mesh.colors.empty() || !mesh.uvs.empty()) firstAt = firstAtSamePosition(mesh.positions);
+    auto at = [&](std::uint32_t v) { return firstAt.empty() ? v : firstAt[v]; };
+    // Corners grouped by position (CSR layout): corner c = 3 * face + k.
     std::vector<std::uint32_t> start(vertexCount + 1, 0);
     for (const glm::uvec3& t : mesh.triangles)
-        for (int k = 0; k < 3; ++k) ++start[t[k] + 1];
+        for (int k = 0; k < 3; ++k) ++start[at(t[k]) + 1];
     std::partial_sum(start.begin(), start.end(), start.begin());
     std::vector<std::uint32_t> corners(triangleCount * 3), fill(start.begin(), start.end() - 1);
     for (std::size_t f = 0; f < triangleCount; ++f)
         for (int k = 0; k < 3; ++k)
-            corners[fill[mesh.triangles[f][k]]++] = std::uint32_t(3 * f + k);
+            corners[fill[at(mesh.triangles[f][k])]++] = std::uint32_t(3 * f + k);
 
     const float cosLimit = std::cos(glm::radians(smoothAngleDeg));
     std::vector<glm::vec3> positions, normals;
     std::vector<glm::vec4> colors;
+    std::vector<glm::vec2> uvs;
     std::vector<glm::uvec3> triangles = mesh.triangles;
     Fans fans;
+    std::vector<glm::vec3> fanNormal;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> made;  // (fan, vertex) → new vertex
     for (std::size_t v = 0; v < vertexCount; ++v) {
         const std::uint32_t first = start[v], count = start[v + 1] - start[v];
+        if (count == 0) continue;
         fans.parent.resize(count);
         std::iota(fans.parent.begin(), fans.parent.end(), 0u);
-        // Two faces around v share an edge when they share a second vertex besides v.
+        // Two faces around v share an edge when they share a second position besides v's.
         for (std::uint32_t i = 0; i < count; ++i) {
             const std::uint32_t fi = corners[first + i] / 3;
             for (std::uint32_t j = i + 1; j < count; ++j) {
@@ -103,30 +113,40 @@ void smoothWithinAngle(Mesh& mesh, float smoothAngleDeg) {
                 bool sharesEdge = false;
                 for (int a = 0; a < 3; ++a)
                     for (int b = 0; b < 3; ++b)
-                        sharesEdge |= mesh.triangles[fi][a] != v &&
-                                      mesh.triangles[fi][a] == mesh.triangles[fj][b];
+                        sharesEdge |= at(mesh.triangles[fi][a]) != v &&
+                                      at(mesh.triangles[fi][a]) == at(mesh.triangles[fj][b]);
                 if (sharesEdge && glm::dot(faceUnit[fi], faceUnit[fj]) >= cosLimit) fans.join(i, j);
             }
         }
-        // One new vertex per fan, its normal the area-weighted sum over the fan.
-        std::vector<std::int64_t> fanVertex(count, -1);
+        // Each fan's normal the area-weighted sum over it; one new vertex per fan and vertex of
+        // the file at this position (its color and coordinates kept), with the fan's normal.
+        fanNormal.assign(count, glm::vec3(0.0f));
+        for (std::uint32_t i = 0; i < count; ++i)
+            fanNormal[fans.find(i)] += faceWeighted[corners[first + i] / 3];
+        made.clear();
         for (std::uint32_t i = 0; i < count; ++i) {
             const std::uint32_t root = fans.find(i);
-            if (fanVertex[root] < 0) {
-                fanVertex[root] = std::int64_t(positions.size());
-                positions.push_back(mesh.positions[v]);
-                normals.emplace_back(0.0f);
-                if (!mesh.colors.empty()) colors.push_back(mesh.colors[v]);
-            }
             const std::uint32_t corner = corners[first + i];
-            normals[fanVertex[root]] += faceWeighted[corner / 3];
-            triangles[corner / 3][corner % 3] = std::uint32_t(fanVertex[root]);
+            const std::uint32_t source = mesh.triangles[corner / 3][corner % 3];
+            const std::uint64_t key = std::uint64_t(root) << 32 | source;
+            auto found = std::find_if(made.begin(), made.end(),
+                                      [&](const auto& m) { return m.first == key; });
+            if (found == made.end()) {
+                made.emplace_back(key, std::uint32_t(positions.size()));
+                found = made.end() - 1;
+                positions.push_back(mesh.positions[source]);
+                normals.push_back(fanNormal[root]);
+                if (!mesh.colors.empty()) colors.push_back(mesh.colors[source]);
+                if (!mesh.uvs.empty()) uvs.push_back(mesh.uvs[source]);
+            }
+            triangles[corner / 3][corner % 3] = found->second;
         }
     }
     for (glm::vec3& n : normals) n = normalizedOrZero(n);
     mesh.positions = std::move(positions);
     mesh.normals = std::move(normals);
     if (!mesh.colors.empty()) mesh.colors = std::move(colors);
+    if (!mesh.uvs.empty()) mesh.uvs = std::move(uvs);
     mesh.triangles = std::move(triangles);
 }
 

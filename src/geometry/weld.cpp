@@ -93,22 +93,25 @@ std::vector<std::uint32_t> firstAtSamePosition(const std::vector<glm::vec3>& pos
 
 namespace {
 
-// As firstAtSamePosition, for vertices the same in position and color.
+// As firstAtSamePosition, for vertices the same in position, color and texture coordinates
+// (either array may be empty).
 std::vector<std::uint32_t> firstOfSameVertex(const std::vector<glm::vec3>& positions,
-                                             const std::vector<glm::vec4>& colors) {
+                                             const std::vector<glm::vec4>& colors,
+                                             const std::vector<glm::vec2>& uvs) {
     const PositionHash hash;
     return firstWithSameKey(
         positions.size(),
         [&](std::size_t i) {
-            std::uint32_t bits[4];
-            std::memcpy(bits, &colors[i], sizeof bits);
+            std::uint32_t bits[6] = {0, 0, 0, 0, 0, 0};
+            if (!colors.empty()) std::memcpy(bits, &colors[i], 16);
+            if (!uvs.empty()) std::memcpy(bits + 4, &uvs[i], 8);
             std::size_t h = hash(positions[i] + glm::vec3(0.0f));
             for (std::uint32_t b : bits) h = h * 0x9E3779B97F4A7C15ull ^ b;
             return h;
         },
         [&](std::size_t a, std::size_t b) {
             return positions[a] + glm::vec3(0.0f) == positions[b] + glm::vec3(0.0f) &&
-                   colors[a] == colors[b];
+                   (colors.empty() || colors[a] == colors[b]) && (uvs.empty() || uvs[a] == uvs[b]);
         });
 }
 
@@ -138,17 +141,20 @@ void weldPositions(Mesh& mesh) {
     // and the kept positions moved down in place (a kept vertex moves to an index no higher than
     // its own): no second array of either. A first frame pays for every fresh page it touches,
     // and here the 1M-triangle UV sphere would have touched 8 MB more. Vertices of one position
-    // and different colors stay apart: the colors are the file's, not to be averaged away.
-    std::vector<std::uint32_t> remap = mesh.colors.empty()
-                                           ? firstAtSamePosition(mesh.positions)
-                                           : firstOfSameVertex(mesh.positions, mesh.colors);
+    // and different colors or texture coordinates stay apart: they are the file's, not to be
+    // averaged away (a texture's seam).
+    std::vector<std::uint32_t> remap =
+        mesh.colors.empty() && mesh.uvs.empty()
+            ? firstAtSamePosition(mesh.positions)
+            : firstOfSameVertex(mesh.positions, mesh.colors, mesh.uvs);
     mesh.normals.clear();
-    const bool colored = !mesh.colors.empty();
+    const bool colored = !mesh.colors.empty(), textured = !mesh.uvs.empty();
     std::uint32_t kept = 0;
     for (std::size_t i = 0; i < remap.size(); ++i) {
         if (remap[i] == i) {
             mesh.positions[kept] = mesh.positions[i] + glm::vec3(0.0f);  // −0 as 0
             if (colored) mesh.colors[kept] = mesh.colors[i];
+            if (textured) mesh.uvs[kept] = mesh.uvs[i];
             remap[i] = kept++;
         } else {
             remap[i] = remap[remap[i]];  // its first is lower, so already renumbered
@@ -158,6 +164,7 @@ void weldPositions(Mesh& mesh) {
     if (kept == mesh.positions.size()) return;
     mesh.positions.resize(kept);
     if (colored) mesh.colors.resize(kept);
+    if (textured) mesh.uvs.resize(kept);
     // (an index past the vertices stays past them, for validateMesh to tell)
     auto renumbered = [&](std::uint32_t v) { return v < remap.size() ? remap[v] : v; };
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 65536),

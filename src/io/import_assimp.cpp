@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "io/gltf_counts.hpp"
 #include "io/importers.hpp"
 #include "io/obj_guard.hpp"
+#include "io/texture_files.hpp"
 
 namespace facet::io {
 namespace {
@@ -136,6 +138,115 @@ void reportTextures(const std::string& path, const aiScene& scene, LoadReport& r
         report.textureCoordinates |= scene.mMeshes[i]->HasTextureCoords(0);
 }
 
+// What glTF's sampler (a GL enum, Assimp's value for it) asks for: a minifying filter of
+// GL_NEAREST or GL_LINEAR is that filter; one with mipmaps trilinear.
+std::optional<TextureFilter> filterOf(int minFilter) {
+    switch (minFilter) {
+        case 0x2600:
+            return TextureFilter::nearest;  // GL_NEAREST
+        case 0x2601:
+            return TextureFilter::linear;  // GL_LINEAR
+        case 0x2700:
+        case 0x2701:
+        case 0x2702:
+        case 0x2703:
+            return TextureFilter::trilinear;
+        default:
+            return std::nullopt;
+    }
+}
+
+TextureWrap wrapOf(aiTextureMapMode mode) {
+    return mode == aiTextureMapMode_Clamp    ? TextureWrap::clampToEdge
+           : mode == aiTextureMapMode_Mirror ? TextureWrap::mirroredRepeat
+                                             : TextureWrap::repeat;
+}
+
+// The image a material names for `type`: embedded in the file (a GLB buffer, a data URI; a
+// compressed PNG or JPEG, or Assimp's raw BGRA texels) or a file beside it; null for none or
+// one that cannot be read (a warning says which).
+std::shared_ptr<const Texture> imageOf(const aiScene& scene, const aiMaterial& material,
+                                       aiTextureType type, ModelTextures& textures,
+                                       aiTextureMapMode (&modes)[2]) {
+    aiString name;
+    if (material.GetTexture(type, 0, &name) != AI_SUCCESS || name.length == 0) return nullptr;
+    modes[0] = modes[1] = aiTextureMapMode_Wrap;
+    material.Get(AI_MATKEY_MAPPINGMODE_U(type, 0), modes[0]);
+    material.Get(AI_MATKEY_MAPPINGMODE_V(type, 0), modes[1]);
+    const aiTexture* inside = scene.GetEmbeddedTexture(name.C_Str());
+    if (!inside) {
+        if (name.C_Str()[0] == '*') {
+            textures.embedded(name.C_Str(), {});  // (warns: an index past the file's images)
+            return nullptr;
+        }
+        return textures.beside(name.C_Str());
+    }
+    if (inside->mHeight == 0)  // compressed: mWidth bytes of a PNG or JPEG file
+        return textures.embedded(
+            name.C_Str(), {reinterpret_cast<const std::uint8_t*>(inside->pcData), inside->mWidth});
+    std::vector<std::uint8_t> rgba;
+    rgba.reserve(std::size_t(inside->mWidth) * inside->mHeight * 4);
+    for (std::size_t i = 0; i < std::size_t(inside->mWidth) * inside->mHeight; ++i) {
+        const aiTexel& t = inside->pcData[i];
+        rgba.insert(rgba.end(), {t.r, t.g, t.b, t.a});
+    }
+    return makeTexture(name.C_Str(), int(inside->mWidth), int(inside->mHeight), rgba);
+}
+
+// A copy of `color` whose alpha is the first channel of `alpha` (OBJ's map_d: a gray image), or
+// a white image of that alpha when there is no color image; `color` itself when the two differ
+// in size (a warning says so).
+std::shared_ptr<const Texture> withAlpha(std::shared_ptr<const Texture> color, const Texture& alpha,
+                                         LoadReport& report) {
+    const TextureLevel& a = alpha.levels.front();
+    if (color && (color->width() != a.width || color->height() != a.height)) {
+        report.warnings.push_back("texture " + alpha.name +
+                                  ": its alpha image is not the size of " + color->name +
+                                  "; alpha left out");
+        return color;
+    }
+    std::vector<std::uint8_t> rgba(a.rgba.size(), 255);
+    for (int y = 0; y < a.height; ++y)  // (back to the file's order: top row first)
+        for (int x = 0; x < a.width; ++x) {
+            const std::size_t from = (std::size_t(a.height - 1 - y) * a.width + x) * 4;
+            const std::size_t to = (std::size_t(y) * a.width + x) * 4;
+            if (color) std::copy_n(&color->levels.front().rgba[from], 3, &rgba[to]);
+            rgba[to + 3] = a.rgba[from];
+        }
+    return makeTexture(color ? color->name : alpha.name, a.width, a.height, rgba);
+}
+
+// Each material's texture: its base color image (glTF's baseColorTexture, OBJ's map_Kd) with
+// its sampler's wrap and filter modes, and OBJ's map_d as its alpha.
+void attachTextures(const aiScene& scene, Mesh& mesh, ModelTextures& textures, LoadReport& report) {
+    for (unsigned i = 0; i < scene.mNumMaterials && i < mesh.materials.size(); ++i) {
+        const aiMaterial& in = *scene.mMaterials[i];
+        aiTextureMapMode modes[2], alphaModes[2];
+        std::shared_ptr<const Texture> color =
+            imageOf(scene, in, aiTextureType_BASE_COLOR, textures, modes);
+        if (!color) color = imageOf(scene, in, aiTextureType_DIFFUSE, textures, modes);
+        if (const auto alpha = imageOf(scene, in, aiTextureType_OPACITY, textures, alphaModes))
+            if (!color || color->name != alpha->name) {
+                color = withAlpha(color, *alpha, report);
+                if (!color) continue;
+            }
+        if (!color) continue;
+        int minFilter = 0;
+        if (in.Get(AI_MATKEY_GLTF_MAPPINGFILTER_MIN(aiTextureType_BASE_COLOR, 0), minFilter) !=
+            AI_SUCCESS)
+            in.Get(AI_MATKEY_GLTF_MAPPINGFILTER_MIN(aiTextureType_DIFFUSE, 0), minFilter);
+        const TextureWrap s = wrapOf(modes[0]), t = wrapOf(modes[1]);
+        const std::optional<TextureFilter> filter = filterOf(minFilter);
+        if (s != color->wrapS || t != color->wrapT || filter != color->filter) {
+            // (the image shared with other samplers: this material's copy)
+            auto own = std::make_shared<Texture>(*color);
+            own->wrapS = s, own->wrapT = t, own->filter = filter;
+            color = std::move(own);
+        }
+        mesh.materials[i].texture = std::move(color);
+    }
+}
+
 // One mesh placed by a node: the mesh, and the node's transform to the file's world.
 struct Placement {
     const aiMesh* mesh;
@@ -212,14 +323,30 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
     mesh.materialsFromFile = anyRealMaterial;
     reportTextures(path, *scene, report);
     if (!anyRealMaterial) mesh.materials.assign(1, Material{});
+    ModelTextures textures(path, report);
+    if (anyRealMaterial) attachTextures(*scene, mesh, textures, report);
+    // A textured material's copy without its texture, for meshes without texture coordinates.
+    std::vector<std::uint32_t> untexturedCopy(mesh.materials.size(), UINT32_MAX);
+    bool anyHasUvs = false;
+    for (unsigned i = 0; i < scene->mNumMeshes; ++i)
+        anyHasUvs |= scene->mMeshes[i]->HasTextureCoords(0);
 
     bool allHaveNormals = true, allHaveColors = true, anyHasColors = false;
     for (const Placement& placed : placements(path, *scene)) {
         const aiMesh& am = *placed.mesh;
         if (!(am.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
         const std::uint32_t first = std::uint32_t(mesh.positions.size());
-        const std::uint32_t material =
+        std::uint32_t material =
             anyRealMaterial ? std::min(am.mMaterialIndex, scene->mNumMaterials - 1) : 0;
+        if (!am.HasTextureCoords(0) && mesh.materials[material].texture) {
+            if (untexturedCopy[material] == UINT32_MAX) {
+                untexturedCopy[material] = std::uint32_t(mesh.materials.size());
+                Material copy = mesh.materials[material];
+                copy.texture = nullptr;
+                mesh.materials.push_back(std::move(copy));
+            }
+            material = untexturedCopy[material];
+        }
         const aiMatrix4x4& m = placed.transform;
         const bool identity = m.IsIdentity();
         // Normals by the inverse transpose; a mirroring transform turns the faces around.
@@ -232,6 +359,12 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
             if (am.HasVertexColors(0)) {  // glTF's COLOR_0, PLY's and OBJ's per-vertex colors
                 const aiColor4D& c = am.mColors[0][v];
                 mesh.colors.emplace_back(c.r, c.g, c.b, c.a);
+            }
+            if (anyHasUvs) {  // (zeros for a mesh without: its materials are untextured)
+                const aiVector3D uv =
+                    am.HasTextureCoords(0) ? am.mTextureCoords[0][v] : aiVector3D();
+                mesh.uvs.emplace_back(std::isfinite(uv.x) ? uv.x : 0.0f,
+                                      std::isfinite(uv.y) ? uv.y : 0.0f);
             }
             const aiVector3D p = identity ? am.mVertices[v] : m * am.mVertices[v];
             mesh.positions.emplace_back(p.x, p.y, p.z);

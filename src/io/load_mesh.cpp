@@ -94,6 +94,7 @@ void finish(const std::string& path, Mesh& mesh, const LoadOptions& options, Loa
     std::vector<std::uint32_t> remap(mesh.positions.size(), UINT32_MAX);
     std::vector<glm::vec3> positions, normals;
     std::vector<glm::vec4> colors;
+    std::vector<glm::vec2> uvs;
     for (glm::uvec3& t : mesh.triangles)
         for (int k = 0; k < 3; ++k) {
             std::uint32_t& r = remap[t[k]];
@@ -102,12 +103,14 @@ void finish(const std::string& path, Mesh& mesh, const LoadOptions& options, Loa
                 positions.push_back(mesh.positions[t[k]]);
                 if (!mesh.normals.empty()) normals.push_back(mesh.normals[t[k]]);
                 if (!mesh.colors.empty()) colors.push_back(mesh.colors[t[k]]);
+                if (!mesh.uvs.empty()) uvs.push_back(mesh.uvs[t[k]]);
             }
             t[k] = r;
         }
     mesh.positions = std::move(positions);
     mesh.normals = std::move(normals);
     mesh.colors = std::move(colors);
+    mesh.uvs = std::move(uvs);
 }
 
 }  // namespace

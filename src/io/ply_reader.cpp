@@ -21,6 +21,7 @@
 #include "io/importers.hpp"
 #include "io/mapped_file.hpp"
 #include "io/polygon_fans.hpp"
+#include "io/texture_files.hpp"
 
 namespace facet::io {
 namespace {
@@ -299,8 +300,9 @@ int indexOf(const Element& e, const char* name) {
     return -1;
 }
 
-// What a vertex record holds that facet reads: its position, normal and color, in this order.
-constexpr int kVertexValues = 10;
+// What a vertex record holds that facet reads: its position, normal, color and texture
+// coordinates, in this order.
+constexpr int kVertexValues = 12;
 
 // A color channel's value in [0, 1]: an integer type's as a fraction of its largest (uchar
 // 255, ushort 65535, as the writers of colored scans store them), a float's as it is.
@@ -424,13 +426,13 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
         const bool isVertex = e.name == "vertex" && !sawVertices;
         const bool isFace = e.name == "face";
         // The vertex properties read, in kVertexValues' order (−1: none).
-        int wanted[kVertexValues] = {-1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
+        int wanted[kVertexValues] = {-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
         int indices = -1;
         if (isVertex) {
             sawVertices = true;
-            const char* names[kVertexValues] = {"x",  "y",   "z",     "nx",   "ny",
-                                                "nz", "red", "green", "blue", "alpha"};
-            for (int k = 0; k < kVertexValues; ++k) wanted[k] = indexOf(e, names[k]);
+            const char* names[10] = {"x",  "y",   "z",     "nx",   "ny",
+                                     "nz", "red", "green", "blue", "alpha"};
+            for (int k = 0; k < 10; ++k) wanted[k] = indexOf(e, names[k]);
             if (wanted[6] < 0) {  // (as MeshLab and some scanners name them)
                 wanted[6] = indexOf(e, "diffuse_red"), wanted[7] = indexOf(e, "diffuse_green");
                 wanted[8] = indexOf(e, "diffuse_blue"), wanted[9] = indexOf(e, "diffuse_alpha");
@@ -438,7 +440,9 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
             if (wanted[0] < 0 || wanted[1] < 0 || wanted[2] < 0)
                 throw Error(path, "its vertex element has no x, y and z");
             for (const auto& [u, v] : {std::pair{"u", "v"}, {"s", "t"}, {"texture_u", "texture_v"}})
-                report.textureCoordinates |= indexOf(e, u) >= 0 && indexOf(e, v) >= 0;
+                if (wanted[10] < 0 && indexOf(e, u) >= 0 && indexOf(e, v) >= 0)
+                    wanted[10] = indexOf(e, u), wanted[11] = indexOf(e, v);
+            report.textureCoordinates = wanted[10] >= 0;
             if (wanted[3] < 0 || wanted[4] < 0 || wanted[5] < 0)
                 wanted[3] = wanted[4] = wanted[5] = -1;
             if (wanted[6] < 0 || wanted[7] < 0 || wanted[8] < 0)
@@ -446,8 +450,9 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
             mesh.positions.reserve(e.count);
             if (wanted[3] >= 0) mesh.normals.reserve(e.count);
             if (wanted[6] >= 0) mesh.colors.reserve(e.count);
+            if (wanted[10] >= 0) mesh.uvs.reserve(e.count);
         }
-        const bool normals = wanted[3] >= 0, colors = wanted[6] >= 0;
+        const bool normals = wanted[3] >= 0, colors = wanted[6] >= 0, uvs = wanted[10] >= 0;
         // A color channel's value in [0, 1], as its own type scales it (value k: wanted[k]).
         auto channel = [&](const double(&v)[kVertexValues], int k) {
             return colorValue(v[k], e.properties[std::size_t(wanted[k])].type);
@@ -459,6 +464,7 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
             if (colors)
                 mesh.colors.emplace_back(channel(v, 6), channel(v, 7), channel(v, 8),
                                          wanted[9] >= 0 ? channel(v, 9) : 1.0f);
+            if (uvs) mesh.uvs.emplace_back(v[10], v[11]);
         };
         if (isFace) {
             for (std::size_t i = 0; i < e.properties.size(); ++i)
@@ -552,6 +558,14 @@ Mesh readPly(const std::string& path, std::uintmax_t fileSize, LoadReport& repor
                                       std::to_string(mesh.positions.size()));
     fans.reportTo(report);
     mesh.triangleMaterials.assign(mesh.triangles.size(), 0);
+    bool nonFinite = false;
+    for (glm::vec2& uv : mesh.uvs)
+        for (int k = 0; k < 2; ++k)
+            if (!std::isfinite(uv[k])) uv[k] = 0.0f, nonFinite = true;
+    if (nonFinite) report.warnings.push_back("texture coordinates that are not numbers read as 0");
+    // The image its first `comment TextureFile` names, beside it (MeshLab's way).
+    if (!mesh.uvs.empty() && !header.textureFiles.empty())
+        mesh.materials[0].texture = ModelTextures(path, report).beside(header.textureFiles[0]);
     return mesh;
 }
 

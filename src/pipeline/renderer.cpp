@@ -122,6 +122,7 @@ raster::View cameraView(const Camera& camera, int width, int height, RenderOptio
     view.projection = camera.projectionMatrix(float(width) / float(height));
     view.width = width;
     view.height = drawn.count;
+    view.rowsBelow = height - (drawn.first + drawn.count);
     if (drawn.count != height) {
         // Image row r lies at NDC y = 1 − 2r/H; the band's rows must run over [1, −1].
         const float scale = float(height) / float(drawn.count);

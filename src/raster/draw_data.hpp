@@ -55,8 +55,12 @@ struct DrawData {
     HugePageVector<glm::vec4> backColor;    // gouraud with two-sided lighting: lit with −normal
     // Its vertex color, the ambient and diffuse it is lit with (shade::withColor), when any
     // instance's mesh has colors and they are drawn (RenderOptions::vertexColors); empty
-    // otherwise. A vertex of a mesh without colors has shade::kNoVertexColor: its material lights it.
+    // otherwise. A vertex of a mesh without colors has shade::kNoVertexColor: its material lights
+    // it.
     HugePageVector<glm::vec4> vertexColor;
+    // Its texture coordinates, when any material drawn has a texture (materialTextures); empty
+    // otherwise.
+    HugePageVector<glm::vec2> uv;
 
     // One entry per triangle of every instance, in submission order.
     // Indices into the vertex arrays above: a lone instance's mesh.triangles themselves when
@@ -124,6 +128,22 @@ struct DrawData {
     }
 
     std::vector<shade::SurfaceMaterial> materials;
+    // Per material: the texture its surfaces are drawn with (null: none, or its mesh has no
+    // texture coordinates, or textures are off) and how its texels are filtered.
+    struct MaterialTexture {
+        const Texture* texture = nullptr;
+        TextureFilter filter = TextureFilter::trilinear;
+    };
+    std::vector<MaterialTexture> materialTextures;
+    // The image's bottom row in the target's rows (a band's: below its own), where GL's window
+    // y is 0: texture quads are aligned from it (raster/texel_lookup.hpp).
+    int bottomRow = 0;
+    // Triangle t's texture, or null.
+    const MaterialTexture* textureOf(std::uint32_t t) const {
+        if (uv.empty()) return nullptr;
+        const MaterialTexture& m = materialTextures[materialOf[t]];
+        return m.texture ? &m : nullptr;
+    }
     shade::Lighting lighting;
     glm::mat4 projection{1.0f};  // eye space to clip space
     bool twoSided = false;

@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cstring>
+#include <optional>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -13,6 +14,7 @@
 #include "raster/interpolation.hpp"
 #include "raster/sample_pattern.hpp"
 #include "raster/surface_ids.hpp"
+#include "raster/texel_lookup.hpp"
 #include "raster/unorm8.hpp"
 #include "shade/light_fragments.hpp"
 
@@ -68,8 +70,8 @@ void writeSamples(const Buffers& b, std::size_t first, std::uint32_t passed,
 // The record's fragments in [x0, x1] × [y0, y1]: each pixel's samples (bit s for sample s, bit
 // `samples` for its center) tested against the edges; the center's depth and ids written where
 // it passes; the covered samples depth-tested, and those that pass handed to shaded(l1, l2,
-// first, passed) for the color at the pixel's center (l1, l2: its screen-space weights there;
-// first: where its samples begin; passed: a bit each).
+// first, passed, x, y) for the color at the pixel's center (l1, l2: its screen-space weights
+// there; first: where its samples begin; passed: a bit each; x, y: the pixel).
 template <class Shaded>
 void drawRecord(const SetupTriangle& t, std::uint32_t record, const SamplePattern& pattern, int x0,
                 int y0, int x1, int y1, const Buffers& b, Shaded&& shaded) {
@@ -125,7 +127,7 @@ void drawRecord(const SetupTriangle& t, std::uint32_t record, const SamplePatter
             const int s = std::countr_zero(bits);
             if (passes(z + dz[s], b.sampleDepth[first + s])) passed |= 1u << s;
         }
-        if (passed != 0) shaded(l1, l2, first, passed);
+        if (passed != 0) shaded(l1, l2, first, passed, x, y);
     };
     const std::int64_t count = maxX - minX + 1;
     for (int y = minY; y <= maxY; ++y) {
@@ -176,16 +178,21 @@ std::array<std::uint8_t, 4> opaque(const glm::vec4& color) {
 }
 
 // Each record binned in the tile, in submission order, its fragments handed to what
-// shadeOf(chunk, record) gives (drawRecord's `shaded`).
+// shadeOf(chunk, record, texels) gives (drawRecord's `shaded`; texels: the record's
+// TexelLookup, or null when it is untextured).
 template <class ShadeOf>
-void drawBins(std::span<const SetupChunk> chunks, int tile, const SamplePattern& pattern, int x0,
-              int y0, int x1, int y1, const Buffers& b, ShadeOf&& shadeOf) {
+void drawBins(const DrawData& draw, std::span<const SetupChunk> chunks, int tile,
+              const SamplePattern& pattern, int x0, int y0, int x1, int y1, const Buffers& b,
+              ShadeOf&& shadeOf) {
     for (std::size_t c = 0; c < chunks.size(); ++c) {
         const SetupChunk& chunk = chunks[c];
         for (const std::uint32_t index : chunk.bins[tile]) {
             const SetupTriangle& t = chunk.triangles[index];
+            std::optional<TexelLookup> texels;
+            if (const DrawData::MaterialTexture* texture = draw.textureOf(t.source))
+                texels.emplace(draw, chunk, t, *texture, draw.bottomRow);
             drawRecord(t, SurfaceIds::recordOf(c, index), pattern, x0, y0, x1, y1, b,
-                       shadeOf(chunk, t));
+                       shadeOf(chunk, t, texels ? &*texels : nullptr));
         }
     }
 }
@@ -198,9 +205,9 @@ class PhongSamples {
   public:
     PhongSamples(const shade::PhongShader& shader, const Buffers& b) : shader_(shader), b_(b) {}
 
-    // `color`: as PhongQueue's (tile_raster.cpp).
+    // `color`: as PhongQueue's (tile_raster.cpp); `texel` multiplies the lit color.
     void add(std::uint32_t material, const glm::vec3& p, const glm::vec3& n, const glm::vec4& color,
-             std::size_t first, std::uint32_t passed) {
+             const glm::vec4& texel, std::size_t first, std::uint32_t passed) {
         const bool colored = color.a >= 0.0f;
         if (count_ == shade::PointBlock::kCapacity ||
             (count_ > 0 && (material != material_ || colored != colored_)))
@@ -210,6 +217,7 @@ class PhongSamples {
         block_.px[count_] = p.x, block_.py[count_] = p.y, block_.pz[count_] = p.z;
         block_.nx[count_] = n.x, block_.ny[count_] = n.y, block_.nz[count_] = n.z;
         block_.cr[count_] = color.r, block_.cg[count_] = color.g, block_.cb[count_] = color.b;
+        texel_[count_] = texel;
         first_[count_] = first;
         passed_[count_++] = passed;
     }
@@ -218,9 +226,9 @@ class PhongSamples {
         shade::lightPoints(*shader_.lighting, shader_.materials[material_], block_, count_,
                            colored_);
         for (std::size_t k = 0; k < count_; ++k)
-            writeSamples(
-                b_, first_[k], passed_[k],
-                {toUnorm8(block_.r[k]), toUnorm8(block_.g[k]), toUnorm8(block_.b[k]), 255});
+            writeSamples(b_, first_[k], passed_[k],
+                         {toUnorm8(block_.r[k] * texel_[k].r), toUnorm8(block_.g[k] * texel_[k].g),
+                          toUnorm8(block_.b[k] * texel_[k].b), 255});
         count_ = 0;
     }
 
@@ -228,6 +236,7 @@ class PhongSamples {
     const shade::PhongShader& shader_;
     const Buffers& b_;
     shade::PointBlock block_;
+    glm::vec4 texel_[shade::PointBlock::kCapacity];
     std::size_t first_[shade::PointBlock::kCapacity];
     std::uint32_t passed_[shade::PointBlock::kCapacity];
     std::size_t count_ = 0;
@@ -250,23 +259,28 @@ void rasterTileMultisampled(const DrawData& draw, std::span<const SetupChunk> ch
         case Shading::none:
             break;  // a depth-only pass has no samples: rasterTile draws it
         case Shading::flat:
-            drawBins(chunks, tile, pattern, x0, y0, x1, y1, b,
-                     [&](const SetupChunk& chunk, const SetupTriangle& t) {
-                         const auto face =
-                             opaque(chunk.flatColors[std::size_t(&t - chunk.triangles.data())]);
-                         return [&b, face](float, float, std::size_t first, std::uint32_t passed) {
-                             writeSamples(b, first, passed, face);
+            drawBins(draw, chunks, tile, pattern, x0, y0, x1, y1, b,
+                     [&](const SetupChunk& chunk, const SetupTriangle& t, TexelLookup* texels) {
+                         const glm::vec4 color =
+                             chunk.flatColors[std::size_t(&t - chunk.triangles.data())];
+                         const auto face = opaque(color);
+                         return [&b, face, color, texels](float, float, std::size_t first,
+                                                          std::uint32_t passed, int x, int y) {
+                             writeSamples(
+                                 b, first, passed,
+                                 texels ? opaque(modulate(color, texels->at(x, y))) : face);
                          };
                      });
             break;
         case Shading::gouraud: {
             const shade::GouraudShader shader = gouraudShaderOf(draw);
-            drawBins(chunks, tile, pattern, x0, y0, x1, y1, b,
-                     [&](const SetupChunk& chunk, const SetupTriangle& t) {
-                         return [&](float l1, float l2, std::size_t first, std::uint32_t passed) {
+            drawBins(draw, chunks, tile, pattern, x0, y0, x1, y1, b,
+                     [&](const SetupChunk& chunk, const SetupTriangle& t, TexelLookup* texels) {
+                         return [&, texels](float l1, float l2, std::size_t first,
+                                            std::uint32_t passed, int x, int y) {
                              const float l0 = 1.0f - l1 - l2;
-                             const glm::vec4 c =
-                                 shader.shade(fragmentOf(draw, t, chunk, l0, l1, l2));
+                             glm::vec4 c = shader.shade(fragmentOf(draw, t, chunk, l0, l1, l2));
+                             if (texels) c = modulate(c, texels->at(x, y));
                              writeSamples(b, first, passed, opaque(c));
                          };
                      });
@@ -275,14 +289,16 @@ void rasterTileMultisampled(const DrawData& draw, std::span<const SetupChunk> ch
         case Shading::phong: {
             const shade::PhongShader shader = phongShaderOf(draw);
             PhongSamples queue(shader, b);
-            drawBins(chunks, tile, pattern, x0, y0, x1, y1, b,
-                     [&](const SetupChunk& chunk, const SetupTriangle& t) {
-                         return [&](float l1, float l2, std::size_t first, std::uint32_t passed) {
+            drawBins(draw, chunks, tile, pattern, x0, y0, x1, y1, b,
+                     [&](const SetupChunk& chunk, const SetupTriangle& t, TexelLookup* texels) {
+                         return [&, texels](float l1, float l2, std::size_t first,
+                                            std::uint32_t passed, int x, int y) {
                              const float l0 = 1.0f - l1 - l2;
                              glm::vec3 p, n;
                              glm::vec4 color;
                              shader.surfaceAt(fragmentOf(draw, t, chunk, l0, l1, l2), p, n, color);
-                             queue.add(shader.materialOf[t.source], p, n, color, first, passed);
+                             queue.add(shader.materialOf[t.source], p, n, color,
+                                       texels ? texels->at(x, y) : glm::vec4(1.0f), first, passed);
                          };
                      });
             queue.flush();

@@ -20,6 +20,7 @@ struct View {
     glm::mat4 view{1.0f};        // world to eye space
     glm::mat4 projection{1.0f};  // eye to clip space
     int width = 0, height = 0;   // pixels
+    int rowsBelow = 0;           // of the whole image below the target's, when it is a band
 };
 
 // Which of the frame's triangles a pass draws (DrawData::translucent).

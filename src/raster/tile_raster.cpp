@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <type_traits>
 
 #ifdef __SSE2__
@@ -14,6 +15,7 @@
 #include "raster/interpolation.hpp"
 #include "raster/multisample_raster.hpp"
 #include "raster/span_lanes.hpp"
+#include "raster/texel_lookup.hpp"
 #include "raster/unorm8.hpp"
 #include "shade/fragment.hpp"
 #include "shade/light_fragments.hpp"
@@ -139,6 +141,7 @@ struct Pixels {
         // a span is wide enough: most records of a dense mesh never are).
         std::conditional_t<kPhong, shade::FragmentBlock, Nothing> block;
         std::uint8_t* litPixels[kPhong ? shade::FragmentBlock::kCapacity : 1];
+        glm::vec4 texelOf[kPhong ? shade::FragmentBlock::kCapacity : 1];
         shade::PhongCorners corners;
         bool haveCorners = false;
         // The other shaders' spans in lanes: what stays the same along the record.
@@ -155,6 +158,12 @@ struct Pixels {
         const float z0 = t.z0, dz1 = t.dz1, dz2 = t.dz2;
         const float invW0 = t.invW[0], invW1 = t.invW[1], invW2 = t.invW[2];
         const bool cornersOwn = t.baryIndex < 0;
+        // A textured record's texels multiply its colors (GL_MODULATE): its spans are never
+        // drawn whole in lanes, and phong's always lit in lanes, for their texels to be applied.
+        std::optional<TexelLookup> texels;
+        if constexpr (!std::is_same_v<Shader, DepthOnly>)
+            if (const DrawData::MaterialTexture* texture = draw.textureOf(t.source))
+                texels.emplace(draw, chunk, t, *texture, draw.bottomRow);
         if constexpr (kGouraud)
             if (cornersOwn) cornerColors = cornerColorsOf(draw, t, shader), haveColors = true;
         // Draws span s whole in lanes.
@@ -201,13 +210,14 @@ struct Pixels {
                     }
                 };
                 if constexpr (kPhong) {
-                    if (s.last - s.first + 1 >= kLitInLanesFrom) {
+                    if (s.last - s.first + 1 >= kLitInLanesFrom || texels) {
                         // The passing fragments gathered, then lit together.
                         std::size_t lit = 0;
                         forEachPassing([&](float l1, float l2, std::uint8_t* out) {
                             const glm::vec3 w =
                                 perspectiveWeights(t, chunk, 1.0f - l1 - l2, l1, l2);
                             block.w0[lit] = w.x, block.w1[lit] = w.y, block.w2[lit] = w.z;
+                            if (texels) texelOf[lit] = texels->at(s.x + int((out - rgba) / 4), s.y);
                             litPixels[lit++] = out;
                         });
                         if (lit == 0) return;
@@ -218,6 +228,12 @@ struct Pixels {
                         shade::lightFragments(*shader.lighting,
                                               shader.materials[shader.materialOf[t.source]],
                                               corners, block, lit);
+                        if (texels)
+                            for (std::size_t k = 0; k < lit; ++k) {
+                                block.r[k] *= texelOf[k].r;
+                                block.g[k] *= texelOf[k].g;
+                                block.b[k] *= texelOf[k].b;
+                            }
                         writeLit(litPixels, block, lit);
                         return;
                     }
@@ -244,11 +260,20 @@ struct Pixels {
                 }
                 // (ids in lanes only with depth: a line drawing's visibility pass)
                 if constexpr (!kPhong && (std::is_same_v<Shader, DepthOnly> || !kIds))
-                    if (s.last - s.first + 1 >= kSpanInLanesFrom && (!kGouraud || t.baryIndex < 0))
+                    if (s.last - s.first + 1 >= kSpanInLanesFrom &&
+                        (!kGouraud || t.baryIndex < 0) && !texels)
                         return inLanes(s, dy, row, depth, rgba);
                 // Each pixel shaded as it passes.
                 forEachPassing([&](float l1, float l2, std::uint8_t* out) {
                     if constexpr (std::is_same_v<Shader, FaceColors>) {
+                        if (texels) {
+                            const glm::vec4& c =
+                                chunk.flatColors[std::size_t(&t - chunk.triangles.data())];
+                            const glm::vec4 texel = texels->at(s.x + int((out - rgba) / 4), s.y);
+                            out[0] = toUnorm8(c.r * texel.r), out[1] = toUnorm8(c.g * texel.g);
+                            out[2] = toUnorm8(c.b * texel.b), out[3] = 255;
+                            return;
+                        }
                         out[0] = face[0], out[1] = face[1], out[2] = face[2];
                         out[3] = 255;  // surfaces are opaque until blending is asked for
                     } else if constexpr (!std::is_same_v<Shader, DepthOnly>) {
@@ -263,6 +288,8 @@ struct Pixels {
                             color =
                                 shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
                         }
+                        if (texels)
+                            color = modulate(color, texels->at(s.x + int((out - rgba) / 4), s.y));
                         out[0] = toUnorm8(color.r);
                         out[1] = toUnorm8(color.g);
                         out[2] = toUnorm8(color.b);

@@ -95,16 +95,27 @@ void assembleTriangles(const Mesh& mesh, std::size_t firstVertex, std::size_t fi
 // Appends the instance's materials to the frame and marks its triangles mirrored or not; writes
 // its triangles and vertex materials (assembleTriangles) unless they are there from last frame.
 void assemble(const Instance& instance, std::size_t firstVertex, std::size_t firstTriangle,
-              bool mirrored, bool gouraud, bool shared, DrawData& draw, InstanceVertices& v) {
+              bool mirrored, bool gouraud, bool shared, const RenderOptions& options,
+              DrawData& draw, InstanceVertices& v) {
     const Mesh& mesh = *instance.mesh;
     const std::uint32_t firstMaterial = std::uint32_t(draw.materials.size());
+    // A material's texture is drawn where its mesh has texture coordinates (and textures are).
+    auto add = [&](const Material& m) {
+        draw.materials.push_back(shade::makeSurfaceMaterial(m, draw.lighting));
+        const bool textured = options.textures && m.texture && !m.texture->levels.empty() &&
+                              mesh.uvs.size() == mesh.positions.size() && !mesh.uvs.empty();
+        draw.materialTextures.push_back(
+            {textured ? m.texture.get() : nullptr,
+             options.textureFilter.value_or(
+                 textured ? m.texture->filter.value_or(TextureFilter::trilinear)
+                          : TextureFilter::trilinear)});
+    };
     if (instance.material) {
-        draw.materials.push_back(shade::makeSurfaceMaterial(*instance.material, draw.lighting));
+        add(*instance.material);
     } else if (mesh.materials.empty()) {
-        draw.materials.push_back(shade::makeSurfaceMaterial(Material{}, draw.lighting));
+        add(Material{});
     } else {
-        for (const Material& m : mesh.materials)
-            draw.materials.push_back(shade::makeSurfaceMaterial(m, draw.lighting));
+        for (const Material& m : mesh.materials) add(m);
     }
     const bool oneMaterial = ofOneMaterial(instance);
 
@@ -174,12 +185,18 @@ void lightVertices(DrawData& draw, std::size_t begin, std::size_t end, const Mat
 void markTranslucent(const RenderOptions& options, bool lit, DrawData& draw) {
     draw.translucent.clear();
     const bool colored = !draw.vertexColor.empty();
+    const bool translucentTexels = std::any_of(
+        draw.materialTextures.begin(), draw.materialTextures.end(),
+        [](const DrawData::MaterialTexture& m) { return m.texture && !m.texture->opaque; });
     if (!lit || !options.blending.enabled ||
-        (!colored && std::none_of(draw.materials.begin(), draw.materials.end(),
-                                  [](const shade::SurfaceMaterial& m) { return m.alpha < 1.0f; })))
+        (!colored && !translucentTexels &&
+         std::none_of(draw.materials.begin(), draw.materials.end(),
+                      [](const shade::SurfaceMaterial& m) { return m.alpha < 1.0f; })))
         return;
     // With vertex colors, a triangle's alpha is its corners' (where they have colors).
     auto alphaBelowOne = [&](std::size_t t) {
+        const DrawData::MaterialTexture* texture = draw.textureOf(std::uint32_t(t));
+        if (texture && !texture->texture->opaque) return true;  // its texels' alpha
         if (!colored) return draw.materials[draw.materialOf[t]].alpha < 1.0f;
         const glm::uvec3 v = draw.triangles[t];
         const float a[3] = {draw.vertexColor[v.x].a, draw.vertexColor[v.y].a,
@@ -223,9 +240,11 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     const bool eyeNormals = lit && keepEye && options.shading != Shading::flat;
 
     draw.projection = projection;
+    draw.bottomRow = from.height - 1 + from.rowsBelow;
     draw.twoSided = scene.lightModel.twoSided;
     shade::makeLighting(scene.lights, scene.lightModel, view, draw.lighting);
     draw.materials.clear();
+    draw.materialTextures.clear();
     // Sized once for every instance (the same size as last frame's touches nothing), then
     // filled instance by instance.
     std::size_t triangleCount = 0;
@@ -263,7 +282,8 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
         draw.firstVertex.push_back(std::uint32_t(vertexCount));
         draw.firstTriangle.push_back(std::uint32_t(trianglesBefore));
         InstanceVertices& v = draw.instanceVertices[draw.firstVertex.size() - 1];
-        assemble(instance, vertexCount, trianglesBefore, mirrored, gouraud, shared, draw, v);
+        assemble(instance, vertexCount, trianglesBefore, mirrored, gouraud, shared, options, draw,
+                 v);
         trianglesBefore += mesh.triangles.size();
         vertexCount += vertexCountOf(mesh, v);
     }
@@ -284,6 +304,10 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
                          std::any_of(scene.instances.begin(), scene.instances.end(),
                                      [](const Instance& i) { return !i.mesh->colors.empty(); });
     draw.vertexColor.resize(colored ? vertexCount : 0);
+    const bool textured =
+        lit && std::any_of(draw.materialTextures.begin(), draw.materialTextures.end(),
+                           [](const auto& m) { return m.texture != nullptr; });
+    draw.uv.resize(textured ? vertexCount : 0);
 
     for (std::size_t n = 0; n < scene.instances.size(); ++n) {
         const Instance& instance = scene.instances[n];
@@ -321,6 +345,16 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
                     for (std::size_t i = range.begin(); i < range.end(); ++i)
                         draw.vertexColor[first + i] =
                             mesh.colors.empty() ? shade::kNoVertexColor : mesh.colors[sourceOf(i)];
+                });
+        }
+        if (textured) {
+            // (zeros for a mesh without: none of its materials is textured)
+            const bool own = !mesh.uvs.empty();
+            tbb::parallel_for(
+                tbb::blocked_range<std::size_t>(0, vertexCountOf(mesh, iv), kVertexGrain),
+                [&](const tbb::blocked_range<std::size_t>& range) {
+                    for (std::size_t i = range.begin(); i < range.end(); ++i)
+                        draw.uv[first + i] = own ? mesh.uvs[sourceOf(i)] : glm::vec2(0.0f);
                 });
         }
         if (!keepClip)

@@ -21,6 +21,15 @@ std::span<const NamedValue<Shading>> namedValues() {
 }
 
 template <>
+std::span<const NamedValue<TextureFilter>> namedValues() {
+    static constexpr NamedValue<TextureFilter> kValues[] = {
+        {TextureFilter::nearest, "nearest"},
+        {TextureFilter::linear, "linear"},
+        {TextureFilter::trilinear, "trilinear"}};
+    return kValues;
+}
+
+template <>
 std::span<const NamedValue<FlatLighting>> namedValues() {
     static constexpr NamedValue<FlatLighting> kValues[] = {
         {FlatLighting::provokingVertex, "vertex"}, {FlatLighting::centroid, "centroid"}};

@@ -10,6 +10,7 @@
 
 #include "raster/interpolation.hpp"
 #include "raster/setup.hpp"
+#include "raster/texel_lookup.hpp"
 #include "raster/unorm8.hpp"
 #include "shade/gl_shading.hpp"
 #include "shade/lighting.hpp"
@@ -300,7 +301,11 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
                     if (f < 1.0f) reach.dim(int(l), f);
                 }
                 if (!reach.dimmed) continue;
-                const glm::vec4 c = shadeAgain(draw, state, t, corners, s, reach);
+                glm::vec4 c = shadeAgain(draw, state, t, corners, s, reach);
+                if (const raster::DrawData::MaterialTexture* texture = draw.textureOf(t.source))
+                    c = raster::modulate(c, raster::TexelLookup(draw, ids.chunkOf(record), t,
+                                                                *texture, draw.bottomRow)
+                                                .at(x, y));
                 std::uint8_t* out = &target.rgba[i * 4];
                 out[0] = raster::toUnorm8(c.r);
                 out[1] = raster::toUnorm8(c.g);

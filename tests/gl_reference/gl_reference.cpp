@@ -131,7 +131,8 @@ struct Uploaded {
     bool flat = false;
     GLuint positions = 0, normals = 0, indices = 0;
     GLuint colors = 0;  // the mesh's vertex colors, when it has them
-    GLuint edges = 0;  // unshaded meshes: every unique edge (by position) as GL_LINES indices
+    GLuint uvs = 0;     // its texture coordinates, when it has them
+    GLuint edges = 0;   // unshaded meshes: every unique edge (by position) as GL_LINES indices
     std::size_t edgeIndexCount = 0, triangleIndexCount = 0;
     struct Range {
         std::size_t first, count;
@@ -151,7 +152,7 @@ Uploaded uploadMesh(const std::shared_ptr<const Mesh>& meshPointer, bool flat) {
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
         byMaterial[mesh.triangleMaterials.empty() ? 0 : mesh.triangleMaterials[t]].push_back(
             std::uint32_t(t));
-    std::vector<float> positions, normals, colors;
+    std::vector<float> positions, normals, colors, uvs;
     std::vector<GLuint> indices;
     for (std::uint32_t m = 0; m < byMaterial.size(); ++m) {
         const std::size_t first = flat ? positions.size() / 3 : indices.size();
@@ -174,6 +175,8 @@ Uploaded uploadMesh(const std::shared_ptr<const Mesh>& meshPointer, bool flat) {
                     const glm::vec4& c = mesh.colors[tri[k]];
                     colors.insert(colors.end(), {c.r, c.g, c.b, c.a});
                 }
+                if (!mesh.uvs.empty())
+                    uvs.insert(uvs.end(), {mesh.uvs[tri[k]].x, mesh.uvs[tri[k]].y});
             }
         }
         const std::size_t end = flat ? positions.size() / 3 : indices.size();
@@ -184,6 +187,13 @@ Uploaded uploadMesh(const std::shared_ptr<const Mesh>& meshPointer, bool flat) {
             positions.insert(positions.end(), {p.x, p.y, p.z});
         for (const glm::vec3& n : mesh.normals) normals.insert(normals.end(), {n.x, n.y, n.z});
         for (const glm::vec4& c : mesh.colors) colors.insert(colors.end(), {c.r, c.g, c.b, c.a});
+        for (const glm::vec2& uv : mesh.uvs) uvs.insert(uvs.end(), {uv.x, uv.y});
+    }
+    if (!uvs.empty()) {
+        glGenBuffers(1, &u.uvs);
+        glBindBuffer(GL_ARRAY_BUFFER, u.uvs);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(uvs.size() * sizeof(float)), uvs.data(),
+                     GL_STATIC_DRAW);
     }
     if (!colors.empty()) {
         glGenBuffers(1, &u.colors);
@@ -235,6 +245,7 @@ void release(Uploaded& u) {
     glDeleteBuffers(1, &u.positions);
     glDeleteBuffers(1, &u.normals);
     if (u.colors) glDeleteBuffers(1, &u.colors);
+    if (u.uvs) glDeleteBuffers(1, &u.uvs);
     if (u.indices) glDeleteBuffers(1, &u.indices);
     if (u.edges) glDeleteBuffers(1, &u.edges);
 }
@@ -426,6 +437,33 @@ namespace {
 
 const Material& materialOf(const Instance& instance, std::uint32_t material) {
     return instance.material ? *instance.material : instance.mesh->materials[material];
+}
+
+// The material's texture as GL's own: level 0's texels (row 0 at t = 0, as glTexImage2D takes
+// them) with GL's glGenerateMipmap, GL_REPEAT, trilinear (GL_LINEAR_MIPMAP_LINEAR) or as the
+// options say, GL_MODULATE. Returns the texture object to delete, 0 for none.
+GLuint bindTexture(const Material& m, const RenderOptions& options) {
+    if (!m.texture || !options.textures) return 0;
+    const TextureLevel& level = m.texture->levels.front();
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    glBindTexture(GL_TEXTURE_2D, id);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, level.width, level.height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, level.rgba.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    const TextureFilter filter = options.textureFilter.value_or(TextureFilter::trilinear);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                    filter == TextureFilter::nearest  ? GL_NEAREST
+                    : filter == TextureFilter::linear ? GL_LINEAR
+                                                      : GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER,
+                    filter == TextureFilter::nearest ? GL_NEAREST : GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    return id;
 }
 
 void setMaterial(const Material& m) {
@@ -723,21 +761,33 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options, GlBl
             glColorPointer(4, GL_FLOAT, 0, nullptr);
         }
         if (phong) glUniform1i(glGetUniformLocation(s.program, "colorMaterial"), colored);
+        if (geometry.uvs) {
+            if (phong) fail("the phong shader draws no textures");
+            glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+            glBindBuffer(GL_ARRAY_BUFFER, geometry.uvs);
+            glTexCoordPointer(2, GL_FLOAT, 0, nullptr);
+        }
         if (geometry.indices) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, geometry.indices);
         for (const Uploaded::Range& range : geometry.ranges) {
             const Material& m = materialOf(instance, range.material);
             if (sorted && m.diffuse.a < 1.0f) continue;  // drawn after, sorted
             setMaterial(m);
+            const GLuint texture = geometry.uvs ? bindTexture(m, options) : 0;
             if (geometry.indices)
                 glDrawElements(GL_TRIANGLES, GLsizei(range.count), GL_UNSIGNED_INT,
                                reinterpret_cast<const void*>(range.first * sizeof(GLuint)));
             else
                 glDrawArrays(GL_TRIANGLES, GLint(range.first), GLsizei(range.count));
+            if (texture) {
+                glDisable(GL_TEXTURE_2D);
+                glDeleteTextures(1, &texture);
+            }
         }
         if (colored) {
             glDisableClientState(GL_COLOR_ARRAY);
             glDisable(GL_COLOR_MATERIAL);
         }
+        if (geometry.uvs) glDisableClientState(GL_TEXTURE_COORD_ARRAY);
         glBindBuffer(GL_ARRAY_BUFFER, 0);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     }
