@@ -13,6 +13,7 @@
 // resolving blit in its frame (llvmpipe has 4 only); --facet-only skips GL (to profile facet).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -116,6 +117,35 @@ int main(int argc, char** argv) {
         prepareNormals(bunny, {});
         cases.push_back({"bunny_940k",
                          sceneOf(std::make_shared<const Mesh>(std::move(bunny)), "brass", aspect)});
+    }
+    // Textured (GL_MODULATE, trilinear): glTF's BoxTextured, and the UV sphere with its
+    // longitude and latitude as coordinates into a 1024x1024 image of random texels.
+    if (wanted("box_textured"))
+        cases.push_back({"box_textured", sceneOf(loaded(std::string(ASSIMP_MODELS) +
+                                                        "/glTF2/BoxTextured-glTF/BoxTextured.gltf"),
+                                                 nullptr, aspect)});
+    if (wanted("uv_sphere_1M_textured")) {
+        bench::UvSphere sphere = bench::uvSphere(1000, 501);
+        Mesh mesh;
+        mesh.positions = std::move(sphere.positions);
+        mesh.triangles = std::move(sphere.triangles);
+        for (const glm::vec3& p : mesh.positions) {
+            const glm::vec3 d = glm::normalize(p);
+            mesh.uvs.emplace_back(std::atan2(d.z, d.x) / 6.2831853f + 0.5f,
+                                  std::acos(std::clamp(d.y, -1.0f, 1.0f)) / 3.1415927f);
+        }
+        std::vector<std::uint8_t> texels(1024 * 1024 * 4);
+        std::uint32_t seed = 1;
+        for (std::uint8_t& t : texels)
+            t = std::uint8_t((seed = seed * 1664525u + 1013904223u) >> 24);
+        for (std::size_t i = 3; i < texels.size(); i += 4) texels[i] = 255;
+        Material m = *findMaterial("gold");
+        m.texture = makeTexture("random texels", 1024, 1024, texels);
+        mesh.materials = {m};
+        mesh.triangleMaterials.assign(mesh.triangles.size(), 0);
+        prepareNormals(mesh, {});
+        cases.push_back({"uv_sphere_1M_textured",
+                         sceneOf(std::make_shared<const Mesh>(std::move(mesh)), nullptr, aspect)});
     }
     struct NamedMode {
         RenderMode mode;

@@ -227,7 +227,8 @@ TEST(TexturedPlane, NearestAndBilinearTexelsAreThoseOfTheRayThroughEachPixelCent
 
 // Bilinear and trilinear filtering of a plane that recedes to a grazing angle (minified by up
 // to some 30x) against OpenGL's GL_LINEAR and GL_LINEAR_MIPMAP_LINEAR on llvmpipe, its mipmaps
-// made by its own glGenerateMipmap.
+// made by its own glGenerateMipmap: gouraud against fixed-function GL_MODULATE, phong against
+// the reference's fragment shader times texture2D.
 TEST(TexturedPlane, BilinearAndTrilinearMatchOpenGl) {
     const Texels texels = randomTexels(64, 64, 5);
     const float repeats = 12;
@@ -235,9 +236,11 @@ TEST(TexturedPlane, BilinearAndTrilinearMatchOpenGl) {
         perspectiveScene(texturedSquare(textureOf(texels), repeats), {0.0f, -2.2f, 0.7f});
     testing::GlReference gl;
     Renderer renderer;
-    for (const TextureFilter filter : {TextureFilter::linear, TextureFilter::trilinear}) {
-        SCOPED_TRACE(std::string(nameOf(filter)));
-        const RenderOptions o = textureOptions(256, 192, Shading::gouraud, filter);
+    for (const auto& [filter, shading] : {std::pair{TextureFilter::linear, Shading::gouraud},
+                                          {TextureFilter::trilinear, Shading::gouraud},
+                                          {TextureFilter::trilinear, Shading::phong}}) {
+        SCOPED_TRACE(std::string(nameOf(filter)) + " " + std::string(nameOf(shading)));
+        const RenderOptions o = textureOptions(256, 192, shading, filter);
         const Frame ours = renderer.render(s, o);
         const Frame theirs = gl.render(s, o);
         std::vector<bool> mask(std::size_t(o.width) * o.height, false);
@@ -254,9 +257,9 @@ TEST(TexturedPlane, BilinearAndTrilinearMatchOpenGl) {
         if (const char* dump = std::getenv("FACET_PARITY_DUMP"))
             for (const auto& [frame, name] : {std::pair{&ours, "facet"}, {&theirs, "gl"}}) {
                 const std::vector<std::uint8_t> png = encodePng(*frame, false);
-                writeFile(
-                    std::string(dump) + "/" + std::string(nameOf(filter)) + "_" + name + ".png",
-                    std::string(png.begin(), png.end()));
+                writeFile(std::string(dump) + "/" + std::string(nameOf(filter)) + "_" +
+                              std::string(nameOf(shading)) + "_" + name + ".png",
+                          std::string(png.begin(), png.end()));
             }
         // Measured: linear mean 0.22/255, every pixel within 1; trilinear mean 0.34/255,
         // 99.93% within 2, max 3 (llvmpipe weighs texels and levels in 8 bits, facet in floats).

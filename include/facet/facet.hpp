@@ -10,4 +10,5 @@
 #include <facet/names.hpp>
 #include <facet/render.hpp>
 #include <facet/scene.hpp>
+#include <facet/texture.hpp>
 #include <facet/version.hpp>

@@ -21,24 +21,25 @@ namespace facet::raster {
 
 class TexelLookup {
   public:
-    // For record t of `chunk`, drawn with `texture`, into an image `height` rows tall (in the
-    // whole image's rows, as the records' coordinates are).
+    // For record t of `chunk`, drawn with `texture`, into a target whose row `bottomRow` is the
+    // image's bottom row (DrawData::bottomRow).
     TexelLookup(const DrawData& draw, const SetupChunk& chunk, const SetupTriangle& t,
-                const DrawData::MaterialTexture& texture, int height)
+                const DrawData::MaterialTexture& texture, int bottomRow)
         : draw_(draw),
           chunk_(chunk),
           t_(t),
           texture_(*texture.texture),
           filter_(texture.filter),
-          height_(height),
-          corners_(draw.triangles[t.source]) {}
+          bottomRow_(bottomRow),
+          corners_(draw.triangles[t.source]),
+          levels_(texture::chooseLevels(texture_, filter_, 0.0f)) {}
 
     // The filtered texel at pixel (x, y) (y down), RGBA in [0, 1].
     glm::vec4 at(int x, int y) {
         const glm::vec2 st = uvAt(float(x) + 0.5f, float(y) + 0.5f);
         if (filter_ == TextureFilter::trilinear) {
             // The quad's first pixel: even x, and even y counted up from the bottom row.
-            const int quadX = x & ~1, quadY = height_ - 1 - ((height_ - 1 - y) & ~1);
+            const int quadX = x & ~1, quadY = bottomRow_ - ((bottomRow_ - y) & ~1);
             if (quadX != quadX_ || quadY != quadY_) {
                 quadX_ = quadX, quadY_ = quadY;
                 const float cx = float(quadX) + 0.5f, cy = float(quadY) + 0.5f;
@@ -46,11 +47,12 @@ class TexelLookup {
                 const glm::vec2 size(float(texture_.width()), float(texture_.height()));
                 const glm::vec2 dx = (uvAt(cx + 1.0f, cy) - first) * size;
                 const glm::vec2 dy = (uvAt(cx, cy - 1.0f) - first) * size;  // (up a row)
-                rhoSquared_ = std::max(dx.x * dx.x + dx.y * dx.y, dy.x * dy.x + dy.y * dy.y);
-                if (!std::isfinite(rhoSquared_)) rhoSquared_ = 0.0f;  // (as llvmpipe's rho)
+                float rhoSquared = std::max(dx.x * dx.x + dx.y * dx.y, dy.x * dy.x + dy.y * dy.y);
+                if (!std::isfinite(rhoSquared)) rhoSquared = 0.0f;  // (as llvmpipe's rho)
+                levels_ = texture::chooseLevels(texture_, filter_, rhoSquared);
             }
         }
-        return texture::sampleTexture(texture_, filter_, st, rhoSquared_);
+        return texture::sampleLevels(texture_, levels_, st);
     }
 
   private:
@@ -69,10 +71,10 @@ class TexelLookup {
     const SetupTriangle& t_;
     const Texture& texture_;
     TextureFilter filter_;
-    int height_;
+    int bottomRow_;
     glm::uvec3 corners_;
     int quadX_ = -1, quadY_ = -1;
-    float rhoSquared_ = 0.0f;
+    texture::LevelChoice levels_;  // the quad's
 };
 
 // GL_MODULATE: the texel times the fragment's color, alpha too.

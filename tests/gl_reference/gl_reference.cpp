@@ -32,6 +32,7 @@ void main() {
     eyePosition = p.xyz / p.w;
     eyeNormal = normalize(gl_NormalMatrix * gl_Normal);
     vertexColor = gl_Color;
+    gl_TexCoord[0] = gl_MultiTexCoord0;
     gl_Position = ftransform();
 }
 )";
@@ -48,6 +49,8 @@ uniform bool phongSpecular;  // the lecture's (V.R)^s instead of Blinn's (N.H)^s
 uniform bool peel;           // depth peeling: only what lies behind the layer peeled before
 uniform sampler2D previous;  // that layer's depth
 uniform vec2 size;           // the framebuffer's, in pixels
+uniform bool textured;       // GL_MODULATE by image's texel
+uniform sampler2D image;
 void main() {
     if (peel && gl_FragCoord.z <= texture2D(previous, gl_FragCoord.xy / size).r + 1.0 / 16777215.0)
         discard;
@@ -89,6 +92,7 @@ void main() {
     }
     // Alpha as fixed-function lighting gives it: the diffuse material's.
     gl_FragColor = vec4(clamp(c, 0.0, 1.0), clamp(gl_FrontMaterial.diffuse.a, 0.0, 1.0));
+    if (textured) gl_FragColor *= texture2D(image, gl_TexCoord[0].st);
 }
 )";
 
@@ -441,11 +445,13 @@ const Material& materialOf(const Instance& instance, std::uint32_t material) {
 
 // The material's texture as GL's own: level 0's texels (row 0 at t = 0, as glTexImage2D takes
 // them) with GL's glGenerateMipmap, GL_REPEAT, trilinear (GL_LINEAR_MIPMAP_LINEAR) or as the
-// options say, GL_MODULATE. Returns the texture object to delete, 0 for none.
-GLuint bindTexture(const Material& m, const RenderOptions& options) {
+// options say, GL_MODULATE (fixed function on unit 0; the phong program's `image`, on unit 2).
+// Returns the texture object to delete, 0 for none.
+GLuint bindTexture(const Material& m, const RenderOptions& options, GLuint program) {
     if (!m.texture || !options.textures) return 0;
     const TextureLevel& level = m.texture->levels.front();
     GLuint id = 0;
+    if (program) glActiveTexture(GL_TEXTURE2);
     glGenTextures(1, &id);
     glBindTexture(GL_TEXTURE_2D, id);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -461,6 +467,12 @@ GLuint bindTexture(const Material& m, const RenderOptions& options) {
                     filter == TextureFilter::nearest ? GL_NEAREST : GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    if (program) {
+        glUniform1i(glGetUniformLocation(program, "image"), 2);
+        glUniform1i(glGetUniformLocation(program, "textured"), 1);
+        glActiveTexture(GL_TEXTURE0);
+        return id;
+    }
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glEnable(GL_TEXTURE_2D);
     return id;
@@ -762,7 +774,6 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options, GlBl
         }
         if (phong) glUniform1i(glGetUniformLocation(s.program, "colorMaterial"), colored);
         if (geometry.uvs) {
-            if (phong) fail("the phong shader draws no textures");
             glEnableClientState(GL_TEXTURE_COORD_ARRAY);
             glBindBuffer(GL_ARRAY_BUFFER, geometry.uvs);
             glTexCoordPointer(2, GL_FLOAT, 0, nullptr);
@@ -772,13 +783,15 @@ Frame GlReference::render(const Scene& scene, const RenderOptions& options, GlBl
             const Material& m = materialOf(instance, range.material);
             if (sorted && m.diffuse.a < 1.0f) continue;  // drawn after, sorted
             setMaterial(m);
-            const GLuint texture = geometry.uvs ? bindTexture(m, options) : 0;
+            const GLuint texture =
+                geometry.uvs ? bindTexture(m, options, phong ? s.program : 0) : 0;
             if (geometry.indices)
                 glDrawElements(GL_TRIANGLES, GLsizei(range.count), GL_UNSIGNED_INT,
                                reinterpret_cast<const void*>(range.first * sizeof(GLuint)));
             else
                 glDrawArrays(GL_TRIANGLES, GLint(range.first), GLsizei(range.count));
             if (texture) {
+                if (phong) glUniform1i(glGetUniformLocation(s.program, "textured"), 0);
                 glDisable(GL_TEXTURE_2D);
                 glDeleteTextures(1, &texture);
             }
