@@ -289,6 +289,20 @@ TEST_F(BadInput, SampleCountsThatAreNoPatternAreUsageErrors) {
                       "--mode wireframe --no-vertex-colors");
 }
 
+// --texture names the image to use: one that is missing or is no image is the user's error
+// (unlike an image a model names, which is a warning).
+TEST_F(BadInput, TextureFlagsThatCannotBeMetAreUsageErrors) {
+    const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
+    const std::string junk = (dir_ / "junk.png").string();
+    std::ofstream(junk) << "not an image";
+    expectRenderFails(model, "--texture: " + (dir_ / "gone.png").string() + ": no such file", 2,
+                      "--texture '" + (dir_ / "gone.png").string() + "'");
+    expectRenderFails(model, "not a PNG or JPEG image", 2, "--texture '" + junk + "'");
+    expectRenderFails(model, "--texture-filter", 2, "--texture-filter bilinear");
+    expectRenderFails(model, "--no-textures: applies to shaded modes", 2,
+                      "--mode outline --no-textures");
+}
+
 TEST_F(BadInput, ShadowFlagsThatMeanNothingAreUsageErrors) {
     const std::string model = std::string(FACET_SOURCE_DIR) + "/data/bunny.ply";
     expectRenderFails(model, "--shadows: needs a shaded mode", 2, "--mode outline --shadows");

@@ -331,3 +331,57 @@ TEST(Cli, ALargeImageNeedsTheMemoryOfABand) {
     fs::remove(out);
 }
 #endif
+
+namespace {
+
+const std::string kCubeUv = std::string(ASSIMP_MODELS) + "/PLY/cube_uv.ply";
+const std::string kLogo = std::string(ASSIMP_MODELS) + "/glTF2/BoxTextured-glTF/CesiumLogoFlat.png";
+
+// --texture maps an image by a PLY's s,t (the cube's faces take the logo's colors: its blue sky
+// and green hills, none of which the cube's gray material has); --no-textures and a filter of
+// each name render; the three filters differ where the image is minified.
+TEST(Cli, TextureFlagsMapAnImageByTheModelsCoordinates) {
+    const std::string view = " -o - --size 96x96 --azimuth 30 --elevation 20";
+    const Result plain = facet("render '" + kCubeUv + "'" + view);
+    const Result textured = facet("render '" + kCubeUv + "' --texture '" + kLogo + "'" + view);
+    const Result off =
+        facet("render '" + kCubeUv + "' --texture '" + kLogo + "' --no-textures" + view);
+    ASSERT_EQ(textured.exitCode, 0) << textured.err;
+    EXPECT_TRUE(textured.err.empty()) << textured.err;
+    const std::vector<std::uint8_t> a = decodePng(plain.out), b = decodePng(textured.out);
+    ASSERT_FALSE(a.empty());
+    ASSERT_EQ(a.size(), b.size());
+    std::size_t colored = 0;  // pixels far from gray: the logo's
+    for (std::size_t i = 0; i < b.size(); i += 4)
+        colored +=
+            std::abs(int(b[i + 2]) - int(b[i])) > 40 || std::abs(int(b[i + 1]) - int(b[i])) > 40;
+    EXPECT_GT(colored, 500u);          // (979 of the 9216)
+    EXPECT_EQ(decodePng(off.out), a);  // the image given, and turned off
+    std::vector<std::vector<std::uint8_t>> filtered;
+    for (const char* filter : {"nearest", "linear", "trilinear"}) {
+        const Result r = facet("render '" + kCubeUv + "' --texture '" + kLogo +
+                               "' --texture-filter " + filter + " -o - --size 48x48");
+        ASSERT_EQ(r.exitCode, 0) << filter << ": " << r.err;
+        filtered.push_back(decodePng(r.out));
+    }
+    EXPECT_NE(filtered[0], filtered[1]);
+    EXPECT_NE(filtered[1], filtered[2]);  // (at 48x48 the 211x211 logo is minified)
+}
+
+// A model whose material names an image that is not there renders, with one warning naming it.
+TEST(Cli, AMissingTextureIsAWarningAndTheModelIsDrawn) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("facet_cli_tex_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / "a.mtl") << "newmtl paper\nKd 1 1 1\nmap_Kd gone.png\n";
+    std::ofstream(dir / "a.obj") << "mtllib a.mtl\nv -1 -1 0\nv 1 -1 0\nv 0 1 0\nvt 0 0\nvt 1 0\n"
+                                    "vt 0 1\nusemtl paper\nf 1/1 2/2 3/3\n";
+    const Result r = facet("render '" + (dir / "a.obj").string() + "' -o - --size 32x32");
+    fs::remove_all(dir);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_FALSE(decodePng(r.out).empty());
+    EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("gone.png: no such file; drawn untextured"), std::string::npos) << r.err;
+}
+
+}  // namespace

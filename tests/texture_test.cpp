@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -559,6 +560,187 @@ TEST(TextureSeams, SmoothingWithinAnAngleJoinsFacesAcrossTheirCoordinates) {
         // and each corner keeps its own coordinates
         for (std::size_t t = 0; t < b.triangles.size(); ++t)
             EXPECT_EQ(b.uvs[b.triangles[t][0]].x, float(3 * t + 1));
+    }
+}
+
+}  // namespace
+}  // namespace facet
+
+namespace facet {
+namespace {
+
+// A texture's alpha as its material's alpha mode takes it, over a red square behind: its left
+// half's texels are blue at alpha 100/255, its right half's green and opaque. BLEND mixes the
+// blue over the red by that alpha; OPAQUE ignores it (blue); MASK (cutoff 0.5) leaves out what
+// is below the cutoff (red shows) and draws the rest opaque.
+TEST(TextureAlpha, EachAlphaModeTakesTheTexelsAlphaAsGltfSays) {
+    std::vector<std::uint8_t> rgba;
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2; ++x)
+            rgba.insert(rgba.end(), x == 0 ? std::initializer_list<std::uint8_t>{0, 0, 255, 100}
+                                           : std::initializer_list<std::uint8_t>{0, 255, 0, 255});
+    const auto texture = makeTexture("halves", 2, 2, rgba);
+    EXPECT_FALSE(texture->opaque);
+    auto red = std::make_shared<Mesh>(*texturedSquare(nullptr, 1));
+    red->materials[0].emission = {1, 0, 0, 1};
+    for (glm::vec3& p : red->positions) p.z = -0.5f;
+    struct Case {
+        AlphaMode mode;
+        glm::vec3 left;  // expected, 0–255
+    };
+    const float a = 100.0f / 255.0f;
+    for (const Case c :
+         {Case{AlphaMode::blend, {255 * (1 - a), 0, 255 * a}}, Case{AlphaMode::opaque, {0, 0, 255}},
+          Case{AlphaMode::mask, {255, 0, 0}}}) {
+        SCOPED_TRACE(int(c.mode));
+        auto front = texturedSquare(texture, 1);
+        front->materials[0].alphaMode = c.mode;
+        Scene s = testing::headOnScene(front, 2.5f);
+        s.instances.push_back({red, glm::mat4(1.0f), std::nullopt});
+        RenderOptions o;
+        o.width = o.height = 40;
+        o.shading = Shading::flat;
+        o.textureFilter = TextureFilter::nearest;
+        const Frame f = Renderer().render(s, o);
+        const std::uint8_t* left = &f.rgba[(20 * 40 + 12) * 4];
+        const std::uint8_t* right = &f.rgba[(20 * 40 + 28) * 4];
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(left[k], c.left[k], 1.0) << "channel " << k;
+        EXPECT_EQ(int(right[0]), 0);
+        EXPECT_EQ(int(right[1]), 255);
+        EXPECT_EQ(int(right[2]), 0);
+    }
+}
+
+}  // namespace
+}  // namespace facet
+
+namespace facet {
+namespace {
+
+// glTF's KHR_texture_transform, baked into the coordinates: TextureTransformTest's "Rotation"
+// and "All" squares (read from the file by hand: each a unit square at its node's translation,
+// (−1.1, −0.55) and (1.1, −0.55), raw TEXCOORD_0 (1, 1) at its lower-right corner; rotation
+// 0.3927, and offset (−0.2, −0.1), rotation 0.3, scale 1.5). In glTF's coordinates the
+// transform is uv' = offset + R·(scale·uv) with R = [[cos, sin], [−sin, cos]], the sense in
+// which the sample's arrows point at its green marks (looked at); facet's t is 1 − v.
+TEST(GltfTextures, TextureTransformsAreAppliedAsTheSampleModelShows) {
+    const Mesh m =
+        loadMesh(std::string(ASSIMP_MODELS) + "/glTF2/textureTransform/TextureTransformTest.gltf");
+    auto expected = [](glm::vec2 uv, glm::vec2 offset, float rotation, float scale) {
+        const float c = std::cos(rotation), s = std::sin(rotation);
+        uv *= scale;
+        const glm::vec2 g = offset + glm::vec2(c * uv.x + s * uv.y, -s * uv.x + c * uv.y);
+        return glm::vec2(g.x, 1.0f - g.y);
+    };
+    struct Corner {
+        glm::vec3 position;
+        glm::vec2 uv;
+    };
+    for (const Corner c :
+         {Corner{{-0.6f, -1.05f, 0}, expected({1, 1}, {0, 0}, 0.39269908f, 1.0f)},
+          Corner{{1.6f, -1.05f, 0}, expected({1, 1}, {-0.2f, -0.1f}, 0.3f, 1.5f)}}) {
+        bool found = false;
+        for (std::size_t v = 0; v < m.positions.size(); ++v)
+            if (glm::length(m.positions[v] - c.position) < 1e-4f) {
+                found = true;
+                EXPECT_NEAR(m.uvs[v].x, c.uv.x, 1e-4f);
+                EXPECT_NEAR(m.uvs[v].y, c.uv.y, 1e-4f);
+            }
+        EXPECT_TRUE(found) << c.position.x;
+    }
+}
+
+}  // namespace
+}  // namespace facet
+
+namespace facet {
+namespace {
+
+std::string base64(const std::string& bytes) {
+    static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        std::uint32_t n = std::uint32_t(std::uint8_t(bytes[i])) << 16;
+        if (i + 1 < bytes.size()) n |= std::uint32_t(std::uint8_t(bytes[i + 1])) << 8;
+        if (i + 2 < bytes.size()) n |= std::uint32_t(std::uint8_t(bytes[i + 2]));
+        const std::size_t left = bytes.size() - i;  // (1, 2, or 3 and more)
+        out += kDigits[(n >> 18) & 63];
+        out += kDigits[(n >> 12) & 63];
+        out += left > 1 ? kDigits[(n >> 6) & 63] : '=';
+        out += left > 2 ? kDigits[n & 63] : '=';
+    }
+    return out;
+}
+
+// A PNG of width × 1 texels, each given.
+std::string rowPng(const std::vector<std::array<std::uint8_t, 3>>& texels) {
+    Frame frame;
+    frame.width = int(texels.size()), frame.height = 1;
+    for (const auto& t : texels) frame.rgba.insert(frame.rgba.end(), {t[0], t[1], t[2], 255});
+    const std::vector<std::uint8_t> png = encodePng(frame, false, 1);
+    return std::string(png.begin(), png.end());
+}
+
+// glTF's emissiveTexture: a square whose emissive factor (1, 0.5, 0) is multiplied by its
+// emissive image (white on the left, black on the right) and added to the rest of the lit
+// color, which its base color image (50% gray) multiplies. Black metal (base color factor 0,
+// metallic 1: no diffuse, no specular) lights to its emission alone: the left half shows the
+// emission whole, undimmed by the base image (GL_MODULATE would halve it), the right half black.
+TEST(GltfTextures, EmissiveImagesMultiplyTheEmissionAndAreAddedToTheRest) {
+    const Folder folder("facet_emissive");
+    std::string geometry;
+    auto put = [&](const auto& values) {
+        geometry.append(reinterpret_cast<const char*>(values.data()),
+                        values.size() * sizeof(values[0]));
+    };
+    put(std::array<float, 12>{-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0});
+    put(std::array<float, 8>{0, 1, 1, 1, 1, 0, 0, 0});  // (glTF's v down: the image upright)
+    put(std::array<std::uint16_t, 6>{0, 1, 2, 0, 2, 3});
+    const std::string json =
+        R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+  "nodes": [{"mesh": 0}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "indices": 2,
+                              "material": 0}]}],
+  "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 1], "metallicFactor": 1,
+                                          "baseColorTexture": {"index": 0}},
+                 "emissiveFactor": [1, 0.5, 0], "emissiveTexture": {"index": 1}}],
+  "textures": [{"source": 0}, {"source": 1}],
+  "images": [{"uri": "data:image/png;base64,)" +
+        base64(rowPng({{128, 128, 128}, {128, 128, 128}})) + R"("},
+             {"uri": "data:image/png;base64,)" +
+        base64(rowPng({{255, 255, 255}, {0, 0, 0}})) + R"("}],
+  "buffers": [{"byteLength": )" +
+        std::to_string(geometry.size()) + R"(, "uri": "data:application/octet-stream;base64,)" +
+        base64(geometry) + R"("}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
+                  {"buffer": 0, "byteOffset": 48, "byteLength": 32},
+                  {"buffer": 0, "byteOffset": 80, "byteLength": 12}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                 "min": [-1, -1, 0], "max": [1, 1, 0]},
+                {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC2"},
+                {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}]})";
+    writeFile(folder.file("emissive.gltf"), json);
+    LoadReport report;
+    auto mesh = std::make_shared<Mesh>(loadMesh(folder.file("emissive.gltf"), &report));
+    EXPECT_TRUE(report.warnings.empty()) << report.warnings.front();
+    ASSERT_TRUE(anyTexture(*mesh));
+    bool emissive = false;
+    for (const Material& m : mesh->materials) emissive |= bool(m.emissionTexture);
+    ASSERT_TRUE(emissive);
+    prepareNormals(*mesh, {});
+    for (const Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
+        SCOPED_TRACE(int(shading));
+        RenderOptions o;
+        o.width = o.height = 40;
+        o.shading = shading;
+        o.textureFilter = TextureFilter::nearest;
+        const Frame f = Renderer().render(testing::headOnScene(mesh, 2.5f), o);
+        const std::uint8_t* left = &f.rgba[(20 * 40 + 12) * 4];
+        const std::uint8_t* right = &f.rgba[(20 * 40 + 28) * 4];
+        EXPECT_EQ(int(left[0]), 255);
+        EXPECT_EQ(int(left[1]), 128);
+        EXPECT_EQ(int(left[2]), 0);
+        EXPECT_EQ(int(right[0]) + int(right[1]) + int(right[2]), 0);
     }
 }
 

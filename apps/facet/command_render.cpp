@@ -96,9 +96,6 @@ int runRender(const CLI::App& command, RenderFlags& f) {
         for (const std::string& w : report.warnings)
             std::cerr << "facet: warning: " << f.model << ": " << w << "\n";
 
-    if (!f.material.texture.empty() && mesh.uvs.empty() && !f.quiet)
-        std::cerr << "facet: warning: " << f.model
-                  << ": has no texture coordinates, so --texture is not drawn\n";
     if (const std::string rescaled = rescaleIfOutOfRange(mesh); !rescaled.empty() && !f.quiet)
         std::cerr << "facet: warning: " << f.model << ": " << rescaled << "\n";
 
@@ -112,6 +109,9 @@ int runRender(const CLI::App& command, RenderFlags& f) {
     Scene scene;
     Instance instance;
     instance.material = makeMaterial(f.material, mesh.materials);
+    if (!f.material.texture.empty() && mesh.uvs.empty() && !f.quiet)
+        std::cerr << "facet: warning: " << f.model
+                  << ": has no texture coordinates, so --texture is not drawn\n";
     scene.lights = std::move(lights);
     if (!f.quiet)
         for (const std::string& w : advice) std::cerr << "facet: warning: " << w << "\n";

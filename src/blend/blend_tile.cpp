@@ -58,7 +58,7 @@ void gather(const raster::DrawData& draw, const std::vector<raster::SetupChunk>&
                         color = shader.shade(
                             raster::fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
                     }
-                    if (texels) color = raster::modulate(color, texels->at(s.x + int(i), s.y));
+                    if (texels) color = texels->modulate(color, s.x + int(i), s.y);
                     const bool overLine = !lineDepth || z + offset < lineDepth[i];
                     fragments.add(row + std::size_t(i), z, t.source, color, overLine);
                 }

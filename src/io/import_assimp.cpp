@@ -117,8 +117,8 @@ Material toGlMaterial(const aiMaterial& in) {
 // texture coordinates, into the report.
 void reportTextures(const std::string& path, const aiScene& scene, LoadReport& report) {
     for (unsigned i = 0; i < scene.mNumMaterials; ++i)
-        for (aiTextureType type :
-             {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE, aiTextureType_OPACITY}) {
+        for (aiTextureType type : {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE,
+                                   aiTextureType_OPACITY, aiTextureType_EMISSIVE}) {
             aiString name;
             if (scene.mMaterials[i]->GetTexture(type, 0, &name) != AI_SUCCESS) continue;
             const std::string file = name.C_Str();
@@ -216,35 +216,71 @@ std::shared_ptr<const Texture> withAlpha(std::shared_ptr<const Texture> color, c
     return makeTexture(color ? color->name : alpha.name, a.width, a.height, rgba);
 }
 
-// Each material's texture: its base color image (glTF's baseColorTexture, OBJ's map_Kd) with
-// its sampler's wrap and filter modes, and OBJ's map_d as its alpha.
+// `image` with the wrap and filter modes its material's sampler gives it for `type`: a copy of
+// its own when they differ from the image's (one image may be read by several samplers).
+std::shared_ptr<const Texture> withSampler(std::shared_ptr<const Texture> image,
+                                           const aiMaterial& in, aiTextureType type,
+                                           const aiTextureMapMode (&modes)[2]) {
+    int minFilter = 0;
+    in.Get(AI_MATKEY_GLTF_MAPPINGFILTER_MIN(type, 0), minFilter);
+    const TextureWrap s = wrapOf(modes[0]), t = wrapOf(modes[1]);
+    const std::optional<TextureFilter> filter = filterOf(minFilter);
+    if (s == image->wrapS && t == image->wrapT && filter == image->filter) return image;
+    auto own = std::make_shared<Texture>(*image);
+    own->wrapS = s, own->wrapT = t, own->filter = filter;
+    return own;
+}
+
+// Each material's textures: its base color image (glTF's baseColorTexture, OBJ's map_Kd) with
+// its sampler's wrap and filter modes, OBJ's map_d as its alpha, and glTF's emissiveTexture.
 void attachTextures(const aiScene& scene, Mesh& mesh, ModelTextures& textures, LoadReport& report) {
     for (unsigned i = 0; i < scene.mNumMaterials && i < mesh.materials.size(); ++i) {
         const aiMaterial& in = *scene.mMaterials[i];
-        aiTextureMapMode modes[2], alphaModes[2];
-        std::shared_ptr<const Texture> color =
-            imageOf(scene, in, aiTextureType_BASE_COLOR, textures, modes);
-        if (!color) color = imageOf(scene, in, aiTextureType_DIFFUSE, textures, modes);
+        aiTextureMapMode modes[2], alphaModes[2], emissiveModes[2];
+        aiTextureType type = aiTextureType_BASE_COLOR;
+        std::shared_ptr<const Texture> color = imageOf(scene, in, type, textures, modes);
+        if (!color) color = imageOf(scene, in, type = aiTextureType_DIFFUSE, textures, modes);
         if (const auto alpha = imageOf(scene, in, aiTextureType_OPACITY, textures, alphaModes))
-            if (!color || color->name != alpha->name) {
-                color = withAlpha(color, *alpha, report);
-                if (!color) continue;
-            }
-        if (!color) continue;
-        int minFilter = 0;
-        if (in.Get(AI_MATKEY_GLTF_MAPPINGFILTER_MIN(aiTextureType_BASE_COLOR, 0), minFilter) !=
-            AI_SUCCESS)
-            in.Get(AI_MATKEY_GLTF_MAPPINGFILTER_MIN(aiTextureType_DIFFUSE, 0), minFilter);
-        const TextureWrap s = wrapOf(modes[0]), t = wrapOf(modes[1]);
-        const std::optional<TextureFilter> filter = filterOf(minFilter);
-        if (s != color->wrapS || t != color->wrapT || filter != color->filter) {
-            // (the image shared with other samplers: this material's copy)
-            auto own = std::make_shared<Texture>(*color);
-            own->wrapS = s, own->wrapT = t, own->filter = filter;
-            color = std::move(own);
-        }
-        mesh.materials[i].texture = std::move(color);
+            if (!color || color->name != alpha->name) color = withAlpha(color, *alpha, report);
+        if (color) mesh.materials[i].texture = withSampler(std::move(color), in, type, modes);
+        if (auto emissive = imageOf(scene, in, aiTextureType_EMISSIVE, textures, emissiveModes))
+            mesh.materials[i].emissionTexture =
+                withSampler(std::move(emissive), in, aiTextureType_EMISSIVE, emissiveModes);
     }
+}
+
+// glTF's KHR_texture_transform of a material's base color: its coordinates scaled, rotated
+// about the origin and offset, in glTF's own coordinates (v down from the image's top).
+struct UvTransform {
+    glm::vec2 offset{0.0f}, scale{1.0f};
+    float rotation = 0.0f;
+    // Texture coordinates as Assimp gives them (v up) transformed.
+    glm::vec2 operator()(glm::vec2 uv) const {
+        glm::vec2 g(uv.x, 1.0f - uv.y);
+        g *= scale;
+        const float c = std::cos(rotation), s = std::sin(rotation);
+        g = glm::vec2(c * g.x + s * g.y, -s * g.x + c * g.y) + offset;
+        return {g.x, 1.0f - g.y};
+    }
+};
+
+// The material's transform, as glTF gives it: Assimp 5.2 hands it over as an aiUVTransform of
+// its own making (the scale, the rotation negated, and a translation that moves its rotation
+// about the image's center and its flipped v back to glTF's), which is turned back here.
+std::optional<UvTransform> gltfUvTransform(const aiMaterial& material) {
+    aiUVTransform t;
+    if (material.Get(AI_MATKEY_UVTRANSFORM(aiTextureType_BASE_COLOR, 0), t) != AI_SUCCESS &&
+        material.Get(AI_MATKEY_UVTRANSFORM(aiTextureType_DIFFUSE, 0), t) != AI_SUCCESS)
+        return std::nullopt;
+    UvTransform g;
+    g.scale = {t.mScaling.x, t.mScaling.y};
+    g.rotation = -t.mRotation;
+    const float c = std::cos(g.rotation), s = std::sin(g.rotation);
+    g.offset.x = t.mTranslation.x - 0.5f * g.scale.x * (1.0f - c + s);
+    g.offset.y = 0.5f * g.scale.y * (s + c - 1.0f) + 1.0f - g.scale.y - t.mTranslation.y;
+    if (!std::isfinite(g.offset.x + g.offset.y + g.scale.x + g.scale.y + g.rotation))
+        return std::nullopt;
+    return g;
 }
 
 // One mesh placed by a node: the mesh, and the node's transform to the file's world.
@@ -323,6 +359,7 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
     mesh.materialsFromFile = anyRealMaterial;
     reportTextures(path, *scene, report);
     if (!anyRealMaterial) mesh.materials.assign(1, Material{});
+    const bool gltf = extension == "gltf" || extension == "glb";
     ModelTextures textures(path, report);
     if (anyRealMaterial) attachTextures(*scene, mesh, textures, report);
     // A textured material's copy without its texture, for meshes without texture coordinates.
@@ -338,11 +375,12 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
         const std::uint32_t first = std::uint32_t(mesh.positions.size());
         std::uint32_t material =
             anyRealMaterial ? std::min(am.mMaterialIndex, scene->mNumMaterials - 1) : 0;
-        if (!am.HasTextureCoords(0) && mesh.materials[material].texture) {
+        if (!am.HasTextureCoords(0) &&
+            (mesh.materials[material].texture || mesh.materials[material].emissionTexture)) {
             if (untexturedCopy[material] == UINT32_MAX) {
                 untexturedCopy[material] = std::uint32_t(mesh.materials.size());
                 Material copy = mesh.materials[material];
-                copy.texture = nullptr;
+                copy.texture = copy.emissionTexture = nullptr;
                 mesh.materials.push_back(std::move(copy));
             }
             material = untexturedCopy[material];
@@ -352,6 +390,11 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
         // Normals by the inverse transpose; a mirroring transform turns the faces around.
         const aiMatrix3x3 normalMatrix = aiMatrix3x3(m).Inverse().Transpose();
         const bool mirrors = m.Determinant() < 0.0f;
+        // glTF's texture transform of the mesh's material, baked into its coordinates.
+        const std::optional<UvTransform> uvTransform =
+            gltf && am.mMaterialIndex < scene->mNumMaterials
+                ? gltfUvTransform(*scene->mMaterials[am.mMaterialIndex])
+                : std::nullopt;
         allHaveNormals &= am.HasNormals();
         allHaveColors &= am.HasVertexColors(0);
         anyHasColors |= am.HasVertexColors(0);
@@ -361,8 +404,11 @@ Mesh importWithAssimp(const std::string& path, const std::string& extension, Loa
                 mesh.colors.emplace_back(c.r, c.g, c.b, c.a);
             }
             if (anyHasUvs) {  // (zeros for a mesh without: its materials are untextured)
-                const aiVector3D uv =
-                    am.HasTextureCoords(0) ? am.mTextureCoords[0][v] : aiVector3D();
+                aiVector3D uv = am.HasTextureCoords(0) ? am.mTextureCoords[0][v] : aiVector3D();
+                if (uvTransform) {
+                    const glm::vec2 moved = (*uvTransform)({uv.x, uv.y});
+                    uv.x = moved.x, uv.y = moved.y;
+                }
                 mesh.uvs.emplace_back(std::isfinite(uv.x) ? uv.x : 0.0f,
                                       std::isfinite(uv.y) ? uv.y : 0.0f);
             }

@@ -131,8 +131,17 @@ struct DrawData {
     // Per material: the texture its surfaces are drawn with (null: none, or its mesh has no
     // texture coordinates, or textures are off) and how its texels are filtered.
     struct MaterialTexture {
-        const Texture* texture = nullptr;
+        const Texture* texture = nullptr;   // the base color image
+        const Texture* emission = nullptr;  // the emissive image
         TextureFilter filter = TextureFilter::trilinear;
+        // How the texels' alpha is taken (Material::alphaMode): multiplied in (blend), ignored
+        // (opaque), or as 1 where it reaches the cutoff and 0 elsewhere (mask).
+        AlphaMode alphaMode = AlphaMode::blend;
+        float alphaCutoff = 0.5f;
+        // Whether some texel is not opaque as alphaMode takes it: its triangles are translucent.
+        bool translucent() const {
+            return texture && alphaMode != AlphaMode::opaque && !texture->opaque;
+        }
     };
     std::vector<MaterialTexture> materialTextures;
     // The image's bottom row in the target's rows (a band's: below its own), where GL's window
@@ -142,7 +151,7 @@ struct DrawData {
     const MaterialTexture* textureOf(std::uint32_t t) const {
         if (uv.empty()) return nullptr;
         const MaterialTexture& m = materialTextures[materialOf[t]];
-        return m.texture ? &m : nullptr;
+        return m.texture || m.emission ? &m : nullptr;
     }
     shade::Lighting lighting;
     glm::mat4 projection{1.0f};  // eye space to clip space

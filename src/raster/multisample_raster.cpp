@@ -203,11 +203,15 @@ void drawBins(const DrawData& draw, std::span<const SetupChunk> chunks, int tile
 // the last fragment that passed there.
 class PhongSamples {
   public:
-    PhongSamples(const shade::PhongShader& shader, const Buffers& b) : shader_(shader), b_(b) {}
+    PhongSamples(const shade::PhongShader& shader, const DrawData& draw, const Buffers& b)
+        : shader_(shader),
+          emissive_(draw.materialTextures.empty() ? nullptr : draw.materialTextures.data()),
+          b_(b) {}
 
-    // `color`: as PhongQueue's (tile_raster.cpp); `texel` multiplies the lit color.
+    // `color`: as PhongQueue's (tile_raster.cpp); `texels` are applied to the lit color
+    // (applyTexels).
     void add(std::uint32_t material, const glm::vec3& p, const glm::vec3& n, const glm::vec4& color,
-             const glm::vec4& texel, std::size_t first, std::uint32_t passed) {
+             const Texels& texels, std::size_t first, std::uint32_t passed) {
         const bool colored = color.a >= 0.0f;
         if (count_ == shade::PointBlock::kCapacity ||
             (count_ > 0 && (material != material_ || colored != colored_)))
@@ -217,7 +221,7 @@ class PhongSamples {
         block_.px[count_] = p.x, block_.py[count_] = p.y, block_.pz[count_] = p.z;
         block_.nx[count_] = n.x, block_.ny[count_] = n.y, block_.nz[count_] = n.z;
         block_.cr[count_] = color.r, block_.cg[count_] = color.g, block_.cb[count_] = color.b;
-        texel_[count_] = texel;
+        texels_[count_] = texels;
         first_[count_] = first;
         passed_[count_++] = passed;
     }
@@ -225,18 +229,23 @@ class PhongSamples {
         if (count_ == 0) return;
         shade::lightPoints(*shader_.lighting, shader_.materials[material_], block_, count_,
                            colored_);
-        for (std::size_t k = 0; k < count_; ++k)
-            writeSamples(b_, first_[k], passed_[k],
-                         {toUnorm8(block_.r[k] * texel_[k].r), toUnorm8(block_.g[k] * texel_[k].g),
-                          toUnorm8(block_.b[k] * texel_[k].b), 255});
+        // (a block is of one material: one emission, one emissive image or none)
+        const glm::vec3 emission = shader_.materials[material_].emission;
+        const bool emissive = emissive_ && emissive_[material_].emission;
+        for (std::size_t k = 0; k < count_; ++k) {
+            const glm::vec4 c = applyTexels({block_.r[k], block_.g[k], block_.b[k], 1.0f},
+                                            texels_[k], emission, emissive);
+            writeSamples(b_, first_[k], passed_[k], opaque(c));
+        }
         count_ = 0;
     }
 
   private:
     const shade::PhongShader& shader_;
+    const DrawData::MaterialTexture* emissive_;  // per material, or null
     const Buffers& b_;
     shade::PointBlock block_;
-    glm::vec4 texel_[shade::PointBlock::kCapacity];
+    Texels texels_[shade::PointBlock::kCapacity];
     std::size_t first_[shade::PointBlock::kCapacity];
     std::uint32_t passed_[shade::PointBlock::kCapacity];
     std::size_t count_ = 0;
@@ -266,9 +275,8 @@ void rasterTileMultisampled(const DrawData& draw, std::span<const SetupChunk> ch
                          const auto face = opaque(color);
                          return [&b, face, color, texels](float, float, std::size_t first,
                                                           std::uint32_t passed, int x, int y) {
-                             writeSamples(
-                                 b, first, passed,
-                                 texels ? opaque(modulate(color, texels->at(x, y))) : face);
+                             writeSamples(b, first, passed,
+                                          texels ? opaque(texels->modulate(color, x, y)) : face);
                          };
                      });
             break;
@@ -280,7 +288,7 @@ void rasterTileMultisampled(const DrawData& draw, std::span<const SetupChunk> ch
                                             std::uint32_t passed, int x, int y) {
                              const float l0 = 1.0f - l1 - l2;
                              glm::vec4 c = shader.shade(fragmentOf(draw, t, chunk, l0, l1, l2));
-                             if (texels) c = modulate(c, texels->at(x, y));
+                             if (texels) c = texels->modulate(c, x, y);
                              writeSamples(b, first, passed, opaque(c));
                          };
                      });
@@ -288,7 +296,7 @@ void rasterTileMultisampled(const DrawData& draw, std::span<const SetupChunk> ch
         }
         case Shading::phong: {
             const shade::PhongShader shader = phongShaderOf(draw);
-            PhongSamples queue(shader, b);
+            PhongSamples queue(shader, draw, b);
             drawBins(draw, chunks, tile, pattern, x0, y0, x1, y1, b,
                      [&](const SetupChunk& chunk, const SetupTriangle& t, TexelLookup* texels) {
                          return [&, texels](float l1, float l2, std::size_t first,
@@ -298,7 +306,7 @@ void rasterTileMultisampled(const DrawData& draw, std::span<const SetupChunk> ch
                              glm::vec4 color;
                              shader.surfaceAt(fragmentOf(draw, t, chunk, l0, l1, l2), p, n, color);
                              queue.add(shader.materialOf[t.source], p, n, color,
-                                       texels ? texels->at(x, y) : glm::vec4(1.0f), first, passed);
+                                       texels ? texels->at(x, y) : Texels{}, first, passed);
                          };
                      });
             queue.flush();

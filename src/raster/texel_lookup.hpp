@@ -1,4 +1,4 @@
-// A textured record's texel at a pixel: its texture coordinates interpolated with perspective
+// A textured record's texels at a pixel: its texture coordinates interpolated with perspective
 // at the pixel's center, and the level of detail of its 2×2 quad as llvmpipe takes it
 // (gallivm/lp_bld_sample.c, lp_build_rho with exact rho): the coordinates' differences from
 // the quad's first pixel to the next in x and in y, scaled to texels, ρ² the larger of the two
@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include "raster/draw_data.hpp"
@@ -18,6 +19,22 @@
 #include "texture/sample_texture.hpp"
 
 namespace facet::raster {
+
+// A fragment's texels: its base color image's (white without one) and its emissive image's.
+struct Texels {
+    glm::vec4 base{1.0f};
+    glm::vec3 emissive{1.0f};
+};
+
+// What the texels do to a lit color: GL_MODULATE by the base texel, alpha too; with an emissive
+// image (glTF's emissiveTexture), the material's emission, which the lit color holds, is taken
+// out first and added back times the emissive texel, as glTF adds its emissive term.
+inline glm::vec4 applyTexels(const glm::vec4& color, const Texels& t, const glm::vec3& emission,
+                             bool emissive) {
+    if (!emissive) return color * t.base;
+    const glm::vec3 lit = glm::vec3(color) - emission;
+    return glm::vec4(lit * glm::vec3(t.base) + emission * t.emissive, color.a * t.base.a);
+}
 
 class TexelLookup {
   public:
@@ -28,32 +45,50 @@ class TexelLookup {
         : draw_(draw),
           chunk_(chunk),
           t_(t),
-          texture_(*texture.texture),
-          filter_(texture.filter),
+          texture_(texture),
+          emission_(draw.materials[draw.materialOf[t.source]].emission),
           bottomRow_(bottomRow),
-          corners_(draw.triangles[t.source]),
-          levels_(texture::chooseLevels(texture_, filter_, 0.0f)) {}
+          corners_(draw.triangles[t.source]) {}
 
-    // The filtered texel at pixel (x, y) (y down), RGBA in [0, 1].
-    glm::vec4 at(int x, int y) {
+    // The texels at pixel (x, y) (y down), RGBA in [0, 1], the base's alpha as the material's
+    // alpha mode takes it.
+    Texels at(int x, int y) {
         const glm::vec2 st = uvAt(float(x) + 0.5f, float(y) + 0.5f);
-        if (filter_ == TextureFilter::trilinear) {
+        if (texture_.filter == TextureFilter::trilinear) {
             // The quad's first pixel: even x, and even y counted up from the bottom row.
             const int quadX = x & ~1, quadY = bottomRow_ - ((bottomRow_ - y) & ~1);
             if (quadX != quadX_ || quadY != quadY_) {
                 quadX_ = quadX, quadY_ = quadY;
                 const float cx = float(quadX) + 0.5f, cy = float(quadY) + 0.5f;
                 const glm::vec2 first = uvAt(cx, cy);
-                const glm::vec2 size(float(texture_.width()), float(texture_.height()));
-                const glm::vec2 dx = (uvAt(cx + 1.0f, cy) - first) * size;
-                const glm::vec2 dy = (uvAt(cx, cy - 1.0f) - first) * size;  // (up a row)
-                float rhoSquared = std::max(dx.x * dx.x + dx.y * dx.y, dy.x * dy.x + dy.y * dy.y);
-                if (!std::isfinite(rhoSquared)) rhoSquared = 0.0f;  // (as llvmpipe's rho)
-                levels_ = texture::chooseLevels(texture_, filter_, rhoSquared);
+                derivatives_[0] = uvAt(cx + 1.0f, cy) - first;
+                derivatives_[1] = uvAt(cx, cy - 1.0f) - first;  // (up a row)
+                if (texture_.texture) baseLevels_ = levelsOf(*texture_.texture);
+                if (texture_.emission) emissiveLevels_ = levelsOf(*texture_.emission);
             }
+        } else if (quadX_ < 0) {  // (one level whatever the scale)
+            quadX_ = 0;
+            if (texture_.texture) baseLevels_ = levelsOf(*texture_.texture);
+            if (texture_.emission) emissiveLevels_ = levelsOf(*texture_.emission);
         }
-        return texture::sampleLevels(texture_, levels_, st);
+        Texels t;
+        if (texture_.texture) {
+            t.base = texture::sampleLevels(*texture_.texture, baseLevels_, st);
+            // (glTF's MASK: the material's own alpha is 0 or 1 already, by its cutoff)
+            if (texture_.alphaMode == AlphaMode::opaque) t.base.a = 1.0f;
+            if (texture_.alphaMode == AlphaMode::mask)
+                t.base.a = t.base.a >= texture_.alphaCutoff ? 1.0f : 0.0f;
+        }
+        if (texture_.emission)
+            t.emissive = glm::vec3(texture::sampleLevels(*texture_.emission, emissiveLevels_, st));
+        return t;
     }
+
+    glm::vec4 apply(const glm::vec4& color, const Texels& t) const {
+        return applyTexels(color, t, emission_, texture_.emission != nullptr);
+    }
+    // The lit color of pixel (x, y) with its texels applied.
+    glm::vec4 modulate(const glm::vec4& color, int x, int y) { return apply(color, at(x, y)); }
 
   private:
     // The texture coordinates at window point (px, py) of the record's plane, inside it or not
@@ -66,20 +101,25 @@ class TexelLookup {
         return w.x * uv[corners_.x] + w.y * uv[corners_.y] + w.z * uv[corners_.z];
     }
 
+    // The levels an image of its size is read from at the quad's derivatives.
+    texture::LevelChoice levelsOf(const Texture& image) const {
+        const glm::vec2 size(float(image.width()), float(image.height()));
+        const glm::vec2 dx = derivatives_[0] * size, dy = derivatives_[1] * size;
+        float rhoSquared = std::max(dx.x * dx.x + dx.y * dx.y, dy.x * dy.x + dy.y * dy.y);
+        if (!std::isfinite(rhoSquared)) rhoSquared = 0.0f;  // (as llvmpipe's rho)
+        return texture::chooseLevels(image, texture_.filter, rhoSquared);
+    }
+
     const DrawData& draw_;
     const SetupChunk& chunk_;
     const SetupTriangle& t_;
-    const Texture& texture_;
-    TextureFilter filter_;
+    const DrawData::MaterialTexture& texture_;
+    glm::vec3 emission_;  // the material's, which the lit color holds
     int bottomRow_;
     glm::uvec3 corners_;
     int quadX_ = -1, quadY_ = -1;
-    texture::LevelChoice levels_;  // the quad's
+    glm::vec2 derivatives_[2] = {glm::vec2(0.0f), glm::vec2(0.0f)};  // the quad's, in x and y
+    texture::LevelChoice baseLevels_, emissiveLevels_;               // the quad's
 };
-
-// GL_MODULATE: the texel times the fragment's color, alpha too.
-inline glm::vec4 modulate(const glm::vec4& color, const glm::vec4& texel) {
-    return color * texel;
-}
 
 }  // namespace facet::raster

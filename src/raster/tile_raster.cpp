@@ -141,7 +141,7 @@ struct Pixels {
         // a span is wide enough: most records of a dense mesh never are).
         std::conditional_t<kPhong, shade::FragmentBlock, Nothing> block;
         std::uint8_t* litPixels[kPhong ? shade::FragmentBlock::kCapacity : 1];
-        glm::vec4 texelOf[kPhong ? shade::FragmentBlock::kCapacity : 1];
+        Texels texelsOf[kPhong ? shade::FragmentBlock::kCapacity : 1];
         shade::PhongCorners corners;
         bool haveCorners = false;
         // The other shaders' spans in lanes: what stays the same along the record.
@@ -217,7 +217,8 @@ struct Pixels {
                             const glm::vec3 w =
                                 perspectiveWeights(t, chunk, 1.0f - l1 - l2, l1, l2);
                             block.w0[lit] = w.x, block.w1[lit] = w.y, block.w2[lit] = w.z;
-                            if (texels) texelOf[lit] = texels->at(s.x + int((out - rgba) / 4), s.y);
+                            if (texels)
+                                texelsOf[lit] = texels->at(s.x + int((out - rgba) / 4), s.y);
                             litPixels[lit++] = out;
                         });
                         if (lit == 0) return;
@@ -230,9 +231,9 @@ struct Pixels {
                                               corners, block, lit);
                         if (texels)
                             for (std::size_t k = 0; k < lit; ++k) {
-                                block.r[k] *= texelOf[k].r;
-                                block.g[k] *= texelOf[k].g;
-                                block.b[k] *= texelOf[k].b;
+                                const glm::vec4 c = texels->apply(
+                                    {block.r[k], block.g[k], block.b[k], 1.0f}, texelsOf[k]);
+                                block.r[k] = c.r, block.g[k] = c.g, block.b[k] = c.b;
                             }
                         writeLit(litPixels, block, lit);
                         return;
@@ -269,9 +270,10 @@ struct Pixels {
                         if (texels) {
                             const glm::vec4& c =
                                 chunk.flatColors[std::size_t(&t - chunk.triangles.data())];
-                            const glm::vec4 texel = texels->at(s.x + int((out - rgba) / 4), s.y);
-                            out[0] = toUnorm8(c.r * texel.r), out[1] = toUnorm8(c.g * texel.g);
-                            out[2] = toUnorm8(c.b * texel.b), out[3] = 255;
+                            const glm::vec4 m =
+                                texels->modulate(c, s.x + int((out - rgba) / 4), s.y);
+                            out[0] = toUnorm8(m.r), out[1] = toUnorm8(m.g), out[2] = toUnorm8(m.b);
+                            out[3] = 255;
                             return;
                         }
                         out[0] = face[0], out[1] = face[1], out[2] = face[2];
@@ -289,7 +291,7 @@ struct Pixels {
                                 shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
                         }
                         if (texels)
-                            color = modulate(color, texels->at(s.x + int((out - rgba) / 4), s.y));
+                            color = texels->modulate(color, s.x + int((out - rgba) / 4), s.y);
                         out[0] = toUnorm8(color.r);
                         out[1] = toUnorm8(color.g);
                         out[2] = toUnorm8(color.b);

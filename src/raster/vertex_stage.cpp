@@ -102,13 +102,22 @@ void assemble(const Instance& instance, std::size_t firstVertex, std::size_t fir
     // A material's texture is drawn where its mesh has texture coordinates (and textures are).
     auto add = [&](const Material& m) {
         draw.materials.push_back(shade::makeSurfaceMaterial(m, draw.lighting));
-        const bool textured = options.textures && m.texture && !m.texture->levels.empty() &&
-                              mesh.uvs.size() == mesh.positions.size() && !mesh.uvs.empty();
-        draw.materialTextures.push_back(
-            {textured ? m.texture.get() : nullptr,
-             options.textureFilter.value_or(
-                 textured ? m.texture->filter.value_or(TextureFilter::trilinear)
-                          : TextureFilter::trilinear)});
+        const bool coordinates =
+            options.textures && !mesh.uvs.empty() && mesh.uvs.size() == mesh.positions.size();
+        auto drawn = [&](const std::shared_ptr<const Texture>& image) {
+            return coordinates && image && !image->levels.empty() ? image.get() : nullptr;
+        };
+        const Texture* base = drawn(m.texture);
+        const Texture* emissive = drawn(m.emissionTexture);
+        // (the filter of the file's base color sampler, else its emissive one's)
+        const Texture* sampled = base ? base : emissive;
+        DrawData::MaterialTexture t;
+        t.texture = base, t.emission = emissive;
+        t.filter = options.textureFilter.value_or(
+            sampled ? sampled->filter.value_or(TextureFilter::trilinear)
+                    : TextureFilter::trilinear);
+        t.alphaMode = m.alphaMode, t.alphaCutoff = m.alphaCutoff;
+        draw.materialTextures.push_back(t);
     };
     if (instance.material) {
         add(*instance.material);
@@ -185,9 +194,9 @@ void lightVertices(DrawData& draw, std::size_t begin, std::size_t end, const Mat
 void markTranslucent(const RenderOptions& options, bool lit, DrawData& draw) {
     draw.translucent.clear();
     const bool colored = !draw.vertexColor.empty();
-    const bool translucentTexels = std::any_of(
-        draw.materialTextures.begin(), draw.materialTextures.end(),
-        [](const DrawData::MaterialTexture& m) { return m.texture && !m.texture->opaque; });
+    const bool translucentTexels =
+        std::any_of(draw.materialTextures.begin(), draw.materialTextures.end(),
+                    [](const DrawData::MaterialTexture& m) { return m.translucent(); });
     if (!lit || !options.blending.enabled ||
         (!colored && !translucentTexels &&
          std::none_of(draw.materials.begin(), draw.materials.end(),
@@ -196,7 +205,7 @@ void markTranslucent(const RenderOptions& options, bool lit, DrawData& draw) {
     // With vertex colors, a triangle's alpha is its corners' (where they have colors).
     auto alphaBelowOne = [&](std::size_t t) {
         const DrawData::MaterialTexture* texture = draw.textureOf(std::uint32_t(t));
-        if (texture && !texture->texture->opaque) return true;  // its texels' alpha
+        if (texture && texture->translucent()) return true;  // its texels' alpha
         if (!colored) return draw.materials[draw.materialOf[t]].alpha < 1.0f;
         const glm::uvec3 v = draw.triangles[t];
         const float a[3] = {draw.vertexColor[v.x].a, draw.vertexColor[v.y].a,
@@ -306,7 +315,7 @@ void runVertexStage(const Scene& scene, const View& from, const RenderOptions& o
     draw.vertexColor.resize(colored ? vertexCount : 0);
     const bool textured =
         lit && std::any_of(draw.materialTextures.begin(), draw.materialTextures.end(),
-                           [](const auto& m) { return m.texture != nullptr; });
+                           [](const auto& m) { return m.texture || m.emission; });
     draw.uv.resize(textured ? vertexCount : 0);
 
     for (std::size_t n = 0; n < scene.instances.size(); ++n) {

@@ -303,9 +303,8 @@ void ShadowPass::resolve(const raster::DrawData& draw, const raster::SurfaceIds&
                 if (!reach.dimmed) continue;
                 glm::vec4 c = shadeAgain(draw, state, t, corners, s, reach);
                 if (const raster::DrawData::MaterialTexture* texture = draw.textureOf(t.source))
-                    c = raster::modulate(c, raster::TexelLookup(draw, ids.chunkOf(record), t,
-                                                                *texture, draw.bottomRow)
-                                                .at(x, y));
+                    c = raster::TexelLookup(draw, ids.chunkOf(record), t, *texture, draw.bottomRow)
+                            .modulate(c, x, y);
                 std::uint8_t* out = &target.rgba[i * 4];
                 out[0] = raster::toUnorm8(c.r);
                 out[1] = raster::toUnorm8(c.g);
