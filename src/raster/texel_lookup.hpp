@@ -14,7 +14,6 @@
 #include <glm/vec4.hpp>
 
 #include "raster/draw_data.hpp"
-#include "raster/interpolation.hpp"
 #include "raster/setup.hpp"
 #include "texture/sample_texture.hpp"
 
@@ -42,13 +41,24 @@ class TexelLookup {
     // image's bottom row (DrawData::bottomRow).
     TexelLookup(const DrawData& draw, const SetupChunk& chunk, const SetupTriangle& t,
                 const DrawData::MaterialTexture& texture, int bottomRow)
-        : draw_(draw),
-          chunk_(chunk),
-          t_(t),
+        : t_(t),
           texture_(texture),
           emission_(draw.materials[draw.materialOf[t.source]].emission),
-          bottomRow_(bottomRow),
-          corners_(draw.triangles[t.source]) {}
+          bottomRow_(bottomRow) {
+        // The coordinates at the record's own corners (where clipping cut the triangle, mixed
+        // from the triangle's by the corners' barycentrics), each over its w: u/w, v/w and 1/w
+        // are linear in the screen weights.
+        const glm::uvec3 v = draw.triangles[t.source];
+        const glm::vec2 uv[3] = {draw.uv[v.x], draw.uv[v.y], draw.uv[v.z]};
+        for (int k = 0; k < 3; ++k) {
+            glm::vec2 at = uv[k];
+            if (t.baryIndex >= 0) {
+                const glm::vec3& b = chunk.barycentrics[std::size_t(t.baryIndex)][std::size_t(k)];
+                at = b.x * uv[0] + b.y * uv[1] + b.z * uv[2];
+            }
+            overW_[k] = at * t.invW[k];
+        }
+    }
 
     // The texels at pixel (x, y) (y down), RGBA in [0, 1], the base's alpha as the material's
     // alpha mode takes it.
@@ -92,13 +102,14 @@ class TexelLookup {
 
   private:
     // The texture coordinates at window point (px, py) of the record's plane, inside it or not
-    // (a quad's pixels outside the triangle, as GL's helper invocations).
+    // (a quad's pixels outside the triangle, as GL's helper invocations): GL spec eq. 3.6 over
+    // the record's corners, as perspectiveWeights weighs them.
     glm::vec2 uvAt(float px, float py) const {
         float l1, l2;
         screenWeights(t_, px - t_.originX, py - t_.originY, l1, l2);
-        const glm::vec3 w = perspectiveWeights(t_, chunk_, 1.0f - l1 - l2, l1, l2);
-        const glm::vec2* uv = draw_.uv.data();
-        return w.x * uv[corners_.x] + w.y * uv[corners_.y] + w.z * uv[corners_.z];
+        const float l0 = 1.0f - l1 - l2;
+        const float w = l0 * t_.invW[0] + l1 * t_.invW[1] + l2 * t_.invW[2];
+        return (l0 * overW_[0] + l1 * overW_[1] + l2 * overW_[2]) / w;
     }
 
     // The levels an image of its size is read from at the quad's derivatives.
@@ -110,13 +121,11 @@ class TexelLookup {
         return texture::chooseLevels(image, texture_.filter, rhoSquared);
     }
 
-    const DrawData& draw_;
-    const SetupChunk& chunk_;
     const SetupTriangle& t_;
     const DrawData::MaterialTexture& texture_;
     glm::vec3 emission_;  // the material's, which the lit color holds
     int bottomRow_;
-    glm::uvec3 corners_;
+    glm::vec2 overW_[3];  // the record's corners' coordinates over their w
     int quadX_ = -1, quadY_ = -1;
     glm::vec2 derivatives_[2] = {glm::vec2(0.0f), glm::vec2(0.0f)};  // the quad's, in x and y
     texture::LevelChoice baseLevels_, emissiveLevels_;               // the quad's
