@@ -306,7 +306,7 @@ void rasterTileMultisampled(const DrawData& draw, std::span<const SetupChunk> ch
                              glm::vec4 color;
                              shader.surfaceAt(fragmentOf(draw, t, chunk, l0, l1, l2), p, n, color);
                              queue.add(shader.materialOf[t.source], p, n, color,
-                                       texels ? texels->at(x, y) : Texels{}, first, passed);
+                                       texels ? texels->at(x, y) : kWhiteTexels, first, passed);
                          };
                      });
             queue.flush();

@@ -20,10 +20,13 @@
 namespace facet::raster {
 
 // A fragment's texels: its base color image's (white without one) and its emissive image's.
+// (No member initializers: phong keeps a block of them for every record it draws, and most of
+// a dense mesh's records are a pixel or two.)
 struct Texels {
-    glm::vec4 base{1.0f};
-    glm::vec3 emissive{1.0f};
+    glm::vec4 base;
+    glm::vec3 emissive;
 };
+inline constexpr Texels kWhiteTexels{glm::vec4(1.0f), glm::vec3(1.0f)};
 
 // What the texels do to a lit color: GL_MODULATE by the base texel, alpha too; with an emissive
 // image (glTF's emissiveTexture), the material's emission, which the lit color holds, is taken
@@ -81,7 +84,7 @@ class TexelLookup {
             if (texture_.texture) baseLevels_ = levelsOf(*texture_.texture);
             if (texture_.emission) emissiveLevels_ = levelsOf(*texture_.emission);
         }
-        Texels t;
+        Texels t = kWhiteTexels;
         if (texture_.texture) {
             t.base = texture::sampleLevels(*texture_.texture, baseLevels_, st);
             // (glTF's MASK: the material's own alpha is 0 or 1 already, by its cutoff)
