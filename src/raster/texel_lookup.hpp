@@ -59,26 +59,33 @@ class TexelLookup {
                 const glm::vec3& b = chunk.barycentrics[std::size_t(t.baryIndex)][std::size_t(k)];
                 at = b.x * uv[0] + b.y * uv[1] + b.z * uv[2];
             }
+            uv_[k] = at;
             overW_[k] = at * t.invW[k];
         }
     }
 
     // The texels at pixel (x, y) (y down), RGBA in [0, 1], the base's alpha as the material's
     // alpha mode takes it.
-    Texels at(int x, int y) {
-        const glm::vec2 st = uvAt(float(x) + 0.5f, float(y) + 0.5f);
+    Texels at(int x, int y) { return sample(x, y, uvAt(float(x) + 0.5f, float(y) + 0.5f)); }
+    // The same where the pixel's perspective-correct weights of the record's corners are known
+    // (a gouraud fragment's): no division of its own.
+    Texels at(int x, int y, const glm::vec3& weights) {
+        return sample(x, y, weights.x * uv_[0] + weights.y * uv_[1] + weights.z * uv_[2]);
+    }
+
+    glm::vec4 apply(const glm::vec4& color, const Texels& t) const {
+        return applyTexels(color, t, emission_, texture_.emission != nullptr);
+    }
+    // The lit color of pixel (x, y) with its texels applied.
+    glm::vec4 modulate(const glm::vec4& color, int x, int y) { return apply(color, at(x, y)); }
+
+  private:
+    // The texels at pixel (x, y), its coordinates `st`.
+    Texels sample(int x, int y, glm::vec2 st) {
         if (texture_.filter == TextureFilter::trilinear) {
             // The quad's first pixel: even x, and even y counted up from the bottom row.
             const int quadX = x & ~1, quadY = bottomRow_ - ((bottomRow_ - y) & ~1);
-            if (quadX != quadX_ || quadY != quadY_) {
-                quadX_ = quadX, quadY_ = quadY;
-                const float cx = float(quadX) + 0.5f, cy = float(quadY) + 0.5f;
-                const glm::vec2 first = uvAt(cx, cy);
-                derivatives_[0] = uvAt(cx + 1.0f, cy) - first;
-                derivatives_[1] = uvAt(cx, cy - 1.0f) - first;  // (up a row)
-                if (texture_.texture) baseLevels_ = levelsOf(*texture_.texture);
-                if (texture_.emission) emissiveLevels_ = levelsOf(*texture_.emission);
-            }
+            if (quadX != quadX_ || quadY != quadY_) chooseQuadLevels(quadX, quadY);
         } else if (quadX_ < 0) {  // (one level whatever the scale)
             quadX_ = 0;
             if (texture_.texture) baseLevels_ = levelsOf(*texture_.texture);
@@ -97,13 +104,29 @@ class TexelLookup {
         return t;
     }
 
-    glm::vec4 apply(const glm::vec4& color, const Texels& t) const {
-        return applyTexels(color, t, emission_, texture_.emission != nullptr);
+    // The levels of the quad whose first pixel is (quadX, quadY). A record's spans come row by
+    // row, left to right, so the two rows of a quad row are drawn one after the other: the
+    // quads of the row's first span are kept (a run of them, from rowFirst_) for its second.
+    void chooseQuadLevels(int quadX, int quadY) {
+        quadX_ = quadX;
+        if (quadY != quadY_) quadY_ = quadY, rowFirst_ = quadX >> 1, rowCount_ = 0;
+        const int slot = (quadX >> 1) - rowFirst_;
+        if (slot >= 0 && slot < rowCount_) {
+            baseLevels_ = rowLevels_[slot][0], emissiveLevels_ = rowLevels_[slot][1];
+            return;
+        }
+        const float cx = float(quadX) + 0.5f, cy = float(quadY) + 0.5f;
+        const glm::vec2 first = uvAt(cx, cy);
+        derivatives_[0] = uvAt(cx + 1.0f, cy) - first;
+        derivatives_[1] = uvAt(cx, cy - 1.0f) - first;  // (up a row)
+        if (texture_.texture) baseLevels_ = levelsOf(*texture_.texture);
+        if (texture_.emission) emissiveLevels_ = levelsOf(*texture_.emission);
+        if (slot == rowCount_ && slot < kRowQuads) {  // the run goes on
+            rowLevels_[slot][0] = baseLevels_, rowLevels_[slot][1] = emissiveLevels_;
+            ++rowCount_;
+        }
     }
-    // The lit color of pixel (x, y) with its texels applied.
-    glm::vec4 modulate(const glm::vec4& color, int x, int y) { return apply(color, at(x, y)); }
 
-  private:
     // The texture coordinates at window point (px, py) of the record's plane, inside it or not
     // (a quad's pixels outside the triangle, as GL's helper invocations): GL spec eq. 3.6 over
     // the record's corners, as perspectiveWeights weighs them.
@@ -128,10 +151,15 @@ class TexelLookup {
     const DrawData::MaterialTexture& texture_;
     glm::vec3 emission_;  // the material's, which the lit color holds
     int bottomRow_;
-    glm::vec2 overW_[3];  // the record's corners' coordinates over their w
+    glm::vec2 uv_[3];     // the record's corners' coordinates
+    glm::vec2 overW_[3];  // … over their w
     int quadX_ = -1, quadY_ = -1;
     glm::vec2 derivatives_[2] = {glm::vec2(0.0f), glm::vec2(0.0f)};  // the quad's, in x and y
     texture::LevelChoice baseLevels_, emissiveLevels_;               // the quad's
+    // The levels of a run of quads of the quad row quadY_, from quad rowFirst_ (in quads).
+    static constexpr int kRowQuads = TileGrid::kTileSize / 2;
+    int rowFirst_ = 0, rowCount_ = 0;
+    texture::LevelChoice rowLevels_[kRowQuads][2];
 };
 
 }  // namespace facet::raster

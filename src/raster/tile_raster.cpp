@@ -280,18 +280,20 @@ struct Pixels {
                         out[3] = 255;  // surfaces are opaque until blending is asked for
                     } else if constexpr (!std::is_same_v<Shader, DepthOnly>) {
                         glm::vec4 color;
+                        const int x = s.x + int((out - rgba) / 4);
                         if (kGouraud && cornersOwn) {
                             // (perspectiveWeights and GouraudShader::shade, from the locals)
                             glm::vec3 w((1.0f - l1 - l2) * invW0, l1 * invW1, l2 * invW2);
                             w /= w.x + w.y + w.z;
                             color = w.x * cornerColors[0] + w.y * cornerColors[1] +
                                     w.z * cornerColors[2];
+                            // (the texels' coordinates from the same weights)
+                            if (texels) color = texels->apply(color, texels->at(x, s.y, w));
                         } else {
                             color =
                                 shader.shade(fragmentOf(draw, t, chunk, 1.0f - l1 - l2, l1, l2));
+                            if (texels) color = texels->modulate(color, x, s.y);
                         }
-                        if (texels)
-                            color = texels->modulate(color, s.x + int((out - rgba) / 4), s.y);
                         out[0] = toUnorm8(color.r);
                         out[1] = toUnorm8(color.g);
                         out[2] = toUnorm8(color.b);
