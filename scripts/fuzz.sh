@@ -4,7 +4,7 @@
 # libFuzzer's report and the input that caused it (crash-*, leak-*, timeout-*, oom-* in the
 # work folder); new inputs that reach new code go to the work folder's corpora, not the repo's.
 #
-#   bash scripts/fuzz.sh [MINUTES] [HARNESS…]      (harnesses: ply off stl obj_mtl gltf)
+#   bash scripts/fuzz.sh [MINUTES] [HARNESS…]      (harnesses: ply off stl obj_mtl gltf texture)
 #
 # With FUZZ_RUNS=N instead of a time, each runs N inputs from seed 1: the same inputs on every
 # machine, which is what CI uses (a time-bounded run would try a different number of inputs on
@@ -18,7 +18,7 @@ if ! [[ "$minutes" =~ ^[1-9][0-9]*$ ]]; then
   exit 2
 fi
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(ply off stl obj_mtl gltf)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(ply off stl obj_mtl gltf texture)
 build=${FUZZ_BUILD:-$here/build-fuzz}
 work=${FUZZ_WORK:-$build/work}
 

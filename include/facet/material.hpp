@@ -31,10 +31,10 @@ struct Material {
     // A base color image (OBJ's map_Kd, glTF's baseColorTexture) or none: each texel multiplies
     // the color lighting gives, alpha too (GL_MODULATE), where the mesh has texture
     // coordinates (Mesh::uvs).
-    std::shared_ptr<const Texture> texture;
+    std::shared_ptr<const Texture> texture{};
     // An emissive image (glTF's emissiveTexture) or none: the emission is multiplied by its
     // texels, and added to the rest of the lit color as glTF adds it.
-    std::shared_ptr<const Texture> emissionTexture;
+    std::shared_ptr<const Texture> emissionTexture{};
 };
 
 // One row of the classic material library (McReynolds & Blythe, Hill, lightlab.c's slate).

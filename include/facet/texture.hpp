@@ -49,7 +49,8 @@ std::shared_ptr<Texture> makeTexture(std::string name, int width, int height,
 // facet::Error naming the file and the problem (unreadable, truncated, not an image, too big).
 std::shared_ptr<Texture> loadTexture(const std::string& path);
 // The same from bytes in memory (an image embedded in a model); `name` names it in errors.
-std::shared_ptr<Texture> decodeTexture(std::span<const std::uint8_t> bytes,
-                                       const std::string& name);
+// Images larger than `maxSide` a side are refused before they are decoded.
+std::shared_ptr<Texture> decodeTexture(std::span<const std::uint8_t> bytes, const std::string& name,
+                                       int maxSide = kMaxTextureSize);
 
 }  // namespace facet

@@ -185,12 +185,17 @@ std::shared_ptr<const Texture> imageOf(const aiScene& scene, const aiMaterial& m
         return textures.embedded(
             name.C_Str(), {reinterpret_cast<const std::uint8_t*>(inside->pcData), inside->mWidth});
     std::vector<std::uint8_t> rgba;
-    rgba.reserve(std::size_t(inside->mWidth) * inside->mHeight * 4);
-    for (std::size_t i = 0; i < std::size_t(inside->mWidth) * inside->mHeight; ++i) {
-        const aiTexel& t = inside->pcData[i];
-        rgba.insert(rgba.end(), {t.r, t.g, t.b, t.a});
+    if (inside->mWidth <= unsigned(kMaxTextureSize) &&
+        inside->mHeight <= unsigned(kMaxTextureSize)) {
+        rgba.reserve(std::size_t(inside->mWidth) * inside->mHeight * 4);
+        for (std::size_t i = 0; i < std::size_t(inside->mWidth) * inside->mHeight; ++i) {
+            const aiTexel& t = inside->pcData[i];
+            rgba.insert(rgba.end(), {t.r, t.g, t.b, t.a});
+        }
     }
-    return makeTexture(name.C_Str(), int(inside->mWidth), int(inside->mHeight), rgba);
+    // (too large: refused with a warning, by its size)
+    return textures.texels(name.C_Str(), int(std::min(inside->mWidth, 1u << 30)),
+                           int(std::min(inside->mHeight, 1u << 30)), rgba);
 }
 
 // A copy of `color` whose alpha is the first channel of `alpha` (OBJ's map_d: a gray image), or

@@ -23,15 +23,16 @@ std::string sizeText(std::uint64_t width, std::uint64_t height) {
 }
 
 // Refuses a size before a decoder allocates it.
-void checkSize(const std::string& name, std::uint64_t width, std::uint64_t height) {
+void checkSize(const std::string& name, std::uint64_t width, std::uint64_t height, int maxSide) {
     if (width == 0 || height == 0)
         throw Error(name, "the image is " + sizeText(width, height) + " pixels: nothing to draw");
-    if (width > std::uint64_t(kMaxTextureSize) || height > std::uint64_t(kMaxTextureSize))
+    if (width > std::uint64_t(maxSide) || height > std::uint64_t(maxSide))
         throw Error(name, "the image is " + sizeText(width, height) + " pixels, more than the " +
-                              std::to_string(kMaxTextureSize) + " a side a texture may have");
+                              std::to_string(maxSide) + " a side a texture may have");
 }
 
-std::shared_ptr<Texture> decodePng(std::span<const std::uint8_t> bytes, const std::string& name) {
+std::shared_ptr<Texture> decodePng(std::span<const std::uint8_t> bytes, const std::string& name,
+                                   int maxSide) {
     std::unique_ptr<spng_ctx, void (*)(spng_ctx*)> ctx(spng_ctx_new(0), spng_ctx_free);
     if (!ctx) throw Error(name, "out of memory for the PNG decoder");
     auto fail = [&](int code) {
@@ -40,7 +41,7 @@ std::shared_ptr<Texture> decodePng(std::span<const std::uint8_t> bytes, const st
     if (int e = spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size())) fail(e);
     spng_ihdr header{};
     if (int e = spng_get_ihdr(ctx.get(), &header)) fail(e);
-    checkSize(name, header.width, header.height);
+    checkSize(name, header.width, header.height, maxSide);
     std::size_t size = 0;
     if (int e = spng_decoded_image_size(ctx.get(), SPNG_FMT_RGBA8, &size)) fail(e);
     std::vector<std::uint8_t> rgba(size);
@@ -50,7 +51,8 @@ std::shared_ptr<Texture> decodePng(std::span<const std::uint8_t> bytes, const st
     return makeTexture(name, int(header.width), int(header.height), rgba);
 }
 
-std::shared_ptr<Texture> decodeJpeg(std::span<const std::uint8_t> bytes, const std::string& name) {
+std::shared_ptr<Texture> decodeJpeg(std::span<const std::uint8_t> bytes, const std::string& name,
+                                    int maxSide) {
     std::unique_ptr<void, int (*)(tjhandle)> handle(tjInitDecompress(), tjDestroy);
     if (!handle) throw Error(name, "out of memory for the JPEG decoder");
     auto fail = [&] {
@@ -62,7 +64,7 @@ std::shared_ptr<Texture> decodeJpeg(std::span<const std::uint8_t> bytes, const s
     if (tjDecompressHeader3(handle.get(), bytes.data(), static_cast<unsigned long>(bytes.size()),
                             &width, &height, &subsampling, &colorspace) != 0)
         fail();
-    checkSize(name, std::uint64_t(width), std::uint64_t(height));
+    checkSize(name, std::uint64_t(width), std::uint64_t(height), maxSide);
     std::vector<std::uint8_t> rgba(std::size_t(width) * std::size_t(height) * 4);
     // A warning (a truncated file's missing rows, a corrupt segment) refuses the image too: the
     // rest of it would be gray.
@@ -74,12 +76,13 @@ std::shared_ptr<Texture> decodeJpeg(std::span<const std::uint8_t> bytes, const s
 
 }  // namespace
 
-std::shared_ptr<Texture> decodeTexture(std::span<const std::uint8_t> bytes,
-                                       const std::string& name) {
+std::shared_ptr<Texture> decodeTexture(std::span<const std::uint8_t> bytes, const std::string& name,
+                                       int maxSide) {
     static constexpr std::uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-    if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPng, 8) == 0) return decodePng(bytes, name);
+    if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPng, 8) == 0)
+        return decodePng(bytes, name, std::min(maxSide, kMaxTextureSize));
     if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF)
-        return decodeJpeg(bytes, name);
+        return decodeJpeg(bytes, name, std::min(maxSide, kMaxTextureSize));
     if (bytes.empty()) throw Error(name, "the image is empty");
     throw Error(name, "not a PNG or JPEG image");
 }
@@ -113,6 +116,18 @@ std::shared_ptr<const Texture> ModelTextures::beside(const std::string& name) {
     const std::string path = (std::filesystem::path(modelPath_).parent_path() / relative).string();
     try {
         it->second = loadTexture(path);
+    } catch (const Error& error) {
+        it->second = warned(error);
+    }
+    return it->second;
+}
+
+std::shared_ptr<const Texture> ModelTextures::texels(const std::string& name, int width, int height,
+                                                     std::span<const std::uint8_t> rgba) {
+    auto [it, added] = loaded_.try_emplace(name);
+    if (!added) return it->second;
+    try {
+        it->second = makeTexture(modelPath_ + " (" + name + ")", width, height, rgba);
     } catch (const Error& error) {
         it->second = warned(error);
     }

@@ -23,6 +23,9 @@ class ModelTextures {
     // An image decoded from bytes the model holds, or null; `name` names it in warnings.
     std::shared_ptr<const Texture> embedded(const std::string& name,
                                             std::span<const std::uint8_t> bytes);
+    // An image the model holds as width × height RGBA8 texels, top row first, or null.
+    std::shared_ptr<const Texture> texels(const std::string& name, int width, int height,
+                                          std::span<const std::uint8_t> rgba);
 
   private:
     std::shared_ptr<const Texture> warned(const Error& error);
