@@ -13,6 +13,7 @@
 #include <facet/error.hpp>
 #include <facet/io.hpp>
 
+#include "base64.hpp"
 #include "folder_test.hpp"
 
 namespace facet {
@@ -32,21 +33,7 @@ std::string objWith(const std::string& mtl, const std::string& material) {
     return "mtllib " + mtl + "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl " + material + "\nf 1 2 3\n";
 }
 
-// Base64 of `bytes`, for a glTF data URI.
-std::string base64(const std::string& bytes) {
-    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        std::uint32_t n = std::uint32_t(std::uint8_t(bytes[i])) << 16;
-        if (i + 1 < bytes.size()) n |= std::uint32_t(std::uint8_t(bytes[i + 1])) << 8;
-        if (i + 2 < bytes.size()) n |= std::uint8_t(bytes[i + 2]);
-        out += digits[n >> 18 & 63];
-        out += digits[n >> 12 & 63];
-        out += i + 1 < bytes.size() ? digits[n >> 6 & 63] : '=';
-        out += i + 2 < bytes.size() ? digits[n & 63] : '=';
-    }
-    return out;
-}
+using testing::base64;
 
 // A glTF file of one tetrahedron, its faces counter-clockwise seen from outside, placed by a
 // node with the given scale, of the material `material` (JSON; none when empty).

@@ -30,6 +30,7 @@
 #include <facet/render.hpp>
 #include <facet/texture.hpp>
 
+#include "base64.hpp"
 #include "gl_reference.hpp"
 #include "test_scenes.hpp"
 
@@ -656,21 +657,7 @@ TEST(GltfTextures, TextureTransformsAreAppliedAsTheSampleModelShows) {
 namespace facet {
 namespace {
 
-std::string base64(const std::string& bytes) {
-    static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        std::uint32_t n = std::uint32_t(std::uint8_t(bytes[i])) << 16;
-        if (i + 1 < bytes.size()) n |= std::uint32_t(std::uint8_t(bytes[i + 1])) << 8;
-        if (i + 2 < bytes.size()) n |= std::uint32_t(std::uint8_t(bytes[i + 2]));
-        const std::size_t left = bytes.size() - i;  // (1, 2, or 3 and more)
-        out += kDigits[(n >> 18) & 63];
-        out += kDigits[(n >> 12) & 63];
-        out += left > 1 ? kDigits[(n >> 6) & 63] : '=';
-        out += left > 2 ? kDigits[n & 63] : '=';
-    }
-    return out;
-}
+using testing::base64;
 
 // A PNG of width × 1 texels, each given.
 std::string rowPng(const std::vector<std::array<std::uint8_t, 3>>& texels) {
