@@ -20,6 +20,18 @@ option(FACET_TSAN "Build with ThreadSanitizer (needs an instrumented TBB: script
 
 option(FACET_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; the library instrumented)" OFF)
 
+# The Python module (python/): on by default, off in the sanitizer builds, whose module the
+# uninstrumented interpreter could not load.
+if(FACET_SANITIZE OR FACET_TSAN OR FACET_FUZZ)
+  set(facet_python_default OFF)
+else()
+  set(facet_python_default ON)
+endif()
+option(FACET_PYTHON "Build the Python module (pybind11, numpy) for Python3_EXECUTABLE" ${facet_python_default})
+# Debian's interpreter, which python3-numpy and python3-pytest are installed for (another
+# Python may come first on PATH).
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+
 if(FACET_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "FACET_FUZZ needs clang (CXX=clang++), for libFuzzer")
@@ -53,6 +65,7 @@ pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # textures' and the tests
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)  # textures' JPEG decoder
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(ZLIB REQUIRED)
+find_package(OpenEXR REQUIRED)  # depth and normals as .exr
 
 add_library(facet
   src/blend/a_buffer.cpp
@@ -67,6 +80,7 @@ add_library(facet
   src/geometry/weld.cpp
   src/io/assimp_refusals.cpp
   src/io/atomic_file.cpp
+  src/io/buffer_files.cpp
   src/io/declared_sizes.cpp
   src/io/gltf_counts.cpp
   src/io/import_assimp.cpp
@@ -107,6 +121,7 @@ add_library(facet
   src/pipeline/hidden_back_faces.cpp
   src/pipeline/passes.cpp
   src/pipeline/renderer.cpp
+  src/pipeline/surface_buffers.cpp
   src/pipeline/surface_pass.cpp
   src/raster/clip.cpp
   src/raster/setup.cpp
@@ -125,6 +140,10 @@ add_library(facet
   src/shade/light_fragments.cpp
   src/shade/lighting.cpp
 )
+# Position-independent, for the Python module to link it in; calls within the library still
+# bound at link time (no interposition of its own functions), so that they inline as before.
+set_target_properties(facet PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(facet PRIVATE -fno-semantic-interposition)
 # The version header, made from project()'s VERSION: the one place the version is written.
 configure_file(include/facet/version.hpp.in ${CMAKE_BINARY_DIR}/include/facet/version.hpp @ONLY)
 target_include_directories(facet PUBLIC include ${CMAKE_BINARY_DIR}/include PRIVATE src)
@@ -137,25 +156,35 @@ target_compile_definitions(facet PRIVATE FACET_FONT_PATH="${FACET_FONT_PATH}")
 set_source_files_properties(src/raster/span_lanes.cpp src/raster/vertex_lanes.cpp
                             src/shade/light_fragments.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::DEFLATE PkgConfig::SPNG PkgConfig::TURBOJPEG ZLIB::ZLIB Freetype::Freetype
+target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::DEFLATE PkgConfig::SPNG PkgConfig::TURBOJPEG ZLIB::ZLIB OpenEXR::OpenEXR Freetype::Freetype
                       nlohmann_json::nlohmann_json)
+
+# The options of a render as named flags, one definition for the CLI and the Python module.
+add_library(facet_flags STATIC
+  apps/facet/blend_flags.cpp
+  apps/facet/errors.cpp
+  apps/facet/line_flags.cpp
+  apps/facet/render_flags.cpp
+  apps/facet/scene_flags.cpp
+  apps/facet/shadow_flags.cpp
+)
+target_include_directories(facet_flags PUBLIC apps/facet)
+target_compile_options(facet_flags PRIVATE -Wall -Wextra)
+target_link_libraries(facet_flags PUBLIC facet CLI11::CLI11)
+set_target_properties(facet_flags PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(facet_cli
   apps/facet/main.cpp
   apps/facet/command_info.cpp
   apps/facet/command_materials.cpp
   apps/facet/band_output.cpp
-  apps/facet/blend_flags.cpp
+  apps/facet/buffer_files.cpp
   apps/facet/command_render.cpp
-  apps/facet/errors.cpp
   apps/facet/huge_pages.cpp
-  apps/facet/line_flags.cpp
-  apps/facet/shadow_flags.cpp
-  apps/facet/scene_flags.cpp
 )
 set_target_properties(facet_cli PROPERTIES OUTPUT_NAME facet RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(facet_cli PRIVATE -Wall -Wextra)
-target_link_libraries(facet_cli PRIVATE facet CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(facet_cli PRIVATE facet_flags nlohmann_json::nlohmann_json)
 
 # The README's library example, compiled so that it stays true.
 add_executable(render_sphere_example examples/render_sphere.cpp)
@@ -175,4 +204,7 @@ if(FACET_BUILD_TESTS)
 endif()
 if(FACET_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(FACET_PYTHON)
+  add_subdirectory(python)  # after enable_testing: it adds the Python tests
 endif()

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,17 @@ std::vector<std::uint8_t> encodePng(const Frame& frame, bool withAlpha, int comp
 // options' width and color over a rectangle of the background color.
 std::vector<std::uint8_t> encodeSvg(const Frame& frame, const LineOptions& options,
                                     const glm::vec4& background);
+
+// Arrays as files, for the surface buffers (Frame::eyeDepth, normals, ids):
+// NumPy's .npy (format 1.0), C order, little-endian float32 or int32, of the given shape;
+std::vector<std::uint8_t> encodeNpy(const float* data, std::span<const std::size_t> shape);
+std::vector<std::uint8_t> encodeNpy(const std::int32_t* data, std::span<const std::size_t> shape);
+// OpenEXR, scanlines, ZIP-compressed, one 32-bit float channel for each name (the values
+// interleaved, channel after channel for each pixel, rows top to bottom);
+std::vector<std::uint8_t> encodeExr(const float* data, int width, int height,
+                                    std::span<const std::string> channels);
+// PNG, 16-bit grayscale, rows top to bottom.
+std::vector<std::uint8_t> encodePng16(const std::uint16_t* data, int width, int height);
 
 // An output file written in pieces that appears whole or not at all: the pieces go to a
 // temporary file beside `path`, renamed over it by commit(); a file never committed is removed.

@@ -93,6 +93,18 @@ inline constexpr float kMaxShadowSoftness = 16.0f;
 // The largest image side facet renders; bigger requests are refused before anything is allocated.
 inline constexpr int kMaxImageSide = 16384;
 
+// Buffers of the surface seen at each pixel center, besides the image (what a dataset of
+// renders needs: metric depth, normals, instance masks). They come from the nearest opaque
+// surface the frame rasterizes (where Frame::depth is below 1), at the pixel center whatever
+// RenderOptions::samples says, and are never blended: translucent surfaces do not change them,
+// and a wire frame, which rasterizes none, has none.
+struct SurfaceBuffers {
+    bool eyeDepth = false;  // Frame::eyeDepth
+    bool normals = false;   // Frame::normals
+    bool ids = false;       // Frame::instanceId and Frame::triangleId
+    bool any() const { return eyeDepth || normals || ids; }
+};
+
 struct RenderOptions {
     int width = 800;
     int height = 600;
@@ -120,7 +132,8 @@ struct RenderOptions {
     // How texels are filtered: as each texture's own sampler says (a glTF file's), trilinear
     // where it says nothing; or this filter for every texture.
     std::optional<TextureFilter> textureFilter;
-    int threads = 0;  // 0: every core this process may use; more than that are not started
+    SurfaceBuffers buffers;  // none by default
+    int threads = 0;         // 0: every core this process may use; more than that are not started
     // Only these rows of the width × height image (count 0: every row). The frame then holds
     // just them, and its polylines, still in the whole image's coordinates, are cut to them:
     // an image drawn band by band needs the memory of one band (as `facet render` draws a
@@ -181,6 +194,18 @@ struct Frame {
     // by all of them at once.
     HugePageVector<std::uint8_t> rgba;  // width * height * 4
     HugePageVector<float> depth;        // width * height, 1 where nothing was drawn
+    // As RenderOptions::buffers asks for them (else empty), width * height each, from the
+    // surface at each pixel center:
+    // its distance in front of the eye along the view axis (−z in eye space), in scene units,
+    // for orthographic views too; 0 where nothing was drawn.
+    HugePageVector<float> eyeDepth;
+    // Its unit world-space normal, 3 floats a pixel: the vertex normals interpolated at the
+    // center (perspective-correct, as phong interpolates them) for gouraud and phong, the face
+    // normal otherwise; as the mesh has it, not turned toward the eye; 0 where nothing was drawn.
+    HugePageVector<float> normals;
+    // Its instance (index into Scene::instances) and triangle (index into that instance's
+    // Mesh::triangles); −1 where nothing was drawn.
+    HugePageVector<std::int32_t> instanceId, triangleId;
     Polylines visibleLines;
     Polylines hiddenLines;  // only with a hidden style
     // Pixels with more translucent fragments than kBlendLayers, whose farthest were merged.

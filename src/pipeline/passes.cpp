@@ -10,8 +10,10 @@ FramePlan planFrame(const RenderOptions& options) {
     Pass surfaces;
     surfaces.kind = PassKind::surfaces;
     surfaces.target.color = true;  // the background, at least
-    // The shadow pass finds each pixel's surface point through the item buffer.
-    surfaces.target.ids = options.decidesVisibility() || options.drawsShadows();
+    // The shadow pass finds each pixel's surface point through the item buffer, and so do the
+    // surface buffers.
+    surfaces.target.ids =
+        options.decidesVisibility() || options.drawsShadows() || options.buffers.any();
     surfaces.drawsTriangles = options.shading != Shading::none || options.decidesVisibility();
     surfaces.state.shading = options.shading;
     surfaces.state.flatLighting = options.flatLighting;

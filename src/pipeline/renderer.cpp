@@ -15,6 +15,7 @@
 #include "pipeline/blend_pass.hpp"
 #include "pipeline/hidden_back_faces.hpp"
 #include "pipeline/passes.hpp"
+#include "pipeline/surface_buffers.hpp"
 #include "pipeline/surface_pass.hpp"
 #include "raster/draw_data.hpp"
 #include "raster/line_layer.hpp"
@@ -150,12 +151,17 @@ RenderOptions::Rows rowsDrawn(const RenderOptions& options, RenderOptions::Rows 
 void keepOwnRows(Frame& frame, RenderOptions::Rows drawn, RenderOptions::Rows rows) {
     const std::size_t above = std::size_t(rows.first - drawn.first) * frame.width;
     const std::size_t kept = std::size_t(rows.count) * frame.width;
-    if (above > 0) {
-        frame.rgba.erase(frame.rgba.begin(), frame.rgba.begin() + std::ptrdiff_t(above * 4));
-        frame.depth.erase(frame.depth.begin(), frame.depth.begin() + std::ptrdiff_t(above));
-    }
-    frame.rgba.resize(kept * 4);
-    frame.depth.resize(kept);
+    auto keep = [&](auto& buffer, std::size_t perPixel) {
+        if (buffer.empty()) return;
+        buffer.erase(buffer.begin(), buffer.begin() + std::ptrdiff_t(above * perPixel));
+        buffer.resize(kept * perPixel);
+    };
+    keep(frame.rgba, 4);
+    keep(frame.depth, 1);
+    keep(frame.eyeDepth, 1);
+    keep(frame.normals, 3);
+    keep(frame.instanceId, 1);
+    keep(frame.triangleId, 1);
     frame.height = rows.count;
     frame.firstRow = rows.first;
     if (drawn.first == 0 && drawn.count == rows.count) return;
@@ -306,6 +312,7 @@ const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) 
                     break;
             }
         }
+        pipeline::fillSurfaceBuffers(scene, s.draw, s.ids, options, frame);
     });
     if (drawn.first != rows.first || drawn.count != rows.count) keepOwnRows(frame, drawn, rows);
     return frame;
