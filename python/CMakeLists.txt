@@ -34,3 +34,9 @@ if(FACET_BUILD_TESTS)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FACET_CLI=$<TARGET_FILE:facet_cli>;FACET_DATA=${PROJECT_SOURCE_DIR}/data"
     TIMEOUT 600)
 endif()
+if(FACET_BUILD_TESTS)
+  # cmake --install puts a package Debian's python imports (into a scratch prefix here).
+  add_test(NAME python_install COMMAND bash -c
+    "rm -rf \"$1\" && \"${CMAKE_COMMAND}\" --install \"$2\" --prefix \"$1\" >/dev/null && cd / && PYTHONPATH=\"$1/${FACET_PYTHON_INSTALL_DIR}\" \"$3\" -c 'import facet, os, sys; assert facet.__file__.startswith(os.environ[\"PYTHONPATH\"]), facet.__file__; assert facet.render(sys.argv[1], 32, 24).color.shape == (24, 32, 4)' \"$4\""
+    _ ${CMAKE_BINARY_DIR}/python_install_test ${CMAKE_BINARY_DIR} ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/data/bunny.ply)
+endif()

@@ -65,7 +65,7 @@ facet_test(bad_input_test bad_input_test.cpp)
 add_dependencies(bad_input_test facet_cli)
 facet_test(cli_test cli_test.cpp)
 add_dependencies(cli_test facet_cli)
-target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json PkgConfig::SPNG)
+target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json PkgConfig::SPNG OpenEXR::OpenEXR)
 
 # The tests of what SIMD computes, again with each instruction set the dispatch can pick forced
 # (tests/simd_target.cpp): pixels must not depend on which one this machine has. Once, in the

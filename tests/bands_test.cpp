@@ -165,6 +165,40 @@ TEST(Bands, PolylinesOfTheBandsHoldTheWholeDrawingOnce) {
     }
 }
 
+TEST(Bands, SurfaceBuffersOfTheBandsAreTheWholeFrames) {
+    // Depth, normals and ids: each band's own rows (a hidden-line band draws rows beyond its
+    // edges for its lines, which it must not hand back), from the whole image's rays. Where a
+    // band's projection rounds a triangle's corner the other way a pixel may name the triangle
+    // beside it (as the colors differ there, see above), so a few pixels may differ.
+    const Scene scene = bunnyScene();
+    for (RenderMode mode : {RenderMode::phong, RenderMode::hiddenLine}) {
+        RenderOptions options = testing::lineDrawingOptions(mode, kWidth, kHeight);
+        options.buffers = {true, true, true};
+        Frame whole = render(scene, options);
+        Renderer renderer;
+        std::size_t differ = 0, seen = 0, row = 0;
+        for (int first = 0; first < kHeight; first += 37, row += 37) {
+            options.rows = {first, std::min(37, kHeight - first)};
+            const Frame& band = renderer.render(scene, options);
+            const std::size_t pixels = std::size_t(kWidth) * options.rows.count;
+            ASSERT_EQ(band.eyeDepth.size(), pixels);
+            ASSERT_EQ(band.normals.size(), 3 * pixels);
+            ASSERT_EQ(band.instanceId.size(), pixels);
+            ASSERT_EQ(band.triangleId.size(), pixels);
+            for (std::size_t i = 0; i < pixels; ++i) {
+                const std::size_t j = row * kWidth + i;
+                seen += whole.instanceId[j] >= 0;
+                differ += band.triangleId[i] != whole.triangleId[j] ||
+                          band.instanceId[i] != whole.instanceId[j] ||
+                          band.eyeDepth[i] != whole.eyeDepth[j] ||
+                          band.normals[3 * i] != whole.normals[3 * j];
+            }
+        }
+        EXPECT_GT(seen, std::size_t(kWidth) * kHeight / 10);
+        EXPECT_LE(differ, 2u) << "of " << seen << " pixels";  // measured: none
+    }
+}
+
 TEST(Bands, RowsOutsideTheImageAreRefused) {
     const Scene scene = bunnyScene();
     RenderOptions options = testing::lineDrawingOptions(RenderMode::flat, kWidth, kHeight);

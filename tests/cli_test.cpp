@@ -6,11 +6,16 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
 #include <spng.h>
 #include <nlohmann/json.hpp>
 
@@ -382,6 +387,89 @@ TEST(Cli, AMissingTextureIsAWarningAndTheModelIsDrawn) {
     EXPECT_FALSE(decodePng(r.out).empty());
     EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("gone.png: no such file; drawn untextured"), std::string::npos) << r.err;
+}
+
+// A .npy file's values (after its header: magic, version, header length, the header).
+template <class T>
+std::vector<T> npyValues(const std::string& bytes) {
+    const std::size_t header = 10 + (unsigned char)bytes[8] + 256 * (unsigned char)bytes[9];
+    std::vector<T> values((bytes.size() - header) / sizeof(T));
+    std::memcpy(values.data(), bytes.data() + header, values.size() * sizeof(T));
+    return values;
+}
+
+// --depth-out, --normals-out, --ids-out: the .exr files hold what the .npy files hold (read
+// back by OpenEXR's own reader), each file in NumPy's layout; a bad name is refused before
+// anything is drawn, and a failed run leaves none of them behind.
+TEST(Cli, SurfaceBuffersAsNpyAndExr) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("facet_cli_aov_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string args = "render '" + kBunny + "' --size 64x48 --mode phong --samples 4 -o '" +
+                             (dir / "bunny.png").string() + "'";
+    const Result npy =
+        facet(args + " --depth-out '" + (dir / "d.npy").string() + "' --normals-out '" +
+              (dir / "n.npy").string() + "' --ids-out '" + (dir / "i.npy").string() + "'");
+    ASSERT_EQ(npy.exitCode, 0) << npy.err;
+    const Result exr = facet(args + " --depth-out '" + (dir / "d.exr").string() +
+                             "' --normals-out '" + (dir / "n.exr").string() + "'");
+    ASSERT_EQ(exr.exitCode, 0) << exr.err;
+
+    const std::string depthNpy = slurp(dir / "d.npy");
+    EXPECT_EQ(depthNpy.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
+    EXPECT_NE(depthNpy.find("'descr': '<f4', 'fortran_order': False, 'shape': (48, 64), }"),
+              std::string::npos);
+    EXPECT_EQ((10 + depthNpy.find('\n') - 9) % 64, 0u);  // the header padded to 64 bytes
+    EXPECT_NE(slurp(dir / "i.npy")
+                  .find("'descr': '<i4', 'fortran_order': False, 'shape': (48, 64, 2), }"),
+              std::string::npos);
+    const std::vector<float> depth = npyValues<float>(depthNpy);
+    const std::vector<float> normals = npyValues<float>(slurp(dir / "n.npy"));
+    const std::vector<std::int32_t> ids = npyValues<std::int32_t>(slurp(dir / "i.npy"));
+    ASSERT_EQ(depth.size(), 64u * 48);
+    ASSERT_EQ(normals.size(), 3u * 64 * 48);
+    ASSERT_EQ(ids.size(), 2u * 64 * 48);
+    std::size_t drawn = 0;
+    for (std::size_t i = 0; i < depth.size(); ++i) {
+        drawn += ids[2 * i] == 0;
+        EXPECT_EQ(ids[2 * i] == 0, depth[i] > 0) << i;
+        EXPECT_EQ(ids[2 * i] == -1, ids[2 * i + 1] == -1) << i;
+    }
+    EXPECT_GT(drawn, 300u);
+
+    Imf::InputFile depthExr((dir / "d.exr").c_str());
+    const Imath::Box2i window = depthExr.header().dataWindow();
+    ASSERT_EQ(window.max.x - window.min.x + 1, 64);
+    ASSERT_EQ(window.max.y - window.min.y + 1, 48);
+    std::vector<float> z(depth.size()), xyz(normals.size());
+    Imf::FrameBuffer zBuffer;
+    zBuffer.insert("Z", Imf::Slice(Imf::FLOAT, (char*)z.data(), sizeof(float), 64 * sizeof(float)));
+    depthExr.setFrameBuffer(zBuffer);
+    depthExr.readPixels(0, 47);
+    EXPECT_EQ(z, depth);
+    Imf::InputFile normalsExr((dir / "n.exr").c_str());
+    Imf::FrameBuffer rgb;
+    for (int c = 0; c < 3; ++c)
+        rgb.insert(std::string(1, "RGB"[c]), Imf::Slice(Imf::FLOAT, (char*)(xyz.data() + c),
+                                                        3 * sizeof(float), 3 * 64 * sizeof(float)));
+    normalsExr.setFrameBuffer(rgb);
+    normalsExr.readPixels(0, 47);
+    EXPECT_EQ(xyz, normals);
+
+    const Result wrong = facet(args + " --depth-out '" + (dir / "d.png").string() + "'");
+    EXPECT_EQ(wrong.exitCode, 2);
+    EXPECT_NE(
+        wrong.err.find("--depth-out: '" + (dir / "d.png").string() + "': writes .npy or .exr"),
+        std::string::npos)
+        << wrong.err;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const Result missing =
+        facet("render /no/such.ply -o '" + (dir / "x.png").string() + "' --depth-out '" +
+              (dir / "x.npy").string() + "' --ids-out '" + (dir / "x_ids.png").string() + "'");
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_TRUE(fs::is_empty(dir)) << "a failed run left files behind";
+    fs::remove_all(dir);
 }
 
 }  // namespace
