@@ -29,32 +29,28 @@ bool isSequence(const py::handle& value) {
 }
 
 // A value as the flag's text: numbers as Python writes them (the shortest text that reads back
-// as the same double), sequences of numbers joined by commas ("1,2,3").
+// as the same double), sequences of numbers joined by commas ("1,2,3"), numpy's values as
+// Python's.
 std::string textOf(const py::handle& value, const std::string& keyword) {
     if (py::isinstance<py::str>(value)) return value.cast<std::string>();
     if (py::isinstance<py::bool_>(value)) throw Error(keyword, "takes a value, not True or False");
     if (py::isinstance<py::int_>(value)) return py::str(value).cast<std::string>();
     if (py::isinstance<py::float_>(value)) {
-        const double v = value.cast<double>();
-        if (!std::isfinite(v))
+        if (!std::isfinite(value.cast<double>()))
             throw Error(keyword, py::repr(value).cast<std::string>() + " is not a finite number");
         return py::repr(value).cast<std::string>();
     }
-    // numpy scalars and arrays: as Python numbers and lists
-    if (py::hasattr(value, "tolist") && !isSequence(value))
-        return textOf(value.attr("tolist")(), keyword);
+    if (py::hasattr(value, "tolist")) return textOf(value.attr("tolist")(), keyword);
     if (isSequence(value)) {
         std::string joined;
         for (const py::handle& item : py::reinterpret_borrow<py::sequence>(value)) {
             if (isSequence(item))
                 throw Error(keyword, "takes one value here, not a list of them: " +
                                          py::repr(value).cast<std::string>());
-            if (!joined.empty()) joined += ",";
-            joined += textOf(item, keyword);
+            joined += (joined.empty() ? "" : ",") + textOf(item, keyword);
         }
         return joined;
     }
-    if (py::hasattr(value, "tolist")) return textOf(value.attr("tolist")(), keyword);
     throw Error(keyword, "does not take " + py::repr(value).cast<std::string>() + " (of type " +
                              py::str(value.get_type().attr("__name__")).cast<std::string>() + ")");
 }

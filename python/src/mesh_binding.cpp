@@ -53,9 +53,9 @@ std::shared_ptr<Mesh> makeMesh(const py::handle& positionsIn, const py::handle& 
     auto mesh = std::make_shared<Mesh>();
     const Floats positions = rowsOf(positionsIn, 3, 3, "positions");
     const std::size_t n = std::size_t(positions.shape(0));
+    const auto p = positions.unchecked<2>();  // (the shapes are checked)
     mesh->positions.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-        mesh->positions[i] = {positions.at(i, 0), positions.at(i, 1), positions.at(i, 2)};
+    for (std::size_t i = 0; i < n; ++i) mesh->positions[i] = {p(i, 0), p(i, 1), p(i, 2)};
 
     const py::array triangles = py::array::ensure(trianglesIn);
     if (!triangles || (triangles.dtype().kind() != 'i' && triangles.dtype().kind() != 'u'))
@@ -66,10 +66,11 @@ std::shared_ptr<Mesh> makeMesh(const py::handle& positionsIn, const py::handle& 
                         py::str(py::tuple(triangles.attr("shape"))).cast<std::string>());
     const auto indices =
         py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(triangles);
+    const auto index3 = indices.unchecked<2>();
     mesh->triangles.resize(std::size_t(indices.shape(0)));
     for (std::size_t t = 0; t < mesh->triangles.size(); ++t)
         for (int k = 0; k < 3; ++k) {
-            const std::int64_t index = indices.at(t, k);
+            const std::int64_t index = index3(t, k);
             if (index < 0 || std::uint64_t(index) >= n)
                 throw Error("triangles", "row " + std::to_string(t) + " names vertex " +
                                              std::to_string(index) + " of a mesh of " +
@@ -87,10 +88,11 @@ std::shared_ptr<Mesh> makeMesh(const py::handle& positionsIn, const py::handle& 
     };
     if (!colorsIn.is_none()) {
         const Floats colors = perVertex(colorsIn, 3, 4, "colors");
+        const auto c4 = colors.unchecked<2>();
         mesh->colors.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             for (int k = 0; k < 4; ++k) {
-                const double c = k < colors.shape(1) ? colors.at(i, k) : 1.0;
+                const double c = k < colors.shape(1) ? c4(i, k) : 1.0;
                 if (c < 0.0 || c > 1.0)
                     throw Error("colors",
                                 "row " + std::to_string(i) + " has a component outside [0, 1]");
@@ -99,15 +101,15 @@ std::shared_ptr<Mesh> makeMesh(const py::handle& positionsIn, const py::handle& 
         }
     }
     if (!uvsIn.is_none()) {
-        const Floats uvs = perVertex(uvsIn, 2, 2, "uvs");
+        const auto uvs = perVertex(uvsIn, 2, 2, "uvs").unchecked<2>();
         mesh->uvs.resize(n);
-        for (std::size_t i = 0; i < n; ++i) mesh->uvs[i] = {uvs.at(i, 0), uvs.at(i, 1)};
+        for (std::size_t i = 0; i < n; ++i) mesh->uvs[i] = {uvs(i, 0), uvs(i, 1)};
     }
     if (!normalsIn.is_none()) {
-        const Floats normals = perVertex(normalsIn, 3, 3, "normals");
+        const auto normals = perVertex(normalsIn, 3, 3, "normals").unchecked<2>();
         mesh->normals.resize(n);
         for (std::size_t i = 0; i < n; ++i)
-            mesh->normals[i] = {normals.at(i, 0), normals.at(i, 1), normals.at(i, 2)};
+            mesh->normals[i] = {normals(i, 0), normals(i, 1), normals(i, 2)};
     }
     mesh->materials = {Material{}};
     mesh->triangleMaterials.assign(mesh->triangles.size(), 0);
