@@ -10,6 +10,8 @@ PYBIND11_MODULE(_facet, m) {
     // names the file, field or keyword at fault and the problem.
     auto error = pybind11::register_exception<facet::Error>(m, "Error", PyExc_ValueError);
     error.attr("__module__") = "facet";
+    error.attr("__doc__") =
+        "Bad input: a file, an array, a value or a keyword, named in the message with the problem";
     facet::python::bindMesh(m);
     facet::python::bindScene(m);
     facet::python::bindRender(m);
