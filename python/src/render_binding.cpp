@@ -27,6 +27,23 @@ py::array view(const py::object& owner, const T* data, std::vector<py::ssize_t> 
     return py::array_t<T>(shape, strides, data, owner);
 }
 
+// The property that views one of the frame's buffers, `channels` values a pixel; `aov`: the
+// name render(aovs=) asks for it by, when it is not always there.
+template <class T>
+auto bufferView(HugePageVector<T> Frame::*buffer, py::ssize_t channels, const char* name,
+                const char* aov) {
+    return [=](const py::object& self) {
+        const Frame& f = *self.cast<const PyFrame&>().frame;
+        const HugePageVector<T>& values = f.*buffer;
+        if (values.empty())
+            throw Error(
+                name, std::string("is not in this frame: ask for it with aovs=[\"") + aov + "\"]");
+        std::vector<py::ssize_t> shape = {f.height, f.width};
+        if (channels > 1) shape.push_back(channels);
+        return view(self, values.data(), shape);
+    };
+}
+
 const char* const kBufferNames = "\"depth\", \"normals\" and \"ids\"";
 
 SurfaceBuffers buffersOf(const py::object& aovs) {
@@ -103,49 +120,15 @@ the samples, never blended.
 )doc")
         .def_property_readonly("width", [](const PyFrame& f) { return f.frame->width; })
         .def_property_readonly("height", [](const PyFrame& f) { return f.frame->height; })
-        .def_property_readonly("color",
-                               [](const py::object& self) {
-                                   const Frame& f = *self.cast<const PyFrame&>().frame;
-                                   return view(self, f.rgba.data(), {f.height, f.width, 4});
-                               })
+        .def_property_readonly("color", bufferView(&Frame::rgba, 4, "color", nullptr))
         .def_property_readonly("window_depth",
-                               [](const py::object& self) {
-                                   const Frame& f = *self.cast<const PyFrame&>().frame;
-                                   return view(self, f.depth.data(), {f.height, f.width});
-                               })
-        .def_property_readonly(
-            "depth",
-            [](const py::object& self) {
-                const Frame& f = *self.cast<const PyFrame&>().frame;
-                if (f.eyeDepth.empty())
-                    throw Error("depth", "was not rendered: ask for it with aovs=[\"depth\"]");
-                return view(self, f.eyeDepth.data(), {f.height, f.width});
-            })
-        .def_property_readonly(
-            "normals",
-            [](const py::object& self) {
-                const Frame& f = *self.cast<const PyFrame&>().frame;
-                if (f.normals.empty())
-                    throw Error("normals",
-                                "were not rendered: ask for them with aovs=[\"normals\"]");
-                return view(self, f.normals.data(), {f.height, f.width, 3});
-            })
-        .def_property_readonly(
-            "instance_id",
-            [](const py::object& self) {
-                const Frame& f = *self.cast<const PyFrame&>().frame;
-                if (f.instanceId.empty())
-                    throw Error("instance_id", "was not rendered: ask for it with aovs=[\"ids\"]");
-                return view(self, f.instanceId.data(), {f.height, f.width});
-            })
-        .def_property_readonly(
-            "triangle_id",
-            [](const py::object& self) {
-                const Frame& f = *self.cast<const PyFrame&>().frame;
-                if (f.triangleId.empty())
-                    throw Error("triangle_id", "was not rendered: ask for it with aovs=[\"ids\"]");
-                return view(self, f.triangleId.data(), {f.height, f.width});
-            })
+                               bufferView(&Frame::depth, 1, "window_depth", nullptr))
+        .def_property_readonly("depth", bufferView(&Frame::eyeDepth, 1, "depth", "depth"))
+        .def_property_readonly("normals", bufferView(&Frame::normals, 3, "normals", "normals"))
+        .def_property_readonly("instance_id",
+                               bufferView(&Frame::instanceId, 1, "instance_id", "ids"))
+        .def_property_readonly("triangle_id",
+                               bufferView(&Frame::triangleId, 1, "triangle_id", "ids"))
         .def(
             "save",
             [](const PyFrame& f, const std::string& path, bool alpha) {

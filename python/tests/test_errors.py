@@ -144,10 +144,10 @@ def test_bad_lights_cameras_materials():
 
 def test_buffers_not_asked_for():
     frame = facet.render(BUNNY, 32, 24)
-    raises(r"depth: was not rendered: ask for it with aovs=\[\"depth\"\]", getattr, frame, "depth")
-    raises(r"normals: were not rendered", getattr, frame, "normals")
-    raises(r"instance_id: was not rendered", getattr, frame, "instance_id")
-    raises(r"triangle_id: was not rendered", getattr, frame, "triangle_id")
+    raises(r"depth: is not in this frame: ask for it with aovs=\[\"depth\"\]", getattr, frame, "depth")
+    raises(r"normals: is not in this frame: ask for it with aovs=\[\"normals\"\]", getattr, frame, "normals")
+    raises(r"instance_id: is not in this frame: ask for it with aovs=\[\"ids\"\]", getattr, frame, "instance_id")
+    raises(r"triangle_id: is not in this frame", getattr, frame, "triangle_id")
 
 
 def test_render_warnings_are_python_warnings(tmp_path):
