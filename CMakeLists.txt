@@ -164,13 +164,14 @@ add_library(facet_flags STATIC
   apps/facet/blend_flags.cpp
   apps/facet/errors.cpp
   apps/facet/line_flags.cpp
+  apps/facet/option_flags.cpp
   apps/facet/render_flags.cpp
   apps/facet/scene_flags.cpp
   apps/facet/shadow_flags.cpp
 )
 target_include_directories(facet_flags PUBLIC apps/facet)
 target_compile_options(facet_flags PRIVATE -Wall -Wextra)
-target_link_libraries(facet_flags PUBLIC facet CLI11::CLI11)
+target_link_libraries(facet_flags PUBLIC facet CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(facet_flags PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(facet_cli

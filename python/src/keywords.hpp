@@ -1,7 +1,8 @@
 // Python keywords as `facet render`'s flags: line_width=2 is --line-width=2, cull=True is
-// --cull, light=[(1, 2, 3, 0), (0, 0, 1, 0)] is two --light flags. Parsed by the same
-// definition the command line uses (apps/facet/render_flags.hpp), so that facet.render and
-// facet render take the same options with the same defaults and draw the same bytes.
+// --cull, light=[(1, 2, 3, 0), (0, 0, 1, 0)] is two --light flags (by cli::flagsOfOptions, as
+// a job's options), parsed by the same definition the command line uses
+// (apps/facet/render_flags.hpp), so that facet.render and facet render take the same options
+// with the same defaults and draw the same bytes.
 #pragma once
 
 #include <memory>
@@ -9,6 +10,8 @@
 #include <vector>
 
 #include <pybind11/pybind11.h>
+
+#include <nlohmann/json.hpp>
 
 #include "render_flags.hpp"
 
@@ -27,6 +30,10 @@ struct ParsedKeywords {
 ParsedKeywords parseKeywords(const std::vector<std::string>& fixed,
                              const pybind11::kwargs& keywords, cli::FlagGroups groups,
                              const std::vector<std::string>& refused, const char* function);
+
+// A Python value as JSON (numpy's as Python's, a path as its text), as cli::flagsOfOptions
+// takes option values; `keyword` names it in errors.
+nlohmann::json jsonOf(const pybind11::handle& value, const std::string& keyword);
 
 // A message of the flags in keyword terms: "--line-width: ..." becomes "line_width: ...".
 std::string inKeywordTerms(const std::string& message);
