@@ -66,6 +66,7 @@ pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)  # textures' 
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(ZLIB REQUIRED)
 find_package(OpenEXR REQUIRED)  # depth and normals as .exr
+find_package(GIF REQUIRED)  # turntables as animated GIFs
 
 add_library(facet
   src/blend/a_buffer.cpp
@@ -82,6 +83,7 @@ add_library(facet
   src/io/atomic_file.cpp
   src/io/buffer_files.cpp
   src/io/declared_sizes.cpp
+  src/io/gif_writer.cpp
   src/io/gltf_counts.cpp
   src/io/import_assimp.cpp
   src/io/load_mesh.cpp
@@ -156,18 +158,26 @@ target_compile_definitions(facet PRIVATE FACET_FONT_PATH="${FACET_FONT_PATH}")
 set_source_files_properties(src/raster/span_lanes.cpp src/raster/vertex_lanes.cpp
                             src/shade/light_fragments.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::DEFLATE PkgConfig::SPNG PkgConfig::TURBOJPEG ZLIB::ZLIB OpenEXR::OpenEXR Freetype::Freetype
+target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::DEFLATE PkgConfig::SPNG PkgConfig::TURBOJPEG ZLIB::ZLIB OpenEXR::OpenEXR GIF::GIF Freetype::Freetype
                       nlohmann_json::nlohmann_json)
 
-# The options of a render as named flags, one definition for the CLI and the Python module.
+# The options of a render as named flags, and render jobs run from them: one definition for the
+# CLI (render, batch) and the Python module.
 add_library(facet_flags STATIC
+  apps/facet/band_output.cpp
   apps/facet/blend_flags.cpp
+  apps/facet/buffer_files.cpp
+  apps/facet/command_render.cpp
   apps/facet/errors.cpp
+  apps/facet/frame_writer.cpp
+  apps/facet/json_job.cpp
   apps/facet/line_flags.cpp
   apps/facet/option_flags.cpp
   apps/facet/render_flags.cpp
   apps/facet/scene_flags.cpp
+  apps/facet/sequence_output.cpp
   apps/facet/shadow_flags.cpp
+  apps/facet/views.cpp
 )
 target_include_directories(facet_flags PUBLIC apps/facet)
 target_compile_options(facet_flags PRIVATE -Wall -Wextra)
@@ -176,12 +186,11 @@ set_target_properties(facet_flags PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(facet_cli
   apps/facet/main.cpp
+  apps/facet/command_batch.cpp
   apps/facet/command_info.cpp
   apps/facet/command_materials.cpp
-  apps/facet/band_output.cpp
-  apps/facet/buffer_files.cpp
-  apps/facet/command_render.cpp
   apps/facet/huge_pages.cpp
+  apps/facet/progress.cpp
 )
 set_target_properties(facet_cli PROPERTIES OUTPUT_NAME facet RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_options(facet_cli PRIVATE -Wall -Wextra)

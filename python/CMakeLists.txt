@@ -5,6 +5,7 @@ find_package(pybind11 2.6 REQUIRED CONFIG)
 
 pybind11_add_module(_facet
   src/module.cpp
+  src/job_binding.cpp
   src/keywords.cpp
   src/mesh_binding.cpp
   src/render_binding.cpp
@@ -15,7 +16,7 @@ target_compile_options(_facet PRIVATE -Wall -Wextra)
 set(FACET_PYTHON_PACKAGE ${CMAKE_BINARY_DIR}/python/facet)
 set_target_properties(_facet PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FACET_PYTHON_PACKAGE})
 # The package's Python files beside the module, copied again whenever they change.
-foreach(file __init__.py __init__.pyi py.typed)
+foreach(file __init__.py __init__.pyi distributed.py py.typed)
   configure_file(facet/${file} ${FACET_PYTHON_PACKAGE}/${file} COPYONLY)
 endforeach()
 
@@ -24,7 +25,7 @@ set(FACET_PYTHON_INSTALL_DIR
     "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where cmake --install puts the facet package, under the prefix")
 install(TARGETS _facet LIBRARY DESTINATION ${FACET_PYTHON_INSTALL_DIR}/facet)
-install(FILES facet/__init__.py facet/__init__.pyi facet/py.typed
+install(FILES facet/__init__.py facet/__init__.pyi facet/distributed.py facet/py.typed
         DESTINATION ${FACET_PYTHON_INSTALL_DIR}/facet)
 
 if(FACET_BUILD_TESTS)

@@ -1,41 +1,97 @@
-// facet render MODEL -o OUT.png|OUT.svg: load, prepare, render (N times with --repeat), write.
+// facet render MODEL -o OUT.png|OUT.svg: load, prepare, render (N times with --repeat), write;
+// or a sequence of frames (--turntable, --views). One job, as `facet batch` runs many.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include <nlohmann/json.hpp>
 
+#include "render_job.hpp"
+
 #include "band_output.hpp"
-#include "buffer_files.hpp"
 #include "commands.hpp"
-#include "render_flags.hpp"
+#include "views.hpp"
 
 namespace facet::cli {
 namespace {
-
-struct RenderCommandFlags {
-    std::string model, output;
-    RenderFlags render;
-    BufferOutputs buffers;
-    int repeat = 1;
-    std::optional<int> bandRows;
-    bool stats = false;
-    bool quiet = false;
-};
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
         .count();
 }
 
-int runRender(const CLI::App& command, RenderCommandFlags& f) {
+bool isGifPath(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+    return extension == ".gif";
+}
+
+}  // namespace
+
+std::pair<std::shared_ptr<const MeshCache::Loaded>, bool> MeshCache::get(const std::string& path,
+                                                                         const RenderFlags& flags) {
+    std::shared_ptr<Entry> entry;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        std::shared_ptr<Entry>& e = entries_[{path, flags.keepWinding}];
+        if (!e) e = std::make_shared<Entry>();
+        e->lastUse = ++uses_;
+        entry = e;
+        if (entries_.size() > capacity_) {  // the one used longest ago goes (its users keep it)
+            auto oldest = entries_.begin();
+            for (auto it = entries_.begin(); it != entries_.end(); ++it)
+                if (it->second->lastUse < oldest->second->lastUse) oldest = it;
+            entries_.erase(oldest);
+        }
+    }
+    bool read = false;
+    std::call_once(entry->once, [&] {
+        read = true;
+        try {
+            auto loaded = std::make_shared<Loaded>();
+            loaded->mesh = loadModel(path, flags, loaded->report);
+            entry->loaded = std::move(loaded);
+        } catch (...) {
+            entry->error = std::current_exception();
+        }
+    });
+    if (entry->error) std::rethrow_exception(entry->error);
+    return {entry->loaded, read};
+}
+
+std::vector<std::string> jobOutputs(const RenderJob& job) {
+    if (job.sequence.asked()) return sequenceFiles(job.sequence, job.output, job.buffers);
+    std::vector<std::string> files = {job.output};
+    for (const std::string* path : {&job.buffers.depth, &job.buffers.normals, &job.buffers.ids})
+        if (!path->empty()) files.push_back(*path);
+    return files;
+}
+
+JobOutcome runRenderJob(const CLI::App& command, RenderJob& f, const JobResources& resources) {
     using Clock = std::chrono::steady_clock;
-    const OutputFormat format = outputFormat(f.output);
+    const bool sequence = f.sequence.asked();
+    if (sequence && (f.repeat > 1 || f.bandRows))
+        throw UsageError(f.repeat > 1 ? "--repeat" : "--band-rows",
+                         "applies to one image, not a --turntable or --views sequence");
+    if (!sequence && (command.count("--fps") || command.count("--views-elevation")))
+        throw UsageError(command.count("--fps") ? "--fps" : "--views-elevation",
+                         "applies to a --turntable or --views sequence");
+    const OutputFormat format = !sequence             ? outputFormat(f.output)
+                                : isGifPath(f.output) ? OutputFormat::png
+                                                      : outputFormat(numberedPath(f.output, 0, "-o"));
     PreparedRender prepared = prepareOptions(command, f.render);
+    auto warn = [&](const std::string& text) {
+        if (f.quiet) return;
+        if (resources.warn)
+            resources.warn(text);
+        else
+            std::cerr << "facet: warning: " << text << "\n";
+    };
     RenderOptions& options = prepared.options;
     if (format == OutputFormat::svg && options.shading != Shading::none)
         throw UsageError("-o", "'" + f.output +
@@ -45,24 +101,55 @@ int runRender(const CLI::App& command, RenderCommandFlags& f) {
     options.lines.drawInImage = format != OutputFormat::svg;
     options.lines.polylines = format == OutputFormat::svg;
     options.buffers = f.buffers.asked();
+    if (sequence) checkSequence(f.sequence, f.output, f.buffers, options);
 
     auto start = Clock::now();
-    LoadReport report;
-    Mesh mesh = loadModel(f.model, f.render, report);
+    Mesh mesh;
+    if (resources.meshes) {
+        const auto [loaded, read] = resources.meshes->get(f.model, f.render);
+        mesh = loaded->mesh;  // a copy: preparing changes it
+        if (read)
+            for (const std::string& w : loaded->report.warnings) warn(f.model + ": " + w);
+    } else {
+        LoadReport report;
+        mesh = loadModel(f.model, f.render, report);
+        for (const std::string& w : report.warnings) warn(f.model + ": " + w);
+    }
     const double loadMs = millisecondsSince(start);
-    if (!f.quiet)
-        for (const std::string& w : report.warnings)
-            std::cerr << "facet: warning: " << f.model << ": " << w << "\n";
 
     start = Clock::now();
     prepareScene(command, f.render, std::move(mesh), prepared);
     Scene& scene = prepared.scene;
-    if (!f.quiet) {
-        for (const std::string& w : prepared.warnings)
-            std::cerr << "facet: warning: " << f.model << ": " << w << "\n";
-        for (const std::string& w : prepared.advice) std::cerr << "facet: warning: " << w << "\n";
-    }
+    for (const std::string& w : prepared.warnings) warn(f.model + ": " + w);
+    for (const std::string& w : prepared.advice) warn(w);
     const double prepareMs = millisecondsSince(start);
+
+    if (sequence || resources.createFolders)
+        for (const std::string& file : jobOutputs(f)) {
+            const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+            std::error_code error;
+            if (file != "-" && !folder.empty()) std::filesystem::create_directories(folder, error);
+            if (error) throw Error(folder.string(), "cannot be made: " + error.message());
+        }
+    std::optional<Renderer> ownRenderer;
+    Renderer& renderer = resources.renderer ? *resources.renderer : ownRenderer.emplace();
+    if (sequence) {
+        start = Clock::now();
+        const int frames = renderSequence(f.sequence, f.output, f.buffers, f.render, prepared,
+                                          renderer, f.render.image.pngLevel);
+        if (f.stats) {
+            const nlohmann::json stats = {{"load_ms", loadMs},
+                                          {"prepare_ms", prepareMs},
+                                          {"sequence_ms", millisecondsSince(start)},
+                                          {"frames", frames},
+                                          {"triangles", scene.instances.front().mesh->triangleCount()},
+                                          {"threads", renderThreads(options.threads)},
+                                          {"width", options.width},
+                                          {"height", options.height}};
+            std::cerr << stats.dump() << "\n";
+        }
+        return {frames};
+    }
 
     // Opened before anything is drawn: an output that cannot be written costs no render.
     BandOutput output(f.output, format, options, f.render.image.pngLevel);
@@ -70,7 +157,6 @@ int runRender(const CLI::App& command, RenderCommandFlags& f) {
     const int bandRows =
         std::min(options.height,
                  f.bandRows.value_or(rowsPerBand(options.width, options.height, options.samples)));
-    std::optional<Renderer> renderer(std::in_place);
     const std::size_t triangles = scene.instances.front().mesh->triangleCount();
     std::vector<double> renderMs;
     double writeMs = 0;
@@ -81,16 +167,16 @@ int runRender(const CLI::App& command, RenderCommandFlags& f) {
             if (bandRows < options.height)
                 options.rows = {first, std::min(bandRows, options.height - first)};
             start = Clock::now();
-            const Frame* band = &renderer->render(scene, options);
+            const Frame* band = &renderer.render(scene, options);
             ms += millisecondsSince(start);
             if (i + 1 < f.repeat) continue;  // the last frame is the one written
             // The last band drawn: what drew it (the vertex arrays, the setup records, the
             // mesh) is let go before the image is encoded, so that the encoder's buffers do
             // not come on top of it (the command's peak memory).
             Frame last;
-            if (first + bandRows >= options.height) {
-                last = renderer->takeFrame();
-                renderer.reset();
+            if (first + bandRows >= options.height && !resources.renderer) {
+                last = renderer.takeFrame();
+                ownRenderer.reset();
                 scene = Scene();
                 band = &last;
             }
@@ -102,8 +188,8 @@ int runRender(const CLI::App& command, RenderCommandFlags& f) {
         }
         renderMs.push_back(ms);
     }
-    if (const std::string why = output.whyNothingShows(); !why.empty() && !f.quiet)
-        std::cerr << "facet: warning: " << f.model << ": the image is empty: " << why << "\n";
+    if (const std::string why = output.whyNothingShows(); !why.empty())
+        warn(f.model + ": the image is empty: " + why);
     start = Clock::now();
     bufferFiles.commit();
     output.commit();
@@ -129,36 +215,46 @@ int runRender(const CLI::App& command, RenderCommandFlags& f) {
                                 {"blend_merged_pixels", blendMerged}};
         std::cerr << stats.dump() << "\n";
     }
+    return {1};
+}
+
+namespace {
+
+int runRender(const CLI::App& command, RenderJob& job) {
+    runRenderJob(command, job, {});
     return 0;
 }
 
 }  // namespace
 
+void addRenderJobFlags(CLI::App& app, RenderJob& job) {
+    app.add_option("model", job.model,
+                   "The mesh file (OBJ, PLY, STL, OFF, glTF/GLB, 3DS, … anything Assimp reads)")
+        ->required();
+    app.add_option("-o,--output", job.output,
+                   "The image to write: .png, .svg (line modes), or - for PNG on standard "
+                   "output; with --turntable or --views a numbered pattern (frames/"
+                   "frame_%03d.png) or a .gif")
+        ->required();
+    addRenderFlags(app, job.render);
+    addBufferOutputFlags(app, job.buffers);
+    addSequenceFlags(app, job.sequence);
+    app.add_option("--band-rows", job.bandRows,
+                   "Draw the image N rows at a time, each band encoded as it is drawn (by "
+                   "default an image over 16.8 megapixels is drawn in bands of that many "
+                   "pixels): less memory, the same image")
+        ->check(CLI::Range(1, kMaxImageSide));
+    app.add_option("--repeat", job.repeat, "Render N frames (for timing)")->check(CLI::Range(1, 100000));
+    app.add_flag("--stats", job.stats, "Print timings as one JSON line on standard error");
+    app.add_flag("-q,--quiet", job.quiet, "Say nothing but errors");
+}
+
 Run addRenderCommand(CLI::App& app) {
-    auto flags = std::make_shared<RenderCommandFlags>();
+    auto job = std::make_shared<RenderJob>();
     CLI::App* command =
         app.add_subcommand("render", "Render a mesh file to a PNG image or an SVG drawing");
-    command
-        ->add_option("model", flags->model,
-                     "The mesh file (OBJ, PLY, STL, OFF, glTF/GLB, 3DS, … anything Assimp reads)")
-        ->required();
-    command
-        ->add_option("-o,--output", flags->output,
-                     "The image to write: .png, .svg (line modes), or - for PNG on standard output")
-        ->required();
-    addRenderFlags(*command, flags->render);
-    addBufferOutputFlags(*command, flags->buffers);
-    command
-        ->add_option("--band-rows", flags->bandRows,
-                     "Draw the image N rows at a time, each band encoded as it is drawn (by "
-                     "default an image over 16.8 megapixels is drawn in bands of that many "
-                     "pixels): less memory, the same image")
-        ->check(CLI::Range(1, kMaxImageSide));
-    command->add_option("--repeat", flags->repeat, "Render N frames (for timing)")
-        ->check(CLI::Range(1, 100000));
-    command->add_flag("--stats", flags->stats, "Print timings as one JSON line on standard error");
-    command->add_flag("-q,--quiet", flags->quiet, "Say nothing but errors");
-    return [command, flags] { return runRender(*command, *flags); };
+    addRenderJobFlags(*command, *job);
+    return [command, job] { return runRender(*command, *job); };
 }
 
 }  // namespace facet::cli

@@ -11,6 +11,7 @@ namespace facet::cli {
 using Run = std::function<int()>;
 
 Run addRenderCommand(CLI::App& app);
+Run addBatchCommand(CLI::App& app);
 Run addInfoCommand(CLI::App& app);
 Run addMaterialsCommand(CLI::App& app);
 

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string("facet ") + facet::kVersion);
     app.require_subcommand(1);
     const facet::cli::Run render = facet::cli::addRenderCommand(app);
+    const facet::cli::Run batch = facet::cli::addBatchCommand(app);
     const facet::cli::Run info = facet::cli::addInfoCommand(app);
     const facet::cli::Run materials = facet::cli::addMaterialsCommand(app);
     try {
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (app.got_subcommand("render")) return render();
+        if (app.got_subcommand("batch")) return batch();
         if (app.got_subcommand("info")) return info();
         return materials();
     } catch (const facet::cli::UsageError& e) {

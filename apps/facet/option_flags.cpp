@@ -122,9 +122,8 @@ std::vector<std::string> flagsOfOptions(const nlohmann::json& options, const CLI
     for (const auto& [key, value] : options.items()) {
         std::string flag = "--" + key;
         std::replace(flag.begin(), flag.end(), '_', '-');
-        const bool spelled = names.style == NameStyle::underscores
-                                 ? key.find('-') == std::string::npos
-                                 : key.find('_') == std::string::npos;
+        // A Python keyword has no dashes; a job's key may be either ("line-width", "line_width").
+        const bool spelled = names.style == NameStyle::dashes || key.find('-') == std::string::npos;
         const CLI::Option* option = app.get_option_no_throw(flag);
         if (!option || !spelled || among(names.left, flag) || key.empty())
             throw Error(key, "is not " + names.what + " (it takes " + nameList(app, names) + ")");

@@ -14,7 +14,8 @@
 namespace facet::cli {
 
 // How a front end spells an option's name: as the flag's long name ("line-width", a job's
-// key) or with underscores ("line_width", a Python keyword).
+// key, which may also be written with underscores) or with underscores ("line_width", a
+// Python keyword).
 enum class NameStyle { dashes, underscores };
 
 struct OptionNames {

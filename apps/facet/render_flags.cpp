@@ -34,6 +34,20 @@ std::string rescaleIfOutOfRange(Mesh& mesh) {
            "--near, --far and light positions are taken in";
 }
 
+// The camera the flags place (with `camera` for their camera flags) for the scene's model, its
+// first instance; with a floor, the depth range reaches over it too.
+Camera placeCamera(const CameraFlags& camera, const Scene& scene, bool floor, float aspect) {
+    Scene model;
+    model.instances = {scene.instances.front()};
+    Camera placed = makeCamera(camera, model, aspect);
+    if (floor && !camera.near && !camera.far) {
+        const float height = placed.orthoHeight;
+        fitDepthRange(placed, scene.boundingSphere(), aspect);
+        placed.orthoHeight = height;
+    }
+    return placed;
+}
+
 }  // namespace
 
 void addRenderFlags(CLI::App& app, RenderFlags& f, FlagGroups groups) {
@@ -107,16 +121,19 @@ void prepareScene(const CLI::App& app, RenderFlags& f, Mesh mesh, PreparedRender
     instance.mesh = std::make_shared<const Mesh>(std::move(mesh));
     scene.instances.push_back(instance);
     f.camera.viewGiven = app.count("--eye") || app.count("--azimuth") || app.count("--elevation");
-    scene.camera = makeCamera(f.camera, scene, aspect);
-    if (f.floor) {
-        // Framed as the model alone; the depth range reaches over the floor too.
-        scene.instances.push_back(floorUnder(scene, scene.camera.up));
-        if (!f.camera.near && !f.camera.far) {
-            const float height = scene.camera.orthoHeight;
-            fitDepthRange(scene.camera, scene.boundingSphere(), aspect);
-            scene.camera.orthoHeight = height;
-        }
-    }
+    // The floor under the model as the camera's up sees it, framed as the model alone.
+    if (f.floor) scene.instances.push_back(floorUnder(scene, makeCamera(f.camera, scene, aspect).up));
+    scene.camera = placeCamera(f.camera, scene, f.floor, aspect);
+}
+
+Camera cameraFor(const RenderFlags& f, const PreparedRender& prepared, float azimuthDeg,
+                 float elevationDeg) {
+    CameraFlags camera = f.camera;
+    camera.azimuth = azimuthDeg;
+    camera.elevation = elevationDeg;
+    camera.viewGiven = true;
+    const float aspect = float(prepared.options.width) / float(prepared.options.height);
+    return placeCamera(camera, prepared.scene, f.floor, aspect);
 }
 
 }  // namespace facet::cli

@@ -62,4 +62,10 @@ PreparedRender prepareOptions(const CLI::App& app, RenderFlags& flags);
 // placed as they say, and a floor under it with --floor.
 void prepareScene(const CLI::App& app, RenderFlags& flags, Mesh mesh, PreparedRender& prepared);
 
+// The camera of a prepared scene seen from another azimuth and elevation (degrees, as the
+// flags take them): as `facet render --azimuth A --elevation E` with the same other flags
+// places it, floor or not.
+Camera cameraFor(const RenderFlags& flags, const PreparedRender& prepared, float azimuthDeg,
+                 float elevationDeg);
+
 }  // namespace facet::cli

@@ -68,6 +68,11 @@ std::vector<std::uint8_t> encodeExr(const float* data, int width, int height,
 // PNG, 16-bit grayscale, rows top to bottom.
 std::vector<std::uint8_t> encodePng16(const std::uint16_t* data, int width, int height);
 
+// An animated GIF of frames of one size, looping, `fps` frames a second (GIF counts delays in
+// hundredths of a second): one palette of up to 256 colors chosen for all the frames together
+// (median cut), each pixel its nearest color.
+std::vector<std::uint8_t> encodeGif(const std::vector<const Frame*>& frames, double fps);
+
 // An output file written in pieces that appears whole or not at all: the pieces go to a
 // temporary file beside `path`, renamed over it by commit(); a file never committed is removed.
 // A symbolic link is written through, a file the user may not write is refused (when opened),

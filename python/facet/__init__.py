@@ -24,6 +24,7 @@ from ._facet import (
     load_mesh,
     materials,
     render,
+    run_job,
 )
 
 __all__ = [
@@ -39,4 +40,5 @@ __all__ = [
     "load_mesh",
     "materials",
     "render",
+    "run_job",
 ]

@@ -42,5 +42,6 @@ py::tuple tupleOf(const glm::vec4& v);
 void bindMesh(py::module_& m);
 void bindScene(py::module_& m);
 void bindRender(py::module_& m);
+void bindJobs(py::module_& m);
 
 }  // namespace facet::python

@@ -15,4 +15,5 @@ PYBIND11_MODULE(_facet, m) {
     facet::python::bindMesh(m);
     facet::python::bindScene(m);
     facet::python::bindRender(m);
+    facet::python::bindJobs(m);
 }

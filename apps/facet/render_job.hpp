@@ -1,0 +1,86 @@
+// One `facet render` job: its flags, and running it with what several jobs share (meshes
+// loaded once per file, a renderer kept between jobs). The render command runs one; `facet
+// batch` runs a file of them; Python's facet.run_job runs one a call.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "buffer_files.hpp"
+#include "render_flags.hpp"
+#include "sequence_output.hpp"
+
+namespace facet::cli {
+
+struct RenderJob {
+    std::string model, output;
+    RenderFlags render;
+    BufferOutputs buffers;
+    SequenceFlags sequence;
+    int repeat = 1;
+    std::optional<int> bandRows;
+    bool stats = false;
+    bool quiet = false;
+};
+
+// The flags of `facet render`: MODEL, -o and every option.
+void addRenderJobFlags(CLI::App& app, RenderJob& job);
+
+// Meshes read once per file (and --keep-winding), for any number of jobs and threads: the
+// `capacity` used last are kept (jobs of one model come together in a batch; a dataset's
+// hundred thousand models are not all held).
+class MeshCache {
+  public:
+    explicit MeshCache(std::size_t capacity = 8) : capacity_(capacity) {}
+    struct Loaded {
+        Mesh mesh;
+        LoadReport report;
+    };
+    // The mesh of `path` read as `flags` say, and whether this call read it (its warnings
+    // are then to be told).
+    std::pair<std::shared_ptr<const Loaded>, bool> get(const std::string& path,
+                                                       const RenderFlags& flags);
+
+  private:
+    struct Entry {
+        std::once_flag once;
+        std::shared_ptr<const Loaded> loaded;
+        std::exception_ptr error;
+        std::uint64_t lastUse = 0;
+    };
+    std::size_t capacity_;
+    std::uint64_t uses_ = 0;
+    std::mutex mutex_;
+    std::map<std::pair<std::string, bool>, std::shared_ptr<Entry>> entries_;
+};
+
+struct JobResources {
+    Renderer* renderer = nullptr;  // null: one of the job's own
+    MeshCache* meshes = nullptr;   // null: read the model for this job alone
+    // Where warnings go ("facet: warning: " is the caller's); null: standard error.
+    std::function<void(const std::string&)> warn;
+    // Make the folders the outputs go in (a batch's, a sequence's always).
+    bool createFolders = false;
+};
+
+// What a job wrote.
+struct JobOutcome {
+    int images = 0;
+};
+
+// Runs the job whose flags `app` parsed: loads (or takes from the cache), prepares, renders
+// and writes. Throws facet::Error (UsageError for the flags) for what fails; writes nothing
+// then (each file whole or not at all).
+JobOutcome runRenderJob(const CLI::App& app, RenderJob& job, const JobResources& resources);
+
+// The files the job writes, for a batch's --resume.
+std::vector<std::string> jobOutputs(const RenderJob& job);
+
+}  // namespace facet::cli
