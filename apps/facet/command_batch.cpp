@@ -55,12 +55,12 @@ int runBatch(const BatchFlags& f) {
     }
     if (in.bad()) throw Error(f.jobs, "could not be read to the end");
 
-    const ProgressStyle style = f.quiet                    ? ProgressStyle::quiet
-                                : f.progress == "plain"    ? ProgressStyle::plain
-                                : f.progress == "bar"      ? ProgressStyle::bar
-                                : f.progress == "none"     ? ProgressStyle::quiet
+    const ProgressStyle style = f.quiet                      ? ProgressStyle::quiet
+                                : f.progress == "plain"      ? ProgressStyle::plain
+                                : f.progress == "bar"        ? ProgressStyle::bar
+                                : f.progress == "none"       ? ProgressStyle::quiet
                                 : isatty(STDERR_FILENO) != 0 ? ProgressStyle::bar
-                                                           : ProgressStyle::plain;
+                                                             : ProgressStyle::plain;
     Progress progress(style, int(lines.size()));
     MeshCache meshes;
     const int workers = std::max(1, std::min<int>(f.parallel, int(lines.size())));
@@ -115,10 +115,12 @@ int runBatch(const BatchFlags& f) {
 Run addBatchCommand(CLI::App& app) {
     auto flags = std::make_shared<BatchFlags>();
     CLI::App* command = app.add_subcommand(
-        "batch", "Render the jobs of a JSON Lines file (an object a line, keys as render's options)");
-    command->add_option("jobs", flags->jobs,
-                        "The jobs: one JSON object a line, {\"model\": ..., \"output\": ..., and "
-                        "any option of facet render by its long name}")
+        "batch",
+        "Render the jobs of a JSON Lines file (an object a line, keys as render's options)");
+    command
+        ->add_option("jobs", flags->jobs,
+                     "The jobs: one JSON object a line, {\"model\": ..., \"output\": ..., and "
+                     "any option of facet render by its long name}")
         ->required();
     command->add_option("-j,--jobs", flags->parallel, "Run K jobs at a time (default 1)")
         ->check(CLI::Range(1, 256));
@@ -127,9 +129,10 @@ Run addBatchCommand(CLI::App& app) {
     command->add_option("--shard", flags->shard,
                         "Only the jobs of lines I, I+N, I+2N, ... (from 0): shard I of N, for "
                         "a Slurm array job or GNU parallel");
-    command->add_option("--progress", flags->progress,
-                        "bar (redrawn in place), plain (a line a job) or none; default: a bar "
-                        "on a terminal, else plain")
+    command
+        ->add_option("--progress", flags->progress,
+                     "bar (redrawn in place), plain (a line a job) or none; default: a bar "
+                     "on a terminal, else plain")
         ->check(CLI::IsMember({"auto", "bar", "plain", "none"}));
     command->add_flag("-q,--quiet", flags->quiet, "Say nothing but failures");
     return [flags] { return runBatch(*flags); };

@@ -81,9 +81,10 @@ JobOutcome runRenderJob(const CLI::App& command, RenderJob& f, const JobResource
     if (!sequence && (command.count("--fps") || command.count("--views-elevation")))
         throw UsageError(command.count("--fps") ? "--fps" : "--views-elevation",
                          "applies to a --turntable or --views sequence");
-    const OutputFormat format = !sequence             ? outputFormat(f.output)
-                                : isGifPath(f.output) ? OutputFormat::png
-                                                      : outputFormat(numberedPath(f.output, 0, "-o"));
+    const OutputFormat format = !sequence ? outputFormat(f.output)
+                                : isGifPath(f.output)
+                                    ? OutputFormat::png
+                                    : outputFormat(numberedPath(f.output, 0, "-o"));
     PreparedRender prepared = prepareOptions(command, f.render);
     auto warn = [&](const std::string& text) {
         if (f.quiet) return;
@@ -138,14 +139,15 @@ JobOutcome runRenderJob(const CLI::App& command, RenderJob& f, const JobResource
         const int frames = renderSequence(f.sequence, f.output, f.buffers, f.render, prepared,
                                           renderer, f.render.image.pngLevel);
         if (f.stats) {
-            const nlohmann::json stats = {{"load_ms", loadMs},
-                                          {"prepare_ms", prepareMs},
-                                          {"sequence_ms", millisecondsSince(start)},
-                                          {"frames", frames},
-                                          {"triangles", scene.instances.front().mesh->triangleCount()},
-                                          {"threads", renderThreads(options.threads)},
-                                          {"width", options.width},
-                                          {"height", options.height}};
+            const nlohmann::json stats = {
+                {"load_ms", loadMs},
+                {"prepare_ms", prepareMs},
+                {"sequence_ms", millisecondsSince(start)},
+                {"frames", frames},
+                {"triangles", scene.instances.front().mesh->triangleCount()},
+                {"threads", renderThreads(options.threads)},
+                {"width", options.width},
+                {"height", options.height}};
             std::cerr << stats.dump() << "\n";
         }
         return {frames};
@@ -244,7 +246,8 @@ void addRenderJobFlags(CLI::App& app, RenderJob& job) {
                    "default an image over 16.8 megapixels is drawn in bands of that many "
                    "pixels): less memory, the same image")
         ->check(CLI::Range(1, kMaxImageSide));
-    app.add_option("--repeat", job.repeat, "Render N frames (for timing)")->check(CLI::Range(1, 100000));
+    app.add_option("--repeat", job.repeat, "Render N frames (for timing)")
+        ->check(CLI::Range(1, 100000));
     app.add_flag("--stats", job.stats, "Print timings as one JSON line on standard error");
     app.add_flag("-q,--quiet", job.quiet, "Say nothing but errors");
 }

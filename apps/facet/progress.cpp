@@ -33,8 +33,8 @@ void Progress::drawBar() {
     if (done_ > 0 && done_ < total_) eta = clock(elapsed / done_ * (total_ - done_));
     if (done_ == total_) eta = clock(0);
     char line[256];
-    std::snprintf(line, sizeof line, "\r\033[K[%s] %d/%d jobs  %.1f images/s  ETA %s%s", bar.c_str(),
-                  done_, total_, elapsed > 0 ? images_ / elapsed : 0.0, eta.c_str(),
+    std::snprintf(line, sizeof line, "\r\033[K[%s] %d/%d jobs  %.1f images/s  ETA %s%s",
+                  bar.c_str(), done_, total_, elapsed > 0 ? images_ / elapsed : 0.0, eta.c_str(),
                   failed_ ? ("  " + std::to_string(failed_) + " failed").c_str() : "");
     std::fputs(line, stderr);
     std::fflush(stderr);

@@ -122,7 +122,8 @@ void prepareScene(const CLI::App& app, RenderFlags& f, Mesh mesh, PreparedRender
     scene.instances.push_back(instance);
     f.camera.viewGiven = app.count("--eye") || app.count("--azimuth") || app.count("--elevation");
     // The floor under the model as the camera's up sees it, framed as the model alone.
-    if (f.floor) scene.instances.push_back(floorUnder(scene, makeCamera(f.camera, scene, aspect).up));
+    if (f.floor)
+        scene.instances.push_back(floorUnder(scene, makeCamera(f.camera, scene, aspect).up));
     scene.camera = placeCamera(f.camera, scene, f.floor, aspect);
 }
 

@@ -24,8 +24,9 @@ std::vector<View> viewsOf(const SequenceFlags& f, const RenderFlags& render) {
         const std::vector<float> range = parseNumbers(f.viewsElevation, 2, 2, "--views-elevation");
         lo = range[0], hi = range[1];
         if (!(lo >= -89.9f && hi <= 89.9f && lo <= hi))
-            throw UsageError("--views-elevation",
-                             "'" + f.viewsElevation + "' must be MIN,MAX with -89.9 <= MIN <= MAX <= 89.9");
+            throw UsageError(
+                "--views-elevation",
+                "'" + f.viewsElevation + "' must be MIN,MAX with -89.9 <= MIN <= MAX <= 89.9");
     }
     return sphereViews(f.views, lo, hi);
 }
@@ -64,25 +65,30 @@ void addSequenceFlags(CLI::App& app, SequenceFlags& f) {
 void checkSequence(const SequenceFlags& f, const std::string& output, const BufferOutputs& buffers,
                    const RenderOptions& options) {
     if (f.turntable > 0 && f.views > 0)
-        throw UsageError("--views", "renders views over the sphere; --turntable turns about the "
-                                    "up axis: give one of them");
+        throw UsageError("--views",
+                         "renders views over the sphere; --turntable turns about the "
+                         "up axis: give one of them");
     const std::string flag = f.turntable > 0 ? "--turntable" : "--views";
     if (!f.viewsElevation.empty() && f.views == 0)
         throw UsageError("--views-elevation", "applies to --views");
     if (isGif(output)) {
-        if (f.views > 0) throw UsageError("-o", "'" + output + "': views are numbered images, not a GIF");
+        if (f.views > 0)
+            throw UsageError("-o", "'" + output + "': views are numbered images, not a GIF");
     } else {
         checkNumberedPattern(output, "-o");
         (void)outputFormat(numberedPath(output, 0, "-o"));  // .png or .svg
     }
     const std::pair<const std::string*, const char*> patterns[] = {
-        {&buffers.depth, "--depth-out"}, {&buffers.normals, "--normals-out"}, {&buffers.ids, "--ids-out"}};
+        {&buffers.depth, "--depth-out"},
+        {&buffers.normals, "--normals-out"},
+        {&buffers.ids, "--ids-out"}};
     for (const auto& [pattern, name] : patterns)
         if (!pattern->empty()) checkNumberedPattern(*pattern, name);
     if (std::size_t(options.width) * options.height * std::size_t(options.samples) > kBandPixels)
         throw UsageError(flag, "draws each frame whole: up to " + std::to_string(kBandPixels) +
-                                   " pixels (samples counted), not " + std::to_string(options.width) +
-                                   "x" + std::to_string(options.height));
+                                   " pixels (samples counted), not " +
+                                   std::to_string(options.width) + "x" +
+                                   std::to_string(options.height));
 }
 
 std::vector<std::string> sequenceFiles(const SequenceFlags& f, const std::string& output,

@@ -16,10 +16,10 @@
 namespace facet::cli {
 
 struct SequenceFlags {
-    int turntable = 0;               // frames about the up axis
-    int views = 0;                   // views spread over the sphere
-    std::string viewsElevation;      // "MIN,MAX" degrees
-    double fps = 12.0;               // a GIF's
+    int turntable = 0;           // frames about the up axis
+    int views = 0;               // views spread over the sphere
+    std::string viewsElevation;  // "MIN,MAX" degrees
+    double fps = 12.0;           // a GIF's
     bool asked() const { return turntable > 0 || views > 0; }
 };
 

@@ -55,8 +55,8 @@ std::vector<View> sphereViews(int count, float minElevationDeg, float maxElevati
     std::vector<View> views;
     for (int k = 0; k < count; ++k) {
         const double height = lo + (hi - lo) * (k + 0.5) / count;  // even steps in area
-        views.push_back({float(std::fmod(golden * k, 360.0)),
-                         float(glm::degrees(std::asin(height)))});
+        views.push_back(
+            {float(std::fmod(golden * k, 360.0)), float(glm::degrees(std::asin(height)))});
     }
     return views;
 }

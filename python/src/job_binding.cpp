@@ -52,7 +52,8 @@ void bindJobs(py::module_& m) {
             py::dict result;
             result["output"] = report.output;
             result["ok"] = report.ok;
-            result["error"] = report.ok ? py::object(py::none()) : py::object(py::str(report.error));
+            result["error"] =
+                report.ok ? py::object(py::none()) : py::object(py::str(report.error));
             result["seconds"] = report.seconds;
             result["images"] = report.images;
             result["skipped"] = report.skipped;

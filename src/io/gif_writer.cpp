@@ -57,7 +57,8 @@ std::vector<std::uint8_t> encodeGif(const std::vector<const Frame*>& frames, dou
                   cb = (c & 31) * 255 / 31;
         int best = 0, bestDistance = std::numeric_limits<int>::max();
         for (int k = 0; k < colors; ++k) {
-            const int dr = cr - palette[k].Red, dg = cg - palette[k].Green, db = cb - palette[k].Blue;
+            const int dr = cr - palette[k].Red, dg = cg - palette[k].Green,
+                      db = cb - palette[k].Blue;
             const int d = dr * dr + dg * dg + db * db;
             if (d < bestDistance) best = k, bestDistance = d;
         }

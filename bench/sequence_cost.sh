@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# What many images cost: a turntable against one frame's steady render time, and a batch of
+# small jobs against as many `facet render` processes (issue 17's figures). Medians of RUNS.
+#
+#   bash bench/sequence_cost.sh [FACET] [RUNS]
+#
+# Prints: steady render ms (800x600 bunny), the turntable's ms a frame (its frames' render and
+# writing, and the whole command's wall time over 36), their ratios; the batch's and the
+# processes' seconds for 200 jobs, and the speedup.
+set -euo pipefail
+facet=$(realpath "${1:-build/facet}")
+runs=${2:-3}
+here=$(cd "$(dirname "$0")/.." && pwd)
+bunny=$here/data/bunny.ply
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+median() { sort -g | awk '{v[NR]=$1} END {print (NR % 2) ? v[(NR+1)/2] : (v[NR/2] + v[NR/2+1]) / 2}'; }
+now() { date +%s.%N; }
+field() { python3 -c "import json,sys; print(json.loads(sys.stdin.readlines()[-1])['$1'])"; }
+
+steady=() turn=() whole=() batch=() procs=()
+for ((r = 0; r < runs; r++)); do
+  steady+=("$("$facet" render "$bunny" -o "$work/one.png" --size 800x600 --repeat 50 --stats 2>&1 | field render_ms_median)")
+  rm -rf "$work/turn"
+  start=$(now)
+  ms=$("$facet" render "$bunny" --turntable 36 -o "$work/turn/frame_%03d.png" --size 800x600 --stats 2>&1 | field sequence_ms)
+  end=$(now)
+  turn+=("$(python3 -c "print($ms / 36)")")
+  whole+=("$(python3 -c "print(($end - $start) * 1000 / 36)")")
+
+  # 200 small jobs: the bunny at 200x150 from 200 azimuths, as one batch and as 200 processes.
+  python3 -c "
+import json
+for k in range(200):
+    print(json.dumps({'model': '$bunny', 'output': '$work/b/%03d.png' % k, 'size': '200x150', 'azimuth': 1.8 * k}))
+" >"$work/jobs.jsonl"
+  rm -rf "$work/b" && mkdir -p "$work/b"
+  start=$(now)
+  "$facet" batch "$work/jobs.jsonl" --quiet
+  end=$(now)
+  batch+=("$(python3 -c "print($end - $start)")")
+  start=$(now)
+  for ((k = 0; k < 200; k++)); do
+    "$facet" render "$bunny" -o "$work/b/p$k.png" --size 200x150 --azimuth "$((k * 18 / 10)).$((k * 18 % 10))" --quiet
+  done
+  end=$(now)
+  procs+=("$(python3 -c "print($end - $start)")")
+done
+s=$(printf '%s\n' "${steady[@]}" | median)
+t=$(printf '%s\n' "${turn[@]}" | median)
+w=$(printf '%s\n' "${whole[@]}" | median)
+b=$(printf '%s\n' "${batch[@]}" | median)
+p=$(printf '%s\n' "${procs[@]}" | median)
+python3 - <<PY
+s, t, w, b, p = $s, $t, $w, $b, $p
+print(f"steady render, 800x600 bunny:      {s:7.2f} ms")
+print(f"turntable of 36, a frame (frames): {t:7.2f} ms  {t / s:5.2f}x steady")
+print(f"turntable of 36, a frame (command):{w:7.2f} ms  {w / s:5.2f}x steady")
+print(f"200 jobs: batch {b:6.2f} s, 200 processes {p:6.2f} s: {p / b:5.2f}x faster")
+PY
