@@ -25,12 +25,6 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
         .count();
 }
 
-bool isGifPath(const std::string& path) {
-    std::string extension = std::filesystem::path(path).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
-    return extension == ".gif";
-}
-
 }  // namespace
 
 std::pair<std::shared_ptr<const MeshCache::Loaded>, bool> MeshCache::get(const std::string& path,
@@ -82,7 +76,7 @@ JobOutcome runRenderJob(const CLI::App& command, RenderJob& f, const JobResource
         throw UsageError(command.count("--fps") ? "--fps" : "--views-elevation",
                          "applies to a --turntable or --views sequence");
     const OutputFormat format = !sequence ? outputFormat(f.output)
-                                : isGifPath(f.output)
+                                : isGifOutput(f.output)
                                     ? OutputFormat::png
                                     : outputFormat(numberedPath(f.output, 0, "-o"));
     PreparedRender prepared = prepareOptions(command, f.render);

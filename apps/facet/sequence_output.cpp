@@ -10,12 +10,6 @@
 namespace facet::cli {
 namespace {
 
-bool isGif(const std::string& output) {
-    std::string extension = std::filesystem::path(output).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
-    return extension == ".gif";
-}
-
 std::vector<View> viewsOf(const SequenceFlags& f, const RenderFlags& render) {
     if (f.turntable > 0)
         return turntableViews(f.turntable, render.camera.azimuth, render.camera.elevation);
@@ -46,6 +40,12 @@ std::string camerasJsonPath(const std::string& output) {
 
 }  // namespace
 
+bool isGifOutput(const std::string& output) {
+    std::string extension = std::filesystem::path(output).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+    return extension == ".gif";
+}
+
 void addSequenceFlags(CLI::App& app, SequenceFlags& f) {
     app.add_option("--turntable", f.turntable,
                    "Render N frames turning about the up axis (azimuths 360k/N from --azimuth), "
@@ -71,7 +71,7 @@ void checkSequence(const SequenceFlags& f, const std::string& output, const Buff
     const std::string flag = f.turntable > 0 ? "--turntable" : "--views";
     if (!f.viewsElevation.empty() && f.views == 0)
         throw UsageError("--views-elevation", "applies to --views");
-    if (isGif(output)) {
+    if (isGifOutput(output)) {
         if (f.views > 0)
             throw UsageError("-o", "'" + output + "': views are numbered images, not a GIF");
     } else {
@@ -95,9 +95,9 @@ std::vector<std::string> sequenceFiles(const SequenceFlags& f, const std::string
                                        const BufferOutputs& buffers) {
     std::vector<std::string> files;
     const int count = std::max(f.turntable, f.views);
-    if (isGif(output)) files.push_back(output);
+    if (isGifOutput(output)) files.push_back(output);
     for (int k = 0; k < count; ++k) {
-        if (!isGif(output)) files.push_back(numberedPath(output, k, "-o"));
+        if (!isGifOutput(output)) files.push_back(numberedPath(output, k, "-o"));
         const BufferOutputs b = buffersOfFrame(buffers, k);
         for (const std::string* path : {&b.depth, &b.normals, &b.ids})
             if (!path->empty()) files.push_back(*path);
@@ -111,7 +111,7 @@ int renderSequence(const SequenceFlags& f, const std::string& output, const Buff
                    int pngLevel) {
     const std::vector<View> views = viewsOf(f, renderFlags);
     RenderOptions& options = prepared.options;
-    const bool gif = isGif(output);
+    const bool gif = isGifOutput(output);
     // Two writers: one encodes while the other waits for its file to reach the disk.
     FrameWriter writer(2, 4);
     std::vector<std::unique_ptr<Frame>> gifFrames;

@@ -25,6 +25,9 @@ struct SequenceFlags {
 
 void addSequenceFlags(CLI::App& app, SequenceFlags& flags);
 
+// Whether a sequence's -o names an animated GIF (rather than a numbered pattern).
+bool isGifOutput(const std::string& output);
+
 // Refuses what a sequence cannot be, before any file is read: both flags, an output that is
 // neither a numbered pattern nor .gif, buffers not numbered, a GIF of a line drawing's SVG.
 void checkSequence(const SequenceFlags& flags, const std::string& output,
