@@ -472,4 +472,40 @@ TEST(Cli, SurfaceBuffersAsNpyAndExr) {
     fs::remove_all(dir);
 }
 
+// A turntable's frames are the single renders at their azimuths, and a batch runs its good jobs
+// among bad ones on two threads, each output the single render's bytes (here also under the
+// sanitizers: the writer threads, the batch's workers and their shared mesh cache).
+TEST(Cli, TurntableAndBatch) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("facet_cli_batch_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const Result turn = facet("render '" + kBunny + "' --turntable 4 --size 48x36 -o '" +
+                              (dir / "t" / "f_%d.png").string() + "'");
+    ASSERT_EQ(turn.exitCode, 0) << turn.err;
+    const Result single = facet("render '" + kBunny + "' --azimuth 90 --size 48x36 -o -");
+    EXPECT_EQ(slurp(dir / "t" / "f_1.png"), single.out);
+
+    std::ofstream jobs(dir / "jobs.jsonl");
+    for (int k = 0; k < 6; ++k)
+        jobs << "{\"model\": \"" << kBunny << "\", \"output\": \"" << (dir / "b" / "").string() << k
+             << ".png\", \"size\": \"48x36\", \"azimuth\": " << 30 * k << "}\n";
+    jobs << "{\"model\": \"/no/such.ply\", \"output\": \"" << (dir / "b" / "x.png").string()
+         << "\"}\n";
+    jobs << "{\"model\": \"" << kBunny << "\", \"output\": \"" << (dir / "b" / "y.png").string()
+         << "\", \"samples\": 3}\n";
+    jobs.close();
+    const Result batch =
+        facet("batch '" + (dir / "jobs.jsonl").string() + "' --jobs 2 --progress plain");
+    EXPECT_EQ(batch.exitCode, 1) << batch.err;
+    EXPECT_NE(batch.err.find("line 7: failed: /no/such.ply: no such file"), std::string::npos)
+        << batch.err;
+    EXPECT_NE(batch.err.find("line 8: failed: samples"), std::string::npos) << batch.err;
+    EXPECT_NE(batch.err.find("2 of 8 jobs failed"), std::string::npos) << batch.err;
+    EXPECT_EQ(slurp(dir / "b" / "3.png"),
+              facet("render '" + kBunny + "' --azimuth 90 --size 48x36 -o -").out);
+    EXPECT_FALSE(fs::exists(dir / "b" / "x.png"));
+    EXPECT_FALSE(fs::exists(dir / "b" / "y.png"));
+    fs::remove_all(dir);
+}
+
 }  // namespace
