@@ -8,15 +8,6 @@
 namespace facet::cli {
 namespace {
 
-std::string extensionOf(const std::string& path) {
-    const std::size_t dot = path.rfind('.');
-    if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "";
-    std::string extension = path.substr(dot);
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return extension;
-}
-
 // Refuses an output whose extension is not one of `taken`.
 void requireExtension(const std::string& path, const std::string& flag,
                       std::initializer_list<const char*> taken, const char* what) {

@@ -107,9 +107,14 @@ std::vector<float> parseNumbers(const std::string& text, std::size_t minCount, s
     return values;
 }
 
-OutputFormat outputFormat(const std::string& output) {
-    std::string extension = std::filesystem::path(output).extension().string();
+std::string extensionOf(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+    return extension;
+}
+
+OutputFormat outputFormat(const std::string& output) {
+    const std::string extension = extensionOf(output);
     if (extension == ".svg") return OutputFormat::svg;
     if (output != "-" && extension != ".png")
         throw UsageError("-o", "'" + output +
@@ -119,9 +124,7 @@ OutputFormat outputFormat(const std::string& output) {
 }
 
 void requirePngOutput(const std::string& output) {
-    std::string extension = std::filesystem::path(output).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
-    if (output != "-" && extension != ".png")
+    if (output != "-" && extensionOf(output) != ".png")
         throw UsageError("-o",
                          "'" + output + "': facet writes PNG (.png, or - for standard output)");
 }

@@ -91,6 +91,9 @@ Enum nameValue(const std::string& name, const std::string& flag) {
     return *value;
 }
 
+// A file name's extension, lowercased, with its dot (".png"; "" for none).
+std::string extensionOf(const std::string& path);
+
 // Refuses an -o that is neither "-" nor a .png file.
 void requirePngOutput(const std::string& output);
 // What an -o asks for by its extension: .svg, else .png or "-" (anything else is refused).

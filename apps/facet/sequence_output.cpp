@@ -41,9 +41,7 @@ std::string camerasJsonPath(const std::string& output) {
 }  // namespace
 
 bool isGifOutput(const std::string& output) {
-    std::string extension = std::filesystem::path(output).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
-    return extension == ".gif";
+    return extensionOf(output) == ".gif";
 }
 
 void addSequenceFlags(CLI::App& app, SequenceFlags& f) {
