@@ -64,6 +64,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # textures' and the tests' PNG decoder
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)  # textures' JPEG decoder
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 find_package(ZLIB REQUIRED)
 find_package(OpenEXR REQUIRED)  # depth and normals as .exr
 find_package(GIF REQUIRED)  # turntables as animated GIFs
@@ -93,6 +94,7 @@ add_library(facet
   src/io/ply_reader.cpp
   src/io/deflate_join.cpp
   src/io/png_rows.cpp
+  src/io/igzip_deflate.cpp
   src/io/png_writer.cpp
   src/io/svg_writer.cpp
   src/io/texture_files.cpp
@@ -158,7 +160,7 @@ target_compile_definitions(facet PRIVATE FACET_FONT_PATH="${FACET_FONT_PATH}")
 set_source_files_properties(src/raster/span_lanes.cpp src/raster/vertex_lanes.cpp
                             src/shade/light_fragments.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::DEFLATE PkgConfig::SPNG PkgConfig::TURBOJPEG ZLIB::ZLIB OpenEXR::OpenEXR GIF::GIF Freetype::Freetype
+target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::DEFLATE PkgConfig::ISAL PkgConfig::SPNG PkgConfig::TURBOJPEG ZLIB::ZLIB OpenEXR::OpenEXR GIF::GIF Freetype::Freetype
                       nlohmann_json::nlohmann_json)
 
 # The options of a render as named flags, and render jobs run from them: one definition for the

@@ -1,6 +1,6 @@
-// What writing a frame as PNG costs: facet's encoder (each row's filter chosen, libdeflate)
-// against the one it replaced (libspng over zlib, the Sub filter on every row), alternated on the
-// same rendered frames; median time and file size at each level.
+// What writing a frame as PNG costs: facet's encoder (each row's filter chosen; igzip at levels 1
+// and 2, libdeflate at 3 to 9) against the one it replaced (libspng over zlib, the Sub filter on
+// every row), alternated on the same rendered frames; median time and file size at each level.
 //
 //   png_cost [--frames N] [--size WxH] [--scene NAME]
 #include <spng.h>
@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
     std::printf("%-14s %5s %10s %10s %9s %10s %10s %7s\n", "scene", "level", "before_ms",
                 "facet_ms", "speedup", "before_B", "facet_B", "size");
     for (const Shot& shot : shots)
-        for (int level : {1, 3, 4, 6, 9}) {
+        for (int level : {1, 2, 3, 6, 9}) {
             std::vector<double> before, ours;
             std::size_t beforeBytes = 0, ourBytes = 0;
             for (int i = 0; i < args.frames; ++i) {

@@ -17,15 +17,19 @@ trap 'rm -rf "$work"' EXIT
 
 median() { sort -g | awk '{v[NR]=$1} END {print (NR % 2) ? v[(NR+1)/2] : (v[NR/2] + v[NR/2+1]) / 2}'; }
 now() { date +%s.%N; }
-field() { python3 -c "import json,sys; print(json.loads(sys.stdin.readlines()[-1])['$1'])"; }
+# A field of the --stats line in FILE, read after the command has ended: a reader in a pipe
+# would start (Python's start-up, ~20 ms of a core) while the command runs, and slow it.
+field() { python3 -c "import json,sys; print(json.loads(open(sys.argv[1]).readlines()[-1])['$2'])" "$1"; }
 
 steady=() turn=() whole=() batch=() procs=()
 for ((r = 0; r < runs; r++)); do
-  steady+=("$("$facet" render "$bunny" -o "$work/one.png" --size 800x600 --repeat 50 --stats 2>&1 | field render_ms_median)")
+  "$facet" render "$bunny" -o "$work/one.png" --size 800x600 --repeat 50 --stats 2>"$work/stats"
+  steady+=("$(field "$work/stats" render_ms_median)")
   rm -rf "$work/turn"
   start=$(now)
-  ms=$("$facet" render "$bunny" --turntable 36 -o "$work/turn/frame_%03d.png" --size 800x600 --stats 2>&1 | field sequence_ms)
+  "$facet" render "$bunny" --turntable 36 -o "$work/turn/frame_%03d.png" --size 800x600 --stats 2>"$work/stats"
   end=$(now)
+  ms=$(field "$work/stats" sequence_ms)
   turn+=("$(python3 -c "print($ms / 36)")")
   whole+=("$(python3 -c "print(($end - $start) * 1000 / 36)")")
 

@@ -4,8 +4,9 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libglm-dev libassimp-dev libcli11-dev nlohmann-json3-dev libtbb-dev
-  # PNG: libdeflate for whole images, zlib for images streamed in bands (libspng decodes)
-  libdeflate-dev zlib1g-dev libspng-dev
+  # PNG: ISA-L's igzip at the fast levels (the default); at the others libdeflate for whole
+  # images and zlib for those streamed in bands (libspng decodes)
+  libisal-dev libdeflate-dev zlib1g-dev libspng-dev
   # texture images: PNG by libspng, JPEG by libjpeg-turbo
   libturbojpeg0-dev
   libfreetype-dev fonts-dejavu-core libhwy-dev

@@ -13,6 +13,7 @@
 #include <spng.h>
 #include <zlib.h>
 
+#include <tbb/task_arena.h>
 #include <facet/facet.hpp>
 
 namespace facet {
@@ -38,7 +39,7 @@ TEST(Png, DecodesToTheSamePixelsAtEveryLevel) {
     std::mt19937 rng(3);
     for (std::size_t i = 0; i < frame.rgba.size(); ++i)
         frame.rgba[i] = std::uint8_t(i % 7 == 0 ? rng() : i / 97);  // noise over gradients
-    for (int level : {0, 1, 6, 9}) {
+    for (int level : {0, 1, 2, 3, 6, 9}) {  // stored, igzip's two, libdeflate's
         spng_ihdr header{};
         const std::vector<std::uint8_t> rgba =
             decode(encodePng(frame, true, level), SPNG_FMT_RGBA8, header);
@@ -88,10 +89,8 @@ std::vector<int> filterTypesOf(const std::vector<std::uint8_t>& png, std::size_t
     return types;
 }
 
-// A frame large enough to be compressed in stripes, in parallel, and the stripes' streams joined
-// (io/deflate_join.hpp): a render-like image of flat background, gradients and noise decodes to
-// its pixels at every level, and hardly larger than compressed whole.
-TEST(Png, AFrameCompressedInStripesDecodesToItsPixels) {
+// A render-like 1080p frame: flat background, gradients and noise.
+Frame renderLikeFrame() {
     Frame frame;
     frame.width = 1920;
     frame.height = 1080;
@@ -102,7 +101,15 @@ TEST(Png, AFrameCompressedInStripesDecodesToItsPixels) {
             for (int k = 0; k < 3; ++k)
                 frame.rgba[(std::size_t(y) * frame.width + x) * 4 + k] =
                     std::uint8_t(y % 3 == 0 ? rng() % 8 + x / 8 : (x + 2 * y) / 11 + 40 * k);
-    for (int level : {0, 1, 6}) {
+    return frame;
+}
+
+// A frame large enough to be compressed in stripes (11 of them), in parallel, and the stripes'
+// streams joined (igzip's full flushes; libdeflate's by io/deflate_join.hpp): it decodes to its
+// pixels at every level, and hardly larger than compressed whole.
+TEST(Png, AFrameCompressedInStripesDecodesToItsPixels) {
+    const Frame frame = renderLikeFrame();
+    for (int level : {0, 1, 2, 6}) {
         spng_ihdr header{};
         const std::vector<std::uint8_t> png = encodePng(frame, false, level);
         const std::vector<std::uint8_t> rgb = decode(png, SPNG_FMT_RGB8, header);
@@ -120,6 +127,18 @@ TEST(Png, AFrameCompressedInStripesDecodesToItsPixels) {
                                                                whole.data(), whole.size());
         libdeflate_free_compressor(compressor);
         EXPECT_LE(double(zlibStreamOf(png).size()), 1.005 * double(wholeSize));
+    }
+}
+
+// The same bytes on one thread as on every core: the stripes are cut by the image's size alone.
+// (They were once at most 4 a thread, so that one thread cut a 1080p frame into 4 and two
+// threads into 8.)
+TEST(Png, TheBytesDoNotDependOnTheThreads) {
+    const Frame frame = renderLikeFrame();
+    for (int level : {2, 6}) {
+        std::vector<std::uint8_t> alone;
+        tbb::task_arena(1).execute([&] { alone = encodePng(frame, false, level); });
+        EXPECT_EQ(alone, encodePng(frame, false, level)) << "level " << level;
     }
 }
 
@@ -182,6 +201,99 @@ TEST(Png, ChoosesEachRowsFilterAndDecodesBack) {
     EXPECT_TRUE(std::ranges::equal(decode(png, SPNG_FMT_RGBA8, header), frame.rgba));
 }
 
+// The filter libpng's heuristic chooses for a row, byte by byte from the specification's
+// predictors: the least sum of the filtered bytes' magnitudes read as signed, ties to the earlier
+// filter; the first row (nothing above) tries None and Sub alone.
+int leastCostFilter(const std::uint8_t* row, const std::uint8_t* above, std::size_t bytes,
+                    std::size_t pixel) {
+    long least = -1;
+    int chosen = 0;
+    for (int filter = 0; filter < (above ? 5 : 2); ++filter) {
+        long cost = 0;
+        for (std::size_t x = 0; x < bytes; ++x) {
+            const int a = x >= pixel ? row[x - pixel] : 0, b = above ? above[x] : 0;
+            const int c = above && x >= pixel ? above[x - pixel] : 0;
+            const int predicted = filter == 0   ? 0
+                                  : filter == 1 ? a
+                                  : filter == 2 ? b
+                                  : filter == 3 ? (a + b) / 2
+                                                : paethPredictor(a, b, c);
+            cost += std::abs(int(std::int8_t(std::uint8_t(row[x] - predicted))));
+        }
+        if (least < 0 || cost < least) least = cost, chosen = filter;
+    }
+    return chosen;
+}
+
+// A byte of a row of the kind `kind` (0 to 11), at (x, y) in channel k under `above`.
+int testByte(int kind, int x, int y, int k, int above, std::mt19937& rng) {
+    switch (kind) {
+        case 0:  // noise
+            return int(rng());
+        case 1:  // a ramp
+            return 9 * x + 40 * k;
+        case 2:  // the row above, nearly
+            return above + int(rng() % 3);
+        case 3:  // a + b past 255
+            return 200 + int(rng() % 56);
+        case 4:  // differences of ±128
+            return (x + y) % 2 ? 0 : 128;
+        case 5:  // Paeth's ties
+            return int(rng() % 4);
+        case 6:  // a plane
+            return 3 * x + 5 * y + 20 * k;
+        case 7:  // sparse changes
+            return x % 7 == 0 ? int(rng()) : above;
+        case 8:
+            return 255 - above;
+        case 9:  // the row above
+            return above;
+        default:  // zeros (below zeros)
+            return 0;
+    }
+}
+
+// Every row's filter is the one of least cost, for rows that end anywhere within the lanes (1 to
+// 1000 bytes) and bytes that test the lanes' arithmetic: sums past 255 (Average), differences of
+// −128 and 128 (magnitudes), Paeth's ties, runs that favour each filter, and rows the same as the
+// one above (Up's, or None's when all zero), which are judged without the costs' passes.
+TEST(Png, EachRowsFilterIsTheOneOfLeastCost) {
+    std::mt19937 rng(17);
+    for (int width : {1, 2, 3, 5, 17, 21, 22, 43, 64, 97, 333}) {
+        Frame frame;
+        frame.width = width;
+        frame.height = 48;
+        frame.rgba.resize(std::size_t(width) * frame.height * 4);
+        for (int y = 0; y < frame.height; ++y)
+            for (int x = 0; x < width; ++x)
+                for (int k = 0; k < 4; ++k) {
+                    const int above = y > 0 ? frame.pixel(x, y - 1)[k] : 0;
+                    const int v = testByte(y % 12, x, y, k, above, rng);
+                    frame.rgba[(std::size_t(y) * width + x) * 4 + k] = std::uint8_t(v);
+                }
+        for (bool alpha : {false, true}) {
+            const std::size_t pixel = alpha ? 4 : 3, bytes = std::size_t(width) * pixel;
+            std::vector<std::uint8_t> packed(bytes * frame.height);
+            for (std::size_t p = 0; p < packed.size() / pixel; ++p)
+                for (std::size_t k = 0; k < pixel; ++k)
+                    packed[p * pixel + k] = frame.rgba[4 * p + k];
+            const std::vector<std::uint8_t> png = encodePng(frame, alpha);
+            const std::vector<int> types = filterTypesOf(png, bytes);
+            ASSERT_EQ(types.size(), std::size_t(frame.height));
+            for (int y = 0; y < frame.height; ++y) {
+                const std::uint8_t* row = &packed[std::size_t(y) * bytes];
+                EXPECT_EQ(types[y],
+                          leastCostFilter(row, y > 0 ? row - bytes : nullptr, bytes, pixel))
+                    << "width " << width << (alpha ? " RGBA" : " RGB") << ", row " << y;
+            }
+            spng_ihdr header{};
+            const std::vector<std::uint8_t> decoded =
+                decode(png, alpha ? SPNG_FMT_RGBA8 : SPNG_FMT_RGB8, header);
+            EXPECT_EQ(decoded, packed) << "width " << width;
+        }
+    }
+}
+
 TEST(Png, ARenderedFramesAlphaSurvivesEncoding) {
     // A sphere over a background of alpha 0.5: decoded, the background's alpha is 0.5·255 =
     // 127.5 → 128 (half to even, as GL converts), the sphere's 255; with no alpha asked for,
@@ -235,32 +347,61 @@ std::vector<std::uint8_t> fileBytes(const std::filesystem::path& path) {
 const std::filesystem::path kStreamed =
     std::filesystem::temp_directory_path() / ("facet_png_test_" + std::to_string(::getpid()));
 
+// The frame streamed into kStreamed at `level`, `rows` rows a band.
+void streamFrame(const Frame& frame, bool alpha, int level, int rows) {
+    OutputFile file(kStreamed.string());
+    PngStream png(file, frame.width, frame.height, alpha, level);
+    for (int first = 0; first < frame.height; first += rows)
+        png.addRows(bandOf(frame, first, std::min(rows, frame.height - first)));
+    png.finish();
+    file.commit();
+}
+
+// The streamed file decoded, against the frame.
+void expectStreamedPixels(const Frame& frame, bool alpha, const std::string& what) {
+    spng_ihdr header{};
+    const std::vector<std::uint8_t> rgba = decode(fileBytes(kStreamed), SPNG_FMT_RGBA8, header);
+    EXPECT_EQ(header.height, std::uint32_t(frame.height)) << what;
+    ASSERT_EQ(rgba.size(), frame.rgba.size()) << what;
+    for (std::size_t i = 0; i < rgba.size(); ++i)
+        ASSERT_EQ(rgba[i], alpha || i % 4 != 3 ? frame.rgba[i] : 255) << what << ", byte " << i;
+}
+
+// Streamed by igzip (level 2) or zlib (6).
 TEST(PngStream, BandsStreamedIntoAFileDecodeToTheWholeFrame) {
     const Frame frame = noiseFrame(61, 47);
-    for (bool alpha : {true, false}) {
-        for (int rows : {1, 10, 47}) {
-            {
-                OutputFile file(kStreamed.string());
-                PngStream png(file, frame.width, frame.height, alpha, 6);
-                for (int first = 0; first < frame.height; first += rows)
-                    png.addRows(bandOf(frame, first, std::min(rows, frame.height - first)));
-                png.finish();
-                file.commit();
+    for (int level : {2, 6})
+        for (bool alpha : {true, false})
+            for (int rows : {1, 10, 47}) {
+                const std::string what = "level " + std::to_string(level) + ", bands of " +
+                                         std::to_string(rows) +
+                                         (alpha ? " rows, RGBA" : " rows, RGB");
+                streamFrame(frame, alpha, level, rows);
+                // In one band, the same bytes as the frame encoded at once; in more (compressed
+                // by a streaming deflate), the same pixels.
+                if (rows == frame.height)
+                    EXPECT_EQ(fileBytes(kStreamed), encodePng(frame, alpha, level)) << what;
+                expectStreamedPixels(frame, alpha, what);
             }
-            // In one band, the same bytes as the frame encoded at once; in more (compressed
-            // by another deflate), the same pixels.
-            if (rows == frame.height)
-                EXPECT_EQ(fileBytes(kStreamed), encodePng(frame, alpha, 6))
-                    << (alpha ? "RGBA" : "RGB");
-            spng_ihdr header{};
-            const std::vector<std::uint8_t> rgba =
-                decode(fileBytes(kStreamed), SPNG_FMT_RGBA8, header);
-            EXPECT_EQ(header.height, 47u);
-            for (std::size_t i = 0; i < rgba.size(); ++i)
-                ASSERT_EQ(rgba[i], alpha || i % 4 != 3 ? frame.rgba[i] : 255)
-                    << "bands of " << rows << (alpha ? " rows, RGBA" : " rows, RGB") << ", byte "
-                    << i;
+    std::filesystem::remove(kStreamed);
+}
+
+// A stream of several megabytes (noise, which hardly compresses) comes out of igzip in many
+// pieces, each its IDAT chunk, the rows in bands of every size.
+TEST(PngStream, ALargeStreamComesInManyChunks) {
+    const Frame frame = noiseFrame(1201, 1003);
+    for (int rows : {7, 100, 600}) {
+        streamFrame(frame, true, 2, rows);
+        const std::vector<std::uint8_t> png = fileBytes(kStreamed);
+        int chunks = 0;
+        for (std::size_t at = 8; at + 12 <= png.size();) {
+            const std::size_t length = std::size_t(png[at]) << 24 | std::size_t(png[at + 1]) << 16 |
+                                       std::size_t(png[at + 2]) << 8 | png[at + 3];
+            chunks += std::equal(&png[at + 4], &png[at + 8], "IDAT");
+            at += 12 + length;
         }
+        EXPECT_GE(chunks, 2) << "bands of " << rows;
+        expectStreamedPixels(frame, true, "bands of " + std::to_string(rows));
     }
     std::filesystem::remove(kStreamed);
 }

@@ -161,9 +161,11 @@ void addImageFlags(CLI::App& app, ImageFlags& f, const std::string& defaultSize,
                    "Texture filtering: nearest, linear (bilinear) or trilinear (mipmapped); "
                    "default: as the file's sampler says, else trilinear")
         ->check(CLI::IsMember(allNames<TextureFilter>()));
-    app.add_option("--png-level", f.pngLevel, "PNG compression: 1 fastest … 9 smallest (0 stores)")
+    app.add_option("--png-level", f.pngLevel,
+                   "PNG compression: 0 stores, 1-2 fast (ISA-L's igzip), 3-9 smaller and slower "
+                   "(libdeflate), 9 smallest")
         ->check(CLI::Range(0, 9))
-        ->default_val(6);
+        ->default_val(kDefaultPngLevel);
     app.add_option("--threads", f.threads, "Render threads (default: every core)")
         ->check(CLI::Range(1, 1024));
 }

@@ -24,7 +24,7 @@ struct ImageFlags {
     bool cull = false;
     std::string background;
     int threads = 0;
-    int pngLevel = 6;
+    int pngLevel = kDefaultPngLevel;
     int samples = 1;
     bool noVertexColors = false;
     bool noTextures = false;

@@ -46,9 +46,14 @@ struct LoadOptions {
 Mesh loadMesh(const std::string& path, LoadReport* report = nullptr,
               const LoadOptions& options = {});
 
-// Encodes a frame as PNG: RGB, or RGBA `withAlpha`. The zlib level runs from 0 (stored) and 1
-// (fastest) to 9 (smallest); 6 is zlib's own default.
-std::vector<std::uint8_t> encodePng(const Frame& frame, bool withAlpha, int compressionLevel = 6);
+// PNG compression levels: 0 stores; 1 and 2 are ISA-L's igzip, several times faster than the
+// rest for 10–25% more bytes (the default, so that writing a frame costs about what drawing it
+// does); 3 to 9 are libdeflate's (zlib's for an image streamed in bands), 9 the smallest.
+constexpr int kDefaultPngLevel = 2;
+
+// Encodes a frame as PNG: RGB, or RGBA `withAlpha`, at a compression level of 0 to 9.
+std::vector<std::uint8_t> encodePng(const Frame& frame, bool withAlpha,
+                                    int compressionLevel = kDefaultPngLevel);
 
 // Encodes the frame's lines (Frame::visibleLines, and hiddenLines in the hidden style; render
 // with LineOptions::polylines) as SVG:
@@ -99,10 +104,11 @@ class OutputFile {
 void writeFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes);
 
 // Encodes an image as PNG as its rows come, band after band, into an output file: for images
-// too large to hold whole (RGB, or RGBA `withAlpha`; zlib level as encodePng's).
+// too large to hold whole (RGB, or RGBA `withAlpha`; the level as encodePng's).
 class PngStream {
   public:
-    PngStream(OutputFile& out, int width, int height, bool withAlpha, int compressionLevel = 6);
+    PngStream(OutputFile& out, int width, int height, bool withAlpha,
+              int compressionLevel = kDefaultPngLevel);
     ~PngStream();
     PngStream(const PngStream&) = delete;
     PngStream& operator=(const PngStream&) = delete;

@@ -1,6 +1,8 @@
-// PNG written around two compressors. A whole frame (encodePng, and PngStream when the image
-// comes in one band) is compressed at once by libdeflate, which for the same size takes a third
-// of zlib's time; an image too large to hold comes band by band through zlib's streaming deflate.
+// PNG written around three compressors, by level: ISA-L's igzip at the fast levels 1 and 2 (the
+// default; io/igzip_deflate.hpp, whole or band by band); at 0 (stored) and 3 to 9, libdeflate for
+// a whole frame (encodePng, and PngStream when the image comes in one band), which for the same
+// size takes a third of zlib's time, and zlib's streaming deflate for an image too large to hold,
+// band by band.
 // Each row's filter is chosen by the least sum of magnitudes (io/png_rows.hpp), the rows of a
 // band filtered in parallel. The chunks (PNG specification §5) are written here: the signature,
 // IHDR, the compressed rows as IDAT, IEND, each with its CRC-32.
@@ -18,6 +20,7 @@
 #include <zlib.h>
 
 #include "io/deflate_join.hpp"
+#include "io/igzip_deflate.hpp"
 #include "io/png_rows.hpp"
 
 namespace facet {
@@ -32,6 +35,11 @@ constexpr std::size_t kIdatBytes = std::size_t(1) << 20;
 void validateLevel(int level) {
     if (level < 0 || level > 9)
         throw Error("PNG compression level", "the compression level must lie in 0 to 9");
+}
+
+// Levels 1 and 2 are igzip's.
+bool isIgzipLevel(int level) {
+    return level >= io::kIgzipFastest && level <= io::kIgzipLevels;
 }
 
 void appendBigEndian(Bytes& out, std::uint32_t v) {
@@ -71,15 +79,13 @@ void appendEnd(Bytes& out) {
 const std::uint8_t* packRow(const Frame& frame, int y, bool withAlpha, std::uint8_t* rgb) {
     const std::uint8_t* rgba = frame.pixel(0, y);
     if (withAlpha) return rgba;
-    for (int x = 0; x < frame.width; ++x)
-        for (int k = 0; k < 3; ++k) rgb[3 * x + k] = rgba[4 * x + k];
+    io::packRgb(rgba, std::size_t(frame.width), rgb);
     return rgb;
 }
 
-// Each thread's room for packing and filtering rows.
+// Each thread's room for packing rows.
 struct RowRoom {
     Bytes packed[2];  // a row and the one above it, RGB
-    io::RowFilterScratch filters;
 };
 
 // Bytes not cleared when made: a frame's rows and their compressed form are written over
@@ -104,7 +110,7 @@ void filterRows(const Frame& band, bool withAlpha, const std::uint8_t* above, in
     for (int y = begin; y < end; ++y, next ^= 1) {
         const std::uint8_t* row = packRow(band, y, withAlpha, room.packed[next].data());
         io::filterRow(row, previous, bytes, withAlpha ? 4 : 3,
-                      &filtered[std::size_t(y) * (bytes + 1)], room.filters);
+                      &filtered[std::size_t(y) * (bytes + 1)]);
         previous = row;
     }
 }
@@ -121,11 +127,12 @@ RawBytes filterBand(const Frame& band, bool withAlpha, const Bytes& above) {
     return filtered;
 }
 
-// A whole image's filtered rows are compressed in stripes, in parallel, each by libdeflate on its
-// own, and the streams joined into one (io/deflate_join.hpp). A stripe has at least this many
-// bytes, and there are at most 4 a thread, so that a stripe of background does not leave a
-// thread idle while another compresses the model. Each stripe begins without the others' bytes to
-// refer to: a 1080p frame (6.2 MB) in 8 stripes is 0.2% larger than in one, and libdeflate's
+// A whole image's filtered rows are compressed in stripes, in parallel, each on its own, and the
+// streams joined into one: igzip ends each stripe but the last with a full flush, after which
+// the next stream follows as it is; libdeflate's final blocks are unmarked and padded to a byte
+// (io/deflate_join.hpp). A stripe has at least this many bytes, and their number does not depend
+// on the threads, so that the bytes do not either. Each stripe begins without the others' bytes
+// to refer to: a 1080p frame (6.2 MB) in 8 stripes is 0.2% larger than in one, and libdeflate's
 // time grows with its input alone (18.0 ms at level 6 whole, 18.3 in 8 stripes, one thread).
 constexpr std::size_t kStripeBytes = std::size_t(1) << 19;
 
@@ -141,7 +148,7 @@ struct Compressor {
 };
 
 // The zlib stream's two header bytes (RFC 1950 §2.2): deflate with a 32 KiB window, and the
-// level told as libdeflate tells it.
+// level told as zlib tells it.
 void appendZlibHeader(Bytes& out, int level) {
     const unsigned flevel = level < 2 ? 0 : level < 6 ? 1 : level == 6 ? 2 : 3;
     unsigned header = 0x78u << 8 | flevel << 6;
@@ -150,36 +157,88 @@ void appendZlibHeader(Bytes& out, int level) {
     out.push_back(std::uint8_t(header));
 }
 
+// What a thread that encodes whole images keeps from one to the next: room for the filtered rows
+// and for each stripe's stream, written over each time. Fresh pages cost more to fault in than
+// igzip takes to compress them (a quarter of a turntable frame's time went to page faults before
+// the room was kept); a room grown past kKeptRoomBytes is let go after its image.
+struct EncodeRoom {
+    RawBytes filtered;
+    std::vector<RawBytes> streams;
+    bool inUse = false;
+    std::size_t bytes() const {
+        std::size_t total = filtered.size;
+        for (const RawBytes& s : streams) total += s.size;
+        return total;
+    }
+};
+constexpr std::size_t kKeptRoomBytes = std::size_t(64) << 20;
+
+void ensureRoom(RawBytes& room, std::size_t size) {
+    if (room.size < size) room = RawBytes(size);
+}
+
+// A stripe of the image's rows and its raw DEFLATE stream.
+struct Stripe {
+    std::size_t size = 0;     // its filtered rows' bytes
+    std::size_t written = 0;  // its stream's bytes
+    std::uint32_t adler = 1;
+    bool joinable = true;  // the next stream can follow it as it is (else at `ends`)
+    io::DeflateEnds ends;
+};
+
+// A stripe's rows compressed into `stream` by the level's compressor, so that the next stripe's
+// stream can follow (`last`: the image's end).
+void deflateStripe(const std::uint8_t* rows, int level, bool last, RawBytes& stream, Stripe& part) {
+    if (isIgzipLevel(level)) {
+        ensureRoom(stream, io::igzipStripeBound(part.size));
+        part.written =
+            io::igzipStripe(rows, part.size, level, last, stream.data.get(), stream.size);
+        return;
+    }
+    Compressor compressor(level);
+    ensureRoom(stream, libdeflate_deflate_compress_bound(compressor.c, part.size));
+    part.written =
+        libdeflate_deflate_compress(compressor.c, rows, part.size, stream.data.get(), stream.size);
+    if (part.written == 0) throw Error("PNG", "compression failed");
+    if (!last) {
+        part.ends = io::findDeflateEnds(stream.data.get(), part.written);
+        part.joinable = false;
+    }
+}
+
 // The whole image's rows filtered and compressed as one zlib stream, a stripe of rows a task.
 Bytes compressInStripes(const Frame& frame, bool withAlpha, int level) {
     const std::size_t rowBytes = std::size_t(frame.width) * (withAlpha ? 4 : 3) + 1;
     const std::size_t size = rowBytes * std::size_t(frame.height);
     const std::size_t stripes =
-        std::clamp<std::size_t>(std::min(size / kStripeBytes, std::size_t(frame.height)), 1,
-                                std::size_t(4 * tbb::this_task_arena::max_concurrency()));
-    struct Stripe {
-        RawBytes deflated;  // its first `written` bytes
-        std::size_t written = 0, size = 0;
-        io::DeflateEnds ends;  // where its final block is, for a stripe that another follows
-        std::uint32_t adler = 1;
-    };
+        std::clamp<std::size_t>(size / kStripeBytes, 1, std::size_t(frame.height));
+    // The thread's room, named by reference: in the tasks (run on any thread) a thread_local
+    // would name the running thread's own. A thread that encodes within an encoding (its wait
+    // running another image's task that encodes) takes a room of its own.
+    thread_local EncodeRoom kept;
+    EncodeRoom fresh;
+    EncodeRoom& room = kept.inUse ? fresh : kept;
+    room.inUse = true;
+    struct Release {  // the room free again however this ends, and let go if grown too large
+        EncodeRoom& room;
+        ~Release() {
+            if (room.bytes() > kKeptRoomBytes) room = EncodeRoom();
+            room.inUse = false;
+        }
+    } release{room};
+    ensureRoom(room.filtered, size);
+    if (room.streams.size() < stripes) room.streams.resize(stripes);
     std::vector<Stripe> parts(stripes);
-    RawBytes filtered(size);
-    tbb::enumerable_thread_specific<RowRoom> rooms;
+    tbb::enumerable_thread_specific<RowRoom> rowRooms;
     tbb::parallel_for(std::size_t(0), stripes, [&](std::size_t i) {
         Stripe& part = parts[i];
         const int begin = int(std::size_t(frame.height) * i / stripes);
         const int end = int(std::size_t(frame.height) * (i + 1) / stripes);
-        filterRows(frame, withAlpha, nullptr, begin, end, filtered.data.get(), rooms.local());
-        const std::uint8_t* rows = filtered.data.get() + std::size_t(begin) * rowBytes;
+        std::uint8_t* filtered = room.filtered.data.get();
+        filterRows(frame, withAlpha, nullptr, begin, end, filtered, rowRooms.local());
+        const std::uint8_t* rows = filtered + std::size_t(begin) * rowBytes;
         part.size = std::size_t(end - begin) * rowBytes;
-        Compressor compressor(level);
-        part.deflated = RawBytes(libdeflate_deflate_compress_bound(compressor.c, part.size));
-        part.written = libdeflate_deflate_compress(compressor.c, rows, part.size,
-                                                   part.deflated.data.get(), part.deflated.size);
-        if (part.written == 0) throw Error("PNG", "compression failed");
-        if (i + 1 < stripes)
-            part.ends = io::findDeflateEnds(part.deflated.data.get(), part.written);
+        deflateStripe(rows, level, i + 1 == stripes, room.streams[i], part);
         part.adler = std::uint32_t(libdeflate_adler32(1, rows, part.size));
     });
     std::size_t total = 2 + 4;
@@ -190,11 +249,11 @@ Bytes compressInStripes(const Frame& frame, bool withAlpha, int level) {
     std::uint32_t adler = 1;
     for (std::size_t i = 0; i < stripes; ++i) {
         const Stripe& part = parts[i];
-        const std::uint8_t* deflated = part.deflated.data.get();
-        if (i + 1 < stripes)
-            io::appendJoinable(out, deflated, part.ends);
+        const std::uint8_t* stream = room.streams[i].data.get();
+        if (part.joinable)
+            out.insert(out.end(), stream, stream + part.written);
         else
-            out.insert(out.end(), deflated, deflated + part.written);
+            io::appendJoinable(out, stream, part.ends);
         adler = std::uint32_t(adler32_combine(adler, part.adler, z_off_t(part.size)));
     }
     appendBigEndian(out, adler);
@@ -220,19 +279,29 @@ std::vector<std::uint8_t> encodePng(const Frame& frame, bool withAlpha, int comp
     return out;
 }
 
-// The image's rows as zlib streams them, band after band, and the chunks written as they fill.
+// The image's rows as zlib's or igzip's streaming deflate compresses them, band after band, and
+// the chunks written as they fill.
 struct PngStream::Encoder {
     OutputFile* out = nullptr;
     int level = 6;
-    bool streaming = false;  // deflate (zlib) begun: the image comes in more than one band
+    bool streaming = false;  // zlib's deflate begun: the image comes in more than one band
     z_stream zlib{};
+    std::unique_ptr<io::IgzipStream> igzip;  // at igzip's levels, once begun
     Bytes compressed = Bytes(kIdatBytes);
 
     ~Encoder() {
         if (streaming) deflateEnd(&zlib);
     }
 
+    bool begun() const { return streaming || igzip; }
+
     void begin() {
+        if (isIgzipLevel(level)) {
+            igzip = std::make_unique<io::IgzipStream>(
+                level, kIdatBytes,
+                [this](const std::uint8_t* bytes, std::size_t size) { writeIdat(bytes, size); });
+            return;
+        }
         if (deflateInit(&zlib, level) != Z_OK) throw Error("PNG", "cannot create a compressor");
         streaming = true;
         zlib.next_out = compressed.data();
@@ -242,26 +311,33 @@ struct PngStream::Encoder {
     // Compresses `size` bytes (and with `finish` ends the stream), each full buffer of output
     // written as an IDAT chunk.
     void deflate(const std::uint8_t* bytes, std::size_t size, bool finish) {
+        if (igzip) {
+            igzip->compress(bytes, size, finish);
+            return;
+        }
         zlib.next_in = const_cast<Bytef*>(bytes);
         zlib.avail_in = uInt(size);  // a band's rows: bands hold 16.8 megapixels, under 4 GiB
         int rc = Z_OK;
         do {
-            if (zlib.avail_out == 0) writeIdat(compressed.size());
+            if (zlib.avail_out == 0) writeZlibOutput(compressed.size());
             rc = ::deflate(&zlib, finish ? Z_FINISH : Z_NO_FLUSH);
             if (rc == Z_STREAM_ERROR) throw Error("PNG", "compression failed");
         } while (finish ? rc != Z_STREAM_END : zlib.avail_in > 0);
-        if (finish) writeIdat(compressed.size() - zlib.avail_out);
+        if (finish) writeZlibOutput(compressed.size() - zlib.avail_out);
     }
 
-    // The buffer's first `size` bytes as a chunk, and the buffer free again.
-    void writeIdat(std::size_t size) {
-        if (size > 0) {
-            Bytes chunk;
-            appendChunk(chunk, "IDAT", compressed.data(), size);
-            out->write(chunk.data(), chunk.size());
-        }
+    // zlib's buffer's first `size` bytes as a chunk, and the buffer free again.
+    void writeZlibOutput(std::size_t size) {
+        writeIdat(compressed.data(), size);
         zlib.next_out = compressed.data();
         zlib.avail_out = uInt(compressed.size());
+    }
+
+    void writeIdat(const std::uint8_t* bytes, std::size_t size) {
+        if (size == 0) return;
+        Bytes chunk;
+        appendChunk(chunk, "IDAT", bytes, size);
+        out->write(chunk.data(), chunk.size());
     }
 };
 
@@ -293,7 +369,7 @@ void PngStream::addRows(const Frame& band) {
         rowsDone_ = height_;
         return;
     }
-    if (!e.streaming) e.begin();
+    if (!e.begun()) e.begin();
     const RawBytes filtered = filterBand(band, withAlpha_, row_);
     row_.resize(std::size_t(width_) * (withAlpha_ ? 4 : 3));
     const std::uint8_t* last = packRow(band, band.height - 1, withAlpha_, row_.data());
