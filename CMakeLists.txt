@@ -68,6 +68,7 @@ pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 find_package(ZLIB REQUIRED)
 find_package(OpenEXR REQUIRED)  # depth and normals as .exr
 find_package(GIF REQUIRED)  # turntables as animated GIFs
+pkg_check_modules(WEBPMUX REQUIRED IMPORTED_TARGET libwebpmux)  # and as animated WebPs
 
 add_library(facet
   src/blend/a_buffer.cpp
@@ -85,6 +86,7 @@ add_library(facet
   src/io/buffer_files.cpp
   src/io/declared_sizes.cpp
   src/io/gif_writer.cpp
+  src/io/webp_writer.cpp
   src/io/gltf_counts.cpp
   src/io/import_assimp.cpp
   src/io/load_mesh.cpp
@@ -160,7 +162,7 @@ target_compile_definitions(facet PRIVATE FACET_FONT_PATH="${FACET_FONT_PATH}")
 set_source_files_properties(src/raster/span_lanes.cpp src/raster/vertex_lanes.cpp
                             src/shade/light_fragments.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::DEFLATE PkgConfig::ISAL PkgConfig::SPNG PkgConfig::TURBOJPEG ZLIB::ZLIB OpenEXR::OpenEXR GIF::GIF Freetype::Freetype
+target_link_libraries(facet PUBLIC glm::glm PRIVATE assimp::assimp TBB::tbb embree hwy::hwy PkgConfig::DEFLATE PkgConfig::ISAL PkgConfig::SPNG PkgConfig::TURBOJPEG ZLIB::ZLIB OpenEXR::OpenEXR GIF::GIF PkgConfig::WEBPMUX Freetype::Freetype
                       nlohmann_json::nlohmann_json)
 
 # The options of a render as named flags, and render jobs run from them: one definition for the

@@ -14,8 +14,9 @@ packages=(
   libembree-dev
   # the Python module (for Debian's /usr/bin/python3) and its tests; OpenEXR for depth/normals
   python3-dev pybind11-dev python3-numpy python3-pytest libopenexr-dev
-  # turntables as animated GIFs; jobs spread over a Dask cluster (and its tests' LocalCluster)
-  libgif-dev python3-distributed
+  # turntables as animated GIFs and WebPs; jobs spread over a Dask cluster (and its tests'
+  # LocalCluster)
+  libgif-dev libwebp-dev python3-distributed
   # the tests read GIFs back with Pillow
   python3-pil
   # tests: GoogleTest, Mesa's llvmpipe through EGL (the OpenGL reference), GLU, test models,

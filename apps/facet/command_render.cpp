@@ -75,8 +75,13 @@ JobOutcome runRenderJob(const CLI::App& command, RenderJob& f, const JobResource
     if (!sequence && (command.count("--fps") || command.count("--views-elevation")))
         throw UsageError(command.count("--fps") ? "--fps" : "--views-elevation",
                          "applies to a --turntable or --views sequence");
+    const Animation animation = sequence ? animationOf(f.output) : Animation::none;
+    for (const char* flag : {"--webp-quality", "--webp-lossless"})
+        if (command.count(flag) && animation != Animation::webp)
+            throw UsageError(flag, "applies to an animated WebP (--turntable N -o NAME.webp)");
+    // An animation's frames are drawn as a PNG's would be.
     const OutputFormat format = !sequence ? outputFormat(f.output)
-                                : isGifOutput(f.output)
+                                : animation != Animation::none
                                     ? OutputFormat::png
                                     : outputFormat(numberedPath(f.output, 0, "-o"));
     PreparedRender prepared = prepareOptions(command, f.render);
@@ -230,7 +235,7 @@ void addRenderJobFlags(CLI::App& app, RenderJob& job) {
     app.add_option("-o,--output", job.output,
                    "The image to write: .png, .svg (line modes), or - for PNG on standard "
                    "output; with --turntable or --views a numbered pattern (frames/"
-                   "frame_%03d.png) or a .gif")
+                   "frame_%03d.png) or an animation, .gif or .webp")
         ->required();
     addRenderFlags(app, job.render);
     addBufferOutputFlags(app, job.buffers);

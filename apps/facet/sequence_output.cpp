@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "band_output.hpp"
 #include "frame_writer.hpp"
@@ -40,14 +41,18 @@ std::string camerasJsonPath(const std::string& output) {
 
 }  // namespace
 
-bool isGifOutput(const std::string& output) {
-    return extensionOf(output) == ".gif";
+Animation animationOf(const std::string& output) {
+    const std::string extension = extensionOf(output);
+    return extension == ".gif"    ? Animation::gif
+           : extension == ".webp" ? Animation::webp
+                                  : Animation::none;
 }
 
 void addSequenceFlags(CLI::App& app, SequenceFlags& f) {
     app.add_option("--turntable", f.turntable,
                    "Render N frames turning about the up axis (azimuths 360k/N from --azimuth), "
-                   "the model framed once: -o frames/frame_%03d.png, or -o turntable.gif")
+                   "the model framed once: -o frames/frame_%03d.png, or an animation: -o "
+                   "turntable.gif or .webp")
         ->check(CLI::Range(1, 100000));
     app.add_option("--views", f.views,
                    "Render N views spread evenly over the sphere around the model (a Fibonacci "
@@ -56,8 +61,14 @@ void addSequenceFlags(CLI::App& app, SequenceFlags& f) {
         ->check(CLI::Range(1, 100000));
     app.add_option("--views-elevation", f.viewsElevation,
                    "The views' band of elevations MIN,MAX in degrees (default -89.9,89.9)");
-    app.add_option("--fps", f.fps, "An animated GIF's frames a second (default 12)")
+    app.add_option("--fps", f.fps, "An animation's frames a second (default 12)")
         ->check(finiteIn(0.1, 100.0));
+    app.add_option("--webp-quality", f.webpQuality,
+                   "An animated WebP's quality, 0 (smallest) to 100 (default 90); with "
+                   "--webp-lossless, the effort spent on its size")
+        ->check(finiteIn(0.0, 100.0));
+    app.add_flag("--webp-lossless", f.webpLossless,
+                 "An animated WebP of the frames exactly (larger, slower to encode)");
 }
 
 void checkSequence(const SequenceFlags& f, const std::string& output, const BufferOutputs& buffers,
@@ -69,9 +80,10 @@ void checkSequence(const SequenceFlags& f, const std::string& output, const Buff
     const std::string flag = f.turntable > 0 ? "--turntable" : "--views";
     if (!f.viewsElevation.empty() && f.views == 0)
         throw UsageError("--views-elevation", "applies to --views");
-    if (isGifOutput(output)) {
+    const Animation animation = animationOf(output);
+    if (animation != Animation::none) {
         if (f.views > 0)
-            throw UsageError("-o", "'" + output + "': views are numbered images, not a GIF");
+            throw UsageError("-o", "'" + output + "': views are numbered images, not an animation");
     } else {
         checkNumberedPattern(output, "-o");
         (void)outputFormat(numberedPath(output, 0, "-o"));  // .png or .svg
@@ -82,6 +94,11 @@ void checkSequence(const SequenceFlags& f, const std::string& output, const Buff
         {&buffers.ids, "--ids-out"}};
     for (const auto& [pattern, name] : patterns)
         if (!pattern->empty()) checkNumberedPattern(*pattern, name);
+    if (animation == Animation::webp &&
+        (options.width > kWebpMaxSide || options.height > kWebpMaxSide))
+        throw UsageError("--size", "an animated WebP holds up to " + std::to_string(kWebpMaxSide) +
+                                       " pixels a side, not " + std::to_string(options.width) +
+                                       "x" + std::to_string(options.height));
     if (std::size_t(options.width) * options.height * std::size_t(options.samples) > kBandPixels)
         throw UsageError(flag, "draws each frame whole: up to " + std::to_string(kBandPixels) +
                                    " pixels (samples counted), not " +
@@ -93,9 +110,10 @@ std::vector<std::string> sequenceFiles(const SequenceFlags& f, const std::string
                                        const BufferOutputs& buffers) {
     std::vector<std::string> files;
     const int count = std::max(f.turntable, f.views);
-    if (isGifOutput(output)) files.push_back(output);
+    const bool animation = animationOf(output) != Animation::none;
+    if (animation) files.push_back(output);
     for (int k = 0; k < count; ++k) {
-        if (!isGifOutput(output)) files.push_back(numberedPath(output, k, "-o"));
+        if (!animation) files.push_back(numberedPath(output, k, "-o"));
         const BufferOutputs b = buffersOfFrame(buffers, k);
         for (const std::string* path : {&b.depth, &b.normals, &b.ids})
             if (!path->empty()) files.push_back(*path);
@@ -109,27 +127,33 @@ int renderSequence(const SequenceFlags& f, const std::string& output, const Buff
                    int pngLevel) {
     const std::vector<View> views = viewsOf(f, renderFlags);
     RenderOptions& options = prepared.options;
-    const bool gif = isGifOutput(output);
+    const Animation animation = animationOf(output);
     // Two writers: one encodes while the other waits for its file to reach the disk.
     FrameWriter writer(2, 4);
-    std::vector<std::unique_ptr<Frame>> gifFrames;
+    std::vector<std::unique_ptr<Frame>> gifFrames;  // quantized together at the end
+    std::optional<AnimatedWebp> webp;               // encoded as the frames come
+    if (animation == Animation::webp)
+        webp.emplace(options.width, options.height, options.background.a < 1.0f,
+                     WebpOptions{f.webpQuality, f.webpLossless, f.fps});
     std::vector<ViewFile> viewFiles;
     for (std::size_t k = 0; k < views.size(); ++k) {
         prepared.scene.camera =
             cameraFor(renderFlags, prepared, views[k].azimuthDeg, views[k].elevationDeg);
         const Frame& frame = renderer.render(prepared.scene, options);
         const BufferOutputs frameBuffers = buffersOfFrame(buffers, int(k));
-        const std::string image = gif ? std::string() : numberedPath(output, int(k), "-o");
+        const std::string image =
+            animation != Animation::none ? std::string() : numberedPath(output, int(k), "-o");
         if (f.views > 0)
             viewFiles.push_back({image, frameBuffers.depth, frameBuffers.normals, frameBuffers.ids,
                                  prepared.scene.camera});
-        if (gif) {
+        if (animation == Animation::gif) {
             auto copy = std::make_unique<Frame>();
             copy->width = frame.width, copy->height = frame.height;
             copy->rgba.assign(frame.rgba.begin(), frame.rgba.end());
             gifFrames.push_back(std::move(copy));
         }
-        if (gif && !options.buffers.any()) continue;
+        if (webp) webp->add(frame);
+        if (animation != Animation::none && !options.buffers.any()) continue;
         writer.submit(frame, [image, frameBuffers, options, pngLevel](const Frame& written) {
             if (!image.empty()) {
                 BandOutput out(image, outputFormat(image), options, pngLevel);
@@ -142,11 +166,12 @@ int renderSequence(const SequenceFlags& f, const std::string& output, const Buff
         });
     }
     writer.finish();
-    if (gif) {
+    if (animation == Animation::gif) {
         std::vector<const Frame*> frames;
         for (const auto& frame : gifFrames) frames.push_back(frame.get());
         writeFileAtomically(output, encodeGif(frames, f.fps));
     }
+    if (webp) writeFileAtomically(output, webp->finish());
     if (f.views > 0) {
         const std::string json = camerasJsonPath(output);
         const std::string text = camerasJson(viewFiles, options.width, options.height, json);

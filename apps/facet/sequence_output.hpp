@@ -1,8 +1,8 @@
 // --turntable N and --views N: a sequence of frames of one prepared scene, the mesh loaded and
 // prepared once, each frame's camera placed as `facet render --azimuth A --elevation E` places
 // it (so frame k of a turntable is that render's image, byte for byte), written as numbered
-// files (-o frames/frame_%03d.png) or one animated GIF (-o turntable.gif), with the views'
-// cameras.json and their surface buffers.
+// files (-o frames/frame_%03d.png) or one animation (-o turntable.gif, -o turntable.webp), with
+// the views' cameras.json and their surface buffers.
 #pragma once
 
 #include <string>
@@ -19,17 +19,21 @@ struct SequenceFlags {
     int turntable = 0;           // frames about the up axis
     int views = 0;               // views spread over the sphere
     std::string viewsElevation;  // "MIN,MAX" degrees
-    double fps = 12.0;           // a GIF's
+    double fps = 12.0;           // an animation's
+    float webpQuality = 90.0f;   // an animated WebP's
+    bool webpLossless = false;
     bool asked() const { return turntable > 0 || views > 0; }
 };
 
 void addSequenceFlags(CLI::App& app, SequenceFlags& flags);
 
-// Whether a sequence's -o names an animated GIF (rather than a numbered pattern).
-bool isGifOutput(const std::string& output);
+// What a sequence's -o names: numbered images, or one animation.
+enum class Animation { none, gif, webp };
+Animation animationOf(const std::string& output);
 
 // Refuses what a sequence cannot be, before any file is read: both flags, an output that is
-// neither a numbered pattern nor .gif, buffers not numbered, a GIF of a line drawing's SVG.
+// neither a numbered pattern nor .gif or .webp, buffers not numbered, an animation of views,
+// WebP's flags without a .webp.
 void checkSequence(const SequenceFlags& flags, const std::string& output,
                    const BufferOutputs& buffers, const RenderOptions& options);
 

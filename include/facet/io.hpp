@@ -78,6 +78,35 @@ std::vector<std::uint8_t> encodePng16(const std::uint16_t* data, int width, int 
 // (median cut), each pixel its nearest color.
 std::vector<std::uint8_t> encodeGif(const std::vector<const Frame*>& frames, double fps);
 
+// An animated WebP (libwebp's WebPAnimEncoder), built a frame at a time: full color (no palette),
+// lossy at `quality` or lossless, with alpha where the frames have it, looping forever.
+constexpr int kWebpMaxSide = 16383;  // WebP's largest width and height
+
+struct WebpOptions {
+    float quality = 90.0f;  // 0 (smallest) to 100; for lossless, the effort spent
+    bool lossless = false;
+    double fps = 12.0;  // frames a second
+};
+
+class AnimatedWebp {
+  public:
+    // Frames of width x height, with an alpha channel `withAlpha`; throws facet::Error for
+    // options out of range.
+    AnimatedWebp(int width, int height, bool withAlpha, const WebpOptions& options);
+    ~AnimatedWebp();
+    AnimatedWebp(const AnimatedWebp&) = delete;
+    AnimatedWebp& operator=(const AnimatedWebp&) = delete;
+
+    // The next frame (of the size given).
+    void add(const Frame& frame);
+    // The file's bytes, once every frame has been added.
+    std::vector<std::uint8_t> finish();
+
+  private:
+    struct Encoder;
+    std::unique_ptr<Encoder> encoder_;
+};
+
 // An output file written in pieces that appears whole or not at all: the pieces go to a
 // temporary file beside `path`, renamed over it by commit(); a file never committed is removed.
 // A symbolic link is written through, a file the user may not write is refused (when opened),

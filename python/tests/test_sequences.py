@@ -1,6 +1,6 @@
 """Turntables and views: frame k of a turntable is the single render at its azimuth, byte for
-byte; GIFs hold every frame; cameras.json's intrinsics and extrinsics put the mesh where the
-image shows it."""
+byte; GIFs and WebPs hold every frame; cameras.json's intrinsics and extrinsics put the mesh
+where the image shows it."""
 
 import json
 import subprocess
@@ -58,6 +58,55 @@ def test_turntable_gif(tmp_path):
         assert np.abs(got - png).max() < 48
 
 
+def webp_frames(path):
+    """The frames of an animated WebP as Pillow (libwebp's decoder) reads them: RGBA arrays and
+    each frame's duration in milliseconds."""
+    webp = Image.open(path)
+    assert webp.format == "WEBP"
+    frames, durations = [], []
+    for k in range(webp.n_frames):
+        webp.seek(k)
+        webp.load()
+        frames.append(np.asarray(webp.convert("RGBA"), dtype=np.int16))
+        durations.append(webp.info["duration"])
+    return webp, frames, durations
+
+
+def test_turntable_webp(tmp_path):
+    flags = ["--size", "96x72", "--material", "brass"]
+    run(BUNNY, "--turntable", 12, "-o", tmp_path / "p" / "f_%02d.png", *flags)
+    pngs = [read_png(tmp_path / "p" / f"f_{k:02d}.png").astype(np.int16) for k in range(12)]
+    # Lossy (quality 90), 12 frames a second: each frame 1000/12 ms, rounded so that the
+    # durations add up to one second; near the PNG frames (measured at this size: means 1.0 to
+    # 1.4, 99th percentiles 14 to 18, chroma halved at the edges).
+    run(BUNNY, "--turntable", 12, "-o", tmp_path / "turn.webp", *flags)
+    webp, frames, durations = webp_frames(tmp_path / "turn.webp")
+    assert webp.size == (96, 72) and len(frames) == 12
+    assert webp.info.get("loop") == 0  # forever
+    assert sum(durations) == 1000 and set(durations) <= {83, 84}, durations
+    for k, (got, png) in enumerate(zip(frames, pngs)):
+        assert (got[..., 3] == 255).all()
+        diff = np.abs(got[..., :3] - png)
+        assert diff.mean() < 1.6 and np.percentile(diff, 99) < 24, (k, diff.mean())
+    # Lossless, 20 frames a second: the frames exactly.
+    run(BUNNY, "--turntable", 12, "--webp-lossless", "--fps", 20, "-o", tmp_path / "exact.webp", *flags)
+    _, frames, durations = webp_frames(tmp_path / "exact.webp")
+    assert durations == [50] * 12
+    for k, (got, png) in enumerate(zip(frames, pngs)):
+        assert (got[..., :3] == png).all(), k
+    # Over a transparent background, the alpha channel too.
+    clear = flags + ["--background", "0,0,0,0"]
+    run(BUNNY, "--turntable", 3, "-o", tmp_path / "c" / "f_%d.png", *clear)
+    run(BUNNY, "--turntable", 3, "--webp-lossless", "-o", tmp_path / "clear.webp", *clear)
+    _, frames, _ = webp_frames(tmp_path / "clear.webp")
+    for k, got in enumerate(frames):
+        png = read_png(tmp_path / "c" / f"f_{k}.png").astype(np.int16)
+        assert png.shape[2] == 4 and (got[..., 3] == png[..., 3]).all(), k
+        assert (got[..., 3] == 0).mean() > 0.5  # mostly background
+        drawn = png[..., 3] > 0
+        assert (got[..., :3][drawn] == png[..., :3][drawn]).all(), k
+
+
 def test_sequence_usage_errors(tmp_path):
     bad = run(BUNNY, "--turntable", 4, "-o", tmp_path / "no_number.png", check=False)
     assert bad.returncode == 2 and "must hold the frame number" in bad.stderr
@@ -69,6 +118,17 @@ def test_sequence_usage_errors(tmp_path):
     assert depth.returncode == 2 and "--depth-out" in depth.stderr
     missing = run("/no/such.ply", "--turntable", 3, "-o", tmp_path / "m" / "f_%d.png", check=False)
     assert missing.returncode == 1 and not list(tmp_path.glob("m/*"))
+    quality = run(BUNNY, "--turntable", 2, "--webp-quality", 50, "-o", tmp_path / "q.gif", check=False)
+    assert quality.returncode == 2 and "--webp-quality: applies to an animated WebP" in quality.stderr
+    lossless = run(BUNNY, "--webp-lossless", "-o", tmp_path / "one.png", check=False)
+    assert lossless.returncode == 2 and "--webp-lossless: applies to an animated WebP" in lossless.stderr
+    high = run(BUNNY, "--turntable", 2, "--webp-quality", 101, "-o", tmp_path / "h.webp", check=False)
+    assert high.returncode == 2 and "--webp-quality" in high.stderr
+    wide = run(BUNNY, "--turntable", 2, "--size", "16384x64", "-o", tmp_path / "w.webp", check=False)
+    assert wide.returncode == 2 and "an animated WebP holds up to 16383 pixels a side" in wide.stderr
+    views = run(BUNNY, "--views", 2, "-o", tmp_path / "v.webp", check=False)
+    assert views.returncode == 2 and "views are numbered images, not an animation" in views.stderr
+    assert not list(tmp_path.glob("*.webp")) and not list(tmp_path.glob("*.gif"))
 
 
 def project(frame, intrinsics, points):
