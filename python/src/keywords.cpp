@@ -38,7 +38,7 @@ std::string inKeywordTerms(const std::string& message) {
     return cli::inFrontEndTerms(message, cli::NameStyle::underscores);
 }
 
-ParsedKeywords parseKeywords(const std::vector<std::string>& fixed, const py::kwargs& keywords,
+ParsedKeywords parseKeywords(const nlohmann::json& fixed, const py::kwargs& keywords,
                              cli::FlagGroups groups, const std::vector<std::string>& refused,
                              const char* function) {
     ParsedKeywords parsed{std::make_unique<CLI::App>(function),
@@ -52,12 +52,14 @@ ParsedKeywords parseKeywords(const std::vector<std::string>& fixed, const py::kw
         const std::string keyword = key.cast<std::string>();
         options[keyword] = jsonOf(value, keyword);
     }
+    cli::OptionNames own;
+    own.what = std::string("an argument of ") + function;
+    std::vector<std::string> args = cli::flagsOfOptions(fixed, app, own);
     cli::OptionNames names;
     names.style = cli::NameStyle::underscores;
     names.what = std::string("a keyword of ") + function;
-    names.left = fixed;
-    names.left.insert(names.left.end(), refused.begin(), refused.end());
-    std::vector<std::string> args = fixed;
+    names.left = refused;
+    for (const auto& [name, value] : fixed.items()) names.left.push_back("--" + name);
     for (std::string& flag : cli::flagsOfOptions(options, app, names))
         args.push_back(std::move(flag));
     try {

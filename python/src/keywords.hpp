@@ -23,13 +23,13 @@ struct ParsedKeywords {
     std::unique_ptr<cli::RenderFlags> flags;
 };
 
-// `fixed` are flags the caller sets from its own arguments ("--size=640x480"); `keywords` the
-// user's, each an option of `groups` but for the fixed ones and `refused` (others are a
-// facet::Error naming the keyword and what the function takes). Errors of the flags' values
-// are facet::Error too, in the keywords' names.
-ParsedKeywords parseKeywords(const std::vector<std::string>& fixed,
-                             const pybind11::kwargs& keywords, cli::FlagGroups groups,
-                             const std::vector<std::string>& refused, const char* function);
+// `fixed` are the options the caller sets from its own arguments ({"size": "640x480"}, named as
+// flags), made flags by the same rules as `keywords`, the user's, each an option of `groups`
+// but for the fixed ones and `refused` (others are a facet::Error naming the keyword and what
+// the function takes). Errors of the flags' values are facet::Error too, in the keywords' names.
+ParsedKeywords parseKeywords(const nlohmann::json& fixed, const pybind11::kwargs& keywords,
+                             cli::FlagGroups groups, const std::vector<std::string>& refused,
+                             const char* function);
 
 // A Python value as JSON (numpy's as Python's, a path as its text), as cli::flagsOfOptions
 // takes option values; `keyword` names it in errors.

@@ -67,20 +67,21 @@ SurfaceBuffers buffersOf(const py::object& aovs) {
     return buffers;
 }
 
-// The flags a render's own arguments stand for.
-std::vector<std::string> fixedFlags(int width, int height, const std::string& mode, int samples,
-                                    const py::object& background) {
-    std::vector<std::string> flags = {
-        "--size=" + std::to_string(width) + "x" + std::to_string(height), "--mode=" + mode,
-        "--samples=" + std::to_string(samples)};
+// The image's size as --size takes it.
+std::string sizeText(int width, int height) {
+    return std::to_string(width) + "x" + std::to_string(height);
+}
+
+// The options a render's own arguments stand for.
+nlohmann::json fixedOptions(int width, int height, const std::string& mode, int samples,
+                            const py::object& background) {
+    nlohmann::json options = {
+        {"size", sizeText(width, height)}, {"mode", mode}, {"samples", samples}};
     if (!background.is_none()) {
         const glm::vec4 c = colorOf(background, "background");
-        flags.push_back("--background=" + py::repr(py::float_(c.r)).cast<std::string>() + "," +
-                        py::repr(py::float_(c.g)).cast<std::string>() + "," +
-                        py::repr(py::float_(c.b)).cast<std::string>() + "," +
-                        py::repr(py::float_(c.a)).cast<std::string>());
+        options["background"] = {c.r, c.g, c.b, c.a};
     }
-    return flags;
+    return options;
 }
 
 // A renderer Python threads may share: one render at a time, outside the GIL.
@@ -162,7 +163,7 @@ threads: render threads (0: every core).
                const py::kwargs& keywords) {
                 validateImageSize(width, height);
                 ParsedKeywords parsed = parseKeywords(
-                    fixedFlags(width, height, mode, samples, background), keywords,
+                    fixedOptions(width, height, mode, samples, background), keywords,
                     cli::FlagGroups::frame, {"--threads", "--png-level"}, "Renderer.render");
                 Scene scene = sceneOf(pyScene, float(width) / float(height));
                 RenderOptions options = inKeywords(
@@ -190,8 +191,8 @@ lights and materials. Returns a facet.Frame.
            const py::kwargs& keywords) {
             validateImageSize(width, height);
             ParsedKeywords parsed =
-                parseKeywords({"--size=" + std::to_string(width) + "x" + std::to_string(height)},
-                              keywords, cli::FlagGroups::all, {"--png-level"}, "facet.render");
+                parseKeywords({{"size", sizeText(width, height)}}, keywords, cli::FlagGroups::all,
+                              {"--png-level"}, "facet.render");
             cli::RenderFlags& flags = *parsed.flags;
             const SurfaceBuffers buffers = buffersOf(aovs);
             std::shared_ptr<const Mesh> given;

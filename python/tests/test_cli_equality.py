@@ -81,3 +81,19 @@ def test_ids_png_is_instance_plus_one(tmp_path):
     assert mask.dtype == np.uint16
     assert np.array_equal(mask.astype(np.int32) - 1, frame.instance_id)
     assert set(np.unique(mask)) == {0, 1, 2}  # nothing, the bunny, the floor
+
+
+def test_renderer_arguments_are_its_flags(bunny):
+    """Renderer.render's own arguments are made the same flags as keywords are: a background
+    with alpha, the mode's default background, and the samples."""
+    scene = facet.Scene()
+    scene.add(bunny)
+    scene.frame()
+    renderer = facet.Renderer()
+    clear = renderer.render(scene, 64, 48, background=(0.2, 0.4, 0.6, 0.5)).color
+    # 0.2·255 = 51, 0.4·255 = 102, 0.6·255 = 153, 0.5·255 = 127.5 → 128 (half to even, as GL)
+    assert clear[0, 0].tolist() == [51, 102, 153, 128]
+    assert renderer.render(scene, 64, 48, mode="outline").color[0, 0].tolist() == [255, 255, 255, 255]
+    one = renderer.render(scene, 64, 48, mode="flat", samples=1).color.copy()
+    four = renderer.render(scene, 64, 48, mode="flat", samples=4).color
+    assert np.count_nonzero(one != four) > 20  # the edges smoothed
