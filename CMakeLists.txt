@@ -139,6 +139,7 @@ add_library(facet
   src/raster/vertex_stage.cpp
   src/scene/camera.cpp
   src/scene/floor.cpp
+  src/scene/light.cpp
   src/scene/material_library.cpp
   src/scene/names.cpp
   src/scene/render_modes.cpp

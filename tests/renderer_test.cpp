@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <new>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -234,6 +236,62 @@ TEST(Renderer, TrianglesChangedOrReplacedAreDrawnAnew) {
     broken.instances[1].mesh = bad;
     EXPECT_THROW(renderer.render(broken, shaded()), Error);
     EXPECT_TRUE(sameImage(renderer.render(two, shaded()), render(two, shaded())));
+}
+
+// The subject and problem of the error a render throws, or "" for none.
+std::string errorOf(const Scene& scene) {
+    try {
+        render(scene, shaded());
+    } catch (const Error& e) {
+        return e.subject() + ": " + e.problem();
+    }
+    return "";
+}
+
+// A light or camera GL would refuse is refused by the render, naming the field (and the light),
+// before anything is drawn; the same checks the front ends make (validateLight, validateCamera).
+TEST(Renderer, RefusesLightsAndCamerasThatCannotBe) {
+    const Scene good = sceneOf(sphereMesh(2), 0);
+    ASSERT_EQ(errorOf(good), "");
+    auto withLight = [&](auto change) {
+        Scene s = good;
+        s.lights = {Light{}, Light{}};
+        change(s.lights[1]);
+        return errorOf(s);
+    };
+    EXPECT_EQ(withLight([](Light& l) { l.position.w = 0.5f; }),
+              "light.position: light 2: w must be 1 (point) or 0 (directional)");
+    EXPECT_EQ(withLight([](Light& l) {
+                  l.position = {0, 0, 0, 0};
+              }),
+              "light.position: light 2: a directional light needs a nonzero direction");
+    EXPECT_EQ(withLight([](Light& l) { l.constantAttenuation = 0; }),
+              "light.attenuation: light 2: needs non-negative factors, not all zero");
+    EXPECT_EQ(withLight([](Light& l) { l.linearAttenuation = -1; }),
+              "light.attenuation: light 2: needs non-negative factors, not all zero");
+    EXPECT_EQ(withLight([](Light& l) { l.spotCutoff = 120; }),
+              "light.spot: light 2: the cutoff must lie in [0, 90] degrees, or be 180");
+    EXPECT_EQ(withLight([](Light& l) { l.spotExponent = 129; }),
+              "light.spot: light 2: the exponent must lie in [0, 128]");
+    EXPECT_EQ(withLight([](Light& l) { l.spotCutoff = 30, l.spotDirection = glm::vec3(0); }),
+              "light.spot: light 2: needs a nonzero direction");
+    EXPECT_EQ(withLight([](Light& l) { l.spotDirection = glm::vec3(0); }), "");  // no cone
+    auto withCamera = [&](auto change) {
+        Scene s = good;
+        change(s.camera);
+        return errorOf(s);
+    };
+    EXPECT_EQ(withCamera([](Camera& c) { c.fovY = 180; }),
+              "camera.fovY: must lie in [0.1, 179] degrees");
+    EXPECT_EQ(withCamera([](Camera& c) { c.near = 0; }), "camera.near: must be above 0");
+    EXPECT_EQ(withCamera([](Camera& c) { c.far = c.near; }),
+              "camera.far: must be beyond the near plane");
+    EXPECT_EQ(withCamera([](Camera& c) { c.eye.y = std::nanf(""); }),
+              "camera.eye: holds a value that is not finite");
+    EXPECT_EQ(withCamera([](Camera& c) {
+                  c.projection = Projection::orthographic, c.orthoHeight = 0, c.fovY = 0;
+              }),
+              "camera.orthoHeight: must be above 0");
 }
 
 TEST(Renderer, RenderersOnSeveralThreadsAtOnceDrawWhatEachDrawsAlone) {

@@ -20,6 +20,13 @@ constexpr FieldFlag kFieldFlags[] = {
     {"camera.up", "--up"},
     {"camera.eye", "--eye"},
     {"camera.elevation", "--elevation"},
+    {"camera.target", "--target"},
+    {"camera.fovY", "--fov"},
+    {"camera.near", "--near"},
+    {"camera.far", "--far"},
+    {"light.position", "--light"},
+    {"light.attenuation", "--attenuation"},
+    {"light.spot", "--spot"},
 };
 
 }  // namespace

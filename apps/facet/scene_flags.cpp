@@ -290,14 +290,19 @@ std::vector<Light> makeLights(const CLI::App& app, const LightingFlags& f,
                                                                               : nullptr;
         if (!values) continue;
         const std::string& text = (*values)[used[name]++];
+        // The light as this flag leaves it, checked by the library's rules.
+        auto check = [&name](const Light& light) {
+            try {
+                validateLight(light);
+            } catch (const Error& e) {
+                throw UsageError(name, e.problem());
+            }
+        };
         if (name == "--light") {
             const std::vector<float> p = parseNumbers(text, 4, 4, name);
-            if (p[3] != 0.0f && p[3] != 1.0f)
-                throw UsageError(name, "W must be 1 (point) or 0 (directional)");
-            if (p[3] == 0.0f && p[0] == 0.0f && p[1] == 0.0f && p[2] == 0.0f)
-                throw UsageError(name, "a directional light needs a nonzero direction");
             Light light;
             light.position = {p[0], p[1], p[2], p[3]};
+            check(light);
             if (!lights.empty())
                 light.diffuse = light.specular = {0, 0, 0, 1};  // GL: only LIGHT0 is white
             lights.push_back(light);
@@ -308,21 +313,15 @@ std::vector<Light> makeLights(const CLI::App& app, const LightingFlags& f,
         Light& light = lights.back();
         if (name == "--attenuation") {
             const std::vector<float> k = parseNumbers(text, 3, 3, name);
-            if (k[0] < 0 || k[1] < 0 || k[2] < 0 || k[0] + k[1] + k[2] <= 0)
-                throw UsageError(name, "needs non-negative factors, not all zero");
             light.constantAttenuation = k[0], light.linearAttenuation = k[1],
             light.quadraticAttenuation = k[2];
+            check(light);
         } else if (name == "--spot") {
             const std::vector<float> s = parseNumbers(text, 4, 5, name);
-            if (!((s[3] >= 0 && s[3] <= 90) || s[3] == 180))
-                throw UsageError(name, "the cutoff must lie in [0, 90] degrees, or be 180");
-            if (s.size() > 4 && (s[4] < 0 || s[4] > 128))
-                throw UsageError(name, "the exponent must lie in [0, 128]");
-            if (s[0] == 0 && s[1] == 0 && s[2] == 0)
-                throw UsageError(name, "needs a nonzero direction");
             light.spotDirection = {s[0], s[1], s[2]};
             light.spotCutoff = s[3];
             light.spotExponent = s.size() > 4 ? s[4] : 0.0f;
+            check(light);
         } else {
             const glm::vec4 c = colorOf(parseNumbers(text, 3, 4, name));
             (name == "--light-ambient"   ? light.ambient
@@ -410,7 +409,11 @@ Camera makeCamera(const CameraFlags& f, const Scene& scene, float aspect) {
     }
     if (f.near) camera.near = *f.near;
     if (f.far) camera.far = *f.far;
-    if (camera.far <= camera.near) throw UsageError("--far", "must be beyond the near plane");
+    try {
+        validateCamera(camera);
+    } catch (const Error& e) {
+        throw UsageError("", describe(e));
+    }
     // Window depth is a float in [0, 1]: past this ratio the far part of the view falls into a
     // handful of depth values (at 1e9 all of it is 1.0, the cleared depth, and nothing is
     // drawn).

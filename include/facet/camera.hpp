@@ -27,6 +27,12 @@ struct Camera {
     glm::mat4 projectionMatrix(float aspect) const;  // gluPerspective or glOrtho
 };
 
+// Throws facet::Error for a camera that cannot project: coordinates not finite, a perspective
+// field of view outside [0.1, 179] degrees, a near plane not beyond the eye, a far plane not
+// beyond the near, an orthographic height not above 0 (subjects "camera.eye", "camera.fovY",
+// "camera.near", ...).
+void validateCamera(const Camera& camera);
+
 // A unit direction (from the target to the eye) turned about the unit `up` axis by an azimuth,
 // then toward `up` by an elevation, both in degrees: a turntable's orbit. Throws facet::Error
 // (subject "camera.elevation") for an elevation of a direction along the up axis.

@@ -25,6 +25,12 @@ struct Light {
     bool castsShadows = true;
 };
 
+// Throws facet::Error for a light GL would refuse or that lights nothing: a position's w not 0
+// or 1, a direction of zero, attenuation factors negative or all zero, a spot's cutoff outside
+// [0, 90] (but for 180, no cone) or exponent outside [0, 128], or a spot direction of zero
+// (subjects "light.position", "light.attenuation", "light.spot").
+void validateLight(const Light& light);
+
 enum class SpecularModel {
     blinn,  // OpenGL's (N·H)^s, H = normalize(L + V); the material tables were tuned for it
     phong,  // the lecture's (V·R)^s, R = 2(N·L)N − L

@@ -1,6 +1,7 @@
 // facet.Material, facet.Light, facet.Camera and facet.Scene.
 #include <cmath>
 #include <memory>
+#include <string_view>
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -92,6 +93,22 @@ Scene sceneOf(PyScene& py, float aspect) {
 
 namespace {
 
+// Runs the library's check of a light or camera, its errors named as the constructor's keywords
+// name the fields ("light.position" is position, "camera.fovY" fov).
+template <class Check>
+void inKeywordNames(Check&& check) {
+    try {
+        check();
+    } catch (const Error& e) {
+        static const std::pair<std::string_view, const char*> kKeywords[] = {
+            {"camera.fovY", "fov"}, {"camera.orthoHeight", "ortho_height"}};
+        std::string keyword = e.subject().substr(e.subject().find('.') + 1);
+        for (const auto& [field, name] : kKeywords)
+            if (e.subject() == field) keyword = name;
+        throw Error(keyword, e.problem());
+    }
+}
+
 // A property of a struct as a tuple, set from any sequence of numbers (checked).
 template <class T, class V>
 auto vectorProperty(V T::*member, const char* field) {
@@ -178,34 +195,23 @@ render asks for.
                          const py::object& attenuation, const py::object& spot, bool castsShadows) {
                  Light l;
                  const std::vector<float> p = numbersOf(position, 4, 4, "position");
-                 if (p[3] != 0.0f && p[3] != 1.0f)
-                     throw Error("position", "w must be 1 (point) or 0 (directional)");
-                 if (p[3] == 0.0f && p[0] == 0.0f && p[1] == 0.0f && p[2] == 0.0f)
-                     throw Error("position", "a directional light needs a nonzero direction");
                  l.position = {p[0], p[1], p[2], p[3]};
                  if (!ambient.is_none()) l.ambient = colorOf(ambient, "ambient");
                  if (!diffuse.is_none()) l.diffuse = colorOf(diffuse, "diffuse");
                  if (!specular.is_none()) l.specular = colorOf(specular, "specular");
                  if (!attenuation.is_none()) {
                      const std::vector<float> k = numbersOf(attenuation, 3, 3, "attenuation");
-                     if (k[0] < 0 || k[1] < 0 || k[2] < 0 || k[0] + k[1] + k[2] <= 0)
-                         throw Error("attenuation", "needs non-negative factors, not all zero");
                      l.constantAttenuation = k[0], l.linearAttenuation = k[1],
                      l.quadraticAttenuation = k[2];
                  }
                  if (!spot.is_none()) {
                      const std::vector<float> s = numbersOf(spot, 4, 5, "spot");
-                     if (!((s[3] >= 0 && s[3] <= 90) || s[3] == 180))
-                         throw Error("spot", "the cutoff must lie in [0, 90] degrees, or be 180");
-                     if (s.size() > 4 && (s[4] < 0 || s[4] > 128))
-                         throw Error("spot", "the exponent must lie in [0, 128]");
-                     if (s[0] == 0 && s[1] == 0 && s[2] == 0)
-                         throw Error("spot", "needs a nonzero direction");
                      l.spotDirection = {s[0], s[1], s[2]};
                      l.spotCutoff = s[3];
                      l.spotExponent = s.size() > 4 ? s[4] : 0.0f;
                  }
                  l.castsShadows = castsShadows;
+                 inKeywordNames([&] { validateLight(l); });
                  return l;
              }),
              py::kw_only(), py::arg("position") = py::make_tuple(0, 0, 1, 0),
@@ -233,15 +239,9 @@ orthographic with ortho_height the view's height in world units.
                  c.eye = vec3Of(eye, "eye");
                  c.target = vec3Of(target, "target");
                  c.up = vec3Of(up, "up");
-                 if (!(fov >= 0.1f && fov <= 179.0f))
-                     throw Error("fov", "must lie in [0.1, 179] degrees");
-                 if (!(near > 0.0f && std::isfinite(near))) throw Error("near", "must be above 0");
-                 if (!(far > near && std::isfinite(far)))
-                     throw Error("far", "must be beyond the near plane");
-                 if (!(orthoHeight > 0.0f && std::isfinite(orthoHeight)))
-                     throw Error("ortho_height", "must be above 0");
                  c.fovY = fov, c.near = near, c.far = far, c.orthoHeight = orthoHeight;
                  c.projection = orthographic ? Projection::orthographic : Projection::perspective;
+                 inKeywordNames([&] { validateCamera(c); });
                  return c;
              }),
              py::kw_only(), py::arg("eye") = py::make_tuple(0, 0, 5),

@@ -74,7 +74,7 @@ def test_bad_files(tmp_path):
         ({"samples": 3}, r"samples"),
         ({"material": "unobtainium"}, r"material: unknown material 'unobtainium'"),
         ({"cull": "yes"}, r"cull: is True or False, not \"yes\""),
-        ({"light": (1, 2, 3, 7)}, r"light: W must be 1 \(point\) or 0 \(directional\)"),
+        ({"light": (1, 2, 3, 7)}, r"light: w must be 1 \(point\) or 0 \(directional\)"),
         ({"light_diffuse": (1, 0, 0)}, r"light_diffuse: has 1 entries for 0 lights"),
         ({"azimuth": math.nan}, r"azimuth: nan is not a finite number"),
         ({"elevation": 95}, r"elevation"),

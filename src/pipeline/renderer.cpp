@@ -203,10 +203,23 @@ void drawShadows(shadow::ShadowPass& shadows, std::vector<raster::SetupChunk>& m
     shadows.resolve(draw, ids, state, options, target);
 }
 
+// Each light checked (validateLight), an error saying which light.
+void validateLights(const std::vector<Light>& lights) {
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        try {
+            validateLight(lights[i]);
+        } catch (const Error& e) {
+            throw Error(e.subject(), "light " + std::to_string(i + 1) + ": " + e.problem());
+        }
+    }
+}
+
 }  // namespace
 
 const Frame& Renderer::render(const Scene& scene, const RenderOptions& options) {
     validateImageSize(options.width, options.height);
+    validateCamera(scene.camera);
+    validateLights(scene.lights);
     if (options.drawsLines()) lines::validateLineOptions(options.lines);
     validateShadowOptions(options);
     if (options.drawsShadows())

@@ -13,6 +13,22 @@
 
 namespace facet {
 
+void validateCamera(const Camera& c) {
+    const std::pair<glm::vec3, const char*> points[] = {
+        {c.eye, "camera.eye"}, {c.target, "camera.target"}, {c.up, "camera.up"}};
+    for (const auto& [v, subject] : points)
+        if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)))
+            throw Error(subject, "holds a value that is not finite");
+    if (c.projection == Projection::perspective && !(c.fovY >= 0.1f && c.fovY <= 179.0f))
+        throw Error("camera.fovY", "must lie in [0.1, 179] degrees");
+    if (!(c.near > 0.0f && std::isfinite(c.near))) throw Error("camera.near", "must be above 0");
+    if (!(c.far > c.near && std::isfinite(c.far)))
+        throw Error("camera.far", "must be beyond the near plane");
+    if (c.projection == Projection::orthographic &&
+        !(c.orthoHeight > 0.0f && std::isfinite(c.orthoHeight)))
+        throw Error("camera.orthoHeight", "must be above 0");
+}
+
 glm::mat4 Camera::viewMatrix() const {
     return glm::lookAtRH(eye, target, up);
 }
