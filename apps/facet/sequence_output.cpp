@@ -130,28 +130,32 @@ int renderSequence(const SequenceFlags& f, const std::string& output, const Buff
     const Animation animation = animationOf(output);
     // Two writers: one encodes while the other waits for its file to reach the disk.
     FrameWriter writer(2, 4);
-    std::vector<std::unique_ptr<Frame>> gifFrames;  // quantized together at the end
-    std::optional<AnimatedWebp> webp;               // encoded as the frames come
+    std::optional<AnimatedGif> gif;    // sampled for its palette, then written
+    std::optional<AnimatedWebp> webp;  // encoded as the frames come
+    auto renderView = [&](std::size_t k) -> const Frame& {
+        prepared.scene.camera =
+            cameraFor(renderFlags, prepared, views[k].azimuthDeg, views[k].elevationDeg);
+        return renderer.render(prepared.scene, options);
+    };
+    if (animation == Animation::gif) {
+        // The palette's pass: every frame drawn once for its colors (drawing a frame again costs
+        // less than holding every frame until the palette is known).
+        gif.emplace(options.width, options.height, int(views.size()), f.fps);
+        for (std::size_t k = 0; k < views.size(); ++k) gif->sample(renderView(k));
+    }
     if (animation == Animation::webp)
         webp.emplace(options.width, options.height, options.background.a < 1.0f,
                      WebpOptions{f.webpQuality, f.webpLossless, f.fps});
     std::vector<ViewFile> viewFiles;
     for (std::size_t k = 0; k < views.size(); ++k) {
-        prepared.scene.camera =
-            cameraFor(renderFlags, prepared, views[k].azimuthDeg, views[k].elevationDeg);
-        const Frame& frame = renderer.render(prepared.scene, options);
+        const Frame& frame = renderView(k);
         const BufferOutputs frameBuffers = buffersOfFrame(buffers, int(k));
         const std::string image =
             animation != Animation::none ? std::string() : numberedPath(output, int(k), "-o");
         if (f.views > 0)
             viewFiles.push_back({image, frameBuffers.depth, frameBuffers.normals, frameBuffers.ids,
                                  prepared.scene.camera});
-        if (animation == Animation::gif) {
-            auto copy = std::make_unique<Frame>();
-            copy->width = frame.width, copy->height = frame.height;
-            copy->rgba.assign(frame.rgba.begin(), frame.rgba.end());
-            gifFrames.push_back(std::move(copy));
-        }
+        if (gif) gif->add(frame);
         if (webp) webp->add(frame);
         if (animation != Animation::none && !options.buffers.any()) continue;
         writer.submit(frame, [image, frameBuffers, options, pngLevel](const Frame& written) {
@@ -166,11 +170,7 @@ int renderSequence(const SequenceFlags& f, const std::string& output, const Buff
         });
     }
     writer.finish();
-    if (animation == Animation::gif) {
-        std::vector<const Frame*> frames;
-        for (const auto& frame : gifFrames) frames.push_back(frame.get());
-        writeFileAtomically(output, encodeGif(frames, f.fps));
-    }
+    if (gif) writeFileAtomically(output, gif->finish());
     if (webp) writeFileAtomically(output, webp->finish());
     if (f.views > 0) {
         const std::string json = camerasJsonPath(output);

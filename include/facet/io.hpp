@@ -73,10 +73,29 @@ std::vector<std::uint8_t> encodeExr(const float* data, int width, int height,
 // PNG, 16-bit grayscale, rows top to bottom.
 std::vector<std::uint8_t> encodePng16(const std::uint16_t* data, int width, int height);
 
-// An animated GIF of frames of one size, looping, `fps` frames a second (GIF counts delays in
-// hundredths of a second): one palette of up to 256 colors chosen for all the frames together
-// (median cut), each pixel its nearest color.
-std::vector<std::uint8_t> encodeGif(const std::vector<const Frame*>& frames, double fps);
+// An animated GIF of `frames` frames of one size, looping, `fps` frames a second (GIF counts
+// delays in hundredths of a second), with one palette of up to 256 colors chosen for all the
+// frames (median cut over an even sample of their pixels), each pixel its nearest color. Built
+// in two passes, so that no more than one frame need be held: every frame is sampled, in order,
+// then every frame is added, in the same order.
+class AnimatedGif {
+  public:
+    AnimatedGif(int width, int height, int frames, double fps);
+    ~AnimatedGif();
+    AnimatedGif(const AnimatedGif&) = delete;
+    AnimatedGif& operator=(const AnimatedGif&) = delete;
+
+    // The next frame's pixels for the palette (first pass).
+    void sample(const Frame& frame);
+    // The next frame, written (second pass; the first call chooses the palette).
+    void add(const Frame& frame);
+    // The file's bytes, once every frame has been added.
+    std::vector<std::uint8_t> finish();
+
+  private:
+    struct Encoder;
+    std::unique_ptr<Encoder> encoder_;
+};
 
 // An animated WebP (libwebp's WebPAnimEncoder), built a frame at a time: full color (no palette),
 // lossy at `quality` or lossless, with alpha where the frames have it, looping forever.

@@ -4,6 +4,7 @@ where the image shows it."""
 
 import json
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -56,6 +57,26 @@ def test_turntable_gif(tmp_path):
         png = read_png(tmp_path / "p" / f"f_{k:02d}.png").astype(np.int16)
         assert np.abs(got - png).mean() < 2.0, np.abs(got - png).mean()
         assert np.abs(got - png).max() < 48
+
+
+def peak_memory_mb(*args):
+    """The peak resident memory of `facet render ARGS`, in MB: a Python process of its own runs
+    it, so that the peak is of that one child."""
+    code = ("import resource, subprocess, sys; subprocess.run(sys.argv[1:], check=True); "
+            "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
+    out = subprocess.run([sys.executable, "-c", code, CLI, "render", *map(str, args), "--quiet"],
+                         check=True, capture_output=True, text=True)
+    return int(out.stdout) / 1024
+
+
+def test_a_gif_holds_no_more_than_a_frame(tmp_path):
+    # 96 frames of 640x480 are 118 MB of RGBA: a GIF turntable samples the frames for its
+    # palette (at most 2^23 pixels; measured 22 MB over a single render's peak) and draws them
+    # again to write them, holding none (when it held them all: 138 MB over).
+    single = peak_memory_mb(BUNNY, "--size", "640x480", "-o", tmp_path / "one.png")
+    gif = peak_memory_mb(BUNNY, "--turntable", 96, "--size", "640x480", "-o", tmp_path / "t.gif")
+    assert gif < single + 45, (single, gif)
+    assert Image.open(tmp_path / "t.gif").n_frames == 96
 
 
 def webp_frames(path):
