@@ -27,8 +27,8 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-std::pair<std::shared_ptr<const MeshCache::Loaded>, bool> MeshCache::get(const std::string& path,
-                                                                         const RenderFlags& flags) {
+MeshCache::Prepared MeshCache::get(const std::string& path, const RenderFlags& flags,
+                                   const MeshPreparation& preparation) {
     std::shared_ptr<Entry> entry;
     {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -43,19 +43,35 @@ std::pair<std::shared_ptr<const MeshCache::Loaded>, bool> MeshCache::get(const s
             entries_.erase(oldest);
         }
     }
-    bool read = false;
-    std::call_once(entry->once, [&] {
-        read = true;
+    Prepared result;
+    std::call_once(entry->loaded.once, [&] {
         try {
-            auto loaded = std::make_shared<Loaded>();
-            loaded->mesh = loadModel(path, flags, loaded->report);
-            entry->loaded = std::move(loaded);
+            LoadReport report;
+            entry->loaded.value = loadModel(path, flags, report);
+            result.warnings = report.warnings;
         } catch (...) {
-            entry->error = std::current_exception();
+            entry->loaded.error = std::current_exception();
         }
     });
-    if (entry->error) std::rethrow_exception(entry->error);
-    return {entry->loaded, read};
+    if (entry->loaded.error) std::rethrow_exception(entry->loaded.error);
+    std::shared_ptr<Once<std::shared_ptr<const Mesh>>> prepared;
+    {
+        std::lock_guard<std::mutex> lock(entry->mutex);
+        auto& p = entry->prepared[preparation];
+        if (!p) p = std::make_shared<Once<std::shared_ptr<const Mesh>>>();
+        prepared = p;
+    }
+    std::call_once(prepared->once, [&] {
+        try {
+            prepared->value = std::make_shared<const Mesh>(
+                prepareMesh(entry->loaded.value, preparation, result.warnings));
+        } catch (...) {
+            prepared->error = std::current_exception();
+        }
+    });
+    if (prepared->error) std::rethrow_exception(prepared->error);
+    result.mesh = prepared->value;
+    return result;
 }
 
 std::vector<std::string> jobOutputs(const RenderJob& job) {
@@ -103,21 +119,26 @@ JobOutcome runRenderJob(const CLI::App& command, RenderJob& f, const JobResource
     options.buffers = f.buffers.asked();
     if (sequence) checkSequence(f.sequence, f.output, f.buffers, options);
 
+    // Read and prepared, or both taken from the cache (then the time is the cache's).
     auto start = Clock::now();
-    Mesh mesh;
+    const MeshPreparation preparation = meshPreparationOf(f.render, options);
+    std::shared_ptr<const Mesh> mesh;
+    std::optional<Mesh> read;
     if (resources.meshes) {
-        const auto [loaded, read] = resources.meshes->get(f.model, f.render);
-        mesh = loaded->mesh;  // a copy: preparing changes it
-        if (read)
-            for (const std::string& w : loaded->report.warnings) warn(f.model + ": " + w);
+        MeshCache::Prepared cached = resources.meshes->get(f.model, f.render, preparation);
+        mesh = std::move(cached.mesh);
+        for (const std::string& w : cached.warnings) warn(f.model + ": " + w);
     } else {
         LoadReport report;
-        mesh = loadModel(f.model, f.render, report);
+        read = loadModel(f.model, f.render, report);
         for (const std::string& w : report.warnings) warn(f.model + ": " + w);
     }
     const double loadMs = millisecondsSince(start);
 
     start = Clock::now();
+    if (read)
+        mesh = std::make_shared<const Mesh>(
+            prepareMesh(*std::move(read), preparation, prepared.warnings));
     prepareScene(command, f.render, std::move(mesh), prepared);
     Scene& scene = prepared.scene;
     for (const std::string& w : prepared.warnings) warn(f.model + ": " + w);

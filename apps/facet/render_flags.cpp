@@ -101,30 +101,54 @@ PreparedRender prepareOptions(const CLI::App& app, RenderFlags& f) {
     return prepared;
 }
 
-void prepareScene(const CLI::App& app, RenderFlags& f, Mesh mesh, PreparedRender& prepared) {
-    std::vector<std::string>& warnings = prepared.warnings;
-    const RenderOptions& options = prepared.options;
-    const float aspect = float(options.width) / float(options.height);
+MeshPreparation meshPreparationOf(const RenderFlags& f, const RenderOptions& options) {
+    // Only smooth shading reads vertex normals: line drawings light nothing, and flat shading
+    // lights each face by its own normal.
+    MeshPreparation preparation;
+    preparation.normals = options.shading == Shading::gouraud || options.shading == Shading::phong;
+    if (preparation.normals) preparation.smoothAngle = f.smoothAngle;
+    return preparation;
+}
+
+Mesh prepareMesh(Mesh mesh, const MeshPreparation& preparation,
+                 std::vector<std::string>& warnings) {
     if (std::string rescaled = rescaleIfOutOfRange(mesh); !rescaled.empty())
         warnings.push_back(std::move(rescaled));
     NormalOptions normalOptions;
-    if (f.smoothAngle) normalOptions = {true, *f.smoothAngle};
-    // Only smooth shading reads vertex normals: line drawings light nothing, and flat shading
-    // lights each face by its own normal.
-    if (options.shading == Shading::gouraud || options.shading == Shading::phong)
-        prepareNormals(mesh, normalOptions);
+    if (preparation.smoothAngle) normalOptions = {true, *preparation.smoothAngle};
+    if (preparation.normals) prepareNormals(mesh, normalOptions);
+    return mesh;
+}
+
+void prepareScene(const CLI::App& app, RenderFlags& f, std::shared_ptr<const Mesh> mesh,
+                  PreparedRender& prepared) {
+    std::vector<std::string>& warnings = prepared.warnings;
+    const RenderOptions& options = prepared.options;
+    const float aspect = float(options.width) / float(options.height);
     Scene& scene = prepared.scene;
     Instance instance;
-    instance.material = makeMaterial(f.material, mesh.materials);
-    if (!f.material.texture.empty() && mesh.uvs.empty())
+    std::vector<Material> materials = mesh->materials;
+    instance.material = makeMaterial(f.material, materials);
+    if (!instance.material && overridesMaterials(f.material)) {
+        // The file's own materials changed for this job alone: a mesh of its own.
+        auto own = std::make_shared<Mesh>(*mesh);
+        own->materials = std::move(materials);
+        mesh = std::move(own);
+    }
+    if (!f.material.texture.empty() && mesh->uvs.empty())
         warnings.push_back("has no texture coordinates, so --texture is not drawn");
-    instance.mesh = std::make_shared<const Mesh>(std::move(mesh));
+    instance.mesh = std::move(mesh);
     scene.instances.push_back(instance);
     f.camera.viewGiven = app.count("--eye") || app.count("--azimuth") || app.count("--elevation");
     // The floor under the model as the camera's up sees it, framed as the model alone.
     if (f.floor)
         scene.instances.push_back(floorUnder(scene, makeCamera(f.camera, scene, aspect).up));
     scene.camera = placeCamera(f.camera, scene, f.floor, aspect);
+}
+
+void prepareScene(const CLI::App& app, RenderFlags& f, Mesh mesh, PreparedRender& prepared) {
+    mesh = prepareMesh(std::move(mesh), meshPreparationOf(f, prepared.options), prepared.warnings);
+    prepareScene(app, f, std::make_shared<const Mesh>(std::move(mesh)), prepared);
 }
 
 Camera cameraFor(const RenderFlags& f, const PreparedRender& prepared, float azimuthDeg,

@@ -5,6 +5,8 @@
 // --line-width 2), so that the two draw the same bytes for the same options.
 #pragma once
 
+#include <compare>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,9 +59,25 @@ struct PreparedRender {
 // The options and lights the flags ask for: what can be refused before any file is read.
 PreparedRender prepareOptions(const CLI::App& app, RenderFlags& flags);
 
-// The scene `facet render` draws of a mesh: rescaled if out of float's range, normals made for
-// smooth shading, the material, lights and light model of the flags, the camera framed or
-// placed as they say, and a floor under it with --floor.
+// How a mesh is made ready to be drawn, as the flags and the shading ask: what the jobs of one
+// model that ask the same can share.
+struct MeshPreparation {
+    bool normals = false;              // vertex normals, for smooth shading
+    std::optional<float> smoothAngle;  // made anew, averaged within this angle
+    auto operator<=>(const MeshPreparation&) const = default;
+};
+MeshPreparation meshPreparationOf(const RenderFlags& flags, const RenderOptions& options);
+
+// The mesh rescaled if out of float's range and given the normals `preparation` asks for; what
+// was done to it told in `warnings`.
+Mesh prepareMesh(Mesh mesh, const MeshPreparation& preparation, std::vector<std::string>& warnings);
+
+// The scene `facet render` draws of a prepared mesh: the material, lights and light model of
+// the flags, the camera framed or placed as they say, and a floor under it with --floor. The
+// mesh is drawn as it is, shared, unless the flags override its file's materials.
+void prepareScene(const CLI::App& app, RenderFlags& flags, std::shared_ptr<const Mesh> mesh,
+                  PreparedRender& prepared);
+// The same of a mesh as it was read: prepareMesh, then the scene.
 void prepareScene(const CLI::App& app, RenderFlags& flags, Mesh mesh, PreparedRender& prepared);
 
 // The camera of a prepared scene seen from another azimuth and elevation (degrees, as the

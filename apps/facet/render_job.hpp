@@ -33,26 +33,36 @@ struct RenderJob {
 // The flags of `facet render`: MODEL, -o and every option.
 void addRenderJobFlags(CLI::App& app, RenderJob& job);
 
-// Meshes read once per file (and --keep-winding), for any number of jobs and threads: the
-// `capacity` used last are kept (jobs of one model come together in a batch; a dataset's
-// hundred thousand models are not all held).
+// Meshes read once per file (and --keep-winding) and prepared once per way of preparing them
+// (normals or not, the smoothing angle), for any number of jobs and threads: the jobs of one
+// model draw one mesh, which the renderers that drew it know again (its edges, its closure, its
+// shadow casters), so that a job after the first costs about a frame of a turntable. The
+// `capacity` models used last are kept (jobs of one model come together in a batch; a
+// dataset's hundred thousand models are not all held).
 class MeshCache {
   public:
     explicit MeshCache(std::size_t capacity = 8) : capacity_(capacity) {}
-    struct Loaded {
-        Mesh mesh;
-        LoadReport report;
+    struct Prepared {
+        std::shared_ptr<const Mesh> mesh;
+        std::vector<std::string> warnings;  // of reading and preparing it, if this call did
     };
-    // The mesh of `path` read as `flags` say, and whether this call read it (its warnings
-    // are then to be told).
-    std::pair<std::shared_ptr<const Loaded>, bool> get(const std::string& path,
-                                                       const RenderFlags& flags);
+    // The mesh of `path` read as `flags` say and prepared as `preparation` says.
+    Prepared get(const std::string& path, const RenderFlags& flags,
+                 const MeshPreparation& preparation);
 
   private:
-    struct Entry {
+    // A value made once by the first to ask for it, or the error that made it fail.
+    template <class Value>
+    struct Once {
         std::once_flag once;
-        std::shared_ptr<const Loaded> loaded;
+        Value value;
         std::exception_ptr error;
+    };
+    struct Entry {
+        Once<Mesh> loaded;
+        std::vector<std::string> loadWarnings;
+        std::mutex mutex;  // guards `prepared`
+        std::map<MeshPreparation, std::shared_ptr<Once<std::shared_ptr<const Mesh>>>> prepared;
         std::uint64_t lastUse = 0;
     };
     std::size_t capacity_;

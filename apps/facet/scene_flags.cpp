@@ -381,10 +381,15 @@ std::optional<Material> makeMaterial(const MaterialFlags& f, std::vector<Materia
     };
     if (chosen) {
         apply(*chosen);
-    } else {
+    } else if (overridesMaterials(f)) {
         for (Material& m : fileMaterials) apply(m);
     }
     return chosen;
+}
+
+bool overridesMaterials(const MaterialFlags& f) {
+    return !f.ka.empty() || !f.kd.empty() || !f.ks.empty() || !f.ke.empty() || f.shininess ||
+           f.alpha || !f.texture.empty();
 }
 
 Camera makeCamera(const CameraFlags& f, const Scene& scene, float aspect) {

@@ -72,6 +72,8 @@ LightModel makeLightModel(const LightingFlags& flags);
 // With overrides but no --material, `fileMaterials` are overridden in place instead.
 std::optional<Material> makeMaterial(const MaterialFlags& flags,
                                      std::vector<Material>& fileMaterials);
+// Whether the flags change a material's colors, shininess, alpha or texture.
+bool overridesMaterials(const MaterialFlags& flags);
 // The camera for the scene's instances: given by the flags, or framed automatically.
 Camera makeCamera(const CameraFlags& flags, const Scene& scene, float aspect);
 

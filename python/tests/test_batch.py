@@ -61,6 +61,25 @@ def test_bad_jobs_among_good_ones(tmp_path):
         assert pathlib.Path(job["output"]).read_bytes() == single_render(tmp_path, job)
 
 
+def test_jobs_of_one_model_share_only_what_they_ask_alike(tmp_path):
+    # The jobs of a model draw one mesh, prepared once for each way of preparing it: a job's
+    # own colors must not reach the next, nor one smoothing angle's normals another's.
+    out = tmp_path / "out"
+    jobs = [{"model": BUNNY, "output": str(out / f"{k}.png"), "size": "96x72", **extra}
+            for k, extra in enumerate([{"kd": "1,0,0"}, {}, {"smooth-angle": 20}, {},
+                                       {"mode": "flat"}, {"mode": "phong", "smooth-angle": 20},
+                                       {"material": "gold", "ks": "0,0,1"}, {"ke": "0,0.5,0"}])]
+    write_jobs(tmp_path / "jobs.jsonl", jobs)
+    for parallel in (1, 2):
+        result = batch(tmp_path / "jobs.jsonl", "--jobs", parallel)
+        assert result.returncode == 0, result.stderr
+        images = [pathlib.Path(job["output"]).read_bytes() for job in jobs]
+        for job, image in zip(jobs, images):
+            assert image == single_render(tmp_path, job), job
+        assert images[1] == images[3]  # asked alike
+        assert images[0] != images[1] and images[2] != images[3] and images[7] != images[1]
+
+
 def test_shards_are_disjoint_and_cover_every_job(tmp_path):
     jobs = good_jobs(tmp_path / "out", 10)
     write_jobs(tmp_path / "jobs.jsonl", jobs)
