@@ -276,6 +276,12 @@ TEST(Renderer, RefusesLightsAndCamerasThatCannotBe) {
     EXPECT_EQ(withLight([](Light& l) { l.spotCutoff = 30, l.spotDirection = glm::vec3(0); }),
               "light.spot: light 2: needs a nonzero direction");
     EXPECT_EQ(withLight([](Light& l) { l.spotDirection = glm::vec3(0); }), "");  // no cone
+    EXPECT_EQ(withLight([](Light& l) { l.position.x = std::nanf(""); }),
+              "light.position: light 2: holds a value that is not finite");
+    EXPECT_EQ(withLight([](Light& l) { l.specular.g = INFINITY; }),
+              "light.specular: light 2: holds a value that is not finite");
+    EXPECT_EQ(withLight([](Light& l) { l.spotDirection.z = std::nanf(""); }),
+              "light.spot: light 2: the direction holds a value that is not finite");
     auto withCamera = [&](auto change) {
         Scene s = good;
         change(s.camera);

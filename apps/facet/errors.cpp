@@ -25,6 +25,9 @@ constexpr FieldFlag kFieldFlags[] = {
     {"camera.near", "--near"},
     {"camera.far", "--far"},
     {"light.position", "--light"},
+    {"light.ambient", "--light-ambient"},
+    {"light.diffuse", "--light-diffuse"},
+    {"light.specular", "--light-specular"},
     {"light.attenuation", "--attenuation"},
     {"light.spot", "--spot"},
 };

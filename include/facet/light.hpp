@@ -25,10 +25,11 @@ struct Light {
     bool castsShadows = true;
 };
 
-// Throws facet::Error for a light GL would refuse or that lights nothing: a position's w not 0
-// or 1, a direction of zero, attenuation factors negative or all zero, a spot's cutoff outside
-// [0, 90] (but for 180, no cone) or exponent outside [0, 128], or a spot direction of zero
-// (subjects "light.position", "light.attenuation", "light.spot").
+// Throws facet::Error for a light GL would refuse or that lights nothing: a value not finite, a
+// position's w not 0 or 1, a direction of zero, attenuation factors negative or all zero, a
+// spot's cutoff outside [0, 90] (but for 180, no cone) or exponent outside [0, 128], or a spot
+// direction of zero (subjects "light.position", "light.ambient", "light.diffuse",
+// "light.specular", "light.attenuation", "light.spot").
 void validateLight(const Light& light);
 
 enum class SpecularModel {
